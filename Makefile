@@ -1,0 +1,125 @@
+# mfp: one Makefile for the library, tests, demo and install.
+#
+#   make            libmfp.a and libmfp.so.1.0.0 in $(BUILD_DIR)
+#   make test       the whole suite (cmocka tests, ABI and install checks)
+#   make demo       runs mfp-sim on its built-in course
+#   make install    PREFIX=/usr/local DESTDIR=
+#   make clean
+#
+# Honours CC, CXX, OPT (optimisation and extra flags), BUILD_DIR (out-of-tree
+# builds; several may coexist) and CROSS (a cross prefix such as
+# aarch64-linux-gnu-; tests then run under qemu-user).
+
+CROSS     ?=
+BUILD_DIR ?= build
+OPT       ?= -O2 -g
+PREFIX    ?= /usr/local
+DESTDIR   ?=
+
+ifeq ($(origin CC),default)
+CC = $(CROSS)gcc
+endif
+ifeq ($(origin CXX),default)
+CXX = $(CROSS)g++
+endif
+AR = $(CROSS)ar
+NM = $(CROSS)nm
+
+VERSION := 1.0.0
+SOMAJOR := 1
+
+B := $(BUILD_DIR)
+WARN := -Wall -Wextra -Werror
+CPPFLAGS_ALL := -Icore -Icapi/include -MMD -MP
+CXXFLAGS_ALL := -std=c++17 $(WARN) -fPIC -fno-exceptions -fno-rtti -fvisibility=hidden $(OPT)
+CFLAGS_ALL   := -std=c99 $(WARN) -fPIC $(OPT)
+FIXMATH_LIB  := -llibfixmath
+
+# Under CROSS, test binaries run through qemu-user with the target's sysroot.
+ifneq ($(CROSS),)
+RUN := qemu-$(shell echo $(CROSS) | sed -e 's/-.*//' -e 's/^i686$$/i386/' -e 's/^powerpc64le$$/ppc64le/' -e 's/^arm$$/arm/') -L /usr/$(CROSS:%-=%)
+else
+RUN :=
+endif
+
+CORE_SRC := $(sort $(wildcard core/*.cpp core/*/*.cpp))
+CAPI_SRC := $(sort $(wildcard capi/src/*.cpp))
+LIB_OBJ  := $(patsubst %.cpp,$(B)/obj/%.o,$(CORE_SRC) $(CAPI_SRC))
+
+TEST_C_SRC   := $(sort $(wildcard tests/test_*.c))
+TEST_CXX_SRC := $(sort $(wildcard tests/test_*.cpp))
+TEST_SUPPORT := $(sort $(wildcard tests/support/*.c))
+TEST_SUPPORT_OBJ := $(patsubst %.c,$(B)/obj/%.o,$(TEST_SUPPORT))
+TEST_BIN := $(patsubst tests/%.c,$(B)/tests/%,$(TEST_C_SRC)) $(patsubst tests/%.cpp,$(B)/tests/%,$(TEST_CXX_SRC))
+
+SIM_SRC := $(sort $(wildcard tools/mfp-sim/*.cpp))
+SIM_OBJ := $(patsubst %.cpp,$(B)/obj/%.o,$(SIM_SRC))
+
+STATIC := $(B)/libmfp.a
+SHARED := $(B)/libmfp.so.$(VERSION)
+
+.PHONY: all deps test demo install clean check-abi
+.DEFAULT_GOAL := all
+
+all: $(STATIC) $(SHARED)
+
+deps:
+	@tools/install-deps.sh $(CROSS)
+
+$(B)/obj/%.o: %.cpp | deps
+	@mkdir -p $(dir $@)
+	$(CXX) $(CPPFLAGS_ALL) $(CXXFLAGS_ALL) -c $< -o $@
+
+$(B)/obj/%.o: %.c | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS_ALL) -Itests/support $(CFLAGS_ALL) -c $< -o $@
+
+$(STATIC): $(LIB_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+# Only mfp_* is exported (version script); libfixmath and libstdc++ helpers
+# stay inside.
+$(SHARED): $(LIB_OBJ) capi/mfp.map
+	$(CXX) -shared $(OPT) -o $@ $(LIB_OBJ) -Wl,-soname,libmfp.so.$(SOMAJOR) \
+	  -Wl,--version-script=capi/mfp.map -Wl,--exclude-libs,ALL -Wl,--no-undefined \
+	  $(FIXMATH_LIB)
+	ln -sf libmfp.so.$(VERSION) $(B)/libmfp.so.$(SOMAJOR)
+	ln -sf libmfp.so.$(SOMAJOR) $(B)/libmfp.so
+
+# Tests link the static library: C++ tests also reach core/ internals.
+$(B)/tests/%: tests/%.c $(STATIC) $(TEST_SUPPORT_OBJ) | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS_ALL) -Itests/support $(CFLAGS_ALL) -c $< -o $@.o
+	$(CXX) $(OPT) -o $@ $@.o $(TEST_SUPPORT_OBJ) $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
+
+$(B)/tests/%: tests/%.cpp $(STATIC) $(TEST_SUPPORT_OBJ) | deps
+	@mkdir -p $(dir $@)
+	$(CXX) $(CPPFLAGS_ALL) -Itests/support -std=c++17 $(WARN) $(OPT) -o $@ $< $(TEST_SUPPORT_OBJ) $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
+
+$(B)/mfp-sim: $(SIM_OBJ) $(STATIC)
+	$(CXX) $(OPT) -o $@ $(SIM_OBJ) $(STATIC) $(FIXMATH_LIB) -lm
+
+test: $(TEST_BIN) $(STATIC) $(SHARED)
+	@RUN="$(RUN)" tests/run-tests.sh $(TEST_BIN)
+	@NM="$(NM)" tests/check-exports.sh $(SHARED)
+	@tests/check-no-float.sh core
+	@CC="$(CC)" RUN="$(RUN)" tests/check-install.sh "$(MAKE)" "$(B)"
+
+demo: $(B)/mfp-sim
+	$(RUN) $(B)/mfp-sim
+
+install: $(STATIC) $(SHARED)
+	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib/pkgconfig
+	install -m 644 capi/include/mfp.h $(DESTDIR)$(PREFIX)/include/mfp.h
+	install -m 644 $(STATIC) $(DESTDIR)$(PREFIX)/lib/libmfp.a
+	install -m 755 $(SHARED) $(DESTDIR)$(PREFIX)/lib/libmfp.so.$(VERSION)
+	ln -sf libmfp.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libmfp.so.$(SOMAJOR)
+	ln -sf libmfp.so.$(SOMAJOR) $(DESTDIR)$(PREFIX)/lib/libmfp.so
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(VERSION)|g' capi/mfp.pc.in \
+	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/mfp.pc
+
+clean:
+	rm -rf $(B)
+
+-include $(LIB_OBJ:.o=.d) $(SIM_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d)

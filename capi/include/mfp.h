@@ -1,0 +1,355 @@
+/*
+ * mfp: deterministic foot placement. The public C ABI.
+ *
+ * Every number that crosses this header is Q16.16 fixed point (mfp_fixed, the
+ * same bits as libfixmath's fix16_t), so two clients that feed mfp the same
+ * inputs get bit-identical outputs on any compiler and CPU. Convert engine
+ * floats with mfp_fixed_from_float and back with mfp_fixed_to_float: both
+ * work by bit manipulation and are exact everywhere.
+ *
+ * Conventions
+ * - Every function that can fail returns mfp_status (0 ok, negative error);
+ *   results come back through out-parameters. Nothing asserts or aborts, and
+ *   a call that fails changes nothing.
+ * - Structs that may grow start with struct_size; fill them with their
+ *   *_default() function, which sets every field to its documented default.
+ * - Units: metres, seconds, degrees for user-facing angles.
+ * - Coordinates: any right- or left-handed frame. mfp never assumes which way
+ *   is up: each limb has its own up vector. The "side" ray goes along
+ *   up x heading (the right foot side in Unity's left-handed frame).
+ * - A context and its characters are used by one thread at a time; separate
+ *   contexts share nothing and may run on separate threads at once.
+ *
+ * Input ranges (checked; anything outside gives MFP_ERR_RANGE):
+ * - positions within +-MFP_MAX_COORDINATE metres on every axis;
+ * - every limb joint within MFP_MAX_LIMB_REACH metres of the root, per axis;
+ * - lengths and distances in definitions within 0..MFP_MAX_LENGTH metres.
+ */
+#ifndef MFP_H
+#define MFP_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define MFP_VERSION_MAJOR 1
+#define MFP_VERSION_MINOR 0
+#define MFP_VERSION_PATCH 0
+
+/* ------------------------------------------------------------------ values */
+
+typedef int32_t mfp_fixed; /* Q16.16: same bits as libfixmath fix16_t */
+#define MFP_FIXED_ONE 65536
+
+typedef struct mfp_vec3 {
+    mfp_fixed x, y, z;
+} mfp_vec3;
+
+typedef struct mfp_quat { /* unit quaternion, q * v * conj(q) rotates v */
+    mfp_fixed x, y, z, w;
+} mfp_quat;
+
+#define MFP_MAX_COORDINATE 16384 /* metres: positions are within +- this */
+#define MFP_MAX_LIMB_REACH 64    /* metres: limb joints within this of the root */
+#define MFP_MAX_LENGTH 64        /* metres: definition lengths within 0..this */
+
+/* ------------------------------------------------- status, version, layout */
+
+typedef int32_t mfp_status;
+#define MFP_OK 0
+#define MFP_ERR_NULL -1             /* a required pointer is NULL */
+#define MFP_ERR_STRUCT_SIZE -2      /* struct_size is not this library's sizeof */
+#define MFP_ERR_INVALID_ARG -3      /* unknown id or enum, zero vector, bad flag value, duplicate limb */
+#define MFP_ERR_RANGE -4            /* a number outside its documented range */
+#define MFP_ERR_NO_MEMORY -5        /* the allocator returned NULL */
+#define MFP_ERR_CALLBACK -6         /* the raycast callback reported an error */
+#define MFP_ERR_BAD_STATE -7        /* a malformed state buffer */
+#define MFP_ERR_BUFFER_TOO_SMALL -8 /* the output buffer cannot hold the result */
+#define MFP_ERR_NO_LIMB -9          /* the character has no such limb */
+
+/* "MFP_OK", "MFP_ERR_NULL", ...; "MFP_ERR_UNKNOWN" for other values. Never NULL. */
+const char *mfp_status_name(mfp_status s);
+
+/* MFP_VERSION_MAJOR << 16 | MINOR << 8 | PATCH of the library actually loaded. */
+uint32_t mfp_version(void);
+
+/* Type ids for mfp_abi_sizeof. */
+#define MFP_TYPE_VEC3 1
+#define MFP_TYPE_QUAT 2
+#define MFP_TYPE_RAY 3
+#define MFP_TYPE_HIT 4
+#define MFP_TYPE_ALLOCATOR 5
+#define MFP_TYPE_CONTEXT_DEF 6
+#define MFP_TYPE_LIMB_DEF 7
+#define MFP_TYPE_PELVIS_DEF 8
+#define MFP_TYPE_CHARACTER_DEF 9
+#define MFP_TYPE_LIMB_POSE 10
+#define MFP_TYPE_FRAME_INPUT 11
+#define MFP_TYPE_LIMB_OUTPUT 12
+#define MFP_TYPE_FRAME_OUTPUT 13
+#define MFP_TYPE_DEBUG_RAY 14
+
+/* sizeof the public struct with that id as the library was built, so that a
+   binding can check its own layout; -1 for an unknown id. */
+int32_t mfp_abi_sizeof(int32_t type_id);
+
+/* ------------------------------------------------------------- conversion */
+
+/* Round to nearest (halves away from zero), saturate to the mfp_fixed range,
+   NaN -> 0. Exact and identical on every platform (bit manipulation, no FPU
+   rounding modes, x87 included). */
+mfp_fixed mfp_fixed_from_float(float v);
+mfp_fixed mfp_fixed_from_double(double v);
+/* v / 65536: exact for double; for float, rounded to nearest even (what a
+   float conversion does), also by bit manipulation. */
+float mfp_fixed_to_float(mfp_fixed v);
+double mfp_fixed_to_double(mfp_fixed v);
+/* Like mfp_fixed_from_double, but MFP_ERR_RANGE (and *out untouched) for NaN,
+   infinities and values that would saturate. */
+mfp_status mfp_fixed_from_double_checked(double v, mfp_fixed *out);
+
+/* ------------------------------------------ limbs, rays, hits, the callback */
+
+#define MFP_LIMB_LEFT_FOOT 0
+#define MFP_LIMB_RIGHT_FOOT 1
+#define MFP_LIMB_LEFT_HAND 2
+#define MFP_LIMB_RIGHT_HAND 3
+#define MFP_LIMB_COUNT 4
+
+#define MFP_RAY_FOOT 0 /* from above the ankle: the contact */
+#define MFP_RAY_TOE 1  /* from above the toe: pitch */
+#define MFP_RAY_SIDE 2 /* from above the heel corner: roll */
+
+typedef struct mfp_ray {
+    mfp_vec3 origin;       /* world space */
+    mfp_vec3 direction;    /* unit length: minus the limb's up vector */
+    mfp_fixed max_distance; /* metres along direction */
+    uint32_t layer_mask;   /* the character's mask: the engine must ignore layers not in it */
+    int32_t character;     /* index in the mfp_step_many batch (0 for mfp_step) */
+    int32_t limb;          /* MFP_LIMB_* */
+    int32_t kind;          /* MFP_RAY_* */
+    int32_t from_plant;    /* 1: cast from the planted position */
+} mfp_ray;
+
+typedef struct mfp_hit {
+    int32_t hit;        /* 0 miss, 1 hit */
+    mfp_fixed distance; /* along the ray, 0..max_distance */
+    mfp_vec3 point;     /* origin + direction * distance (within 1/256 m) */
+    mfp_vec3 normal;    /* surface normal facing the ray origin; any length but zero */
+} mfp_hit;
+
+/* Fill hits[i] for rays[i], i < count. Return 0, or non-zero to fail the step
+   (MFP_ERR_CALLBACK, nothing changes). A hit that contradicts its ray is
+   treated as a miss: hit not 0 or 1, distance outside 0..max_distance, point
+   farther than 1/256 m from origin + direction * distance, zero normal, or a
+   normal facing away from the ray. mfp calls it exactly once per step, with
+   every ray of the step; it is not called when there are no rays. */
+typedef int32_t (*mfp_raycast_fn)(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *user);
+
+/* -------------------------------------------------- context and allocator */
+
+typedef struct mfp_allocator {
+    void *(*alloc)(size_t size, size_t align, void *user); /* NULL on failure */
+    void (*free)(void *ptr, size_t size, void *user);      /* size as allocated */
+    void *user;                                            /* passed to both */
+} mfp_allocator;
+
+typedef struct mfp_context_def {
+    uint32_t struct_size;            /* sizeof(mfp_context_def) */
+    mfp_raycast_fn raycast;          /* required */
+    void *raycast_user;              /* the callback's last argument */
+    const mfp_allocator *allocator;  /* NULL: malloc/free; copied, need not outlive the call */
+} mfp_context_def;
+
+typedef struct mfp_context mfp_context;
+typedef struct mfp_character mfp_character;
+
+void mfp_context_def_default(mfp_context_def *def);
+mfp_status mfp_context_create(const mfp_context_def *def, mfp_context **out);
+/* Destroys the context and every character still in it. NULL is a no-op. */
+void mfp_context_destroy(mfp_context *ctx);
+
+/* -------------------------------------------------------------- characters */
+
+typedef struct mfp_limb_def {
+    uint32_t struct_size;            /* sizeof(mfp_limb_def) */
+    int32_t limb;                    /* MFP_LIMB_* */
+    int32_t plant_foot;              /* 0/1, default 1 (planting arrives in a later release: stored only) */
+    mfp_fixed disable_plant_distance; /* m, default 0.30: release distance, 0..MFP_MAX_LENGTH */
+    mfp_fixed disable_plant_angle;   /* degrees, default 60: release yaw, 0..180 */
+    mfp_vec3 forward;                /* reference-pose foot forward, default (0,0,1); non-zero, normalised inside */
+    mfp_vec3 up;                     /* default (0,1,0); any non-zero direction, normalised inside */
+    mfp_vec3 ik_hint_offset;         /* default 0, in the root's frame, added to the knee hint; within +-MFP_MAX_LENGTH */
+    mfp_fixed foot_offset_distance;  /* default 0.5: rays start this far above the FK foot along up */
+    mfp_fixed foot_length;           /* default 0.22: ankle to toe ray; > 0 */
+    mfp_fixed foot_half_width;       /* default 0.05: ankle to side ray; > 0 */
+    mfp_fixed foot_height;           /* default 0.1: ankle above the contact */
+    mfp_fixed foot_rotation_limit;   /* degrees, default 45: max pitch and roll, 0..89 */
+    mfp_fixed transition_time;       /* s, default 0.2: IK <-> FK fade, 0 (instant)..MFP_MAX_LENGTH */
+    mfp_fixed extra_ray_distance;    /* default 0: added to every ray's length */
+    int32_t auto_extra_ray_distance; /* 0/1, default 0: choose extra_ray_distance_min/max per step */
+    mfp_fixed foot_ground_threshold; /* default 0.1: foot within this of the root along up -> max */
+    mfp_fixed extra_ray_distance_min; /* default 0 */
+    mfp_fixed extra_ray_distance_max; /* default 2; >= extra_ray_distance_min */
+    int32_t debug_rays;              /* 0/1, default 0: keep this limb's rays for mfp_get_debug_rays */
+    int32_t solve_leg;               /* 0/1, default 0: two-bone leg IK output (a later release: stored only) */
+    mfp_fixed leg_soften;            /* 0..1, default 0 (off) (a later release: stored only) */
+} mfp_limb_def;
+
+/* Every field to its default; limb may be any value (validated on use). */
+void mfp_limb_def_default(mfp_limb_def *def, int32_t limb);
+
+typedef struct mfp_pelvis_def {      /* pelvis adjustment arrives in a later release: stored only */
+    uint32_t struct_size;            /* sizeof(mfp_pelvis_def) */
+    int32_t adjust_vertically;       /* 0/1, default 0 */
+    int32_t damp;                    /* 0/1, default 0 */
+    mfp_fixed max_leg_length;        /* default 1.0; 0 < max <= MFP_MAX_LENGTH */
+    mfp_fixed min_leg_length;        /* default 0.2; 0 <= min <= max */
+    mfp_fixed adjust_speed;          /* m/s, default 1.0; 0..MFP_MAX_LENGTH */
+} mfp_pelvis_def;
+void mfp_pelvis_def_default(mfp_pelvis_def *def);
+
+typedef struct mfp_character_def {
+    uint32_t struct_size;            /* sizeof(mfp_character_def) */
+    uint32_t layer_mask;             /* default 0xFFFFFFFF: carried on every ray */
+    const mfp_pelvis_def *pelvis;    /* NULL: defaults */
+    int32_t limb_count;              /* 1..4, ids unique; default 0 (must be set) */
+    const mfp_limb_def *limbs;       /* limb_count definitions, copied */
+} mfp_character_def;
+void mfp_character_def_default(mfp_character_def *def);
+
+/* Every limb starts active, at IK weight 0 (FK): on ground it fades in over
+   transition_time. */
+mfp_status mfp_character_create(mfp_context *ctx, const mfp_character_def *def, mfp_character **out);
+void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
+
+/* The original component's run-time functions. */
+
+/* An inactive limb casts no rays; its IK weight fades to 0 over
+   transition_time with the last placed target held, after which its output is
+   the FK pose exactly. Reactivating fades it back in. */
+mfp_status mfp_set_limb_active(mfp_character *ch, int32_t limb, int32_t active);
+mfp_status mfp_is_limb_active(const mfp_character *ch, int32_t limb, int32_t *out);
+mfp_status mfp_set_layer_mask(mfp_character *ch, uint32_t mask);
+mfp_status mfp_get_layer_mask(const mfp_character *ch, uint32_t *out);
+/* The plant blend weight starts at 1 for a limb whose plant_foot is on, else 0.
+   enable/disable move it toward 1 / 0 by blend_speed per second at each step
+   (blend_speed >= 0; 0 leaves it where it is). set_plant_blend_weight sets it
+   at once (0..1) and cancels a pending enable/disable. */
+mfp_status mfp_enable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
+mfp_status mfp_disable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
+mfp_status mfp_set_plant_blend_weight(mfp_character *ch, int32_t limb, mfp_fixed weight);
+mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_t limb, mfp_fixed *out);
+/* Re-tune a limb at run time (up vector, extra ray, ...). def->limb picks the
+   limb, which must exist. Keeps the limb's run-time state (weights, held
+   target, activation). */
+mfp_status mfp_set_limb_def(mfp_character *ch, const mfp_limb_def *def);
+mfp_status mfp_get_limb_def(const mfp_character *ch, int32_t limb, mfp_limb_def *out);
+mfp_status mfp_set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def);
+mfp_status mfp_get_pelvis_def(const mfp_character *ch, mfp_pelvis_def *out);
+
+/* ---------------------------------------------------------------- stepping */
+
+typedef struct mfp_limb_pose {   /* FK pose from the animation, world space */
+    mfp_vec3 foot_position;      /* ankle joint */
+    mfp_quat foot_rotation;      /* non-zero, within 10% of unit length; normalised inside */
+    mfp_vec3 knee_position;      /* knee (or elbow) */
+    mfp_vec3 hip_position;       /* hip (or shoulder) */
+} mfp_limb_pose;
+
+typedef struct mfp_frame_input {
+    uint32_t struct_size;        /* sizeof(mfp_frame_input) */
+    mfp_fixed dt;                /* s, 0 < dt <= 1 */
+    mfp_vec3 root_position;      /* the character's root, world space */
+    mfp_quat root_rotation;      /* as foot_rotation */
+    mfp_limb_pose limbs[4];      /* indexed by limb id; entries for absent limbs are ignored */
+} mfp_frame_input;
+
+#define MFP_FLAG_ACTIVE 1    /* the limb is active */
+#define MFP_FLAG_GROUNDED 2  /* its foot ray hit this step */
+#define MFP_FLAG_PLANTED 4   /* it is planted (a later release) */
+#define MFP_FLAG_TOE_HIT 8   /* its toe ray hit this step */
+#define MFP_FLAG_SIDE_HIT 16 /* its side ray hit this step */
+#define MFP_FLAG_REACHED 32  /* solve_leg reached the target (a later release) */
+
+typedef struct mfp_limb_output {
+    mfp_vec3 ik_position;        /* final ankle, already blended FK <-> placed by ik_weight */
+    mfp_quat ik_rotation;        /* final foot rotation: ground delta * FK rotation, blended likewise */
+    mfp_vec3 hint_position;      /* knee (or elbow) hint: toe contact + calf vector + root * ik_hint_offset */
+    mfp_fixed ik_weight;         /* 0 = FK .. 1 = placed */
+    mfp_fixed plant_weight;      /* effective planted contribution, 0..1 (0 until planting lands) */
+    int32_t flags;               /* MFP_FLAG_* */
+    mfp_vec3 contact_point;      /* last foot-ray contact (held while the ray misses) */
+    mfp_vec3 contact_normal;     /* its unit normal, facing up the ray */
+    mfp_quat thigh_rotation;     /* solve_leg: world delta for the thigh (identity until the leg solve lands) */
+    mfp_quat calf_rotation;      /* solve_leg: likewise for the calf (identity until then) */
+    mfp_vec3 knee_solved;        /* solve_leg: solved knee (the FK knee until then) */
+} mfp_limb_output;
+
+typedef struct mfp_frame_output {
+    uint32_t struct_size;        /* sizeof(mfp_frame_output) */
+    mfp_vec3 pelvis_offset;      /* add to the hips, along the up vector (0 until pelvis adjustment lands) */
+    mfp_limb_output limbs[4];    /* indexed by limb id; absent limbs are zeroed */
+} mfp_frame_output;
+
+/* One step of dt seconds: casts every ray of the character in one raycast
+   call, places each limb and writes out. On any error nothing changes,
+   including out. */
+mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_output *out);
+
+#define MFP_DEBUG_RGBA_FOOT 0xFF0000FFu /* red */
+#define MFP_DEBUG_RGBA_SIDE 0x00FF00FFu /* green */
+#define MFP_DEBUG_RGBA_TOE 0x0000FFFFu  /* blue */
+
+typedef struct mfp_debug_ray {
+    mfp_vec3 from;               /* ray origin */
+    mfp_vec3 to;                 /* origin + direction * max_distance */
+    mfp_vec3 hit_point;          /* the hit, or `to` on a miss */
+    int32_t hit;                 /* 0/1 */
+    int32_t limb;                /* MFP_LIMB_* */
+    int32_t kind;                /* MFP_RAY_* */
+    uint32_t rgba;               /* MFP_DEBUG_RGBA_* by kind */
+} mfp_debug_ray;
+
+/* The rays of the last successful step of every limb with debug_rays on, in
+   cast order. *count gets how many there are. out may be NULL with capacity 0
+   to ask; a capacity below the count gives MFP_ERR_BUFFER_TOO_SMALL and
+   writes none. */
+mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *out, int32_t capacity, int32_t *count);
+
+/* -------------------------------------------------------- reference ground */
+
+/* A deterministic ray caster over planes, boxes, heightfields and triangle
+   meshes, in integer arithmetic: for tests, tools and engines without a
+   physics engine. Every shape is on a layer 0..31; a ray sees the layers in
+   its mask and reports the nearest hit, with the normal facing the ray. Planes
+   and triangles are two-sided; a ray that starts inside a box does not hit it. */
+typedef struct mfp_ground mfp_ground;
+
+mfp_status mfp_ground_create(const mfp_allocator *allocator, mfp_ground **out); /* allocator may be NULL */
+void mfp_ground_destroy(mfp_ground *g); /* NULL is a no-op */
+/* normal: any non-zero direction. */
+mfp_status mfp_ground_add_plane(mfp_ground *g, mfp_vec3 point, mfp_vec3 normal, int32_t layer);
+/* half_extents > 0 on each axis; rotation as mfp_limb_pose.foot_rotation. */
+mfp_status mfp_ground_add_box(mfp_ground *g, mfp_vec3 center, mfp_vec3 half_extents, mfp_quat rotation,
+                              int32_t layer);
+/* A grid of columns x rows heights (each >= 2), y up: vertex (c, r) is at
+   origin + (c * cell_size, heights[r * columns + c], r * cell_size). Each cell
+   is two triangles split along its (c, r)-(c+1, r+1) diagonal. Copied. */
+mfp_status mfp_ground_add_heightfield(mfp_ground *g, mfp_vec3 origin, mfp_fixed cell_size, int32_t columns,
+                                      int32_t rows, const mfp_fixed *heights, int32_t layer);
+/* index_count / 3 triangles over vertex_count vertices. Copied. */
+mfp_status mfp_ground_add_triangles(mfp_ground *g, const mfp_vec3 *vertices, int32_t vertex_count,
+                                    const int32_t *indices, int32_t index_count, int32_t layer);
+/* An mfp_raycast_fn: pass it with the ground as user pointer. Returns non-zero
+   only for NULL arguments or a negative count. */
+int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *ground);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* MFP_H */

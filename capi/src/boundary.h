@@ -1,0 +1,57 @@
+// Conversions and range checks at the C boundary. Only the C layer knows
+// about mfp_* types and status codes; the core sees its own types.
+#pragma once
+
+#include "mfp.h"
+
+#include "allocator.h"
+#include "quat.h"
+#include "ray.h"
+#include "vec3.h"
+
+namespace mfp {
+
+inline vec3 to_core(mfp_vec3 v) { return {v.x, v.y, v.z}; }
+inline quat to_core(mfp_quat q) { return {q.x, q.y, q.z, q.w}; }
+inline mfp_vec3 to_c(vec3 v) { return {v.x, v.y, v.z}; }
+inline mfp_quat to_c(quat q) { return {q.x, q.y, q.z, q.w}; }
+
+constexpr fx kMaxCoordinate = from_int(MFP_MAX_COORDINATE);
+constexpr fx kMaxLimbReach = from_int(MFP_MAX_LIMB_REACH);
+constexpr fx kMaxLength = from_int(MFP_MAX_LENGTH);
+
+inline bool in_range(fx v, fx lo, fx hi) { return v >= lo && v <= hi; }
+inline bool is_flag(int32_t v) { return v == 0 || v == 1; }
+inline bool is_length(fx v) { return in_range(v, 0, kMaxLength); }
+inline bool is_position(vec3 p) {
+  return in_range(p.x, -kMaxCoordinate, kMaxCoordinate) && in_range(p.y, -kMaxCoordinate, kMaxCoordinate) &&
+         in_range(p.z, -kMaxCoordinate, kMaxCoordinate);
+}
+inline bool is_zero(vec3 v) { return v.x == 0 && v.y == 0 && v.z == 0; }
+// Each component within +-limit of the same component of center.
+inline bool is_within(vec3 p, vec3 center, fx limit) {
+  int64_t dx = (int64_t)p.x - center.x, dy = (int64_t)p.y - center.y, dz = (int64_t)p.z - center.z;
+  return dx >= -limit && dx <= limit && dy >= -limit && dy <= limit && dz >= -limit && dz <= limit;
+}
+
+// Non-zero and within 10% of unit length: |q|^2 in [0.81, 1.21]. A float
+// quaternion from an engine is always well inside; garbage is not.
+inline bool is_rotation(quat q) {
+  int64_t n = dot_raw(q, q);  // Q32.32
+  const int64_t one = (int64_t)1 << 32;
+  return n >= one * 81 / 100 && n <= one * 121 / 100;
+}
+
+// Copies an optional C allocator (NULL: malloc/free). False when it is
+// incomplete.
+inline bool to_core(const mfp_allocator *a, Allocator *out) {
+  if (!a) {
+    *out = default_allocator();
+    return true;
+  }
+  if (!a->alloc || !a->free) return false;
+  *out = Allocator{a->alloc, a->free, a->user};
+  return true;
+}
+
+}  // namespace mfp

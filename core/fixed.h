@@ -1,0 +1,78 @@
+// Q16.16 scalar arithmetic on libfixmath's fix16_t.
+//
+// fix16_t is the number format; fix16_mul, fix16_div and fix16_sadd/ssub
+// define the arithmetic. mul() is an inlined copy of fix16_mul's rounding and
+// overflow rule (tests prove it bit-identical); the others call libfixmath.
+// Nothing here keeps state: libfixmath's cached trig is never used (DESIGN §4).
+#pragma once
+
+#include <stdint.h>
+
+#include <libfixmath/fix16.h>
+
+namespace mfp {
+
+using fx = fix16_t;
+
+constexpr fx kOne = 0x00010000;
+constexpr fx kHalf = 0x00008000;
+constexpr fx kMax = INT32_MAX;
+constexpr fx kMin = INT32_MIN;
+// What fix16_mul/fix16_div return on overflow.
+constexpr fx kOverflow = INT32_MIN;
+
+constexpr fx from_int(int32_t v) { return (fx)(v * kOne); }
+
+// Saturates a 64-bit raw value to the fix16 range.
+constexpr fx saturate(int64_t v) {
+  return v > kMax ? kMax : (v < kMin ? kMin : (fx)v);
+}
+
+// Rounds a Q32.32 (or any Q.32) raw product to Q16.16: the fix16_mul rule,
+// halves away from zero, then saturates instead of reporting overflow.
+constexpr fx round_q32(int64_t product) {
+  return saturate((product + (product < 0 ? kHalf - 1 : kHalf)) >> 16);
+}
+
+// Bit-identical to fix16_mul: round half away from zero, kOverflow when the
+// result does not fit.
+inline fx mul(fx a, fx b) {
+  int64_t product = (int64_t)a * b;
+  uint32_t upper = (uint32_t)(product >> 47);
+  if (product < 0) {
+    if (~upper) return kOverflow;
+    product--;  // so that -1/2 rounds away from zero, as fix16_mul does
+  } else if (upper) {
+    return kOverflow;
+  }
+  fx result = (fx)(product >> 16);
+  result += (fx)((product & 0x8000) >> 15);
+  return result;
+}
+
+// Like mul, but saturates. Used where a product may legitimately exceed the
+// range (ray lengths from hostile but accepted settings).
+inline fx mul_sat(fx a, fx b) { return round_q32((int64_t)a * b); }
+
+inline fx div(fx a, fx b) { return fix16_div(a, b); }
+inline fx add_sat(fx a, fx b) { return saturate((int64_t)a + b); }
+inline fx sub_sat(fx a, fx b) { return saturate((int64_t)a - b); }
+
+inline fx abs(fx a) { return a < 0 ? (a == kMin ? kMax : -a) : a; }
+inline fx min(fx a, fx b) { return a < b ? a : b; }
+inline fx max(fx a, fx b) { return a > b ? a : b; }
+inline fx clamp(fx v, fx lo, fx hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+// a + (b - a) * t, t in 0..1, computed in 64 bits so a far a and b cannot overflow.
+inline fx lerp(fx a, fx b, fx t) {
+  return saturate((int64_t)a + round_q32(((int64_t)b - a) * t));
+}
+
+// Moves v toward target by at most step (step >= 0).
+inline fx move_toward(fx v, fx target, fx step) {
+  if (v < target) return (int64_t)target - v <= step ? target : v + step;
+  if (v > target) return (int64_t)v - target <= step ? target : v - step;
+  return v;
+}
+
+}  // namespace mfp

@@ -1,0 +1,38 @@
+// Fixed-point unit quaternions (x, y, z, w), Hamilton convention: q * v * q^-1
+// rotates v; a * b applies b first.
+#pragma once
+
+#include "vec3.h"
+
+namespace mfp {
+
+struct quat {
+  fx x, y, z, w;
+};
+
+constexpr quat kIdentity = {0, 0, 0, kOne};
+
+inline bool operator==(quat a, quat b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
+
+inline quat conjugate(quat q) { return {-q.x, -q.y, -q.z, q.w}; }
+inline int64_t dot_raw(quat a, quat b) {
+  return (int64_t)a.x * b.x + (int64_t)a.y * b.y + (int64_t)a.z * b.z + (int64_t)a.w * b.w;
+}
+
+// Product, renormalised so chains of products do not drift.
+quat mul(quat a, quat b);
+
+// Rotates v (any magnitude up to +-2^30 raw) by the unit quaternion q.
+vec3 rotate(quat q, vec3 v);
+
+// False for the zero quaternion.
+bool normalize(quat q, quat *out);
+
+// Normalised linear interpolation along the shorter arc; t in 0..1.
+quat nlerp(quat a, quat b, fx t);
+
+// The rotation whose matrix has the orthonormal, right-handed columns
+// x, y, z (x = y cross z). Needs no square root beyond the final normalise.
+quat from_basis(vec3 x, vec3 y, vec3 z);
+
+}  // namespace mfp

@@ -1,0 +1,31 @@
+// A ground query and its answer, as the core sees them. The C layer copies
+// these to and from mfp_ray / mfp_hit field by field.
+#pragma once
+
+#include "vec3.h"
+
+namespace mfp {
+
+enum RayKind : int32_t { kRayFoot = 0, kRayToe = 1, kRaySide = 2 };
+
+struct Ray {
+  vec3 origin;
+  vec3 direction;  // unit
+  fx max_distance;
+  uint32_t layer_mask;
+  int32_t character;
+  int32_t limb;
+  int32_t kind;  // RayKind
+  int32_t from_plant;
+};
+
+struct Hit {
+  int32_t hit;  // 0 or 1
+  fx distance;
+  vec3 point;
+  vec3 normal;  // unit, facing the ray origin
+};
+
+constexpr Hit kMiss = {0, 0, {0, 0, 0}, {0, 0, 0}};
+
+}  // namespace mfp

@@ -1,0 +1,43 @@
+#include "vec3.h"
+
+#include "isqrt.h"
+#include "wide_normalize.h"
+
+namespace mfp {
+namespace {
+
+uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
+
+fx length_of(int64_t x, int64_t y, int64_t z) {
+  uint64_t m[3] = {magnitude(x), magnitude(y), magnitude(z)};
+  // Three squares of at most 2^31 each sum below 2^64; halve anything larger
+  // (only differences of extreme points get there) and double the result.
+  int down = 0;
+  while ((m[0] >> down) > ((uint64_t)1 << 31) || (m[1] >> down) > ((uint64_t)1 << 31) ||
+         (m[2] >> down) > ((uint64_t)1 << 31))
+    ++down;
+  uint64_t sum = 0;
+  for (uint64_t c : m) sum += (c >> down) * (c >> down);
+  uint64_t r = isqrt_round(sum) << down;
+  return r > (uint64_t)kMax ? kMax : (fx)r;
+}
+
+}  // namespace
+
+fx length(vec3 v) { return length_of(v.x, v.y, v.z); }
+
+fx distance(vec3 a, vec3 b) {
+  return length_of((int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z);
+}
+
+bool normalize(wide3 v, vec3 *out) {
+  int64_t c[3] = {v.x, v.y, v.z};
+  int32_t r[3];
+  if (!normalize_components(c, 3, r)) return false;
+  *out = {r[0], r[1], r[2]};
+  return true;
+}
+
+bool normalize(vec3 v, vec3 *out) { return normalize(wide3{v.x, v.y, v.z}, out); }
+
+}  // namespace mfp

@@ -1,0 +1,62 @@
+// Fixed-point 3-vectors. Products and sums of squares accumulate in 64 bits,
+// so dot products, lengths and normalisation are exact up to one final
+// rounding wherever the inputs are in range (DESIGN §4: GLM's generic
+// versions overflow above |v| ~ 181 and lose precision below 0.005).
+#pragma once
+
+#include "fixed.h"
+
+namespace mfp {
+
+struct vec3 {
+  fx x, y, z;
+};
+
+// A vector of raw 64-bit components, e.g. a cross product in Q32.32.
+struct wide3 {
+  int64_t x, y, z;
+};
+
+constexpr vec3 kZero3 = {0, 0, 0};
+
+inline bool operator==(vec3 a, vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+inline bool operator!=(vec3 a, vec3 b) { return !(a == b); }
+
+inline vec3 add(vec3 a, vec3 b) { return {add_sat(a.x, b.x), add_sat(a.y, b.y), add_sat(a.z, b.z)}; }
+inline vec3 sub(vec3 a, vec3 b) { return {sub_sat(a.x, b.x), sub_sat(a.y, b.y), sub_sat(a.z, b.z)}; }
+inline vec3 neg(vec3 a) { return sub(kZero3, a); }
+inline vec3 scale(vec3 v, fx s) { return {mul_sat(v.x, s), mul_sat(v.y, s), mul_sat(v.z, s)}; }
+inline vec3 lerp(vec3 a, vec3 b, fx t) { return {lerp(a.x, b.x, t), lerp(a.y, b.y, t), lerp(a.z, b.z, t)}; }
+
+// Raw Q32.32 dot product. Cannot overflow for any inputs: 3 * 2^62 > 2^63
+// only when every component is -2^31, which the C boundary never admits.
+inline int64_t dot_raw(vec3 a, vec3 b) {
+  return (int64_t)a.x * b.x + (int64_t)a.y * b.y + (int64_t)a.z * b.z;
+}
+inline fx dot(vec3 a, vec3 b) { return round_q32(dot_raw(a, b)); }
+
+// Raw Q32.32 cross product (inputs within +-2^30 raw, i.e. +-16384 m).
+inline wide3 cross_raw(vec3 a, vec3 b) {
+  return {(int64_t)a.y * b.z - (int64_t)a.z * b.y, (int64_t)a.z * b.x - (int64_t)a.x * b.z,
+          (int64_t)a.x * b.y - (int64_t)a.y * b.x};
+}
+inline vec3 cross(vec3 a, vec3 b) {
+  wide3 c = cross_raw(a, b);
+  return {round_q32(c.x), round_q32(c.y), round_q32(c.z)};
+}
+
+// |v|, saturating. Exact to half an ulp.
+fx length(vec3 v);
+// |a - b| without intermediate saturation.
+fx distance(vec3 a, vec3 b);
+
+// Unit vector along v, accurate to an ulp for any non-zero v however tiny or
+// large (the components are rescaled by a power of two first). Returns false
+// and leaves *out alone when v is zero.
+bool normalize(vec3 v, vec3 *out);
+bool normalize(wide3 v, vec3 *out);
+
+// The part of v normal to the unit vector n.
+inline vec3 reject(vec3 v, vec3 n) { return sub(v, scale(n, dot(v, n))); }
+
+}  // namespace mfp

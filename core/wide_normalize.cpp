@@ -1,0 +1,51 @@
+#include "wide_normalize.h"
+
+#include "isqrt.h"
+
+namespace mfp {
+
+int64_t div_round(int64_t n, int64_t d) {
+  int64_t q = n / d;
+  int64_t r = n % d;
+  if (r < 0) r = -r;
+  if (2 * r >= d) q += n < 0 ? -1 : 1;
+  return q;
+}
+
+namespace {
+
+uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
+
+// Arithmetic shift right, rounding half away from zero so that
+// normalize(-v) == -normalize(v) exactly.
+int64_t shift_right_round(int64_t v, int k) {
+  uint64_t m = magnitude(v);
+  m = (m + ((uint64_t)1 << (k - 1))) >> k;
+  return v < 0 ? -(int64_t)m : (int64_t)m;
+}
+
+}  // namespace
+
+bool normalize_components(int64_t *v, int n, int32_t *out) {
+  uint64_t largest = 0;
+  for (int i = 0; i < n; ++i) {
+    uint64_t m = magnitude(v[i]);
+    if (m > largest) largest = m;
+  }
+  if (largest == 0) return false;
+
+  int64_t s[4];
+  const uint64_t low = (uint64_t)1 << 29, high = (uint64_t)1 << 30;
+  int up = 0, down = 0;
+  while ((largest << up) < low) ++up;
+  while ((largest >> down) > high) ++down;
+  for (int i = 0; i < n; ++i) s[i] = down ? shift_right_round(v[i], down) : v[i] * ((int64_t)1 << up);
+
+  uint64_t sum = 0;  // <= 4 * 2^60
+  for (int i = 0; i < n; ++i) sum += (uint64_t)(s[i] * s[i]);
+  int64_t len = (int64_t)isqrt_round(sum);  // >= 2^29 - 1
+  for (int i = 0; i < n; ++i) out[i] = (int32_t)div_round(s[i] * 65536, len);
+  return true;
+}
+
+}  // namespace mfp

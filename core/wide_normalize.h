@@ -1,0 +1,17 @@
+// Shared by vec3 and quat normalisation: scales a vector of 64-bit raw
+// components by a power of two so its largest component lands in
+// [2^29, 2^30], then divides by the correctly rounded length.
+#pragma once
+
+#include <stdint.h>
+
+namespace mfp {
+
+// Normalises the n components of v in place to Q16.16 (n = 3 or 4).
+// Returns false when every component is zero.
+bool normalize_components(int64_t *v, int n, int32_t *out);
+
+// n / d rounded half away from zero, d > 0.
+int64_t div_round(int64_t n, int64_t d);
+
+}  // namespace mfp

@@ -1,0 +1,39 @@
+#!/bin/sh
+# Installs the Debian packages mfp needs, if any are missing. Idempotent and
+# silent when everything is already there. Usage: install-deps.sh [CROSS]
+set -e
+
+packages="libfixmath-dev libcmocka-dev libglm-dev nlohmann-json3-dev clang libclang-rt-14-dev"
+
+# A cross prefix (aarch64-linux-gnu-) needs its compiler and libfixmath for
+# that architecture.
+cross="${1:-}"
+if [ -n "$cross" ]; then
+  triplet="${cross%-}"
+  case "$triplet" in
+    aarch64-linux-gnu) arch=arm64 ;;
+    arm-linux-gnueabihf) arch=armhf ;;
+    i686-linux-gnu) arch=i386 ;;
+    powerpc64le-linux-gnu) arch=ppc64el ;;
+    s390x-linux-gnu) arch=s390x ;;
+    *) echo "install-deps: unknown cross prefix '$cross'" >&2; exit 1 ;;
+  esac
+  packages="$packages g++-$triplet libfixmath-dev:$arch qemu-user"
+fi
+
+missing=""
+for p in $packages; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = installed ] || missing="$missing $p"
+done
+[ -z "$missing" ] && exit 0
+
+echo "install-deps: installing$missing"
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo=sudo
+if [ -n "$cross" ] && ! dpkg --print-foreign-architectures | grep -qx "$arch"; then
+  $sudo dpkg --add-architecture "$arch"
+fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends $missing >/dev/null
