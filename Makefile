@@ -58,7 +58,9 @@ SIM_OBJ := $(patsubst %.cpp,$(B)/obj/%.o,$(SIM_SRC))
 STATIC := $(B)/libmfp.a
 SHARED := $(B)/libmfp.so.$(VERSION)
 
-.PHONY: all deps test demo install clean check-abi
+.PHONY: all deps test demo install clean
+# Keep intermediate objects (test support) between runs.
+.SECONDARY:
 .DEFAULT_GOAL := all
 
 all: $(STATIC) $(SHARED)

@@ -247,6 +247,8 @@ mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_t limb, mfp
    limb, which must exist. Keeps the limb's run-time state (weights, held
    target, activation). */
 mfp_status mfp_set_limb_def(mfp_character *ch, const mfp_limb_def *def);
+/* The getters need out->struct_size set (e.g. by the *_default function), so
+   that an older caller's smaller struct is never overrun. */
 mfp_status mfp_get_limb_def(const mfp_character *ch, int32_t limb, mfp_limb_def *out);
 mfp_status mfp_set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def);
 mfp_status mfp_get_pelvis_def(const mfp_character *ch, mfp_pelvis_def *out);

@@ -1,0 +1,71 @@
+// Creating and destroying characters.
+#include <new>
+#include <string.h>
+
+#include "boundary.h"
+#include "defs.h"
+#include "export.h"
+#include "handles.h"
+
+using namespace mfp;
+
+MFP_EXPORT void mfp_character_def_default(mfp_character_def *def) {
+  if (!def) return;
+  memset(def, 0, sizeof *def);
+  def->struct_size = sizeof(mfp_character_def);
+  def->layer_mask = 0xFFFFFFFFu;
+}
+
+namespace {
+
+mfp_status check_character_def(const mfp_character_def *def) {
+  if (def->struct_size != sizeof(mfp_character_def)) return MFP_ERR_STRUCT_SIZE;
+  if (def->limb_count < 1 || def->limb_count > MFP_LIMB_COUNT) return MFP_ERR_RANGE;
+  if (!def->limbs) return MFP_ERR_NULL;
+  if (def->pelvis) {
+    mfp_status s = check_pelvis_def(def->pelvis);
+    if (s != MFP_OK) return s;
+  }
+  bool seen[MFP_LIMB_COUNT] = {};
+  for (int32_t i = 0; i < def->limb_count; ++i) {
+    mfp_status s = check_limb_def(&def->limbs[i]);
+    if (s != MFP_OK) return s;
+    if (seen[def->limbs[i].limb]) return MFP_ERR_INVALID_ARG;  // duplicate id
+    seen[def->limbs[i].limb] = true;
+  }
+  return MFP_OK;
+}
+
+}  // namespace
+
+MFP_EXPORT mfp_status mfp_character_create(mfp_context *ctx, const mfp_character_def *def, mfp_character **out) {
+  if (!ctx || !def || !out) return MFP_ERR_NULL;
+  mfp_status s = check_character_def(def);
+  if (s != MFP_OK) return s;
+
+  mfp_pelvis_def pelvis;
+  mfp_pelvis_def_default(&pelvis);
+  if (def->pelvis) pelvis = *def->pelvis;
+  LimbSettings limbs[MFP_LIMB_COUNT];
+  for (int32_t i = 0; i < def->limb_count; ++i) limbs[i] = to_core(def->limbs[i]);
+
+  const Allocator &a = ctx->allocator;
+  void *memory = a.alloc(sizeof(mfp_character), alignof(mfp_character), a.user);
+  if (!memory) return MFP_ERR_NO_MEMORY;
+  mfp_character *ch = new (memory) mfp_character{ctx, nullptr, ctx->characters,
+                                                 make_character(def->layer_mask, to_core(pelvis), limbs,
+                                                                def->limb_count)};
+  if (ctx->characters) ctx->characters->prev = ch;
+  ctx->characters = ch;
+  *out = ch;
+  return MFP_OK;
+}
+
+MFP_EXPORT void mfp_character_destroy(mfp_character *ch) {
+  if (!ch) return;
+  mfp_context *ctx = ch->context;
+  if (ch->prev) ch->prev->next = ch->next;
+  else ctx->characters = ch->next;
+  if (ch->next) ch->next->prev = ch->prev;
+  ctx->allocator.free(ch, sizeof(mfp_character), ctx->allocator.user);
+}

@@ -1,0 +1,38 @@
+// Contexts: the raycast callback, the allocator, and the characters they own.
+#include <new>
+#include <string.h>
+
+#include "boundary.h"
+#include "export.h"
+#include "handles.h"
+
+using namespace mfp;
+
+MFP_EXPORT void mfp_context_def_default(mfp_context_def *def) {
+  if (!def) return;
+  memset(def, 0, sizeof *def);
+  def->struct_size = sizeof(mfp_context_def);
+}
+
+MFP_EXPORT mfp_status mfp_context_create(const mfp_context_def *def, mfp_context **out) {
+  if (!def || !out) return MFP_ERR_NULL;
+  if (def->struct_size != sizeof(mfp_context_def)) return MFP_ERR_STRUCT_SIZE;
+  if (!def->raycast) return MFP_ERR_NULL;
+  Allocator allocator;
+  if (!to_core(def->allocator, &allocator)) return MFP_ERR_NULL;
+  void *memory = allocator.alloc(sizeof(mfp_context), alignof(mfp_context), allocator.user);
+  if (!memory) return MFP_ERR_NO_MEMORY;
+  *out = new (memory) mfp_context{allocator, def->raycast, def->raycast_user, nullptr};
+  return MFP_OK;
+}
+
+MFP_EXPORT void mfp_context_destroy(mfp_context *ctx) {
+  if (!ctx) return;
+  Allocator allocator = ctx->allocator;
+  for (mfp_character *ch = ctx->characters; ch;) {
+    mfp_character *next = ch->next;
+    allocator.free(ch, sizeof(mfp_character), allocator.user);
+    ch = next;
+  }
+  allocator.free(ctx, sizeof(mfp_context), allocator.user);
+}

@@ -1,0 +1,153 @@
+#include "defs.h"
+
+#include <string.h>
+
+#include "boundary.h"
+#include "export.h"
+
+namespace mfp {
+namespace {
+
+// round(x * 65536) of the defaults in DESIGN §3.
+constexpr fx kFixed0_05 = 3277;
+constexpr fx kFixed0_1 = 6554;
+constexpr fx kFixed0_2 = 13107;
+constexpr fx kFixed0_22 = 14418;
+constexpr fx kFixed0_3 = 19661;
+constexpr fx kFixed0_5 = 32768;
+
+bool is_offset(vec3 v) { return is_within(v, kZero3, kMaxLength); }
+
+}  // namespace
+
+mfp_status check_limb_def(const mfp_limb_def *d) {
+  if (!d) return MFP_ERR_NULL;
+  if (d->struct_size != sizeof(mfp_limb_def)) return MFP_ERR_STRUCT_SIZE;
+  if (!is_limb_id(d->limb)) return MFP_ERR_INVALID_ARG;
+  if (!is_flag(d->plant_foot) || !is_flag(d->auto_extra_ray_distance) || !is_flag(d->debug_rays) ||
+      !is_flag(d->solve_leg))
+    return MFP_ERR_INVALID_ARG;
+  if (is_zero(to_core(d->forward)) || is_zero(to_core(d->up))) return MFP_ERR_INVALID_ARG;
+  if (!is_length(d->disable_plant_distance) || !in_range(d->disable_plant_angle, 0, from_int(180)) ||
+      !is_offset(to_core(d->ik_hint_offset)) || !is_length(d->foot_offset_distance) ||
+      !in_range(d->foot_length, 1, kMaxLength) || !in_range(d->foot_half_width, 1, kMaxLength) ||
+      !is_length(d->foot_height) || !in_range(d->foot_rotation_limit, 0, from_int(89)) ||
+      !is_length(d->transition_time) || !is_length(d->extra_ray_distance) ||
+      !is_length(d->foot_ground_threshold) || !is_length(d->extra_ray_distance_min) ||
+      !is_length(d->extra_ray_distance_max) || d->extra_ray_distance_min > d->extra_ray_distance_max ||
+      !in_range(d->leg_soften, 0, kOne))
+    return MFP_ERR_RANGE;
+  return MFP_OK;
+}
+
+mfp_status check_pelvis_def(const mfp_pelvis_def *d) {
+  if (!d) return MFP_ERR_NULL;
+  if (d->struct_size != sizeof(mfp_pelvis_def)) return MFP_ERR_STRUCT_SIZE;
+  if (!is_flag(d->adjust_vertically) || !is_flag(d->damp)) return MFP_ERR_INVALID_ARG;
+  if (!in_range(d->max_leg_length, 1, kMaxLength) || !in_range(d->min_leg_length, 0, d->max_leg_length) ||
+      !is_length(d->adjust_speed))
+    return MFP_ERR_RANGE;
+  return MFP_OK;
+}
+
+LimbSettings to_core(const mfp_limb_def &d) {
+  return LimbSettings{d.limb,
+                      d.plant_foot != 0,
+                      d.disable_plant_distance,
+                      d.disable_plant_angle,
+                      to_core(d.forward),
+                      to_core(d.up),
+                      to_core(d.ik_hint_offset),
+                      d.foot_offset_distance,
+                      d.foot_length,
+                      d.foot_half_width,
+                      d.foot_height,
+                      d.foot_rotation_limit,
+                      d.transition_time,
+                      d.extra_ray_distance,
+                      d.auto_extra_ray_distance != 0,
+                      d.foot_ground_threshold,
+                      d.extra_ray_distance_min,
+                      d.extra_ray_distance_max,
+                      d.debug_rays != 0,
+                      d.solve_leg != 0,
+                      d.leg_soften};
+}
+
+mfp_limb_def to_c(const LimbSettings &s) {
+  mfp_limb_def d;
+  memset(&d, 0, sizeof d);
+  d.struct_size = sizeof(mfp_limb_def);
+  d.limb = s.limb;
+  d.plant_foot = s.plant_foot;
+  d.disable_plant_distance = s.disable_plant_distance;
+  d.disable_plant_angle = s.disable_plant_angle;
+  d.forward = to_c(s.forward);
+  d.up = to_c(s.up);
+  d.ik_hint_offset = to_c(s.ik_hint_offset);
+  d.foot_offset_distance = s.foot_offset_distance;
+  d.foot_length = s.foot_length;
+  d.foot_half_width = s.foot_half_width;
+  d.foot_height = s.foot_height;
+  d.foot_rotation_limit = s.foot_rotation_limit;
+  d.transition_time = s.transition_time;
+  d.extra_ray_distance = s.extra_ray_distance;
+  d.auto_extra_ray_distance = s.auto_extra_ray_distance;
+  d.foot_ground_threshold = s.foot_ground_threshold;
+  d.extra_ray_distance_min = s.extra_ray_distance_min;
+  d.extra_ray_distance_max = s.extra_ray_distance_max;
+  d.debug_rays = s.debug_rays;
+  d.solve_leg = s.solve_leg;
+  d.leg_soften = s.leg_soften;
+  return d;
+}
+
+PelvisSettings to_core(const mfp_pelvis_def &d) {
+  return PelvisSettings{d.adjust_vertically != 0, d.damp != 0, d.max_leg_length, d.min_leg_length,
+                        d.adjust_speed};
+}
+
+mfp_pelvis_def to_c(const PelvisSettings &s) {
+  mfp_pelvis_def d;
+  memset(&d, 0, sizeof d);
+  d.struct_size = sizeof(mfp_pelvis_def);
+  d.adjust_vertically = s.adjust_vertically;
+  d.damp = s.damp;
+  d.max_leg_length = s.max_leg_length;
+  d.min_leg_length = s.min_leg_length;
+  d.adjust_speed = s.adjust_speed;
+  return d;
+}
+
+}  // namespace mfp
+
+using namespace mfp;
+
+MFP_EXPORT void mfp_limb_def_default(mfp_limb_def *def, int32_t limb) {
+  if (!def) return;
+  memset(def, 0, sizeof *def);
+  def->struct_size = sizeof(mfp_limb_def);
+  def->limb = limb;
+  def->plant_foot = 1;
+  def->disable_plant_distance = kFixed0_3;
+  def->disable_plant_angle = from_int(60);
+  def->forward = {0, 0, kOne};
+  def->up = {0, kOne, 0};
+  def->foot_offset_distance = kFixed0_5;
+  def->foot_length = kFixed0_22;
+  def->foot_half_width = kFixed0_05;
+  def->foot_height = kFixed0_1;
+  def->foot_rotation_limit = from_int(45);
+  def->transition_time = kFixed0_2;
+  def->foot_ground_threshold = kFixed0_1;
+  def->extra_ray_distance_max = from_int(2);
+}
+
+MFP_EXPORT void mfp_pelvis_def_default(mfp_pelvis_def *def) {
+  if (!def) return;
+  memset(def, 0, sizeof *def);
+  def->struct_size = sizeof(mfp_pelvis_def);
+  def->max_leg_length = kOne;
+  def->min_leg_length = kFixed0_2;
+  def->adjust_speed = kOne;
+}

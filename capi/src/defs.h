@@ -1,0 +1,23 @@
+// Limb and pelvis definitions: defaults, validation and conversion between
+// the C structs and the core's settings.
+#pragma once
+
+#include "mfp.h"
+
+#include "limb_config.h"
+
+namespace mfp {
+
+// MFP_OK when def is complete and in range (struct_size, ids, flags, ranges).
+mfp_status check_limb_def(const mfp_limb_def *def);
+mfp_status check_pelvis_def(const mfp_pelvis_def *def);
+
+// def must have passed its check.
+LimbSettings to_core(const mfp_limb_def &def);
+PelvisSettings to_core(const mfp_pelvis_def &def);
+mfp_limb_def to_c(const LimbSettings &s);
+mfp_pelvis_def to_c(const PelvisSettings &s);
+
+inline bool is_limb_id(int32_t limb) { return limb >= 0 && limb < MFP_LIMB_COUNT; }
+
+}  // namespace mfp

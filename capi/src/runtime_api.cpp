@@ -1,0 +1,120 @@
+// The original component's run-time functions: activation, layer mask, the
+// plant blend weight, and re-tuning limbs and the pelvis.
+#include "boundary.h"
+#include "defs.h"
+#include "export.h"
+#include "handles.h"
+
+using namespace mfp;
+
+namespace {
+
+// MFP_OK and the limb's index when ch has limb.
+mfp_status find_limb(const mfp_character *ch, int32_t limb) {
+  if (!ch) return MFP_ERR_NULL;
+  if (!is_limb_id(limb)) return MFP_ERR_INVALID_ARG;
+  if (!ch->core.present[limb]) return MFP_ERR_NO_LIMB;
+  return MFP_OK;
+}
+
+mfp_status start_plant_ramp(mfp_character *ch, int32_t limb, fx target, fx blend_speed) {
+  mfp_status s = find_limb(ch, limb);
+  if (s != MFP_OK) return s;
+  if (!is_length(blend_speed)) return MFP_ERR_RANGE;
+  LimbState &st = ch->core.state[limb];
+  st.plant_blend_target = target;
+  st.plant_blend_speed = blend_speed;
+  return MFP_OK;
+}
+
+}  // namespace
+
+MFP_EXPORT mfp_status mfp_set_limb_active(mfp_character *ch, int32_t limb, int32_t active) {
+  mfp_status s = find_limb(ch, limb);
+  if (s != MFP_OK) return s;
+  if (!is_flag(active)) return MFP_ERR_INVALID_ARG;
+  ch->core.state[limb].active = active != 0;
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_is_limb_active(const mfp_character *ch, int32_t limb, int32_t *out) {
+  mfp_status s = find_limb(ch, limb);
+  if (s != MFP_OK) return s;
+  if (!out) return MFP_ERR_NULL;
+  *out = ch->core.state[limb].active ? 1 : 0;
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_set_layer_mask(mfp_character *ch, uint32_t mask) {
+  if (!ch) return MFP_ERR_NULL;
+  ch->core.layer_mask = mask;
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_get_layer_mask(const mfp_character *ch, uint32_t *out) {
+  if (!ch || !out) return MFP_ERR_NULL;
+  *out = ch->core.layer_mask;
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_enable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed) {
+  return start_plant_ramp(ch, limb, kOne, blend_speed);
+}
+
+MFP_EXPORT mfp_status mfp_disable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed) {
+  return start_plant_ramp(ch, limb, 0, blend_speed);
+}
+
+MFP_EXPORT mfp_status mfp_set_plant_blend_weight(mfp_character *ch, int32_t limb, mfp_fixed weight) {
+  mfp_status s = find_limb(ch, limb);
+  if (s != MFP_OK) return s;
+  if (!in_range(weight, 0, kOne)) return MFP_ERR_RANGE;
+  LimbState &st = ch->core.state[limb];
+  st.plant_blend_weight = weight;
+  st.plant_blend_target = weight;
+  st.plant_blend_speed = 0;
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_t limb, mfp_fixed *out) {
+  mfp_status s = find_limb(ch, limb);
+  if (s != MFP_OK) return s;
+  if (!out) return MFP_ERR_NULL;
+  *out = ch->core.state[limb].plant_blend_weight;
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_set_limb_def(mfp_character *ch, const mfp_limb_def *def) {
+  if (!ch) return MFP_ERR_NULL;
+  mfp_status s = check_limb_def(def);
+  if (s != MFP_OK) return s;
+  s = find_limb(ch, def->limb);
+  if (s != MFP_OK) return s;
+  // Only the definition changes: weights, the held target and activation stay.
+  ch->core.config[def->limb] = make_limb_config(to_core(*def));
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_get_limb_def(const mfp_character *ch, int32_t limb, mfp_limb_def *out) {
+  mfp_status s = find_limb(ch, limb);
+  if (s != MFP_OK) return s;
+  if (!out) return MFP_ERR_NULL;
+  if (out->struct_size != sizeof(mfp_limb_def)) return MFP_ERR_STRUCT_SIZE;
+  *out = to_c(ch->core.config[limb].settings);
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def) {
+  if (!ch) return MFP_ERR_NULL;
+  mfp_status s = check_pelvis_def(def);
+  if (s != MFP_OK) return s;
+  ch->core.pelvis = to_core(*def);
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_get_pelvis_def(const mfp_character *ch, mfp_pelvis_def *out) {
+  if (!ch || !out) return MFP_ERR_NULL;
+  if (out->struct_size != sizeof(mfp_pelvis_def)) return MFP_ERR_STRUCT_SIZE;
+  *out = to_c(ch->core.pelvis);
+  return MFP_OK;
+}

@@ -1,0 +1,21 @@
+// DESIGN §3 step 11: every ray a limb cast, kept for the engine to draw.
+#pragma once
+
+#include "ray.h"
+
+namespace mfp {
+
+constexpr uint32_t kDebugRgbaFoot = 0xFF0000FFu;  // red
+constexpr uint32_t kDebugRgbaToe = 0x0000FFFFu;   // blue
+constexpr uint32_t kDebugRgbaSide = 0x00FF00FFu;  // green
+
+struct DebugRay {
+  vec3 from, to, hit_point;
+  int32_t hit, limb, kind;
+  uint32_t rgba;
+};
+
+// Hit as returned by checked_hit.
+DebugRay debug_ray(const Ray &ray, const Hit &hit);
+
+}  // namespace mfp

@@ -1,0 +1,51 @@
+#include "foot_placement.h"
+
+namespace mfp {
+
+vec3 clamp_elevation(vec3 v, vec3 up, fx tan_limit) {
+  fx rise = dot(v, up);
+  vec3 flat = sub(v, scale(up, rise));
+  fx limit = mul_sat(length(flat), tan_limit);
+  if (rise > limit) return add(flat, scale(up, limit));
+  if (rise < -limit) return sub(flat, scale(up, limit));
+  return v;
+}
+
+Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat fk_rotation, const Hit &foot,
+                     const Hit &toe, const Hit &side) {
+  const LimbSettings &s = config.settings;
+  const vec3 c = foot.point;
+  // A missed toe or side ray: that axis stays level with the heading.
+  vec3 to_toe = toe.hit ? sub(toe.point, c) : scale(frame.forward, s.foot_length);
+  vec3 to_side = side.hit ? sub(side.point, c) : scale(frame.right, s.foot_half_width);
+  to_toe = clamp_elevation(to_toe, frame.up, config.tan_rotation_limit);
+  to_side = clamp_elevation(to_side, frame.up, config.tan_rotation_limit);
+
+  // Ground frame: forward along the toe vector, up normal to the toe-side
+  // plane on U's side (the cross product's U component is positive for any
+  // elevations below 90 degrees), then made orthogonal to forward.
+  vec3 ground_forward = frame.forward, ground_up = frame.up;
+  normalize(to_toe, &ground_forward);
+  vec3 n;
+  if (normalize(cross_raw(to_toe, to_side), &n)) {
+    if (dot_raw(n, frame.up) < 0) n = neg(n);
+    normalize(reject(n, ground_forward), &ground_up);
+  }
+  vec3 ground_right = frame.right;
+  normalize(cross_raw(ground_up, ground_forward), &ground_right);
+
+  // delta takes the heading frame (fy, U) onto the ground frame (gf, gu).
+  quat heading = from_basis(frame.right, frame.up, frame.forward);
+  quat ground = from_basis(ground_right, ground_up, ground_forward);
+  quat delta = mul(ground, conjugate(heading));
+
+  Placement p;
+  p.position = add(c, scale(frame.up, s.foot_height));
+  p.rotation = mul(delta, fk_rotation);
+  p.toe_point = add(c, to_toe);
+  p.contact = c;
+  p.normal = foot.normal;
+  return p;
+}
+
+}  // namespace mfp

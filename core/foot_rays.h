@@ -1,0 +1,23 @@
+// DESIGN §3 steps 2 and 3: the extra ray distance and the limb's three rays.
+// They depend only on the FK pose, so every ray of a step goes out in one
+// batch.
+#pragma once
+
+#include "heading.h"
+#include "limb_config.h"
+#include "ray.h"
+
+namespace mfp {
+
+constexpr int kRaysPerLimb = 3;
+
+// e: the fixed setting, or with auto_extra_ray_distance, max when the foot is
+// within foot_ground_threshold of the root along U and min otherwise.
+fx extra_ray_distance(const LimbConfig &config, vec3 foot, vec3 root);
+
+// The foot, toe and side rays (in that order, RayKind values) cast along -U
+// from origin above the FK foot.
+void foot_rays(const LimbConfig &config, const HeadingFrame &frame, vec3 foot, fx extra, uint32_t layer_mask,
+               int32_t character, Ray out[kRaysPerLimb]);
+
+}  // namespace mfp

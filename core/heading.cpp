@@ -1,0 +1,40 @@
+#include "heading.h"
+
+namespace mfp {
+namespace {
+
+// A projection shorter than 1/256 of the unit forward (within ~0.2 degrees of
+// U) gives no reliable heading.
+constexpr fx kMinProjection = kOne / 256;
+
+bool project_heading(vec3 up, vec3 direction, vec3 *out) {
+  vec3 flat = reject(direction, up);
+  if (length(flat) < kMinProjection) return false;
+  return normalize(flat, out);
+}
+
+vec3 any_perpendicular(vec3 up) {
+  // Cross with the world axis least aligned with up.
+  vec3 axis = abs(up.x) <= abs(up.y) && abs(up.x) <= abs(up.z) ? vec3{kOne, 0, 0}
+              : abs(up.y) <= abs(up.z)                         ? vec3{0, kOne, 0}
+                                                               : vec3{0, 0, kOne};
+  vec3 out = {0, 0, kOne};
+  normalize(cross_raw(axis, up), &out);
+  return out;
+}
+
+}  // namespace
+
+HeadingFrame heading_frame(vec3 up, vec3 forward, quat foot_rotation, quat root_rotation) {
+  HeadingFrame h;
+  h.up = up;
+  if (!project_heading(up, rotate(foot_rotation, forward), &h.forward) &&
+      !project_heading(up, rotate(root_rotation, forward), &h.forward))
+    h.forward = any_perpendicular(up);
+  // up and forward are orthonormal, so their cross product is unit already;
+  // normalising removes the rounding.
+  normalize(cross_raw(up, h.forward), &h.right);
+  return h;
+}
+
+}  // namespace mfp

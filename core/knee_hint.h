@@ -1,0 +1,13 @@
+// DESIGN §3 step 7: the knee (or elbow) hint, in front of the knee in the
+// leg's plane: toe contact + calf vector (K - F) + Q * hint_offset.
+#pragma once
+
+#include "quat.h"
+
+namespace mfp {
+
+inline vec3 knee_hint(vec3 toe_point, vec3 fk_knee, vec3 fk_foot, quat root_rotation, vec3 hint_offset) {
+  return add(add(toe_point, sub(fk_knee, fk_foot)), rotate(root_rotation, hint_offset));
+}
+
+}  // namespace mfp

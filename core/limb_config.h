@@ -1,0 +1,54 @@
+// A limb's definition as the core holds it: the values the user gave (so
+// they read back unchanged) plus what is derived from them once, when the
+// definition is set, rather than per step.
+#pragma once
+
+#include "vec3.h"
+
+namespace mfp {
+
+constexpr int kLimbCount = 4;
+
+struct LimbSettings {
+  int32_t limb;
+  bool plant_foot;
+  fx disable_plant_distance;
+  fx disable_plant_angle;  // degrees
+  vec3 forward;            // as given, non-zero
+  vec3 up;                 // as given, non-zero
+  vec3 ik_hint_offset;     // root frame
+  fx foot_offset_distance;
+  fx foot_length;
+  fx foot_half_width;
+  fx foot_height;
+  fx foot_rotation_limit;  // degrees, 0..89
+  fx transition_time;
+  fx extra_ray_distance;
+  bool auto_extra_ray_distance;
+  fx foot_ground_threshold;
+  fx extra_ray_distance_min;
+  fx extra_ray_distance_max;
+  bool debug_rays;
+  bool solve_leg;
+  fx leg_soften;
+};
+
+struct LimbConfig {
+  LimbSettings settings;
+  vec3 forward;            // unit
+  vec3 up;                 // unit: U in DESIGN §3
+  fx tan_rotation_limit;   // tan(theta)
+};
+
+// Settings must already be validated (non-zero vectors, limits in range).
+LimbConfig make_limb_config(const LimbSettings &settings);
+
+struct PelvisSettings {
+  bool adjust_vertically;
+  bool damp;
+  fx max_leg_length;
+  fx min_leg_length;
+  fx adjust_speed;
+};
+
+}  // namespace mfp

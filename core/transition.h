@@ -1,0 +1,20 @@
+// DESIGN §3 step 6: the IK weight moves linearly toward its target at
+// 1 / transition_time per second.
+#pragma once
+
+#include "fixed.h"
+
+namespace mfp {
+
+// The weight change of one step of dt seconds; a transition time of 0 (or
+// shorter than dt) is instant.
+inline fx transition_step(fx dt, fx transition_time) {
+  if (transition_time <= dt) return kOne;
+  return div(dt, transition_time);  // < 1: cannot overflow
+}
+
+inline fx advance_weight(fx weight, bool grounded, fx dt, fx transition_time) {
+  return move_toward(weight, grounded ? kOne : 0, transition_step(dt, transition_time));
+}
+
+}  // namespace mfp
