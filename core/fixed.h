@@ -1,9 +1,11 @@
 // Q16.16 scalar arithmetic on libfixmath's fix16_t.
 //
-// fix16_t is the number format; fix16_mul, fix16_div and fix16_sadd/ssub
-// define the arithmetic. mul() is an inlined copy of fix16_mul's rounding and
-// overflow rule (tests prove it bit-identical); the others call libfixmath.
-// Nothing here keeps state: libfixmath's cached trig is never used (DESIGN §4).
+// fix16_t is the number format. mul() is an inlined copy of fix16_mul's
+// rounding and overflow rule (tests prove it bit-identical); div() calls
+// fix16_div. add_sat/sub_sat are plain clamps of the exact sum: they equal
+// fix16_sadd/ssub everywhere except fix16_sadd(0, INT32_MIN), which libfixmath
+// saturates to INT32_MAX. Nothing here keeps state: libfixmath's cached trig
+// is never used (DESIGN §4).
 #pragma once
 
 #include <stdint.h>
@@ -28,11 +30,13 @@ constexpr fx saturate(int64_t v) {
   return v > kMax ? kMax : (v < kMin ? kMin : (fx)v);
 }
 
-// Rounds a Q32.32 (or any Q.32) raw product to Q16.16: the fix16_mul rule,
-// halves away from zero, then saturates instead of reporting overflow.
-constexpr fx round_q32(int64_t product) {
-  return saturate((product + (product < 0 ? kHalf - 1 : kHalf)) >> 16);
-}
+// Rounds a raw Q32.32 value to Q16.16 by the fix16_mul rule (halves away
+// from zero), without saturating. |v| must stay below 2^63 - 2^15, which any
+// sum of a few int32 products does.
+constexpr int64_t round_q32_wide(int64_t v) { return (v + (v < 0 ? kHalf - 1 : kHalf)) >> 16; }
+
+// The same, saturated to the fix16 range instead of reporting overflow.
+constexpr fx round_q32(int64_t product) { return saturate(round_q32_wide(product)); }
 
 // Bit-identical to fix16_mul: round half away from zero, kOverflow when the
 // result does not fit.
@@ -45,9 +49,11 @@ inline fx mul(fx a, fx b) {
   } else if (upper) {
     return kOverflow;
   }
-  fx result = (fx)(product >> 16);
-  result += (fx)((product & 0x8000) >> 15);
-  return result;
+  // Unsigned, so the one wrap fix16_mul relies on (a result of exactly
+  // 2^31 - 1 rounding up to kOverflow) is defined behaviour here.
+  uint32_t result = (uint32_t)(product >> 16);
+  result += (uint32_t)((product & 0x8000) >> 15);
+  return (fx)result;
 }
 
 // Like mul, but saturates. Used where a product may legitimately exceed the
@@ -63,9 +69,10 @@ inline fx min(fx a, fx b) { return a < b ? a : b; }
 inline fx max(fx a, fx b) { return a > b ? a : b; }
 inline fx clamp(fx v, fx lo, fx hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
-// a + (b - a) * t, t in 0..1, computed in 64 bits so a far a and b cannot overflow.
+// a + (b - a) * t, t in 0..1, in 64 bits: exact endpoints, and a and b may
+// be the full range apart.
 inline fx lerp(fx a, fx b, fx t) {
-  return saturate((int64_t)a + round_q32(((int64_t)b - a) * t));
+  return saturate((int64_t)a + round_q32_wide(((int64_t)b - a) * t));
 }
 
 // Moves v toward target by at most step (step >= 0).

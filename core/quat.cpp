@@ -12,9 +12,6 @@ quat normalized(int64_t x, int64_t y, int64_t z, int64_t w) {
   return {r[0], r[1], r[2], r[3]};
 }
 
-// Rounds a raw Q32.32 value to Q16.16 without saturating.
-int64_t round_wide(int64_t v) { return (v + (v < 0 ? kHalf - 1 : kHalf)) >> 16; }
-
 }  // namespace
 
 bool normalize(quat q, quat *out) {
@@ -34,13 +31,13 @@ quat mul(quat a, quat b) {
 
 vec3 rotate(quat q, vec3 v) {
   // v' = v + w t + u x t, with u = (x, y, z) and t = 2 u x v, in 64 bits.
-  int64_t tx = round_wide(2 * ((int64_t)q.y * v.z - (int64_t)q.z * v.y));
-  int64_t ty = round_wide(2 * ((int64_t)q.z * v.x - (int64_t)q.x * v.z));
-  int64_t tz = round_wide(2 * ((int64_t)q.x * v.y - (int64_t)q.y * v.x));
+  int64_t tx = round_q32_wide(2 * ((int64_t)q.y * v.z - (int64_t)q.z * v.y));
+  int64_t ty = round_q32_wide(2 * ((int64_t)q.z * v.x - (int64_t)q.x * v.z));
+  int64_t tz = round_q32_wide(2 * ((int64_t)q.x * v.y - (int64_t)q.y * v.x));
   int64_t rx = (int64_t)v.x * kOne + q.w * tx + (q.y * tz - q.z * ty);
   int64_t ry = (int64_t)v.y * kOne + q.w * ty + (q.z * tx - q.x * tz);
   int64_t rz = (int64_t)v.z * kOne + q.w * tz + (q.x * ty - q.y * tx);
-  return {saturate(round_wide(rx)), saturate(round_wide(ry)), saturate(round_wide(rz))};
+  return {saturate(round_q32_wide(rx)), saturate(round_q32_wide(ry)), saturate(round_q32_wide(rz))};
 }
 
 quat nlerp(quat a, quat b, fx t) {

@@ -28,8 +28,9 @@ inline vec3 neg(vec3 a) { return sub(kZero3, a); }
 inline vec3 scale(vec3 v, fx s) { return {mul_sat(v.x, s), mul_sat(v.y, s), mul_sat(v.z, s)}; }
 inline vec3 lerp(vec3 a, vec3 b, fx t) { return {lerp(a.x, b.x, t), lerp(a.y, b.y, t), lerp(a.z, b.z, t)}; }
 
-// Raw Q32.32 dot product. Cannot overflow for any inputs: 3 * 2^62 > 2^63
-// only when every component is -2^31, which the C boundary never admits.
+// Raw Q32.32 dot product. Exact for components within +-2^31 / sqrt(3)
+// (about +-18900 m), which covers every position the C boundary admits;
+// beyond that the sum can overflow int64.
 inline int64_t dot_raw(vec3 a, vec3 b) {
   return (int64_t)a.x * b.x + (int64_t)a.y * b.y + (int64_t)a.z * b.z;
 }
