@@ -63,7 +63,7 @@ SHARED := $(B)/libmfp.so.$(VERSION)
 .SECONDARY:
 .DEFAULT_GOAL := all
 
-all: $(STATIC) $(SHARED)
+all: $(STATIC) $(SHARED) | deps
 
 deps:
 	@tools/install-deps.sh $(CROSS)
@@ -100,15 +100,16 @@ $(B)/tests/%: tests/%.cpp $(STATIC) $(TEST_SUPPORT_OBJ) | deps
 	$(CXX) $(CPPFLAGS_ALL) -Itests/support -std=c++17 $(WARN) $(OPT) -o $@ $< $(TEST_SUPPORT_OBJ) $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
 
 $(B)/mfp-sim: $(SIM_OBJ) $(STATIC)
-	$(CXX) $(OPT) -o $@ $(SIM_OBJ) $(STATIC) $(FIXMATH_LIB) -lm
+	$(CXX) $(OPT) -o $@ $(SIM_OBJ) $(STATIC) $(FIXMATH_LIB) -lxxhash -lm
 
-test: $(TEST_BIN) $(STATIC) $(SHARED)
+test: $(TEST_BIN) $(STATIC) $(SHARED) $(B)/mfp-sim | deps
 	@RUN="$(RUN)" tests/run-tests.sh $(TEST_BIN)
+	@$(RUN) $(B)/mfp-sim --every 0 > $(B)/mfp-sim.out && echo "mfp-sim: ran the built-in course ($$(tail -n 1 $(B)/mfp-sim.out))"
 	@NM="$(NM)" tests/check-exports.sh $(SHARED)
 	@tests/check-no-float.sh core
 	@CC="$(CC)" RUN="$(RUN)" tests/check-install.sh "$(MAKE)" "$(B)"
 
-demo: $(B)/mfp-sim
+demo: $(B)/mfp-sim | deps
 	$(RUN) $(B)/mfp-sim
 
 install: $(STATIC) $(SHARED)

@@ -3,7 +3,7 @@
 # silent when everything is already there. Usage: install-deps.sh [CROSS]
 set -e
 
-packages="libfixmath-dev libcmocka-dev libglm-dev nlohmann-json3-dev clang libclang-rt-14-dev"
+packages="libfixmath-dev libcmocka-dev libglm-dev nlohmann-json3-dev clang libclang-rt-14-dev libxxhash-dev pkg-config"
 
 # A cross prefix (aarch64-linux-gnu-) needs its compiler and libfixmath for
 # that architecture.
@@ -18,13 +18,23 @@ if [ -n "$cross" ]; then
     s390x-linux-gnu) arch=s390x ;;
     *) echo "install-deps: unknown cross prefix '$cross'" >&2; exit 1 ;;
   esac
-  packages="$packages g++-$triplet libfixmath-dev:$arch qemu-user"
+  packages="$packages g++-$triplet libfixmath-dev:$arch libcmocka-dev:$arch qemu-user"
 fi
 
+# A package counts as present when it is installed for the native
+# architecture (or is architecture-independent); "name:arch" asks for that
+# architecture. With foreign architectures added, dpkg lists one line each.
+native=$(dpkg --print-architecture)
 missing=""
 for p in $packages; do
-  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
-  [ "$status" = installed ] || missing="$missing $p"
+  case "$p" in
+    *:*) want="${p#*:}" ;;
+    *) want="$native" ;;
+  esac
+  if ! dpkg-query -W -f='${db:Status-Status} ${Architecture}\n' "$p" 2>/dev/null |
+       grep -qE "^installed ($want|all)\$"; then
+    missing="$missing $p"
+  fi
 done
 [ -z "$missing" ] && exit 0
 
