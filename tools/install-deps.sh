@@ -18,7 +18,7 @@ if [ -n "$cross" ]; then
     s390x-linux-gnu) arch=s390x ;;
     *) echo "install-deps: unknown cross prefix '$cross'" >&2; exit 1 ;;
   esac
-  packages="$packages g++-$triplet libfixmath-dev:$arch libcmocka-dev:$arch qemu-user"
+  packages="$packages g++-$triplet libfixmath-dev:$arch libcmocka-dev:$arch libxxhash-dev:$arch qemu-user"
 fi
 
 # A package counts as present when it is installed for the native
