@@ -62,8 +62,11 @@ typedef int32_t mfp_status;
 #define MFP_OK 0
 #define MFP_ERR_NULL -1             /* a required pointer is NULL */
 #define MFP_ERR_STRUCT_SIZE -2      /* struct_size is not this library's sizeof */
-#define MFP_ERR_INVALID_ARG -3      /* unknown id or enum, zero vector, bad flag value, duplicate limb */
-#define MFP_ERR_RANGE -4            /* a number outside its documented range */
+#define MFP_ERR_INVALID_ARG -3      /* not a valid value of its kind: an unknown limb id or layer, a flag
+                                       other than 0/1, a duplicate limb, a zero vector, a rotation not
+                                       within 10% of unit length, a count or index that does not fit */
+#define MFP_ERR_RANGE -4            /* a number (position, length, time, angle, weight, speed) outside
+                                       its documented range */
 #define MFP_ERR_NO_MEMORY -5        /* the allocator returned NULL */
 #define MFP_ERR_CALLBACK -6         /* the raycast callback reported an error */
 #define MFP_ERR_BAD_STATE -7        /* a malformed state buffer */
@@ -237,7 +240,7 @@ mfp_status mfp_set_layer_mask(mfp_character *ch, uint32_t mask);
 mfp_status mfp_get_layer_mask(const mfp_character *ch, uint32_t *out);
 /* The plant blend weight starts at 1 for a limb whose plant_foot is on, else 0.
    enable/disable move it toward 1 / 0 by blend_speed per second at each step
-   (blend_speed >= 0; 0 leaves it where it is). set_plant_blend_weight sets it
+   (blend_speed >= 0, else MFP_ERR_RANGE; 0 leaves it where it is). set_plant_blend_weight sets it
    at once (0..1) and cancels a pending enable/disable. */
 mfp_status mfp_enable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
 mfp_status mfp_disable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
@@ -257,7 +260,7 @@ mfp_status mfp_get_pelvis_def(const mfp_character *ch, mfp_pelvis_def *out);
 
 typedef struct mfp_limb_pose {   /* FK pose from the animation, world space */
     mfp_vec3 foot_position;      /* ankle joint */
-    mfp_quat foot_rotation;      /* non-zero, within 10% of unit length; normalised inside */
+    mfp_quat foot_rotation;      /* within 10% of unit length (else MFP_ERR_INVALID_ARG); normalised inside */
     mfp_vec3 knee_position;      /* knee (or elbow) */
     mfp_vec3 hip_position;       /* hip (or shoulder) */
 } mfp_limb_pose;
@@ -328,7 +331,10 @@ mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *out, int32
    meshes, in integer arithmetic: for tests, tools and engines without a
    physics engine. Every shape is on a layer 0..31; a ray sees the layers in
    its mask and reports the nearest hit, with the normal facing the ray. Planes
-   and triangles are two-sided; a ray that starts inside a box does not hit it. */
+   and triangles are two-sided; a ray that starts inside a box does not hit it.
+   The add functions copy their input; a layer outside 0..31, a bad count or
+   index, a zero normal or a non-rotation gives MFP_ERR_INVALID_ARG, and a
+   coordinate or size out of range MFP_ERR_RANGE. */
 typedef struct mfp_ground mfp_ground;
 
 mfp_status mfp_ground_create(const mfp_allocator *allocator, mfp_ground **out); /* allocator may be NULL */

@@ -37,6 +37,10 @@ inline bool is_within(vec3 p, vec3 center, fx limit) {
 // Non-zero and within 10% of unit length: |q|^2 in [0.81, 1.21]. A float
 // quaternion from an engine is always well inside; garbage is not.
 inline bool is_rotation(quat q) {
+  // Any component beyond 1.1 fails anyway; rejecting it first keeps the sum
+  // of squares far from int64 overflow.
+  const fx limit = kOne + kOne / 10 + 1;
+  if (abs(q.x) > limit || abs(q.y) > limit || abs(q.z) > limit || abs(q.w) > limit) return false;
   int64_t n = dot_raw(q, q);  // Q32.32
   const int64_t one = (int64_t)1 << 32;
   return n >= one * 81 / 100 && n <= one * 121 / 100;

@@ -20,7 +20,7 @@ mfp_status find_limb(const mfp_character *ch, int32_t limb) {
 mfp_status start_plant_ramp(mfp_character *ch, int32_t limb, fx target, fx blend_speed) {
   mfp_status s = find_limb(ch, limb);
   if (s != MFP_OK) return s;
-  if (!is_length(blend_speed)) return MFP_ERR_RANGE;
+  if (blend_speed < 0) return MFP_ERR_RANGE;
   LimbState &st = ch->core.state[limb];
   st.plant_blend_target = target;
   st.plant_blend_speed = blend_speed;
