@@ -1,0 +1,140 @@
+// The reference ground's C functions: validate, convert, call the core.
+// Every check happens before anything is allocated or changed, so a failed
+// call leaves the ground as it was.
+#include <new>
+
+#include "boundary.h"
+#include "ground/box.h"
+#include "ground/ground.h"
+#include "ground/heightfield.h"
+#include "ground/mesh.h"
+#include "ground/plane.h"
+#include "mfp.h"
+
+#include "export.h"
+
+struct mfp_ground {
+  mfp::Ground core;
+};
+
+namespace {
+
+using mfp::fx;
+using mfp::kMaxCoordinate;
+
+bool is_layer(int32_t layer) { return layer >= 0 && layer <= 31; }
+bool is_coordinate(int64_t v) { return v >= -kMaxCoordinate && v <= kMaxCoordinate; }
+
+}  // namespace
+
+MFP_EXPORT mfp_status mfp_ground_create(const mfp_allocator *allocator, mfp_ground **out) {
+  if (!out) return MFP_ERR_NULL;
+  mfp::Allocator a;
+  if (!mfp::to_core(allocator, &a)) return MFP_ERR_NULL;  // alloc and free are required
+  void *memory = a.alloc(sizeof(mfp_ground), alignof(mfp_ground), a.user);
+  if (!memory) return MFP_ERR_NO_MEMORY;
+  mfp_ground *g = new (memory) mfp_ground;
+  mfp::ground_init(&g->core, a);
+  *out = g;
+  return MFP_OK;
+}
+
+MFP_EXPORT void mfp_ground_destroy(mfp_ground *g) {
+  if (!g) return;
+  mfp::Allocator a = g->core.allocator;
+  mfp::ground_release(&g->core);
+  g->~mfp_ground();
+  a.free(g, sizeof(mfp_ground), a.user);
+}
+
+MFP_EXPORT mfp_status mfp_ground_add_plane(mfp_ground *g, mfp_vec3 point, mfp_vec3 normal, int32_t layer) {
+  if (!g) return MFP_ERR_NULL;
+  if (!is_layer(layer)) return MFP_ERR_INVALID_ARG;
+  if (!mfp::is_position(mfp::to_core(point))) return MFP_ERR_RANGE;
+  mfp::Plane p;
+  if (!mfp::make_plane(mfp::to_core(point), mfp::to_core(normal), &p)) return MFP_ERR_INVALID_ARG;
+  return mfp::ground_add(&g->core, p, layer) ? MFP_OK : MFP_ERR_NO_MEMORY;
+}
+
+MFP_EXPORT mfp_status mfp_ground_add_box(mfp_ground *g, mfp_vec3 center, mfp_vec3 half_extents, mfp_quat rotation,
+                                         int32_t layer) {
+  if (!g) return MFP_ERR_NULL;
+  if (!is_layer(layer)) return MFP_ERR_INVALID_ARG;
+  if (!mfp::is_position(mfp::to_core(center))) return MFP_ERR_RANGE;
+  const fx h[3] = {half_extents.x, half_extents.y, half_extents.z};
+  for (fx v : h)
+    if (v <= 0 || v > kMaxCoordinate) return MFP_ERR_RANGE;
+  if (!mfp::is_rotation(mfp::to_core(rotation))) return MFP_ERR_INVALID_ARG;
+  mfp::Box b;
+  if (!mfp::make_box(mfp::to_core(center), mfp::to_core(half_extents), mfp::to_core(rotation), &b))
+    return MFP_ERR_INVALID_ARG;
+  return mfp::ground_add(&g->core, b, layer) ? MFP_OK : MFP_ERR_NO_MEMORY;
+}
+
+MFP_EXPORT mfp_status mfp_ground_add_heightfield(mfp_ground *g, mfp_vec3 origin, mfp_fixed cell_size,
+                                                 int32_t columns, int32_t rows, const mfp_fixed *heights,
+                                                 int32_t layer) {
+  if (!g || !heights) return MFP_ERR_NULL;
+  if (!is_layer(layer)) return MFP_ERR_INVALID_ARG;
+  if (columns < 2 || rows < 2) return MFP_ERR_INVALID_ARG;
+  if (!mfp::is_position(mfp::to_core(origin))) return MFP_ERR_RANGE;
+  if (cell_size <= 0) return MFP_ERR_RANGE;
+  // The far corner must be inside the world too.
+  if (!is_coordinate(origin.x + (int64_t)(columns - 1) * cell_size) ||
+      !is_coordinate(origin.z + (int64_t)(rows - 1) * cell_size))
+    return MFP_ERR_RANGE;
+  // Checked before the heights are read: a count that cannot be allocated.
+  uint64_t count = (uint64_t)columns * (uint64_t)rows;
+  if (count > (uint64_t)SIZE_MAX / sizeof(mfp_fixed)) return MFP_ERR_NO_MEMORY;
+  for (uint64_t k = 0; k < count; ++k)
+    if (!is_coordinate((int64_t)origin.y + heights[k])) return MFP_ERR_RANGE;
+  mfp::Heightfield h;
+  const mfp::Allocator &a = g->core.allocator;
+  if (!mfp::heightfield_create(a, mfp::to_core(origin), cell_size, columns, rows, heights, &h))
+    return MFP_ERR_NO_MEMORY;
+  if (!mfp::ground_add(&g->core, h, layer)) {
+    mfp::heightfield_release(a, &h);
+    return MFP_ERR_NO_MEMORY;
+  }
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_ground_add_triangles(mfp_ground *g, const mfp_vec3 *vertices, int32_t vertex_count,
+                                               const int32_t *indices, int32_t index_count, int32_t layer) {
+  if (!g || !vertices || !indices) return MFP_ERR_NULL;
+  if (!is_layer(layer)) return MFP_ERR_INVALID_ARG;
+  if (vertex_count < 1 || index_count < 3 || index_count % 3 != 0) return MFP_ERR_INVALID_ARG;
+  for (int32_t k = 0; k < vertex_count; ++k)
+    if (!mfp::is_position(mfp::to_core(vertices[k]))) return MFP_ERR_RANGE;
+  for (int32_t k = 0; k < index_count; ++k)
+    if (indices[k] < 0 || indices[k] >= vertex_count) return MFP_ERR_INVALID_ARG;
+  mfp::Mesh m;
+  const mfp::Allocator &a = g->core.allocator;
+  if (!mfp::mesh_allocate(a, vertex_count, index_count, &m)) return MFP_ERR_NO_MEMORY;
+  for (int32_t k = 0; k < vertex_count; ++k) m.vertices[k] = mfp::to_core(vertices[k]);
+  for (int32_t k = 0; k < index_count; ++k) m.indices[k] = indices[k];
+  mfp::mesh_finish(&m);
+  if (!mfp::ground_add(&g->core, m, layer)) {
+    mfp::mesh_release(a, &m);
+    return MFP_ERR_NO_MEMORY;
+  }
+  return MFP_OK;
+}
+
+MFP_EXPORT int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *ground) {
+  if (!ground) return MFP_ERR_NULL;
+  if (count < 0) return MFP_ERR_INVALID_ARG;
+  if (count > 0 && (!rays || !hits)) return MFP_ERR_NULL;
+  const mfp::Ground &g = static_cast<const mfp_ground *>(ground)->core;
+  for (int32_t k = 0; k < count; ++k) {
+    const mfp_ray &r = rays[k];
+    mfp::Ray ray = {mfp::to_core(r.origin), mfp::to_core(r.direction), r.max_distance, r.layer_mask,
+                    r.character, r.limb, r.kind, r.from_plant};
+    mfp::Hit h = mfp::ground_raycast(g, ray);
+    hits[k].hit = h.hit;
+    hits[k].distance = h.distance;
+    hits[k].point = mfp::to_c(h.point);
+    hits[k].normal = mfp::to_c(h.normal);
+  }
+  return 0;
+}

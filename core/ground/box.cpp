@@ -1,0 +1,103 @@
+#include "box.h"
+
+#include "int128.h"
+#include "wide_math.h"
+#include "wide_normalize.h"
+
+namespace mfp {
+namespace {
+
+constexpr int64_t kAxisOne = (int64_t)1 << 27;  // the axes' unit
+
+// A parameter t = num / den, den > 0 (num and den in the same units).
+struct Fraction {
+  int64_t num, den;
+};
+
+// a < b exactly: num and den are below 2^60 and 2^45, so the cross products
+// need 128 bits.
+bool less(Fraction a, Fraction b) { return less(mul_wide(a.num, b.den), mul_wide(b.num, a.den)); }
+
+}  // namespace
+
+bool make_box(vec3 center, vec3 half_extents, quat rotation, Box *out) {
+  const int64_t h[3] = {half_extents.x, half_extents.y, half_extents.z};
+  for (int64_t v : h)
+    if (v <= 0 || v > ((int64_t)1 << 30)) return false;
+  int64_t c[4] = {rotation.x, rotation.y, rotation.z, rotation.w};
+  int64_t largest = 0;
+  for (int64_t v : c) largest = v < 0 ? (-v > largest ? -v : largest) : (v > largest ? v : largest);
+  if (largest == 0) return false;
+  // The rotation of q / |q| does not depend on |q|: scale q by a power of two
+  // (exactly, for any quaternion whose components are below 2) so that
+  // its largest component is in [2^15, 2^17).
+  while (largest < ((int64_t)1 << 15)) {
+    for (int64_t &v : c) v *= 2;
+    largest *= 2;
+  }
+  while (largest >= ((int64_t)1 << 17)) {
+    for (int64_t &v : c) v = v < 0 ? -((-v + 1) >> 1) : (v + 1) >> 1;
+    largest = (largest + 1) >> 1;
+  }
+  const int64_t x = c[0], y = c[1], z = c[2], w = c[3];
+  const int64_t n = x * x + y * y + z * z + w * w;  // |q|^2 in [2^30, 2^36)
+  // The rotation matrix of q / |q| is this matrix divided by |q|^2, exactly,
+  // so the axes are orthonormal to the rounding of kAxisOne.
+  const int64_t m[3][3] = {
+      {w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)},
+      {2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)},
+      {2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z}};
+  for (int a = 0; a < 3; ++a) {
+    // Column a is the rotated axis a. |entry| <= |q|^2 < 2^36, so entry * 2^27 fits.
+    out->axis[a] = {div_round(m[0][a] * kAxisOne, n), div_round(m[1][a] * kAxisOne, n),
+                    div_round(m[2][a] * kAxisOne, n)};
+    out->half[a] = h[a] * kAxisOne;
+  }
+  out->center = center;
+  return true;
+}
+
+void intersect(const Box &b, const RayQuery &q, Nearest *best) {
+  // Along the ray, the offset from the centre along axis a is
+  // s(t) = t * den - num with num = axis . (center - o), den = axis . d, and
+  // the box is |s| <= half on every axis.
+  const int64_t rel[3] = {(int64_t)b.center.x - q.o[0], (int64_t)b.center.y - q.o[1],
+                          (int64_t)b.center.z - q.o[2]};
+  bool entered = false;
+  Fraction enter = {0, 1}, leave = {0, 1};
+  bool bounded = false;
+  int face = 0;
+  int64_t face_sign = 0;
+  for (int a = 0; a < 3; ++a) {
+    const wide3 &u = b.axis[a];
+    int64_t num = u.x * rel[0] + u.y * rel[1] + u.z * rel[2];  // < 2^59.5
+    int64_t den = u.x * q.d[0] + u.y * q.d[1] + u.z * q.d[2];  // < 2^44.8
+    int64_t h = b.half[a];                                      // <= 2^57
+    if (den == 0) {
+      if (num - h > 0 || num + h < 0) return;  // parallel and outside this slab
+      continue;
+    }
+    // Entering where s = -half (den > 0) or s = +half (den < 0).
+    Fraction in = den > 0 ? Fraction{num - h, den} : Fraction{-(num + h), -den};
+    Fraction out = den > 0 ? Fraction{num + h, den} : Fraction{-(num - h), -den};
+    if (!entered || less(enter, in)) {
+      entered = true;
+      enter = in;
+      face = a;
+      face_sign = den > 0 ? -1 : 1;  // the entered face's outward normal is -sign(den) * axis
+    }
+    if (!bounded || less(out, leave)) {
+      bounded = true;
+      leave = out;
+    }
+  }
+  if (!entered) return;
+  if (enter.num < 0) return;           // starts inside (or on the surface, heading out)
+  if (less(leave, enter)) return;      // passes beside the box
+  int64_t t;
+  if (!div_q16(enter.num, enter.den, search_limit(*best, q), &t)) return;
+  const wide3 &u = b.axis[face];
+  offer(best, q, t, face_sign > 0 ? u : wide3{-u.x, -u.y, -u.z});
+}
+
+}  // namespace mfp

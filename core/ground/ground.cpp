@@ -1,0 +1,82 @@
+#include "ground.h"
+
+#include "nearest.h"
+#include "ray_query.h"
+
+namespace mfp {
+namespace {
+
+template <typename T>
+bool add_shape(Ground *g, Array<T> *list, const T &shape, uint8_t kind, int32_t layer) {
+  if (list->size >= (size_t)INT32_MAX) return false;
+  // Reserve both first, so a failure leaves nothing half-added.
+  if (!g->shapes.reserve(g->allocator, g->shapes.size + 1)) return false;
+  if (!list->reserve(g->allocator, list->size + 1)) return false;
+  g->shapes.push(ShapeRef{kind, (uint8_t)layer, (int32_t)list->size});
+  list->push(shape);
+  return true;
+}
+
+// v * t / 2^16 rounded half away from zero, without saturating.
+int64_t scaled(int64_t v, int64_t t) {
+  int64_t p = v * t;
+  return (p + (p < 0 ? 0x7FFF : 0x8000)) >> 16;
+}
+
+}  // namespace
+
+void ground_init(Ground *g, const Allocator &a) { *g = Ground{a, {}, {}, {}, {}, {}}; }
+
+void ground_release(Ground *g) {
+  const Allocator &a = g->allocator;
+  for (size_t k = 0; k < g->heightfields.size; ++k) heightfield_release(a, &g->heightfields.data[k]);
+  for (size_t k = 0; k < g->meshes.size; ++k) mesh_release(a, &g->meshes.data[k]);
+  g->shapes.release(a);
+  g->planes.release(a);
+  g->boxes.release(a);
+  g->heightfields.release(a);
+  g->meshes.release(a);
+}
+
+bool ground_add(Ground *g, const Plane &p, int32_t layer) { return add_shape(g, &g->planes, p, kShapePlane, layer); }
+bool ground_add(Ground *g, const Box &b, int32_t layer) { return add_shape(g, &g->boxes, b, kShapeBox, layer); }
+bool ground_add(Ground *g, const Heightfield &h, int32_t layer) {
+  return add_shape(g, &g->heightfields, h, kShapeHeightfield, layer);
+}
+bool ground_add(Ground *g, const Mesh &m, int32_t layer) { return add_shape(g, &g->meshes, m, kShapeMesh, layer); }
+
+Hit ground_raycast(const Ground &g, const Ray &ray) {
+  RayQuery q;
+  if (!prepare_ray(ray, &q)) return kMiss;
+  Nearest best = {false, 0, kZero3};
+  for (size_t k = 0; k < g.shapes.size; ++k) {
+    const ShapeRef &s = g.shapes.data[k];
+    if (!((q.layer_mask >> s.layer) & 1u)) continue;
+    switch (s.kind) {
+      case kShapePlane: intersect(g.planes.data[s.index], q, &best); break;
+      case kShapeBox: intersect(g.boxes.data[s.index], q, &best); break;
+      case kShapeHeightfield: intersect(g.heightfields.data[s.index], q, &best); break;
+      case kShapeMesh: intersect(g.meshes.data[s.index], q, &best); break;
+      default: break;
+    }
+  }
+  if (!best.found) return kMiss;
+
+  // Back to units of the ray's own direction; t <= max_distance << shift, so
+  // the rounded distance is still within max_distance.
+  int64_t t = q.shift ? (best.t + ((int64_t)1 << (q.shift - 1))) >> q.shift : best.t;
+  const int64_t dir[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
+  int64_t p[3];
+  for (int i = 0; i < 3; ++i) {
+    p[i] = q.o[i] + scaled(dir[i], t);
+    if (p[i] < kMin || p[i] > kMax) return kMiss;
+  }
+  Hit h;
+  h.hit = 1;
+  h.distance = (fx)t;
+  h.point = {(fx)p[0], (fx)p[1], (fx)p[2]};
+  h.normal = best.normal;
+  return h;
+}
+
+}  // namespace mfp

@@ -1,0 +1,27 @@
+// The nearest hit found so far while a ray visits the shapes.
+#pragma once
+
+#include <stdint.h>
+
+#include "ray_query.h"
+#include "vec3.h"
+
+namespace mfp {
+
+struct Nearest {
+  bool found;
+  int64_t t;    // Q16.16, in units of the query's direction
+  vec3 normal;  // unit, facing the ray
+};
+
+// The farthest parameter still worth testing: a hit at exactly this distance
+// cannot replace the current one (ties keep the first shape found).
+inline int64_t search_limit(const Nearest &n, const RayQuery &q) { return n.found ? n.t : q.tmax; }
+
+// Offers a hit at parameter t whose (any-length, non-zero) normal faces the
+// ray exactly. Kept when strictly nearer than the best so far and its unit
+// normal still faces the ray's direction after rounding (a ray grazing a
+// surface within 2^-16 rad is a miss: the hit contract rejects it anyway).
+void offer(Nearest *n, const RayQuery &q, int64_t t, wide3 facing_normal);
+
+}  // namespace mfp

@@ -1,0 +1,23 @@
+// One two-sided triangle: the test that meshes and heightfields share.
+#pragma once
+
+#include "nearest.h"
+#include "ray_query.h"
+#include "vec3.h"
+
+namespace mfp {
+
+// Offers the hit of the ray with the closed triangle abc (vertices within
+// +-2^30 raw), if any, when the triangle's box overlaps `near`, a box around
+// the part of the ray still worth testing.
+//
+// Watertight: whether the ray's line passes through the triangle is decided
+// exactly, from the signs of the volumes d . (A x B) over the three edges
+// (A, B relative to the ray origin), in 128-bit integers. A shared edge gives
+// exactly opposite volumes in its two triangles, so a ray through an edge or
+// a vertex hits at least one of them; a ray in the triangle's plane and a
+// degenerate triangle never hit. The distance then comes from the plane
+// equation with the normal rounded to 28 bits.
+void intersect_triangle(vec3 a, vec3 b, vec3 c, const RayQuery &q, const Bounds &near, Nearest *best);
+
+}  // namespace mfp
