@@ -58,7 +58,7 @@ SIM_OBJ := $(patsubst %.cpp,$(B)/obj/%.o,$(SIM_SRC))
 STATIC := $(B)/libmfp.a
 SHARED := $(B)/libmfp.so.$(VERSION)
 
-.PHONY: all deps test demo install clean
+.PHONY: all deps test test-sanitize demo install clean
 # Keep intermediate objects (test support) between runs.
 .SECONDARY:
 .DEFAULT_GOAL := all
@@ -108,6 +108,21 @@ test: $(TEST_BIN) $(STATIC) $(SHARED) $(B)/mfp-sim | deps
 	@NM="$(NM)" tests/check-exports.sh $(SHARED)
 	@tests/check-no-float.sh core
 	@CC="$(CC)" RUN="$(RUN)" tests/check-install.sh "$(MAKE)" "$(B)"
+ifeq ($(CROSS),)
+	@$(MAKE) --no-print-directory -s test-sanitize
+endif
+
+# The test programs again, built by clang with AddressSanitizer and
+# UndefinedBehaviorSanitizer (any report fails), in their own build folder.
+SAN_DIR := $(B)/sanitize
+SAN_OPT := -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+test-sanitize: | deps
+	@$(MAKE) --no-print-directory -s CC=clang CXX=clang++ OPT="$(SAN_OPT)" BUILD_DIR=$(SAN_DIR) \
+	  $(patsubst $(B)/%,$(SAN_DIR)/%,$(TEST_BIN)) $(SAN_DIR)/mfp-sim
+	@ASAN_OPTIONS=detect_leaks=1 tests/run-tests.sh $(patsubst $(B)/%,$(SAN_DIR)/%,$(TEST_BIN)) > $(SAN_DIR)/tests.log 2>&1 \
+	  || { cat $(SAN_DIR)/tests.log; exit 1; }
+	@$(SAN_DIR)/mfp-sim --every 0 > /dev/null
+	@echo "test-sanitize: every test program and mfp-sim clean under ASan + UBSan ($$(tail -n 1 $(SAN_DIR)/tests.log))"
 
 demo: $(B)/mfp-sim | deps
 	$(RUN) $(B)/mfp-sim
