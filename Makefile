@@ -100,7 +100,7 @@ $(B)/tests/%: tests/%.cpp $(STATIC) $(TEST_SUPPORT_OBJ) | deps
 	$(CXX) $(CPPFLAGS_ALL) -Itests/support -std=c++17 $(WARN) $(OPT) -o $@ $< $(TEST_SUPPORT_OBJ) $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
 
 $(B)/mfp-sim: $(SIM_OBJ) $(STATIC)
-	$(CXX) $(OPT) -o $@ $(SIM_OBJ) $(STATIC) $(FIXMATH_LIB) -lxxhash -lm
+	$(CXX) $(OPT) -o $@ $(SIM_OBJ) $(STATIC) $(FIXMATH_LIB) -lm
 
 test: $(TEST_BIN) $(STATIC) $(SHARED) $(B)/mfp-sim | deps
 	@RUN="$(RUN)" tests/run-tests.sh $(TEST_BIN)

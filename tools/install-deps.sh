@@ -18,7 +18,11 @@ if [ -n "$cross" ]; then
     s390x-linux-gnu) arch=s390x ;;
     *) echo "install-deps: unknown cross prefix '$cross'" >&2; exit 1 ;;
   esac
-  packages="$packages g++-$triplet libfixmath-dev:$arch libcmocka-dev:$arch libxxhash-dev:$arch qemu-user"
+  # xxhash is used header-only (XXH_INLINE_ALL), so the host's header serves.
+  packages="$packages g++-$triplet libfixmath-dev:$arch qemu-user"
+  # cmocka for s390x has a version skew on the Debian mirror (DESIGN §4):
+  # there only the library, mfp-sim and the demo build, not the tests.
+  [ "$arch" = s390x ] || packages="$packages libcmocka-dev:$arch"
 fi
 
 # A package counts as present when it is installed for the native

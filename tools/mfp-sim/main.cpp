@@ -12,6 +12,8 @@
 
 #include <vector>
 
+// Header-only: no per-architecture library to install for cross builds.
+#define XXH_INLINE_ALL
 #include <xxhash.h>
 
 #include "course.h"
