@@ -5,6 +5,7 @@
 #include "debug_rays.h"
 #include "limb_config.h"
 #include "limb_state.h"
+#include "pelvis_config.h"
 
 namespace mfp {
 

@@ -43,12 +43,4 @@ struct LimbConfig {
 // Settings must already be validated (non-zero vectors, limits in range).
 LimbConfig make_limb_config(const LimbSettings &settings);
 
-struct PelvisSettings {
-  bool adjust_vertically;
-  bool damp;
-  fx max_leg_length;
-  fx min_leg_length;
-  fx adjust_speed;
-};
-
 }  // namespace mfp

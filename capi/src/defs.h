@@ -5,6 +5,7 @@
 #include "mfp.h"
 
 #include "limb_config.h"
+#include "pelvis_config.h"
 
 namespace mfp {
 

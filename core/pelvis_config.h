@@ -1,0 +1,17 @@
+// The pelvis adjustment's definition (DESIGN §3.9). Stored and read back
+// now; the adjustment itself arrives with planting.
+#pragma once
+
+#include "fixed.h"
+
+namespace mfp {
+
+struct PelvisSettings {
+  bool adjust_vertically;
+  bool damp;
+  fx max_leg_length;
+  fx min_leg_length;
+  fx adjust_speed;  // m/s
+};
+
+}  // namespace mfp
