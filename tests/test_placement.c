@@ -199,6 +199,46 @@ static void compound_slope_foot_up_follows_the_normal(void **state) {
     }
 }
 
+/* The ground's tilt is applied on top of the animation (DESIGN §3.5): an
+   animated heel-off pitch survives relative to the slope. */
+static void animated_pitch_survives_relative_to_the_slope(void **state) {
+    (void)state;
+    const double slopes[] = {20, -10, 0};
+    const double heel_off = 15; /* rotation about +X: the toe goes down by 15 */
+    for (int i = 0; i < 3; ++i) {
+        scene s;
+        scene_open(&s, LEFT, 1, NULL);
+        double t = tan(slopes[i] * PI / 180.0);
+        test_world_add_plane(&s.world, 0, 0, 0, 0, 1, -t, 0);
+        const double z0 = 0.8;
+        mfp_frame_input in = test_frame(DT, v3(0.1, z0 * t + 0.09, z0), quat_axis_angle(1, 0, 0, heel_off));
+        mfp_frame_output out = settle(&s, &in);
+        const mfp_limb_output *l = &out.limbs[0];
+        assert_near(elevation_deg(l->ik_rotation, Z_AXIS, Y_AXIS), slopes[i] - heel_off, ANGLE_TOL);
+        assert_near(elevation_deg(l->ik_rotation, X_AXIS, Y_AXIS), 0.0, ANGLE_TOL);
+        /* The rays still go where the heading points: straight ahead. */
+        assert_vec_near(s.world.last_rays[1].origin, 0.1, z0 * t + 0.09 + 0.5, z0 + 0.22, 3 * ULP);
+        scene_close(&s);
+    }
+}
+
+/* A foot pointing straight up has no heading of its own: the root's is used. */
+static void degenerate_foot_heading_falls_back_to_the_root(void **state) {
+    (void)state;
+    scene s;
+    scene_open(&s, LEFT, 1, NULL);
+    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
+    /* About +X by -90: forward (0,0,1) turns to +Y, along up. */
+    mfp_frame_input in = test_frame(DT, v3(0, 0.09, 0), quat_axis_angle(1, 0, 0, -90));
+    in.root_rotation = quat_axis_angle(0, 1, 0, 40);
+    mfp_frame_output out = step(&s, &in);
+    assert_true(out.limbs[0].flags & MFP_FLAG_GROUNDED);
+    const double sy = sin(40 * PI / 180), cy = cos(40 * PI / 180);
+    assert_vec_near(s.world.last_rays[1].origin, sy * 0.22, 0.59, cy * 0.22, 3 * ULP);
+    assert_vec_near(s.world.last_rays[2].origin, cy * 0.05, 0.59, -sy * 0.05, 3 * ULP);
+    scene_close(&s);
+}
+
 /* ---------------------------------------------------------------- any up */
 
 static void tune_up_x(mfp_limb_def *d) { d->up = v3(1, 0, 0); }
@@ -636,6 +676,8 @@ int main(void) {
         cmocka_unit_test(slopes_past_the_limit_are_clamped),
         cmocka_unit_test(cross_slope_roll_matches_the_slope),
         cmocka_unit_test(compound_slope_foot_up_follows_the_normal),
+        cmocka_unit_test(animated_pitch_survives_relative_to_the_slope),
+        cmocka_unit_test(degenerate_foot_heading_falls_back_to_the_root),
         cmocka_unit_test(wall_with_up_x_is_placed),
         cmocka_unit_test(gap_fades_to_fk_and_landing_fades_back),
         cmocka_unit_test(zero_transition_time_is_instant),
