@@ -9,13 +9,14 @@
 
 namespace mfp {
 
-// Three rays per limb now; planted limbs will cast three more (DESIGN §3.3).
+// Three rays per limb, three more from the plant while planted (DESIGN §3.3).
 constexpr int kMaxRaysPerLimb = 6;
 constexpr int kMaxRaysPerCharacter = kLimbCount * kMaxRaysPerLimb;
 
 struct Character {
   uint32_t layer_mask;
   PelvisSettings pelvis;
+  vec3 pelvis_offset;           // applied, along the deciding leg's up
   bool present[kLimbCount];     // indexed by limb id
   LimbConfig config[kLimbCount];
   LimbState state[kLimbCount];

@@ -1,6 +1,6 @@
 // One step of a character, in two halves around the engine's raycast:
 //   begin_step: pose -> rays (reads the character, changes nothing);
-//   finish_step: hits -> placement -> transition -> output (cannot fail).
+//   finish_step: hits -> placement -> plant -> pelvis -> output (cannot fail).
 // The caller runs the raycast in between, so a failing callback leaves the
 // character untouched, and many characters can share one raycast call.
 #pragma once
@@ -13,9 +13,11 @@
 namespace mfp {
 
 struct StepScratch {
-  HeadingFrame frames[kLimbCount];
-  quat fk_rotation[kLimbCount];   // the FK foot rotations, normalised
-  int32_t first_ray[kLimbCount];  // -1: the limb cast nothing
+  HeadingFrame frames[kLimbCount];        // the animated heading frames
+  HeadingFrame plant_frames[kLimbCount];  // the plants' (planted limbs only)
+  quat fk_rotation[kLimbCount];           // the FK foot rotations, normalised
+  int32_t first_ray[kLimbCount];          // -1: the limb cast nothing
+  int32_t first_plant_ray[kLimbCount];    // -1: not planted
   int32_t ray_count;
   Ray rays[kMaxRaysPerCharacter];
   Hit hits[kMaxRaysPerCharacter];  // filled by the caller

@@ -11,7 +11,7 @@ vec3 clamp_elevation(vec3 v, vec3 up, fx tan_limit) {
   return v;
 }
 
-Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat fk_rotation, const Hit &foot,
+Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat rotation, const Hit &foot,
                      const Hit &toe, const Hit &side) {
   const LimbSettings &s = config.settings;
   const vec3 c = foot.point;
@@ -40,9 +40,9 @@ Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat f
   quat delta = mul(ground, conjugate(heading));
 
   Placement p;
-  p.position = add(c, scale(frame.up, s.foot_height));
-  p.rotation = mul(delta, fk_rotation);
-  p.toe_point = add(c, to_toe);
+  p.target.position = add(c, scale(frame.up, s.foot_height));
+  p.target.rotation = mul(delta, rotation);
+  p.target.toe_point = add(c, to_toe);
   p.contact = c;
   p.normal = foot.normal;
   return p;

@@ -1,6 +1,7 @@
 // DESIGN §3 steps 4 and 5: where the foot goes on the ground and how it tilts.
 #pragma once
 
+#include "foot_target.h"
 #include "heading.h"
 #include "limb_config.h"
 #include "ray.h"
@@ -8,16 +9,16 @@
 namespace mfp {
 
 struct Placement {
-  vec3 position;   // C + U * h
-  quat rotation;   // delta * R: the ground's tilt applied to the FK rotation
-  vec3 toe_point;  // C + toe (clamped): where the knee hint starts
-  vec3 contact;    // C
-  vec3 normal;     // the foot ray's surface normal
+  // position C + U * h; rotation delta * R, the ground's tilt applied to the
+  // given rotation; toe_point C + toe (clamped).
+  FootTarget target;
+  vec3 contact;  // C
+  vec3 normal;   // the foot ray's surface normal
 };
 
 // Needs a foot hit; toe and side may be misses (then the foot is taken flat
 // along that axis). Hits must have been through checked_hit.
-Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat fk_rotation, const Hit &foot,
+Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat rotation, const Hit &foot,
                      const Hit &toe, const Hit &side);
 
 // v with its elevation out of the plane normal to U limited to +-theta

@@ -12,6 +12,7 @@ LimbConfig make_limb_config(const LimbSettings &settings) {
   normalize(settings.forward, &c.forward);
   normalize(settings.up, &c.up);
   c.tan_rotation_limit = tan_deg(settings.foot_rotation_limit);
+  c.cos_release_angle = cos_deg(settings.disable_plant_angle);
   return c;
 }
 

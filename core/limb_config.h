@@ -38,6 +38,7 @@ struct LimbConfig {
   vec3 forward;            // unit
   vec3 up;                 // unit: U in DESIGN §3
   fx tan_rotation_limit;   // tan(theta)
+  fx cos_release_angle;    // cos(disable_plant_angle)
 };
 
 // Settings must already be validated (non-zero vectors, limits in range).

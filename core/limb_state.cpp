@@ -7,7 +7,8 @@ LimbState initial_limb_state(bool plant_foot) {
   s.active = true;
   s.plant_blend_weight = plant_foot ? kOne : 0;
   s.plant_blend_target = s.plant_blend_weight;
-  s.target_rotation = kIdentity;
+  s.target.rotation = kIdentity;
+  s.plant.held.rotation = kIdentity;
   return s;
 }
 

@@ -1,27 +1,39 @@
 // What a limb carries from one step to the next.
 #pragma once
 
-#include "quat.h"
+#include "foot_target.h"
 
 namespace mfp {
 
+// DESIGN §3.8. A plant starts at touch-down and ends at release or lift-off;
+// see plant.h for the exact rules.
+struct PlantState {
+  bool planted;
+  bool awaiting_liftoff;  // released on the ground: no new plant until it lifts
+  fx plantedness;         // 1 while planted; fades to 0 over transition_time after
+  vec3 point;             // the placed ankle at touch-down; only its part normal to U is used
+  vec3 forward;           // the heading at touch-down (unit, normal to U then)
+  FootTarget held;        // the last planted target, blended out after release
+};
+
 struct LimbState {
   bool active;
-  fx ik_weight;           // 0 FK .. 1 placed
+  fx ik_weight;  // 0 FK .. 1 placed
   // Plant blend weight and the ramp that enable/disable_plant started.
   fx plant_blend_weight;
   fx plant_blend_target;
-  fx plant_blend_speed;   // per second; 0: no ramp
-  // The last placement, held while the weight fades out.
+  fx plant_blend_speed;  // per second; 0: no ramp
+  // The last target (unplanted and planted blended), held while the IK
+  // weight fades out.
   bool has_target;
-  vec3 target_position;
-  quat target_rotation;
-  vec3 target_toe_point;
+  FootTarget target;
   vec3 contact_point;
   vec3 contact_normal;
+  PlantState plant;
 };
 
-// A new limb: active, in FK, plant blend weight 1 if it plants, else 0.
+// A new limb: active, in FK, unplanted, plant blend weight 1 if it plants,
+// else 0.
 LimbState initial_limb_state(bool plant_foot);
 
 }  // namespace mfp

@@ -13,8 +13,4 @@ inline fx transition_step(fx dt, fx transition_time) {
   return div(dt, transition_time);  // < 1: cannot overflow
 }
 
-inline fx advance_weight(fx weight, bool grounded, fx dt, fx transition_time) {
-  return move_toward(weight, grounded ? kOne : 0, transition_step(dt, transition_time));
-}
-
 }  // namespace mfp

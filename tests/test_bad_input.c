@@ -1244,7 +1244,9 @@ static void test_runtime(void **state) {
         ++g_cases;
         expect_status("mfp_get_debug_rays (accepted): NULL out, capacity 0", mfp_get_debug_rays(t.a, NULL, 0, &needed),
                       MFP_OK);
-        CHECK(needed == 6, "mfp_get_debug_rays: %d rays, expected 6 (two limbs x 3)", (int)needed);
+        /* Two active limbs, planted on the ground: 3 rays from the FK foot and
+           3 from the plant each. */
+        CHECK(needed == 12, "mfp_get_debug_rays: %d rays, expected 12 (two planted limbs x 6)", (int)needed);
         ++g_cases;
         expect_status("mfp_get_debug_rays (accepted): capacity = count",
                       mfp_get_debug_rays(t.a, rays, needed, &count), MFP_OK);

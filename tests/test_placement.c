@@ -10,67 +10,11 @@
 #include <cmocka.h>
 
 #include "mfp.h"
-#include "test_world.h"
-
-#define DT (1.0 / 60.0)
-#define PI 3.14159265358979323846
-#define ULP (1.0 / 65536.0)
-/* Angles from the fixed-point pipeline: the quaternions carry 2^-16
-   resolution, so a few thousandths of a degree; the spec asks for 0.1. */
-#define ANGLE_TOL 0.1
+#include "test_scene.h"
 
 static const int32_t LEFT[1] = {MFP_LIMB_LEFT_FOOT};
-static const double X_AXIS[3] = {1, 0, 0}, Y_AXIS[3] = {0, 1, 0}, Z_AXIS[3] = {0, 0, 1};
-
-typedef struct scene {
-    test_world world;
-    mfp_context *ctx;
-    mfp_character *ch;
-} scene;
-
-static void scene_open(scene *s, const int32_t *ids, int count, limb_tuner tune) {
-    test_world_init(&s->world);
-    s->ctx = test_context(&s->world);
-    assert_non_null(s->ctx);
-    s->ch = test_character(s->ctx, ids, count, tune);
-    assert_non_null(s->ch);
-}
-
-static void scene_close(scene *s) { mfp_context_destroy(s->ctx); }
-
-static mfp_frame_output step(scene *s, const mfp_frame_input *in) {
-    mfp_frame_output out = test_output();
-    assert_int_equal(mfp_step(s->ch, in, &out), MFP_OK);
-    return out;
-}
-
-/* Steps long enough for any transition to finish (0.5 s > 0.2 s). */
-static mfp_frame_output settle(scene *s, const mfp_frame_input *in) {
-    mfp_frame_output out;
-    for (int i = 0; i < 30; ++i) out = step(s, in);
-    return out;
-}
 
 static void axis_of(mfp_quat q, const double axis[3], double out[3]) { rotate_d(q, axis, out); }
-
-/* Elevation in degrees of the rotated axis out of the plane normal to up. */
-static double elevation_deg(mfp_quat q, const double axis[3], const double up[3]) {
-    double v[3];
-    axis_of(q, axis, v);
-    double d = v[0] * up[0] + v[1] * up[1] + v[2] * up[2];
-    double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    return asin(d / n) * 180.0 / PI;
-}
-
-static void assert_near(double got, double expected, double tol) {
-    if (fabs(got - expected) > tol) fail_msg("got %.9f, expected %.9f (tolerance %.9f)", got, expected, tol);
-}
-
-static void assert_vec_near(mfp_vec3 got, double x, double y, double z, double tol) {
-    assert_near(dbl(got.x), x, tol);
-    assert_near(dbl(got.y), y, tol);
-    assert_near(dbl(got.z), z, tol);
-}
 
 /* ------------------------------------------------------------ flat ground */
 
@@ -94,7 +38,8 @@ static void flat_ground_rests_foot_height_above_contact_and_keeps_yaw(void **sta
     assert_int_equal(l->ik_position.y, fx(0.1));
     assert_int_equal(l->ik_position.z, in.limbs[0].foot_position.z);
     assert_int_equal(l->contact_normal.y, MFP_FIXED_ONE);
-    assert_int_equal(l->flags, MFP_FLAG_ACTIVE | MFP_FLAG_GROUNDED | MFP_FLAG_TOE_HIT | MFP_FLAG_SIDE_HIT);
+    assert_int_equal(l->flags,
+                     MFP_FLAG_ACTIVE | MFP_FLAG_GROUNDED | MFP_FLAG_PLANTED | MFP_FLAG_TOE_HIT | MFP_FLAG_SIDE_HIT);
 
     /* Flat ground adds no tilt: the heading stays the animation's 30 degrees. */
     double f[3];
@@ -373,8 +318,13 @@ static void inactive_limb_passes_fk_through_and_casts_nothing(void **state) {
     for (int n = 0; n < 20; ++n) {
         mfp_frame_output out = step(&s, &in);
         const mfp_limb_output *l = &out.limbs[MFP_LIMB_RIGHT_FOOT];
-        assert_int_equal(s.world.last_count, 3);
-        for (int i = 0; i < 3; ++i) assert_int_equal(s.world.last_rays[i].limb, MFP_LIMB_LEFT_FOOT);
+        /* The left foot's three rays, and from its second step on (planted)
+           three more from the plant. */
+        assert_int_equal(s.world.last_count, n == 0 ? 3 : 6);
+        for (int i = 0; i < s.world.last_count; ++i) {
+            assert_int_equal(s.world.last_rays[i].limb, MFP_LIMB_LEFT_FOOT);
+            assert_int_equal(s.world.last_rays[i].from_plant, i >= 3);
+        }
         assert_int_equal(l->ik_weight, 0);
         assert_int_equal(l->flags & MFP_FLAG_ACTIVE, 0);
         assert_memory_equal(&l->ik_position, &in.limbs[1].foot_position, sizeof(mfp_vec3));
@@ -521,8 +471,14 @@ static void debug_rays_report_kind_colour_and_end_points(void **state) {
     out = step(&s, &in);
     assert_near(elevation_deg(out.limbs[0].ik_rotation, Z_AXIS, Y_AXIS), 0.0, ANGLE_TOL);
 
-    assert_int_equal(mfp_get_debug_rays(s.ch, rays, 2, &count), MFP_ERR_BUFFER_TOO_SMALL);
-    assert_int_equal(count, 3);
+    /* Planted now: three more rays, from the plant. */
+    assert_int_equal(mfp_get_debug_rays(s.ch, rays, 5, &count), MFP_ERR_BUFFER_TOO_SMALL);
+    assert_int_equal(count, 6);
+    assert_int_equal(mfp_get_debug_rays(s.ch, rays, 8, &count), MFP_OK);
+    for (int k = 0; k < 3; ++k) {
+        assert_int_equal(rays[3 + k].kind, k);
+        assert_memory_equal(&rays[3 + k].from, &rays[k].from, sizeof(mfp_vec3)); /* the foot has not moved */
+    }
     scene_close(&s);
 }
 

@@ -180,8 +180,8 @@ void mfp_context_destroy(mfp_context *ctx);
 typedef struct mfp_limb_def {
     uint32_t struct_size;            /* sizeof(mfp_limb_def) */
     int32_t limb;                    /* MFP_LIMB_* */
-    int32_t plant_foot;              /* 0/1, default 1 (planting arrives in a later release: stored only) */
-    mfp_fixed disable_plant_distance; /* m, default 0.30: release distance, 0..MFP_MAX_LENGTH */
+    int32_t plant_foot;              /* 0/1, default 1: plant at touch-down (see "Planting" below) */
+    mfp_fixed disable_plant_distance; /* m, default 0.30: release distance in the plane normal to up, 0..MFP_MAX_LENGTH */
     mfp_fixed disable_plant_angle;   /* degrees, default 60: release yaw, 0..180 */
     mfp_vec3 forward;                /* reference-pose foot forward, default (0,0,1); non-zero, normalised inside */
     mfp_vec3 up;                     /* default (0,1,0); any non-zero direction, normalised inside */
@@ -205,11 +205,25 @@ typedef struct mfp_limb_def {
 /* Every field to its default; limb may be any value (validated on use). */
 void mfp_limb_def_default(mfp_limb_def *def, int32_t limb);
 
-typedef struct mfp_pelvis_def {      /* pelvis adjustment arrives in a later release: stored only */
+/* Pelvis adjustment (DESIGN §3.9). It considers the two feet (not the hands)
+   whose IK weight is above 0, with hip = their FK hip_position and target =
+   their final ik_position, each along its own limb's up vector U:
+   - lowering: the exact offset s along -U with |hip - s U - target| =
+     max_leg_length for the foot that needs the most, when any leg is longer;
+   - capped so that the other foot's leg does not get shorter than
+     min_leg_length;
+   - raising instead, by the exact amount, when a leg is shorter than
+     min_leg_length.
+   The applied offset moves toward that target at adjust_speed m/s (and back
+   toward 0 when adjust_vertically is off); with damp it also covers at most
+   the remaining distance * dt / 0.15 s per step, so it eases in and never
+   overshoots. A game typically turns it on for idle states and off for
+   locomotion (mfp_set_pelvis_def). */
+typedef struct mfp_pelvis_def {
     uint32_t struct_size;            /* sizeof(mfp_pelvis_def) */
     int32_t adjust_vertically;       /* 0/1, default 0 */
-    int32_t damp;                    /* 0/1, default 0 */
-    mfp_fixed max_leg_length;        /* default 1.0; 0 < max <= MFP_MAX_LENGTH */
+    int32_t damp;                    /* 0/1, default 0: ease in near the target */
+    mfp_fixed max_leg_length;        /* default 1.0: hip to ankle at full stretch; 0 < max <= MFP_MAX_LENGTH */
     mfp_fixed min_leg_length;        /* default 0.2; 0 <= min <= max */
     mfp_fixed adjust_speed;          /* m/s, default 1.0; 0..MFP_MAX_LENGTH */
 } mfp_pelvis_def;
@@ -228,6 +242,25 @@ void mfp_character_def_default(mfp_character_def *def);
    transition_time. */
 mfp_status mfp_character_create(mfp_context *ctx, const mfp_character_def *def, mfp_character **out);
 void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
+
+/* Planting (DESIGN §3.8). A planted limb stays where it touched down, with
+   the heading it had, while the animation slides on; it still follows the
+   ground height there, because its three rays are cast from the plant too
+   (mfp_ray.from_plant = 1, six rays for the limb). Each step, after the rays:
+   - a plant ENDS, and the limb waits for lift-off before it may plant again,
+     when the FK ankle is farther than disable_plant_distance from the plant
+     in the plane normal to up, or its heading is more than
+     disable_plant_angle from the plant's, or the foot ray cast from the plant
+     misses, or plant_foot was turned off;
+   - a plant also ENDS at lift-off: the FK foot ray misses, or the limb is
+     inactive. Lift-off ends the wait as well;
+   - a plant STARTS at touch-down: the limb is active, plant_foot is on, its
+     FK foot ray hits, and it is neither planted nor waiting. The plant is
+     that step's placement (the ankle's position in the plane normal to up,
+     and the heading).
+   While planted, plantedness is 1; after a plant ends it fades to 0 over
+   transition_time. The placed target blends unplanted -> planted by
+   plant_blend_weight * plantedness (mfp_limb_output.plant_weight). */
 
 /* The original component's run-time functions. */
 
@@ -275,7 +308,7 @@ typedef struct mfp_frame_input {
 
 #define MFP_FLAG_ACTIVE 1    /* the limb is active */
 #define MFP_FLAG_GROUNDED 2  /* its foot ray hit this step */
-#define MFP_FLAG_PLANTED 4   /* it is planted (a later release) */
+#define MFP_FLAG_PLANTED 4   /* it is planted */
 #define MFP_FLAG_TOE_HIT 8   /* its toe ray hit this step */
 #define MFP_FLAG_SIDE_HIT 16 /* its side ray hit this step */
 #define MFP_FLAG_REACHED 32  /* solve_leg reached the target (a later release) */
@@ -285,7 +318,7 @@ typedef struct mfp_limb_output {
     mfp_quat ik_rotation;        /* final foot rotation: ground delta * FK rotation, blended likewise */
     mfp_vec3 hint_position;      /* knee (or elbow) hint: toe contact + calf vector + root * ik_hint_offset */
     mfp_fixed ik_weight;         /* 0 = FK .. 1 = placed */
-    mfp_fixed plant_weight;      /* effective planted contribution, 0..1 (0 until planting lands) */
+    mfp_fixed plant_weight;      /* effective planted contribution: plant blend weight * plantedness, 0..1 */
     int32_t flags;               /* MFP_FLAG_* */
     mfp_vec3 contact_point;      /* last foot-ray contact (held while the ray misses) */
     mfp_vec3 contact_normal;     /* its unit normal, facing up the ray */
@@ -296,7 +329,7 @@ typedef struct mfp_limb_output {
 
 typedef struct mfp_frame_output {
     uint32_t struct_size;        /* sizeof(mfp_frame_output) */
-    mfp_vec3 pelvis_offset;      /* add to the hips, along the up vector (0 until pelvis adjustment lands) */
+    mfp_vec3 pelvis_offset;      /* add to the hips: along a foot's up vector (see mfp_pelvis_def) */
     mfp_limb_output limbs[4];    /* indexed by limb id; absent limbs are zeroed */
 } mfp_frame_output;
 

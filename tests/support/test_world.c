@@ -1,6 +1,9 @@
+#define _POSIX_C_SOURCE 200112L /* posix_memalign */
+
 #include "test_world.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define TEST_PI 3.14159265358979323846
@@ -17,6 +20,13 @@ void test_world_add_plane(test_world *w, double px, double py, double pz, double
     p->point[0] = px, p->point[1] = py, p->point[2] = pz;
     p->normal[0] = nx / len, p->normal[1] = ny / len, p->normal[2] = nz / len;
     p->layer = layer;
+    p->zmin = p->zmax = 0;
+}
+
+void test_world_limit_last(test_world *w, double zmin, double zmax) {
+    test_plane *p = &w->planes[w->plane_count - 1];
+    p->zmin = zmin;
+    p->zmax = zmax;
 }
 
 static double dot_d(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -39,6 +49,7 @@ int32_t test_world_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, vo
         for (int p = 0; p < w->plane_count; ++p) {
             const test_plane *pl = &w->planes[p];
             if (!(r->layer_mask & (1u << pl->layer))) continue;
+            if (pl->zmax > pl->zmin && (o[2] < pl->zmin || o[2] >= pl->zmax)) continue;
             double denom = dot_d(d, pl->normal);
             if (fabs(denom) < 1e-12) continue;
             double diff[3] = {pl->point[0] - o[0], pl->point[1] - o[1], pl->point[2] - o[2]};
@@ -90,11 +101,38 @@ double angle_between_deg(const double a[3], const double b[3]) {
     return acos(c) * 180.0 / TEST_PI;
 }
 
-mfp_context *test_context(test_world *w) {
+static void *counting_alloc(size_t size, size_t align, void *user) {
+    test_counting_allocator *c = (test_counting_allocator *)user;
+    void *p = NULL;
+    if (align < sizeof(void *)) align = sizeof(void *);
+    if (posix_memalign(&p, align, size ? size : 1) != 0) return NULL;
+    c->allocs++;
+    c->live_bytes += (long)size;
+    return p;
+}
+
+static void counting_free(void *ptr, size_t size, void *user) {
+    test_counting_allocator *c = (test_counting_allocator *)user;
+    if (!ptr) return;
+    c->frees++;
+    c->live_bytes -= (long)size;
+    free(ptr);
+}
+
+mfp_allocator test_counting_allocator_make(test_counting_allocator *c) {
+    memset(c, 0, sizeof *c);
+    mfp_allocator a = {counting_alloc, counting_free, c};
+    return a;
+}
+
+mfp_context *test_context(test_world *w) { return test_context_with(w, NULL); }
+
+mfp_context *test_context_with(test_world *w, const mfp_allocator *a) {
     mfp_context_def def;
     mfp_context_def_default(&def);
     def.raycast = test_world_raycast;
     def.raycast_user = w;
+    def.allocator = a;
     mfp_context *ctx = NULL;
     if (mfp_context_create(&def, &ctx) != MFP_OK) return NULL;
     return ctx;

@@ -13,6 +13,8 @@ typedef struct test_plane {
     double point[3];
     double normal[3]; /* unit */
     int layer;
+    /* When zmax > zmin, only rays whose origin z is in [zmin, zmax) see it. */
+    double zmin, zmax;
 } test_plane;
 
 typedef struct test_world {
@@ -31,6 +33,8 @@ void test_world_init(test_world *w);
 /* A plane through point with the given normal (normalised here). */
 void test_world_add_plane(test_world *w, double px, double py, double pz, double nx, double ny, double nz,
                           int layer);
+/* Limits the last plane added to rays starting at z in [zmin, zmax). */
+void test_world_limit_last(test_world *w, double zmin, double zmax);
 int32_t test_world_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *user);
 
 /* Conversions for expectations. */
@@ -41,6 +45,14 @@ mfp_quat quat_axis_angle(double ax, double ay, double az, double degrees);
 /* q * v * conj(q), in double. */
 void rotate_d(mfp_quat q, const double v[3], double out[3]);
 double angle_between_deg(const double a[3], const double b[3]);
+
+/* An allocator that counts, for the no-allocation-per-step rule. */
+typedef struct test_counting_allocator {
+    long allocs, frees;
+    long live_bytes;
+} test_counting_allocator;
+mfp_allocator test_counting_allocator_make(test_counting_allocator *c);
+mfp_context *test_context_with(test_world *w, const mfp_allocator *a);
 
 /* A context on w and a character with limbs[0..count) (ids given), every
    limb at its defaults except what `tune` changes (may be NULL). */

@@ -1,0 +1,154 @@
+#include "limb_step.h"
+
+#include "foot_placement.h"
+#include "foot_rays.h"
+#include "hit_check.h"
+#include "knee_hint.h"
+#include "plant.h"
+#include "transition.h"
+
+namespace mfp {
+namespace {
+
+struct LimbHits {
+  Hit foot, toe, side;
+};
+
+// The three checked hits of the rays starting at first (all misses for -1).
+LimbHits checked_hits(const StepScratch &s, int32_t first, Character *ch, bool keep_debug) {
+  LimbHits h = {kMiss, kMiss, kMiss};
+  if (first < 0) return h;
+  Hit *slots[kRaysPerLimb] = {&h.foot, &h.toe, &h.side};
+  for (int k = 0; k < kRaysPerLimb; ++k) {
+    const Ray &ray = s.rays[first + k];
+    *slots[ray.kind] = checked_hit(ray, s.hits[first + k]);
+    if (keep_debug) ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, *slots[ray.kind]);
+  }
+  return h;
+}
+
+// Applies the release and lift-off rules of plant.h to a planted limb.
+void end_plant_if_due(const LimbConfig &c, LimbState *st, const HeadingFrame &frame, vec3 fk_foot, bool grounded,
+                      const LimbHits &from_plant) {
+  PlantState &p = st->plant;
+  if (!p.planted) return;
+  if (!grounded || !st->active) {
+    p.planted = false;  // lift-off: the next hit may plant again
+    p.awaiting_liftoff = false;
+  } else if (!c.settings.plant_foot || !from_plant.foot.hit || plant_slipped(c, p, frame, fk_foot)) {
+    p.planted = false;
+    p.awaiting_liftoff = true;
+  }
+}
+
+LimbOutput blended_output(const LimbConfig &c, const LimbState &st, const HeadingFrame &frame,
+                          const LimbPose &pose, quat fk_rotation, const FrameInput &in) {
+  const LimbSettings &s = c.settings;
+  // The FK hint is the placed formula with the contact foot-height below the
+  // FK ankle and a level toe, so the hint moves continuously with the weight.
+  vec3 fk_toe = add(sub(pose.foot, scale(frame.up, s.foot_height)), scale(frame.forward, s.foot_length));
+  vec3 fk_hint = knee_hint(fk_toe, pose.knee, pose.foot, in.root_rotation, s.ik_hint_offset);
+  vec3 placed_hint =
+      st.has_target ? knee_hint(st.target.toe_point, pose.knee, pose.foot, in.root_rotation, s.ik_hint_offset)
+                    : fk_hint;
+
+  LimbOutput o = {};
+  const fx w = st.ik_weight;
+  if (w == 0 || !st.has_target) {
+    // Exactly the FK pose, rotation bits included.
+    o.ik_position = pose.foot;
+    o.ik_rotation = pose.foot_rotation;
+    o.hint_position = fk_hint;
+  } else {
+    FootTarget fk = {pose.foot, fk_rotation, fk_toe};
+    FootTarget t = blend(fk, st.target, w);
+    o.ik_position = t.position;
+    o.ik_rotation = t.rotation;
+    o.hint_position = w == kOne ? placed_hint : lerp(fk_hint, placed_hint, w);
+  }
+  o.ik_weight = w;
+  o.contact_point = st.contact_point;
+  o.contact_normal = st.contact_normal;
+  o.thigh_rotation = kIdentity;
+  o.calf_rotation = kIdentity;
+  o.knee_solved = pose.knee;
+  return o;
+}
+
+}  // namespace
+
+void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t character_index, StepScratch *s) {
+  s->first_ray[id] = -1;
+  s->first_plant_ray[id] = -1;
+  const LimbConfig &c = ch.config[id];
+  const LimbState &st = ch.state[id];
+  const LimbPose &pose = in.limbs[id];
+  s->fk_rotation[id] = kIdentity;
+  normalize(pose.foot_rotation, &s->fk_rotation[id]);
+  s->frames[id] = heading_frame(c.up, c.forward, s->fk_rotation[id], in.root_rotation);
+  if (!st.active) return;  // inactive limbs cast nothing
+
+  const fx extra = extra_ray_distance(c, pose.foot, in.root);
+  s->first_ray[id] = s->ray_count;
+  foot_rays(c, s->frames[id], pose.foot, extra, ch.layer_mask, character_index, &s->rays[s->ray_count]);
+  s->ray_count += kRaysPerLimb;
+  if (!st.plant.planted) return;
+
+  // The same rays from the plant, so a planted foot follows the ground there.
+  s->plant_frames[id] = plant_frame(st.plant, c.up);
+  const vec3 base = plant_ray_base(st.plant, c.up, pose.foot);
+  s->first_plant_ray[id] = s->ray_count;
+  foot_rays(c, s->plant_frames[id], base, extra, ch.layer_mask, character_index, &s->rays[s->ray_count]);
+  for (int k = 0; k < kRaysPerLimb; ++k) s->rays[s->ray_count + k].from_plant = 1;
+  s->ray_count += kRaysPerLimb;
+}
+
+LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch &s) {
+  const LimbConfig &c = ch->config[id];
+  LimbState &st = ch->state[id];
+  PlantState &plant = st.plant;
+  const LimbPose &pose = in.limbs[id];
+  const HeadingFrame &frame = s.frames[id];
+  const quat fk_rotation = s.fk_rotation[id];
+  const fx step = transition_step(in.dt, c.settings.transition_time);
+
+  const LimbHits fk = checked_hits(s, s.first_ray[id], ch, c.settings.debug_rays);
+  const LimbHits planted = checked_hits(s, s.first_plant_ray[id], ch, c.settings.debug_rays);
+  const bool grounded = fk.foot.hit != 0;
+
+  // Plant: end it if due, start one at touch-down, place it while it lasts.
+  end_plant_if_due(c, &st, frame, pose.foot, grounded, planted);
+  if (!grounded) plant.awaiting_liftoff = false;
+  Placement unplanted = {};
+  if (grounded) unplanted = place_foot(c, frame, fk_rotation, fk.foot, fk.toe, fk.side);
+  if (plant.planted) {
+    quat yawed = mul(plant_yaw(frame, s.plant_frames[id]), fk_rotation);
+    plant.held = place_foot(c, s.plant_frames[id], yawed, planted.foot, planted.toe, planted.side).target;
+  } else if (grounded && st.active && c.settings.plant_foot && !plant.awaiting_liftoff) {
+    plant.planted = true;  // touch-down: the plant is this very placement
+    plant.point = unplanted.target.position;
+    plant.forward = frame.forward;
+    plant.held = unplanted.target;
+  }
+  plant.plantedness = plant.planted ? kOne : move_toward(plant.plantedness, 0, step);
+  st.plant_blend_weight =
+      move_toward(st.plant_blend_weight, st.plant_blend_target, mul_sat(st.plant_blend_speed, in.dt));
+  const fx plant_weight = mul(st.plant_blend_weight, plant.plantedness);
+
+  // The target: unplanted and planted blended, held while the weight fades.
+  if (grounded) {
+    st.has_target = true;
+    st.target = blend(unplanted.target, plant.held, plant_weight);
+    st.contact_point = unplanted.contact;
+    st.contact_normal = unplanted.normal;
+  }
+  st.ik_weight = move_toward(st.ik_weight, grounded ? kOne : 0, step);
+
+  LimbOutput o = blended_output(c, st, frame, pose, fk_rotation, in);
+  o.plant_weight = plant_weight;
+  o.flags = (st.active ? kFlagActive : 0) | (plant.planted ? kFlagPlanted : 0);
+  if (grounded) o.flags |= kFlagGrounded | (fk.toe.hit ? kFlagToeHit : 0) | (fk.side.hit ? kFlagSideHit : 0);
+  return o;
+}
+
+}  // namespace mfp

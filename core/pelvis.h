@@ -1,0 +1,34 @@
+// DESIGN §3.9: the pelvis offset that keeps the legs between their minimum
+// and maximum lengths, and its approach over time.
+#pragma once
+
+#include "pelvis_config.h"
+#include "vec3.h"
+
+namespace mfp {
+
+// One foot the pelvis considers: its hip, where its ankle goes, its up.
+struct PelvisLeg {
+  vec3 hip;     // H, FK
+  vec3 target;  // the placed ankle
+  vec3 up;      // the limb's own U
+};
+
+// The offset to add to the hips (along some leg's up):
+// - lowering: the exact s with |H - s U - target| = max_leg_length for the
+//   leg that needs it most, along that leg's U, when any leg is overstretched;
+// - capped so that no other leg gets shorter than min_leg_length;
+// - raising instead, by the exact amount, when any leg is already shorter
+//   than min_leg_length (the shortest wins).
+// Zero with no legs.
+vec3 pelvis_target(const PelvisSettings &settings, const PelvisLeg *legs, int count);
+
+// The applied offset moved toward target by at most adjust_speed * dt; with
+// damp, by at most the remaining distance * dt / kPelvisEaseTime as well, so
+// it eases in and never overshoots.
+vec3 pelvis_approach(const PelvisSettings &settings, vec3 current, vec3 target, fx dt);
+
+// The damping's time constant: 0.15 s.
+constexpr fx kPelvisEaseTime = 9830;
+
+}  // namespace mfp

@@ -1,0 +1,34 @@
+#include "plant.h"
+
+namespace mfp {
+
+HeadingFrame plant_frame(const PlantState &plant, vec3 up) {
+  HeadingFrame f;
+  f.up = up;
+  f.forward = plant.forward;
+  // Re-orthogonalised: a re-tuned up vector must not skew the frame.
+  normalize(reject(plant.forward, up), &f.forward);
+  normalize(cross_raw(up, f.forward), &f.right);
+  return f;
+}
+
+vec3 plant_ray_base(const PlantState &plant, vec3 up, vec3 fk_foot) {
+  return add(plant.point, scale(up, dot(sub(fk_foot, plant.point), up)));
+}
+
+bool plant_slipped(const LimbConfig &config, const PlantState &plant, const HeadingFrame &fk_frame, vec3 fk_foot) {
+  const vec3 drift = reject(sub(fk_foot, plant.point), fk_frame.up);
+  if (length(drift) > config.settings.disable_plant_distance) return true;
+  // Both headings are unit and normal to U: their dot is the cosine of the
+  // yaw between them.
+  const HeadingFrame planted = plant_frame(plant, fk_frame.up);
+  return dot(fk_frame.forward, planted.forward) < config.cos_release_angle;
+}
+
+quat plant_yaw(const HeadingFrame &fk_frame, const HeadingFrame &plant_frame) {
+  quat from = from_basis(fk_frame.right, fk_frame.up, fk_frame.forward);
+  quat to = from_basis(plant_frame.right, plant_frame.up, plant_frame.forward);
+  return mul(to, conjugate(from));
+}
+
+}  // namespace mfp
