@@ -411,6 +411,18 @@ static void automatic_extra_ray_distance_follows_foot_height(void **state) {
     in = test_frame(DT, v3(0, 0.3, 0), quat_axis_angle(0, 1, 0, 0));
     step(&s, &in);
     assert_near(dbl(s.world.last_rays[0].max_distance), 0.5 + 0.1 + 0.05, 2 * ULP);
+    /* The switch sits exactly at the threshold: closer than it is max, at it
+       or beyond is min, on either side of the root. */
+    const mfp_fixed threshold = fx(0.1);
+    const mfp_fixed heights[4] = {threshold - 1, threshold, -(threshold - 1), -threshold};
+    const double expected[4] = {0.7, 0.05, 0.7, 0.05};
+    for (int i = 0; i < 4; ++i) {
+        in = test_frame(DT, v3(0, 0, 0), quat_axis_angle(0, 1, 0, 0));
+        in.root_position.y = fx(0.5);
+        in.limbs[0].foot_position.y = in.root_position.y - heights[i];
+        step(&s, &in);
+        assert_near(dbl(s.world.last_rays[0].max_distance), 0.5 + 0.1 + expected[i], 2 * ULP);
+    }
     scene_close(&s);
 }
 

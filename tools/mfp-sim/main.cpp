@@ -42,6 +42,7 @@ struct SegmentStats {
   int grounded[kFeet] = {0, 0};
   double max_height_error = 0;  // |placed ankle - (ground + foot height)|, fully placed feet
   double max_pitch = 0;
+  double max_planted_slide = 0;  // a fully placed, planted foot's motion between frames
 };
 
 // Little-endian bytes of every output value, for a platform-independent hash.
@@ -112,11 +113,12 @@ int main(int argc, char **argv) {
   out.struct_size = sizeof out;
 
   SegmentStats stats[sim::kSegmentCount];
+  mfp_frame_output previous = out;
   std::vector<unsigned char> bytes;
   mfp_vec3 root = {0, 0, kStartZ};
   if (every > 0)
-    printf("%5s %6s  %-11s %7s | %-28s | %-28s\n", "frame", "t", "segment", "root z", "left: fk y -> ik y  w  flags",
-           "right: fk y -> ik y  w  flags");
+    printf("%5s %6s  %-11s %7s | %-28s | %-28s\n", "frame", "t", "segment", "root z", "left: fk y -> ik y  w  GTSP",
+           "right: fk y -> ik y  w  GTSP");
   int frame = 0;
   for (mfp_fixed t = 0; root.z < kEndZ; t += kDt, ++frame) {
     root.z = kStartZ + (mfp_fixed)(((int64_t)gait.speed * t) >> 16);
@@ -135,35 +137,44 @@ int main(int argc, char **argv) {
         if (!(l.flags & MFP_FLAG_GROUNDED)) continue;
         st.grounded[f]++;
         mfp_fixed gy;
-        if (l.ik_weight == MFP_FIXED_ONE && sim::ground_height(ground, l.contact_point.x, l.contact_point.z, &gy)) {
+        if (l.ik_weight == MFP_FIXED_ONE && sim::ground_height(ground, l.ik_position.x, l.ik_position.z, &gy)) {
           double err = fabs(d(l.ik_position.y) - d(gy) - d(feet[f].foot_height));
           if (err > st.max_height_error) st.max_height_error = err;
         }
         double p = fabs(pitch_deg(l.ik_rotation));
         if (p > st.max_pitch) st.max_pitch = p;
+        const mfp_limb_output &before = previous.limbs[f];
+        if ((l.flags & MFP_FLAG_PLANTED) && (before.flags & MFP_FLAG_PLANTED) && l.ik_weight == MFP_FIXED_ONE &&
+            before.ik_weight == MFP_FIXED_ONE && l.plant_weight == MFP_FIXED_ONE) {
+          double dx = d(l.ik_position.x) - d(previous.limbs[f].ik_position.x);
+          double dz = d(l.ik_position.z) - d(previous.limbs[f].ik_position.z);
+          double slide = sqrt(dx * dx + dz * dz);
+          if (slide > st.max_planted_slide) st.max_planted_slide = slide;
+        }
       }
     }
     for (int f = 0; f < kFeet; ++f) append_output(&bytes, out.limbs[f]);
+    previous = out;
 
     if (every > 0 && frame % every == 0) {
       printf("%5d %6.3f  %-11s %7.3f", frame, d(t), seg >= 0 ? sim::kSegments[seg].name : "-", d(root.z));
       for (int f = 0; f < kFeet; ++f) {
         const mfp_limb_output &l = out.limbs[f];
-        printf(" | %6.3f -> %6.3f %4.2f %c%c%c", d(in.limbs[f].foot_position.y), d(l.ik_position.y), d(l.ik_weight),
-               l.flags & MFP_FLAG_GROUNDED ? 'G' : '-', l.flags & MFP_FLAG_TOE_HIT ? 'T' : '-',
-               l.flags & MFP_FLAG_SIDE_HIT ? 'S' : '-');
-        printf("%*s", 8, "");
+        printf(" | %6.3f -> %6.3f %4.2f %c%c%c%c", d(in.limbs[f].foot_position.y), d(l.ik_position.y),
+               d(l.ik_weight), l.flags & MFP_FLAG_GROUNDED ? 'G' : '-', l.flags & MFP_FLAG_TOE_HIT ? 'T' : '-',
+               l.flags & MFP_FLAG_SIDE_HIT ? 'S' : '-', l.flags & MFP_FLAG_PLANTED ? 'P' : '-');
+        printf("%*s", 7, "");
       }
       printf("\n");
     }
   }
 
-  printf("\n%-11s %6s %14s %14s %18s %14s\n", "segment", "frames", "left grounded", "right grounded",
-         "max |ankle err| m", "max pitch deg");
+  printf("\n%-11s %6s %14s %14s %18s %14s %16s\n", "segment", "frames", "left grounded", "right grounded",
+         "max |ankle err| m", "max pitch deg", "planted slide m");
   for (int i = 0; i < sim::kSegmentCount; ++i) {
     const SegmentStats &st = stats[i];
-    printf("%-11s %6d %14d %14d %18.6f %14.2f\n", sim::kSegments[i].name, st.frames, st.grounded[0], st.grounded[1],
-           st.max_height_error, st.max_pitch);
+    printf("%-11s %6d %14d %14d %18.6f %14.2f %16.6f\n", sim::kSegments[i].name, st.frames, st.grounded[0],
+           st.grounded[1], st.max_height_error, st.max_pitch, st.max_planted_slide);
   }
   printf("\n%d frames, output hash %016llx\n", frame,
          (unsigned long long)XXH64(bytes.data(), bytes.size(), 0));
