@@ -117,9 +117,25 @@ static void turning_foot_keeps_the_plant_yaw_until_the_release_angle(void **stat
         assert_vec_near(l->ik_position, 0.1, 0.1, 0.4, 1 * MM);
     }
     assert_int_equal(n, 9);
-    /* Blended back, the foot follows the animation's yaw again. */
-    mfp_frame_output out = settle(&s, &in);
-    assert_false(out.limbs[0].flags & MFP_FLAG_PLANTED);
+    /* Blended back, the foot follows the animation's yaw again, and stays
+       unplanted while it stays on the ground. */
+    mfp_frame_output out;
+    for (int k = 0; k < 30; ++k) {
+        out = step(&s, &in);
+        assert_false(out.limbs[0].flags & MFP_FLAG_PLANTED);
+        assert_true(out.limbs[0].flags & MFP_FLAG_GROUNDED);
+    }
+    assert_near(yaw_deg(out.limbs[0].ik_rotation), 63.0, 0.05);
+    /* Lifted and set down again, it plants with its new yaw. */
+    in.limbs[0].foot_position.y = fx(0.5);
+    out = step(&s, &in);
+    assert_false(out.limbs[0].flags & MFP_FLAG_GROUNDED);
+    in.limbs[0].foot_position.y = fx(0.09);
+    out = step(&s, &in);
+    assert_true(out.limbs[0].flags & MFP_FLAG_PLANTED);
+    in.limbs[0].foot_rotation = yaw_q(100); /* 37 degrees more: within the angle */
+    out = settle(&s, &in);
+    assert_true(out.limbs[0].flags & MFP_FLAG_PLANTED);
     assert_near(yaw_deg(out.limbs[0].ik_rotation), 63.0, 0.05);
     scene_close(&s);
 }
