@@ -7,7 +7,7 @@ namespace mfp {
 namespace {
 
 // Raw units added around every footprint estimate; the estimates are off by
-// at most 2 (floored coordinates of truncated parameters).
+// at most 2 (floored coordinates of floored parameters).
 constexpr int64_t kSlack = 4;
 
 vec3 vertex(const Heightfield &h, int64_t c, int64_t r) {
@@ -66,18 +66,8 @@ void intersect(const Heightfield &h, const RayQuery &q, Nearest *best) {
   for (int64_t r = r_first; r <= r_last; ++r) {
     // The part of the ray over this row's band of z, widened.
     int64_t ta = t0, tb = t1;
-    if (q.d[2] != 0) {
-      int64_t ea = floor_div((z0 + r * cell - kSlack - q.o[2]) * 65536, q.d[2]);
-      int64_t eb = floor_div((z0 + (r + 1) * cell + kSlack - q.o[2]) * 65536, q.d[2]);
-      if (ea > eb) {
-        int64_t s = ea;
-        ea = eb;
-        eb = s;
-      }
-      if (ea - 1 > ta) ta = ea - 1;
-      if (eb + 1 < tb) tb = eb + 1;
-      if (ta > tb) continue;
-    }
+    if (q.d[2] != 0 && !narrow_to_slab(q, 2, z0 + r * cell - kSlack, z0 + (r + 1) * cell + kSlack, &ta, &tb))
+      continue;
     int64_t xa = coordinate_at(q, 0, ta), xb = coordinate_at(q, 0, tb);
     int64_t c_first, c_last;
     cell_span((xa < xb ? xa : xb) - kSlack, (xa < xb ? xb : xa) + 1 + kSlack, x0, cell, h.columns - 1, &c_first,

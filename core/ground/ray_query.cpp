@@ -1,5 +1,7 @@
 #include "ray_query.h"
 
+#include "wide_math.h"
+
 namespace mfp {
 
 bool prepare_ray(const Ray &ray, RayQuery *q) {
@@ -33,26 +35,26 @@ bool prepare_ray(const Ray &ray, RayQuery *q) {
   return true;
 }
 
+bool narrow_to_slab(const RayQuery &q, int axis, int64_t lo, int64_t hi, int64_t *enter, int64_t *leave) {
+  if (q.d[axis] == 0) return q.o[axis] >= lo && q.o[axis] <= hi;
+  // (bound - o) < 2^33 raw, times 2^16 stays far inside 64 bits.
+  int64_t ta = floor_div((lo - q.o[axis]) * 65536, q.d[axis]);
+  int64_t tb = floor_div((hi - q.o[axis]) * 65536, q.d[axis]);
+  if (ta > tb) {
+    int64_t s = ta;
+    ta = tb;
+    tb = s;
+  }
+  // Floored quotients are within a unit below the true values: widen by one.
+  if (ta - 1 > *enter) *enter = ta - 1;
+  if (tb + 1 < *leave) *leave = tb + 1;
+  return *enter <= *leave;
+}
+
 bool clip_to_bounds(const RayQuery &q, const Bounds &b, int64_t limit, int64_t *t0, int64_t *t1) {
   int64_t enter = 0, leave = limit;
-  for (int i = 0; i < 3; ++i) {
-    if (q.d[i] == 0) {
-      if (q.o[i] < b.lo[i] || q.o[i] > b.hi[i]) return false;
-      continue;
-    }
-    // (bound - o) < 2^33 raw, times 2^16 stays far inside 64 bits.
-    int64_t ta = (b.lo[i] - q.o[i]) * 65536 / q.d[i];
-    int64_t tb = (b.hi[i] - q.o[i]) * 65536 / q.d[i];
-    if (ta > tb) {
-      int64_t s = ta;
-      ta = tb;
-      tb = s;
-    }
-    // Truncated quotients: widen by one unit so the range stays conservative.
-    if (ta - 1 > enter) enter = ta - 1;
-    if (tb + 1 < leave) leave = tb + 1;
-    if (enter > leave) return false;
-  }
+  for (int i = 0; i < 3; ++i)
+    if (!narrow_to_slab(q, i, b.lo[i], b.hi[i], &enter, &leave)) return false;
   *t0 = enter;
   *t1 = leave;
   return true;

@@ -43,6 +43,11 @@ inline int64_t coordinate_at(const RayQuery &q, int axis, int64_t t) {
   return q.o[axis] + ((q.d[axis] * t) >> 16);
 }
 
+// Narrows [*enter, *leave] to the parameters at which coordinate `axis` of
+// the ray lies in [lo, hi] (conservative by a parameter unit either side).
+// False when the range becomes empty.
+bool narrow_to_slab(const RayQuery &q, int axis, int64_t lo, int64_t hi, int64_t *enter, int64_t *leave);
+
 // A parameter range [*t0, *t1] within [0, limit] that contains every t at
 // which the ray is inside the box b (conservative by a parameter unit). False
 // when the ray certainly misses the box.
