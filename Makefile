@@ -104,7 +104,7 @@ $(B)/mfp-sim: $(SIM_OBJ) $(STATIC)
 
 test: $(TEST_BIN) $(STATIC) $(SHARED) $(B)/mfp-sim | deps
 	@RUN="$(RUN)" tests/run-tests.sh $(TEST_BIN)
-	@$(RUN) $(B)/mfp-sim --every 0 > $(B)/mfp-sim.out && echo "mfp-sim: ran the built-in course ($$(tail -n 1 $(B)/mfp-sim.out))"
+	@RUN="$(RUN)" tests/check-sim-golden.sh $(B)/mfp-sim tests/golden/mfp-sim-course.hash
 	@NM="$(NM)" tests/check-exports.sh $(SHARED)
 	@tests/check-no-float.sh core
 	@CC="$(CC)" RUN="$(RUN)" tests/check-install.sh "$(MAKE)" "$(B)"
