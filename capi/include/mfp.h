@@ -94,6 +94,8 @@ uint32_t mfp_version(void);
 #define MFP_TYPE_LIMB_OUTPUT 12
 #define MFP_TYPE_FRAME_OUTPUT 13
 #define MFP_TYPE_DEBUG_RAY 14
+#define MFP_TYPE_TWO_BONE_INPUT 15
+#define MFP_TYPE_TWO_BONE_OUTPUT 16
 
 /* sizeof the public struct with that id as the library was built, so that a
    binding can check its own layout; -1 for an unknown id. */
@@ -357,6 +359,47 @@ typedef struct mfp_debug_ray {
    to ask; a capacity below the count gives MFP_ERR_BUFFER_TOO_SMALL and
    writes none. */
 mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *out, int32_t capacity, int32_t *count);
+
+/* ----------------------------------------------------- two-bone IK on its own */
+
+/* Closed-form two-bone IK (hip -> knee -> ankle, or shoulder -> elbow -> wrist)
+   by the law of cosines, in fixed point, with no trigonometry.
+   - Bone lengths are kept. The knee lies in the plane of hip, target and
+     hint, on the hint's side of the hip-target line. Within 1 cm of that
+     line the hint's side is blended with the current knee's, so a hint
+     crossing the line cannot flip the knee between frames.
+   - A target out of reach gets the leg straight toward it; one closer than
+     |thigh - calf| gets it folded toward it. reached is 1 when the solved
+     ankle is within 1/1024 m of the target.
+   - soften (0..1) removes the knee pop at full extension: past L - s, with
+     L = thigh + calf and s = soften * L / 10, the reach used is
+     L - s^2 / (s + d - (L - s)) for a target at distance d: it follows d
+     with a continuous slope and only approaches L.
+   - The rotations are world-space deltas, LEFT-multiplied: the thigh's new
+     world rotation is upper_rotation * its old world rotation, and the
+     calf's is lower_rotation * its old world rotation (the calf's total
+     world delta, not one relative to the thigh: for a local rotation, use
+     inverse(new thigh world) * new calf world). Each maps its bone's old
+     direction and old bend normal onto the new ones, so the knee stays a
+     hinge. upper_rotation * (knee - hip) = solved knee - hip, and
+     lower_rotation * (ankle - knee) = solved ankle - solved knee. */
+typedef struct mfp_two_bone_input {
+    mfp_vec3 hip, knee, ankle;  /* current joint positions; every point within MFP_MAX_LIMB_REACH of hip */
+    mfp_vec3 target;            /* where the ankle should go */
+    mfp_vec3 hint;              /* the knee bends toward it */
+    mfp_fixed soften;           /* 0 off .. 1 */
+} mfp_two_bone_input;
+
+typedef struct mfp_two_bone_output {
+    mfp_quat upper_rotation;    /* world-space delta for hip->knee (left-multiplied) */
+    mfp_quat lower_rotation;    /* world-space delta for knee->ankle (left-multiplied) */
+    mfp_vec3 knee, ankle;       /* solved positions */
+    int32_t reached;            /* 1: the ankle is within 1/1024 m of the target */
+} mfp_two_bone_output;
+
+/* MFP_ERR_NULL, MFP_ERR_RANGE (a position or soften out of range),
+   MFP_ERR_INVALID_ARG (a bone of zero length). */
+mfp_status mfp_solve_two_bone(const mfp_two_bone_input *in, mfp_two_bone_output *out);
 
 /* -------------------------------------------------------- reference ground */
 

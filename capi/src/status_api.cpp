@@ -38,6 +38,8 @@ MFP_EXPORT int32_t mfp_abi_sizeof(int32_t type_id) {
     case MFP_TYPE_LIMB_OUTPUT: return (int32_t)sizeof(mfp_limb_output);
     case MFP_TYPE_FRAME_OUTPUT: return (int32_t)sizeof(mfp_frame_output);
     case MFP_TYPE_DEBUG_RAY: return (int32_t)sizeof(mfp_debug_ray);
+    case MFP_TYPE_TWO_BONE_INPUT: return (int32_t)sizeof(mfp_two_bone_input);
+    case MFP_TYPE_TWO_BONE_OUTPUT: return (int32_t)sizeof(mfp_two_bone_output);
     default: return -1;
   }
 }

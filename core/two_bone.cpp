@@ -1,0 +1,103 @@
+#include "two_bone.h"
+
+#include "isqrt.h"
+#include "wide_normalize.h"
+
+namespace mfp {
+namespace {
+
+// Closer to the hip-target line than this, the hint's direction is blended
+// with the current knee's, so the bend side cannot flip between frames.
+constexpr fx kHintBlendDistance = kOne / 100;  // 1 cm
+
+vec3 any_perpendicular(vec3 u) {
+  vec3 axis = abs(u.x) <= abs(u.y) && abs(u.x) <= abs(u.z) ? vec3{kOne, 0, 0}
+              : abs(u.y) <= abs(u.z)                       ? vec3{0, kOne, 0}
+                                                           : vec3{0, 0, kOne};
+  vec3 out = {0, kOne, 0};
+  normalize(cross_raw(axis, u), &out);
+  return out;
+}
+
+// The unit direction, normal to u, in which the knee bends.
+vec3 bend_direction(const TwoBoneInput &in, vec3 u) {
+  vec3 knee_side;
+  if (!normalize(reject(sub(in.knee, in.hip), u), &knee_side)) knee_side = any_perpendicular(u);
+  const vec3 toward_hint = reject(sub(in.hint, in.hip), u);
+  const fx off_line = length(toward_hint);
+  vec3 v = knee_side;
+  if (off_line >= kHintBlendDistance) {
+    normalize(toward_hint, &v);
+  } else {
+    // Continuous at kHintBlendDistance; the current knee's side on the line.
+    normalize(add(toward_hint, scale(knee_side, kHintBlendDistance - off_line)), &v);
+  }
+  return v;
+}
+
+// The reach actually used: d, softened near full extension, within what the
+// bones can span.
+fx solve_reach(fx d, fx thigh, fx calf, fx soften) {
+  const fx full = add_sat(thigh, calf);
+  fx reach = d;
+  const fx s = mul(mul(soften, kSoftZone), full);
+  if (s > 0 && d > full - s) {
+    // L - s^2 / (s + x), x = d - (L - s): C1 at x = 0, approaches L.
+    const int64_t x = (int64_t)d - (full - s);
+    reach = (fx)(full - div_round((int64_t)s * s, s + x));
+  }
+  return clamp(reach, abs(thigh - calf), full);
+}
+
+// The rotation whose matrix columns are the bone direction, the bend normal
+// (made normal to the bone) and their cross product.
+quat bone_frame(vec3 bone, vec3 bend) {
+  vec3 n = any_perpendicular(bone);
+  normalize(reject(bend, bone), &n);
+  vec3 third = {0, 0, kOne};
+  normalize(cross_raw(bone, n), &third);
+  return from_basis(bone, n, third);
+}
+
+}  // namespace
+
+bool solve_two_bone(const TwoBoneInput &in, TwoBoneOutput *out) {
+  const fx thigh = distance(in.hip, in.knee), calf = distance(in.knee, in.ankle);
+  if (thigh == 0 || calf == 0) return false;
+
+  const vec3 to_target = sub(in.target, in.hip);
+  vec3 u;
+  if (!normalize(to_target, &u) && !normalize(sub(in.ankle, in.hip), &u)) normalize(sub(in.knee, in.hip), &u);
+  const fx reach = solve_reach(length(to_target), thigh, calf, in.soften);
+
+  // Law of cosines: the knee projects onto the hip-target line at
+  // a = (thigh^2 - calf^2 + reach^2) / (2 reach), and sits h off it.
+  const int64_t thigh_sq = (int64_t)thigh * thigh, calf_sq = (int64_t)calf * calf;
+  fx along = 0;
+  if (reach > 0) along = (fx)div_round(thigh_sq - calf_sq + (int64_t)reach * reach, 2 * (int64_t)reach);
+  along = clamp(along, -thigh, thigh);
+  const int64_t h_sq = thigh_sq - (int64_t)along * along;
+  const fx off = h_sq > 0 ? (fx)isqrt_round((uint64_t)h_sq) : 0;
+
+  const vec3 v = bend_direction(in, u);
+  out->knee = add(add(in.hip, scale(u, along)), scale(v, off));
+  out->ankle = add(in.hip, scale(u, reach));
+  out->reached = distance(out->ankle, in.target) <= kReachTolerance;
+
+  // Hinge-preserving deltas: (old bone, old bend normal) -> (new, new).
+  vec3 bend_new = any_perpendicular(u);
+  normalize(cross_raw(v, u), &bend_new);
+  const vec3 thigh_old = sub(in.knee, in.hip), calf_old = sub(in.ankle, in.knee);
+  vec3 bend_old;
+  if (!normalize(cross_raw(thigh_old, calf_old), &bend_old)) bend_old = bend_new;  // straight: no old plane
+  vec3 t_old, c_old, t_new, c_new;
+  normalize(thigh_old, &t_old);
+  normalize(calf_old, &c_old);
+  if (!normalize(sub(out->knee, in.hip), &t_new)) t_new = u;
+  if (!normalize(sub(out->ankle, out->knee), &c_new)) c_new = u;
+  out->upper_rotation = mul(bone_frame(t_new, bend_new), conjugate(bone_frame(t_old, bend_old)));
+  out->lower_rotation = mul(bone_frame(c_new, bend_new), conjugate(bone_frame(c_old, bend_old)));
+  return true;
+}
+
+}  // namespace mfp
