@@ -1,5 +1,6 @@
 #include "character_step.h"
 
+#include "leg_solve.h"
 #include "limb_step.h"
 #include "pelvis.h"
 
@@ -30,6 +31,13 @@ void finish_step(Character *ch, const FrameInput &in, const StepScratch &s, Fram
   const vec3 target = ch->pelvis.adjust_vertically ? pelvis_target(ch->pelvis, legs, count) : kZero3;
   ch->pelvis_offset = pelvis_approach(ch->pelvis, ch->pelvis_offset, target, in.dt);
   out->pelvis_offset = ch->pelvis_offset;
+
+  // Legs last: their hips move with the pelvis (the feet's; hands' shoulders
+  // do not).
+  for (int id = 0; id < kLimbCount; ++id) {
+    if (!ch->present[id] || !ch->config[id].settings.solve_leg) continue;
+    solve_leg(ch->config[id], in.limbs[id], id < 2 ? ch->pelvis_offset : kZero3, &out->limbs[id]);
+  }
 }
 
 }  // namespace mfp

@@ -1,6 +1,7 @@
 // One step of a character, in two halves around the engine's raycast:
 //   begin_step: pose -> rays (reads the character, changes nothing);
-//   finish_step: hits -> placement -> plant -> pelvis -> output (cannot fail).
+//   finish_step: hits -> placement -> plant -> pelvis -> leg solve -> output
+//   (cannot fail).
 // The caller runs the raycast in between, so a failing callback leaves the
 // character untouched, and many characters can share one raycast call.
 #pragma once

@@ -255,6 +255,80 @@ static void bad_input_gets_a_status(void **state) {
     assert_int_equal(mfp_abi_sizeof(MFP_TYPE_TWO_BONE_OUTPUT), sizeof(mfp_two_bone_output));
 }
 
+/* ------------------------------------------------------------ in a step */
+
+static void tune_solve(mfp_limb_def *d) {
+    d->solve_leg = 1;
+    d->leg_soften = fx(0.3);
+    d->extra_ray_distance = fx(0.5);
+}
+
+static void legs_solved_in_a_step_match_the_solver(void **state) {
+    (void)state;
+    scene s;
+    const int32_t feet[2] = {MFP_LIMB_LEFT_FOOT, MFP_LIMB_RIGHT_FOOT};
+    scene_open(&s, feet, 2, tune_solve);
+    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
+    test_world_limit_last(&s.world, -1, 0.5);
+    test_world_add_plane(&s.world, 0, -0.2, 1.0, 0, 1, -0.2, 0); /* a sloping hole, -0.2 at z = 1 */
+    test_world_limit_last(&s.world, 0.5, 2);
+    mfp_pelvis_def p;
+    mfp_pelvis_def_default(&p);
+    p.adjust_vertically = 1;
+    p.max_leg_length = fx(0.85);
+    assert_int_equal(mfp_set_pelvis_def(s.ch, &p), MFP_OK);
+    mfp_frame_input in = test_frame(DT, v3(0, 0, 0), quat_axis_angle(0, 1, 0, 0));
+    test_frame_set_limb(&in, 0, v3(-0.1, 0.09, 0.1), quat_axis_angle(0, 1, 0, 5));
+    test_frame_set_limb(&in, 1, v3(0.1, 0.09, 1.0), quat_axis_angle(0, 1, 0, -5));
+    for (int l = 0; l < 2; ++l) {
+        in.limbs[l].knee_position.z += fx(0.06); /* a bent FK knee */
+        in.limbs[l].hip_position.y = fx(0.92);
+    }
+    mfp_frame_output out = test_output();
+    for (int n = 0; n < 90; ++n) out = step(&s, &in);
+    assert_true(out.pelvis_offset.y < 0); /* the hole lowers the pelvis */
+    for (int l = 0; l < 2; ++l) {
+        const mfp_limb_output *o = &out.limbs[l];
+        assert_int_equal(o->ik_weight, MFP_FIXED_ONE);
+        mfp_two_bone_input ti;
+        ti.hip = in.limbs[l].hip_position;
+        ti.hip.x += out.pelvis_offset.x, ti.hip.y += out.pelvis_offset.y, ti.hip.z += out.pelvis_offset.z;
+        /* The pelvis carries the whole FK leg. */
+        ti.knee = in.limbs[l].knee_position;
+        ti.knee.x += out.pelvis_offset.x, ti.knee.y += out.pelvis_offset.y, ti.knee.z += out.pelvis_offset.z;
+        ti.ankle = in.limbs[l].foot_position;
+        ti.ankle.x += out.pelvis_offset.x, ti.ankle.y += out.pelvis_offset.y, ti.ankle.z += out.pelvis_offset.z;
+        ti.target = o->ik_position;
+        ti.hint = o->hint_position; /* the weight is 1 */
+        ti.soften = fx(0.3);
+        mfp_two_bone_output to = solve(&ti);
+        assert_memory_equal(&o->thigh_rotation, &to.upper_rotation, sizeof(mfp_quat));
+        assert_memory_equal(&o->calf_rotation, &to.lower_rotation, sizeof(mfp_quat));
+        assert_memory_equal(&o->knee_solved, &to.knee, sizeof(mfp_vec3));
+        assert_int_equal((o->flags & MFP_FLAG_REACHED) != 0, to.reached);
+        /* And physically: both bones keep their FK lengths from the moved hip. */
+        double thigh = len3(sub3(D(in.limbs[l].knee_position), D(in.limbs[l].hip_position)));
+        double calf = len3(sub3(D(in.limbs[l].foot_position), D(in.limbs[l].knee_position)));
+        assert_near(len3(sub3(D(o->knee_solved), D(ti.hip))), thigh, TENTH_MM);
+        if (o->flags & MFP_FLAG_REACHED)
+            assert_near(len3(sub3(D(o->ik_position), D(o->knee_solved))), calf, TENTH_MM);
+    }
+    assert_true(out.limbs[0].flags & MFP_FLAG_REACHED);
+
+    /* An inactive leg, faded to FK with the pelvis back at rest: exactly the FK leg. */
+    p.adjust_vertically = 0;
+    assert_int_equal(mfp_set_pelvis_def(s.ch, &p), MFP_OK);
+    assert_int_equal(mfp_set_limb_active(s.ch, 1, 0), MFP_OK);
+    for (int n = 0; n < 60; ++n) out = step(&s, &in);
+    assert_int_equal(out.pelvis_offset.y, 0);
+    const mfp_quat identity = {0, 0, 0, MFP_FIXED_ONE};
+    assert_memory_equal(&out.limbs[1].thigh_rotation, &identity, sizeof identity);
+    assert_memory_equal(&out.limbs[1].calf_rotation, &identity, sizeof identity);
+    assert_memory_equal(&out.limbs[1].knee_solved, &in.limbs[1].knee_position, sizeof(mfp_vec3));
+    assert_true(out.limbs[1].flags & MFP_FLAG_REACHED);
+    scene_close(&s);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(reachable_targets_are_reached_with_the_bones_kept),
@@ -262,6 +336,7 @@ int main(void) {
         cmocka_unit_test(soften_removes_the_knee_pop),
         cmocka_unit_test(a_smooth_sweep_gives_a_smooth_knee_path),
         cmocka_unit_test(bad_input_gets_a_status),
+        cmocka_unit_test(legs_solved_in_a_step_match_the_solver),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

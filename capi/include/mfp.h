@@ -176,6 +176,12 @@ void mfp_context_def_default(mfp_context_def *def);
 mfp_status mfp_context_create(const mfp_context_def *def, mfp_context **out);
 /* Destroys the context and every character still in it. NULL is a no-op. */
 void mfp_context_destroy(mfp_context *ctx);
+/* Stepping never allocates: the context keeps scratch (rays, hits, per
+   character working space) for as many characters as it has ever held at
+   once, grown by mfp_character_create. reserve grows it up front for
+   `characters` characters (it never shrinks), e.g. before a crowd spawns.
+   MFP_ERR_RANGE for a negative count, MFP_ERR_NO_MEMORY. */
+mfp_status mfp_context_reserve(mfp_context *ctx, int32_t characters);
 
 /* -------------------------------------------------------------- characters */
 
@@ -200,8 +206,8 @@ typedef struct mfp_limb_def {
     mfp_fixed extra_ray_distance_min; /* default 0 */
     mfp_fixed extra_ray_distance_max; /* default 2; >= extra_ray_distance_min */
     int32_t debug_rays;              /* 0/1, default 0: keep this limb's rays for mfp_get_debug_rays */
-    int32_t solve_leg;               /* 0/1, default 0: two-bone leg IK output (a later release: stored only) */
-    mfp_fixed leg_soften;            /* 0..1, default 0 (off) (a later release: stored only) */
+    int32_t solve_leg;               /* 0/1, default 0: solve the leg in mfp_step (see "The leg solve in a step") */
+    mfp_fixed leg_soften;            /* 0..1, default 0 (off): the solve's soften (mfp_solve_two_bone) */
 } mfp_limb_def;
 
 /* Every field to its default; limb may be any value (validated on use). */
@@ -313,7 +319,7 @@ typedef struct mfp_frame_input {
 #define MFP_FLAG_PLANTED 4   /* it is planted */
 #define MFP_FLAG_TOE_HIT 8   /* its toe ray hit this step */
 #define MFP_FLAG_SIDE_HIT 16 /* its side ray hit this step */
-#define MFP_FLAG_REACHED 32  /* solve_leg reached the target (a later release) */
+#define MFP_FLAG_REACHED 32  /* solve_leg: the solved ankle is within 1/1024 m of ik_position */
 
 typedef struct mfp_limb_output {
     mfp_vec3 ik_position;        /* final ankle, already blended FK <-> placed by ik_weight */
@@ -324,10 +330,19 @@ typedef struct mfp_limb_output {
     int32_t flags;               /* MFP_FLAG_* */
     mfp_vec3 contact_point;      /* last foot-ray contact (held while the ray misses) */
     mfp_vec3 contact_normal;     /* its unit normal, facing up the ray */
-    mfp_quat thigh_rotation;     /* solve_leg: world delta for the thigh (identity until the leg solve lands) */
-    mfp_quat calf_rotation;      /* solve_leg: likewise for the calf (identity until then) */
-    mfp_vec3 knee_solved;        /* solve_leg: solved knee (the FK knee until then) */
+    mfp_quat thigh_rotation;     /* solve_leg: world delta, left-multiplied: new thigh world = this * FK thigh world */
+    mfp_quat calf_rotation;      /* solve_leg: world delta, left-multiplied: new calf world = this * FK calf world */
+    mfp_vec3 knee_solved;        /* solve_leg: solved knee; without solve_leg: identity, identity, FK knee */
 } mfp_limb_output;
+
+/* The leg solve in a step (limb setting solve_leg). After the pelvis, each
+   such limb is solved as mfp_solve_two_bone would with the FK leg moved by
+   the pelvis, as the hips carry it: hip, knee and ankle = hip_position,
+   knee_position and foot_position + pelvis_offset (feet; a hand's chain is
+   not moved), target = ik_position, hint = that knee moved toward
+   hint_position by ik_weight (so in FK the leg keeps its own plane), soften
+   = leg_soften. With ik_weight 0 and no pelvis offset the leg is exactly the
+   FK leg. A bone of zero length leaves it unsolved (no MFP_FLAG_REACHED). */
 
 typedef struct mfp_frame_output {
     uint32_t struct_size;        /* sizeof(mfp_frame_output) */
@@ -336,9 +351,22 @@ typedef struct mfp_frame_output {
 } mfp_frame_output;
 
 /* One step of dt seconds: casts every ray of the character in one raycast
-   call, places each limb and writes out. On any error nothing changes,
-   including out. */
+   call, places each limb (then plants, the pelvis, and the leg solve for
+   limbs with solve_leg) and writes out. On any error nothing changes,
+   including out. Allocates nothing. */
 mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_output *out);
+
+/* Steps count distinct characters of ctx, chars[i] with inputs[i] into
+   outputs[i], with ALL their rays in exactly one raycast call (mfp_ray.character
+   is the index i), so an engine can run them as one batched physics query.
+   The results are bit-identical to stepping each with mfp_step. Everything is
+   checked first: NULL (MFP_ERR_NULL), a negative count (MFP_ERR_RANGE), a
+   character of another context or one listed twice (MFP_ERR_INVALID_ARG), and
+   each input and output as mfp_step does. On any error, a failing callback
+   included, no character and no output changes. count 0 does nothing.
+   Allocates nothing. */
+mfp_status mfp_step_many(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                         mfp_frame_output *outputs, int32_t count);
 
 #define MFP_DEBUG_RGBA_FOOT 0xFF0000FFu /* red */
 #define MFP_DEBUG_RGBA_SIDE 0x00FF00FFu /* green */

@@ -2,6 +2,7 @@
 #include <new>
 #include <string.h>
 
+#include "batch.h"
 #include "boundary.h"
 #include "defs.h"
 #include "export.h"
@@ -49,12 +50,20 @@ MFP_EXPORT mfp_status mfp_character_create(mfp_context *ctx, const mfp_character
   LimbSettings limbs[MFP_LIMB_COUNT];
   for (int32_t i = 0; i < def->limb_count; ++i) limbs[i] = to_core(def->limbs[i]);
 
+  // Room to step every character of the context at once, so that stepping
+  // never allocates; grown geometrically.
+  if (ctx->character_count + 1 > ctx->batch_capacity) {
+    const int32_t grown = ctx->batch_capacity * 2 > ctx->character_count + 1 ? ctx->batch_capacity * 2
+                                                                               : ctx->character_count + 1;
+    if (!reserve_batch(ctx, grown)) return MFP_ERR_NO_MEMORY;
+  }
   const Allocator &a = ctx->allocator;
   void *memory = a.alloc(sizeof(mfp_character), alignof(mfp_character), a.user);
   if (!memory) return MFP_ERR_NO_MEMORY;
-  mfp_character *ch = new (memory) mfp_character{ctx, nullptr, ctx->characters,
+  mfp_character *ch = new (memory) mfp_character{ctx, nullptr, ctx->characters, 0,
                                                  make_character(def->layer_mask, to_core(pelvis), limbs,
                                                                 def->limb_count)};
+  ctx->character_count++;
   if (ctx->characters) ctx->characters->prev = ch;
   ctx->characters = ch;
   *out = ch;
@@ -67,5 +76,6 @@ MFP_EXPORT void mfp_character_destroy(mfp_character *ch) {
   if (ch->prev) ch->prev->next = ch->next;
   else ctx->characters = ch->next;
   if (ch->next) ch->next->prev = ch->prev;
+  ctx->character_count--;
   ctx->allocator.free(ch, sizeof(mfp_character), ctx->allocator.user);
 }

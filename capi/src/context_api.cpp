@@ -2,6 +2,7 @@
 #include <new>
 #include <string.h>
 
+#include "batch.h"
 #include "boundary.h"
 #include "export.h"
 #include "handles.h"
@@ -22,8 +23,14 @@ MFP_EXPORT mfp_status mfp_context_create(const mfp_context_def *def, mfp_context
   if (!to_core(def->allocator, &allocator)) return MFP_ERR_NULL;
   void *memory = allocator.alloc(sizeof(mfp_context), alignof(mfp_context), allocator.user);
   if (!memory) return MFP_ERR_NO_MEMORY;
-  *out = new (memory) mfp_context{allocator, def->raycast, def->raycast_user, nullptr};
+  *out = new (memory) mfp_context{allocator, def->raycast, def->raycast_user, nullptr, 0, 0, nullptr, nullptr, nullptr};
   return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_context_reserve(mfp_context *ctx, int32_t characters) {
+  if (!ctx) return MFP_ERR_NULL;
+  if (characters < 0) return MFP_ERR_RANGE;
+  return reserve_batch(ctx, characters) ? MFP_OK : MFP_ERR_NO_MEMORY;
 }
 
 MFP_EXPORT void mfp_context_destroy(mfp_context *ctx) {
@@ -34,5 +41,6 @@ MFP_EXPORT void mfp_context_destroy(mfp_context *ctx) {
     allocator.free(ch, sizeof(mfp_character), allocator.user);
     ch = next;
   }
+  release_batch(ctx);
   allocator.free(ctx, sizeof(mfp_context), allocator.user);
 }

@@ -1,38 +1,56 @@
-// mfp_step and the debug rays of the last step.
+// mfp_step, mfp_step_many and the debug rays of the last step.
+#include "batch.h"
 #include "boundary.h"
-#include "character_step.h"
 #include "export.h"
 #include "frame_convert.h"
-#include "handles.h"
 
 using namespace mfp;
 
-MFP_EXPORT mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_output *out) {
+namespace {
+
+mfp_status check_step(const mfp_character *ch, const mfp_frame_input *in, const mfp_frame_output *out) {
   if (!ch || !in || !out) return MFP_ERR_NULL;
   if (out->struct_size != sizeof(mfp_frame_output)) return MFP_ERR_STRUCT_SIZE;
-  mfp_status s = check_frame_input(ch->core, in);
-  if (s != MFP_OK) return s;
+  return check_frame_input(ch->core, in);
+}
 
-  FrameInput input = to_core(ch->core, *in);
-  StepScratch scratch;
-  begin_step(ch->core, input, 0, &scratch);
-
-  // The engine's answers. Misses by default, so a callback that leaves a hit
-  // unwritten cannot feed garbage in.
-  if (scratch.ray_count > 0) {
-    mfp_ray rays[kMaxRaysPerCharacter];
-    mfp_hit hits[kMaxRaysPerCharacter] = {};
-    for (int32_t i = 0; i < scratch.ray_count; ++i) rays[i] = to_c(scratch.rays[i]);
-    mfp_context *ctx = ch->context;
-    if (ctx->raycast(rays, hits, scratch.ray_count, ctx->raycast_user) != 0) return MFP_ERR_CALLBACK;
-    for (int32_t i = 0; i < scratch.ray_count; ++i) scratch.hits[i] = to_core(hits[i]);
+// MFP_ERR_INVALID_ARG when a character is not ctx's or appears twice.
+mfp_status check_membership(const mfp_context *ctx, mfp_character *const *chars, int32_t count) {
+  mfp_status s = MFP_OK;
+  int32_t marked = 0;
+  for (; marked < count; ++marked) {
+    mfp_character *ch = chars[marked];
+    if (ch->context != ctx || ch->in_batch) {
+      s = MFP_ERR_INVALID_ARG;
+      break;
+    }
+    ch->in_batch = 1;
   }
+  for (int32_t i = 0; i < marked; ++i) chars[i]->in_batch = 0;
+  return s;
+}
 
-  // Nothing has changed so far; from here the step cannot fail.
-  FrameOutput output;
-  finish_step(&ch->core, input, scratch, &output);
-  to_c(output, out);
-  return MFP_OK;
+}  // namespace
+
+MFP_EXPORT mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_output *out) {
+  mfp_status s = check_step(ch, in, out);
+  if (s != MFP_OK) return s;
+  return step_batch(ch->context, &ch, in, out, 1);
+}
+
+MFP_EXPORT mfp_status mfp_step_many(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                                    mfp_frame_output *outputs, int32_t count) {
+  if (!ctx) return MFP_ERR_NULL;
+  if (count < 0) return MFP_ERR_RANGE;
+  if (count == 0) return MFP_OK;
+  if (!chars || !inputs || !outputs) return MFP_ERR_NULL;
+  for (int32_t i = 0; i < count; ++i) {
+    mfp_status s = check_step(chars[i], &inputs[i], &outputs[i]);
+    if (s != MFP_OK) return s;
+  }
+  mfp_status s = check_membership(ctx, chars, count);
+  if (s != MFP_OK) return s;
+  return step_batch(ctx, chars, inputs, outputs, count);
 }
 
 MFP_EXPORT mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *out, int32_t capacity,

@@ -1,0 +1,71 @@
+#include "batch.h"
+
+#include "frame_convert.h"
+
+namespace mfp {
+
+bool reserve_batch(mfp_context *ctx, int32_t capacity) {
+  if (capacity <= ctx->batch_capacity) return true;
+  const Allocator &a = ctx->allocator;
+  const size_t rays = (size_t)capacity * kMaxRaysPerCharacter;
+  mfp_batch_slot *slots = a.allocate_array<mfp_batch_slot>((size_t)capacity);
+  mfp_ray *ray_buffer = a.allocate_array<mfp_ray>(rays);
+  mfp_hit *hit_buffer = a.allocate_array<mfp_hit>(rays);
+  if (!slots || !ray_buffer || !hit_buffer) {
+    a.free_array(slots, (size_t)capacity);
+    a.free_array(ray_buffer, rays);
+    a.free_array(hit_buffer, rays);
+    return false;
+  }
+  release_batch(ctx);  // scratch holds nothing between steps
+  ctx->slots = slots;
+  ctx->rays = ray_buffer;
+  ctx->hits = hit_buffer;
+  ctx->batch_capacity = capacity;
+  return true;
+}
+
+void release_batch(mfp_context *ctx) {
+  const Allocator &a = ctx->allocator;
+  const size_t rays = (size_t)ctx->batch_capacity * kMaxRaysPerCharacter;
+  a.free_array(ctx->slots, (size_t)ctx->batch_capacity);
+  a.free_array(ctx->rays, rays);
+  a.free_array(ctx->hits, rays);
+  ctx->slots = nullptr;
+  ctx->rays = nullptr;
+  ctx->hits = nullptr;
+  ctx->batch_capacity = 0;
+}
+
+mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                      mfp_frame_output *outputs, int32_t count) {
+  // Every character's rays, in one array for one call.
+  int32_t total = 0;
+  for (int32_t i = 0; i < count; ++i) {
+    mfp_batch_slot &slot = ctx->slots[i];
+    slot.input = to_core(chars[i]->core, inputs[i]);
+    begin_step(chars[i]->core, slot.input, i, &slot.scratch);
+    for (int32_t r = 0; r < slot.scratch.ray_count; ++r) ctx->rays[total + r] = to_c(slot.scratch.rays[r]);
+    total += slot.scratch.ray_count;
+  }
+  if (total > 0) {
+    // Misses by default, so a callback that leaves a hit unwritten cannot
+    // feed garbage in.
+    for (int32_t r = 0; r < total; ++r) ctx->hits[r] = mfp_hit{};
+    if (ctx->raycast(ctx->rays, ctx->hits, total, ctx->raycast_user) != 0) return MFP_ERR_CALLBACK;
+  }
+
+  // Nothing has changed so far; from here the step cannot fail.
+  int32_t first = 0;
+  for (int32_t i = 0; i < count; ++i) {
+    mfp_batch_slot &slot = ctx->slots[i];
+    for (int32_t r = 0; r < slot.scratch.ray_count; ++r) slot.scratch.hits[r] = to_core(ctx->hits[first + r]);
+    first += slot.scratch.ray_count;
+    FrameOutput output;
+    finish_step(&chars[i]->core, slot.input, slot.scratch, &output);
+    to_c(output, &outputs[i]);
+  }
+  return MFP_OK;
+}
+
+}  // namespace mfp
