@@ -93,11 +93,11 @@ $(SHARED): $(LIB_OBJ) capi/mfp.map
 $(B)/tests/%: tests/%.c $(STATIC) $(TEST_SUPPORT_OBJ) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS_ALL) -Itests/support $(CFLAGS_ALL) -c $< -o $@.o
-	$(CXX) $(OPT) -o $@ $@.o $(TEST_SUPPORT_OBJ) $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
+	$(CXX) $(OPT) -o $@ $@.o $(TEST_SUPPORT_OBJ) $(STATIC) -lcmocka $(FIXMATH_LIB) -lm -pthread
 
 $(B)/tests/%: tests/%.cpp $(STATIC) $(TEST_SUPPORT_OBJ) | deps
 	@mkdir -p $(dir $@)
-	$(CXX) $(CPPFLAGS_ALL) -Itests/support -std=c++17 $(WARN) $(OPT) -o $@ $< $(TEST_SUPPORT_OBJ) $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
+	$(CXX) $(CPPFLAGS_ALL) -Itests/support -std=c++17 $(WARN) $(OPT) -o $@ $< $(TEST_SUPPORT_OBJ) $(STATIC) -lcmocka $(FIXMATH_LIB) -lm -pthread
 
 $(B)/mfp-sim: $(SIM_OBJ) $(STATIC)
 	$(CXX) $(OPT) -o $@ $(SIM_OBJ) $(STATIC) $(FIXMATH_LIB) -lm
@@ -111,6 +111,12 @@ test: $(TEST_BIN) $(STATIC) $(SHARED) $(B)/mfp-sim | deps
 ifeq ($(CROSS),)
 	@$(MAKE) --no-print-directory -s test-sanitize
 endif
+	@$(if $(strip $(TEST_EXTRA)),$(MAKE) --no-print-directory -s $(TEST_EXTRA))
+
+# Fragments in tests/*.mk add their own targets, and checks to TEST_EXTRA,
+# which make test runs last.
+TEST_EXTRA :=
+-include $(sort $(wildcard tests/*.mk))
 
 # The test programs again, built by clang with AddressSanitizer and
 # UndefinedBehaviorSanitizer (any report fails), in their own build folder.
