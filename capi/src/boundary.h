@@ -5,6 +5,7 @@
 #include "mfp.h"
 
 #include "allocator.h"
+#include "limits.h"
 #include "quat.h"
 #include "ray.h"
 #include "vec3.h"
@@ -16,9 +17,9 @@ inline quat to_core(mfp_quat q) { return {q.x, q.y, q.z, q.w}; }
 inline mfp_vec3 to_c(vec3 v) { return {v.x, v.y, v.z}; }
 inline mfp_quat to_c(quat q) { return {q.x, q.y, q.z, q.w}; }
 
-constexpr fx kMaxCoordinate = from_int(MFP_MAX_COORDINATE);
-constexpr fx kMaxLimbReach = from_int(MFP_MAX_LIMB_REACH);
-constexpr fx kMaxLength = from_int(MFP_MAX_LENGTH);
+static_assert(kMaxCoordinate == from_int(MFP_MAX_COORDINATE), "mfp.h and core/limits.h disagree");
+static_assert(kMaxLimbReach == from_int(MFP_MAX_LIMB_REACH), "mfp.h and core/limits.h disagree");
+static_assert(kMaxLength == from_int(MFP_MAX_LENGTH), "mfp.h and core/limits.h disagree");
 
 inline bool in_range(fx v, fx lo, fx hi) { return v >= lo && v <= hi; }
 inline bool is_flag(int32_t v) { return v == 0 || v == 1; }

@@ -4,6 +4,7 @@
 
 #include "boundary.h"
 #include "export.h"
+#include "settings_check.h"
 
 namespace mfp {
 namespace {
@@ -16,9 +17,11 @@ constexpr fx kFixed0_22 = 14418;
 constexpr fx kFixed0_3 = 19661;
 constexpr fx kFixed0_5 = 32768;
 
-bool is_offset(vec3 v) { return is_within(v, kZero3, kMaxLength); }
-
 }  // namespace
+
+mfp_status to_status(SettingsCheck c) {
+  return c == SettingsCheck::kOk ? MFP_OK : c == SettingsCheck::kInvalid ? MFP_ERR_INVALID_ARG : MFP_ERR_RANGE;
+}
 
 mfp_status check_limb_def(const mfp_limb_def *d) {
   if (!d) return MFP_ERR_NULL;
@@ -27,27 +30,14 @@ mfp_status check_limb_def(const mfp_limb_def *d) {
   if (!is_flag(d->plant_foot) || !is_flag(d->auto_extra_ray_distance) || !is_flag(d->debug_rays) ||
       !is_flag(d->solve_leg))
     return MFP_ERR_INVALID_ARG;
-  if (is_zero(to_core(d->forward)) || is_zero(to_core(d->up))) return MFP_ERR_INVALID_ARG;
-  if (!is_length(d->disable_plant_distance) || !in_range(d->disable_plant_angle, 0, from_int(180)) ||
-      !is_offset(to_core(d->ik_hint_offset)) || !is_length(d->foot_offset_distance) ||
-      !in_range(d->foot_length, 1, kMaxLength) || !in_range(d->foot_half_width, 1, kMaxLength) ||
-      !is_length(d->foot_height) || !in_range(d->foot_rotation_limit, 0, from_int(89)) ||
-      !is_length(d->transition_time) || !is_length(d->extra_ray_distance) ||
-      !is_length(d->foot_ground_threshold) || !is_length(d->extra_ray_distance_min) ||
-      !is_length(d->extra_ray_distance_max) || d->extra_ray_distance_min > d->extra_ray_distance_max ||
-      !in_range(d->leg_soften, 0, kOne))
-    return MFP_ERR_RANGE;
-  return MFP_OK;
+  return to_status(check_limb_settings(to_core(*d)));
 }
 
 mfp_status check_pelvis_def(const mfp_pelvis_def *d) {
   if (!d) return MFP_ERR_NULL;
   if (d->struct_size != sizeof(mfp_pelvis_def)) return MFP_ERR_STRUCT_SIZE;
   if (!is_flag(d->adjust_vertically) || !is_flag(d->damp)) return MFP_ERR_INVALID_ARG;
-  if (!in_range(d->max_leg_length, 1, kMaxLength) || !in_range(d->min_leg_length, 0, d->max_leg_length) ||
-      !is_length(d->adjust_speed))
-    return MFP_ERR_RANGE;
-  return MFP_OK;
+  return to_status(check_pelvis_settings(to_core(*d)));
 }
 
 LimbSettings to_core(const mfp_limb_def &d) {

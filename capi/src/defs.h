@@ -6,10 +6,12 @@
 
 #include "limb_config.h"
 #include "pelvis_config.h"
+#include "settings_check.h"
 
 namespace mfp {
 
 // MFP_OK when def is complete and in range (struct_size, ids, flags, ranges).
+mfp_status to_status(SettingsCheck c);
 mfp_status check_limb_def(const mfp_limb_def *def);
 mfp_status check_pelvis_def(const mfp_pelvis_def *def);
 
