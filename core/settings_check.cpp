@@ -1,6 +1,6 @@
 #include "settings_check.h"
 
-#include "limits.h"
+#include "input_limits.h"
 
 namespace mfp {
 namespace {

@@ -388,6 +388,31 @@ typedef struct mfp_debug_ray {
    writes none. */
 mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *out, int32_t capacity, int32_t *count);
 
+/* --------------------------------------------- state (rollback, desync checks) */
+
+/* A character's state: everything that affects its future steps (its
+   definitions, layer mask, activation, plant blend weights and ramps, IK
+   weights, held targets, plants, pelvis offset), but not the last step's
+   debug rays. The bytes are versioned, little-endian, field by field, with
+   an XXH64 checksum, and the same on every platform; capi/STATE_FORMAT.md
+   describes them. Saving at frame k and loading later continues exactly as if
+   the character had never stopped. */
+#define MFP_STATE_MAX_SIZE 1027 /* bytes, for a character with four limbs */
+
+/* buffer NULL: *written = the size needed (at most MFP_STATE_MAX_SIZE).
+   A capacity below it gives MFP_ERR_BUFFER_TOO_SMALL, with *written the size
+   needed and nothing written. */
+mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size_t capacity, size_t *written);
+/* Replaces ch's state (definitions and limb set included) with a saved one.
+   MFP_ERR_BAD_STATE, and ch unchanged, on anything malformed: bad magic,
+   version or reserved bytes, truncated or extra bytes, a bad checksum, a flag
+   byte other than 0/1, a definition or run-time value out of range. The
+   loaded character has no debug rays until its next step. */
+mfp_status mfp_load_state(mfp_character *ch, const void *buffer, size_t size);
+/* A 64-bit hash of the state (its checksum): equal states hash equal on every
+   platform. Compare it across clients every frame to detect a desync. */
+mfp_status mfp_state_hash(const mfp_character *ch, uint64_t *out);
+
 /* ----------------------------------------------------- two-bone IK on its own */
 
 /* Closed-form two-bone IK (hip -> knee -> ankle, or shoulder -> elbow -> wrist)

@@ -5,7 +5,7 @@
 #include "mfp.h"
 
 #include "allocator.h"
-#include "limits.h"
+#include "input_limits.h"
 #include "quat.h"
 #include "ray.h"
 #include "vec3.h"

@@ -1,0 +1,37 @@
+// A character's state as bytes (DESIGN §4, rollback netcode): everything
+// that affects future steps, i.e. the definitions, the switches and every
+// limb's and the pelvis's run-time values, but not the last step's debug
+// rays. The format is described in capi/STATE_FORMAT.md: versioned,
+// little-endian, field by field, with an XXH64 checksum.
+#pragma once
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "character.h"
+
+namespace mfp {
+
+constexpr uint32_t kStateMagic = 0x5350464Du;  // "MFPS" in file order
+constexpr uint16_t kStateVersion = 1;
+constexpr size_t kStateHeaderSize = 12;        // magic, version, reserved, payload size
+constexpr size_t kStateChecksumSize = 8;
+// A four-limb character: 12 + 31 + 4 * 244 + 8 (tests check it).
+constexpr size_t kMaxStateSize = 1027;
+
+size_t state_size(const Character &ch);
+
+// Writes exactly state_size(ch) bytes.
+void write_state(const Character &ch, uint8_t *out);
+
+// False for anything malformed: bad magic, version or reserved field, a size
+// that disagrees with the payload (truncated or extra bytes), a bad
+// checksum, a flag byte other than 0/1, settings out of range, run-time
+// values out of range. *out is written only on success (debug rays cleared).
+bool read_state(const uint8_t *data, size_t size, Character *out);
+
+// The checksum of the state's bytes: equal on every platform for equal
+// states, for desync detection.
+uint64_t state_hash(const Character &ch);
+
+}  // namespace mfp
