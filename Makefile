@@ -30,7 +30,7 @@ SOMAJOR := 1
 
 B := $(BUILD_DIR)
 WARN := -Wall -Wextra -Werror
-CPPFLAGS_ALL := -Icore -Icapi/include -MMD -MP
+CPPFLAGS_ALL := -Icore -Icapi/include -Itools/trace -MMD -MP
 CXXFLAGS_ALL := -std=c++17 $(WARN) -fPIC -fno-exceptions -fno-rtti -fvisibility=hidden $(OPT)
 CFLAGS_ALL   := -std=c99 $(WARN) -fPIC $(OPT)
 FIXMATH_LIB  := -llibfixmath
@@ -55,10 +55,16 @@ TEST_BIN := $(patsubst tests/%.c,$(B)/tests/%,$(TEST_C_SRC)) $(patsubst tests/%.
 SIM_SRC := $(sort $(wildcard tools/mfp-sim/*.cpp))
 SIM_OBJ := $(patsubst %.cpp,$(B)/obj/%.o,$(SIM_SRC))
 
+# Golden traces: the recorder (C++, runs the scenarios) and the replayer (C,
+# the C ABI only: what every build and platform checks itself with).
+RECORD_OBJ := $(B)/obj/tools/trace/record.o $(B)/obj/tools/trace/scenarios.o
+REPLAY_OBJ := $(B)/obj/tools/trace/replay.o
+TRACES := $(sort $(wildcard tests/golden/traces/*.mfpt))
+
 STATIC := $(B)/libmfp.a
 SHARED := $(B)/libmfp.so.$(VERSION)
 
-.PHONY: all deps test test-sanitize demo install clean
+.PHONY: all deps test test-sanitize test-traces golden-traces demo install clean
 # Keep intermediate objects (test support) between runs.
 .SECONDARY:
 .DEFAULT_GOAL := all
@@ -102,8 +108,25 @@ $(B)/tests/%: tests/%.cpp $(STATIC) $(TEST_SUPPORT_OBJ) | deps
 $(B)/mfp-sim: $(SIM_OBJ) $(STATIC)
 	$(CXX) $(OPT) -o $@ $(SIM_OBJ) $(STATIC) $(FIXMATH_LIB) -lm
 
-test: $(TEST_BIN) $(STATIC) $(SHARED) $(B)/mfp-sim | deps
+$(B)/mfp-trace-record: $(RECORD_OBJ) $(STATIC)
+	$(CXX) $(OPT) -o $@ $(RECORD_OBJ) $(STATIC) $(FIXMATH_LIB) -lm
+
+$(B)/mfp-replay: $(REPLAY_OBJ) $(STATIC)
+	$(CXX) $(OPT) -o $@ $(REPLAY_OBJ) $(STATIC) $(FIXMATH_LIB) -lm
+
+# Every golden trace replayed by this build (CC, CXX, OPT, CROSS as given).
+test-traces: $(B)/mfp-replay | deps
+	@$(RUN) $(B)/mfp-replay $(TRACES) > $(B)/traces.log 2>&1 || { cat $(B)/traces.log; exit 1; }
+	@echo "test-traces: $$(tail -n 1 $(B)/traces.log) [$(CXX) $(OPT)$(if $(CROSS), $(CROSS))]"
+
+# Re-records the golden traces: only for a deliberate, documented change.
+golden-traces: $(B)/mfp-trace-record | deps
+	@mkdir -p tests/golden/traces
+	$(B)/mfp-trace-record tests/golden/traces
+
+test: $(TEST_BIN) $(STATIC) $(SHARED) $(B)/mfp-sim $(B)/mfp-replay | deps
 	@RUN="$(RUN)" tests/run-tests.sh $(TEST_BIN)
+	@$(MAKE) --no-print-directory -s test-traces
 	@RUN="$(RUN)" tests/check-sim-golden.sh $(B)/mfp-sim tests/golden/mfp-sim-course.hash
 	@NM="$(NM)" tests/check-exports.sh $(SHARED)
 	@tests/check-no-float.sh core
@@ -146,4 +169,4 @@ install: $(STATIC) $(SHARED)
 clean:
 	rm -rf $(B)
 
--include $(LIB_OBJ:.o=.d) $(SIM_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d)
+-include $(LIB_OBJ:.o=.d) $(SIM_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) $(RECORD_OBJ:.o=.d) $(REPLAY_OBJ:.o=.d)

@@ -1,0 +1,268 @@
+// mfp-trace-record: runs the golden scenarios and writes one trace per
+// scenario (tools/trace/TRACE_FORMAT.md) into a folder. The traces are the
+// suite's expected behaviour: re-record them only for a deliberate,
+// documented change, with `make golden-traces`.
+//
+//   mfp-trace-record OUT_DIR
+#include <stdio.h>
+
+#include <string>
+#include <vector>
+
+#include "scenarios.h"
+#include "trace_io.h"
+
+namespace {
+
+// The engine side of a recording: the reference ground, hits made canonical
+// (so a trace can store them compactly), optionally corrupted; and a note
+// of what the library asked and got.
+struct Recorder {
+  mfp_ground *ground = nullptr;
+  bool hostile = false;
+  uint64_t rng = 0x243F6A8885A308D3ull;
+  int frame = 0;
+  // The current call.
+  bool called = false;
+  int32_t result = 0;
+  std::vector<mfp_ray> rays;
+  std::vector<mfp_hit> hits;
+
+  uint32_t next() {
+    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+    return (uint32_t)(rng >> 33);
+  }
+
+  // One of the ways a callback can be wrong (DESIGN §5).
+  void corrupt(const mfp_ray &ray, mfp_hit *h) {
+    switch (next() % 8) {
+      case 0: h->hit = 7; break;
+      case 1: h->hit = 1, h->distance = -MFP_FIXED_ONE; break;
+      case 2: h->hit = 1, h->distance = ray.max_distance + 1; break;
+      case 3: h->normal = mfp_vec3{0, 0, 0}; break;
+      case 4: h->normal = ray.direction; break;  // facing away
+      case 5: h->point.x += MFP_FIXED_ONE; break;  // off the ray
+      case 6: h->hit = 1, h->distance = INT32_MIN, h->point = mfp_vec3{INT32_MIN, INT32_MAX, 0}; break;
+      default: h->hit = 0; break;  // a miss with stale fields
+    }
+  }
+
+  int32_t raycast(const mfp_ray *r, mfp_hit *h, int32_t count) {
+    called = true;
+    rays.assign(r, r + count);
+    result = 0;
+    if (mfp_ground_raycast(r, h, count, ground) != 0) result = 1;
+    for (int32_t i = 0; i < count; ++i) {
+      if (h[i].hit == 1) {
+        mfp_vec3 p = trace_canonical_point(&r[i], h[i].distance);
+        if (abs(p.x - h[i].point.x) <= 2 && abs(p.y - h[i].point.y) <= 2 && abs(p.z - h[i].point.z) <= 2)
+          h[i].point = p;
+      }
+      if (hostile && next() % 7 == 0) corrupt(r[i], &h[i]);
+    }
+    if (hostile && frame % 97 == 50) result = 3;  // the engine reports an error
+    hits.assign(h, h + count);
+    return result;
+  }
+
+  static int32_t callback(const mfp_ray *r, mfp_hit *h, int32_t count, void *user) {
+    return ((Recorder *)user)->raycast(r, h, count);
+  }
+
+  void begin() {
+    called = false;
+    rays.clear();
+    hits.clear();
+  }
+
+  // The record the replayer reads before the step, then the step's status.
+  void write(trace_out *o, mfp_status status) {
+    trace_i32(o, called ? result : 0);
+    trace_u32(o, called ? (uint32_t)rays.size() : 0);
+    trace_u64(o, called ? trace_rays_hash(rays.data(), (int32_t)rays.size()) : 0);
+    if (called)
+      for (size_t i = 0; i < rays.size(); ++i) trace_hit(o, &rays[i], &hits[i]);
+    trace_i32(o, status);
+  }
+};
+
+uint32_t limb_mask(const trace::CharacterSetup &c) {
+  uint32_t m = 0;
+  for (const mfp_limb_def &d : c.limbs) m |= 1u << d.limb;
+  return m;
+}
+
+bool check(mfp_status s, const char *what) {
+  if (s == MFP_OK) return true;
+  fprintf(stderr, "mfp-trace-record: %s: %s\n", what, mfp_status_name(s));
+  return false;
+}
+
+bool apply(mfp_character *ch, const trace::Call &c, std::vector<uint8_t> *slot) {
+  size_t n = 0;
+  switch (c.op) {
+    case TRACE_OP_SET_LIMB_ACTIVE: return check(mfp_set_limb_active(ch, c.limb, c.value), "set_limb_active");
+    case TRACE_OP_SET_LAYER_MASK: return check(mfp_set_layer_mask(ch, (uint32_t)c.value), "set_layer_mask");
+    case TRACE_OP_ENABLE_PLANT: return check(mfp_enable_plant(ch, c.limb, c.value), "enable_plant");
+    case TRACE_OP_DISABLE_PLANT: return check(mfp_disable_plant(ch, c.limb, c.value), "disable_plant");
+    case TRACE_OP_SET_PLANT_BLEND: return check(mfp_set_plant_blend_weight(ch, c.limb, c.value), "set_plant_blend");
+    case TRACE_OP_SET_LIMB_DEF: return check(mfp_set_limb_def(ch, &c.limb_def), "set_limb_def");
+    case TRACE_OP_SET_PELVIS_DEF: return check(mfp_set_pelvis_def(ch, &c.pelvis_def), "set_pelvis_def");
+    case TRACE_OP_SAVE_STATE:
+      slot->resize(MFP_STATE_MAX_SIZE);
+      if (!check(mfp_save_state(ch, slot->data(), slot->size(), &n), "save_state")) return false;
+      slot->resize(n);
+      return true;
+    case TRACE_OP_LOAD_STATE: return check(mfp_load_state(ch, slot->data(), slot->size()), "load_state");
+    default: return false;
+  }
+}
+
+void write_call(trace_out *o, const trace::Call &c) {
+  trace_u8(o, (uint32_t)c.op);
+  trace_u8(o, (uint32_t)c.character);
+  switch (c.op) {
+    case TRACE_OP_SET_LAYER_MASK: trace_i32(o, c.value); break;
+    case TRACE_OP_SET_LIMB_ACTIVE:
+    case TRACE_OP_ENABLE_PLANT:
+    case TRACE_OP_DISABLE_PLANT:
+    case TRACE_OP_SET_PLANT_BLEND: trace_i32(o, c.limb), trace_i32(o, c.value); break;
+    case TRACE_OP_SET_LIMB_DEF: trace_limb_def(o, &c.limb_def); break;
+    case TRACE_OP_SET_PELVIS_DEF: trace_pelvis_def(o, &c.pelvis_def); break;
+    default: break;
+  }
+}
+
+// What a scenario exercised, to show that the suite covers every feature.
+struct Coverage {
+  long planted = 0, releases = 0, airborne = 0, pelvis_moved = 0, reached = 0, failed_steps = 0, rays = 0;
+};
+
+void count(const mfp_frame_output &now, const mfp_frame_output &before, Coverage *c) {
+  if (now.pelvis_offset.x || now.pelvis_offset.y || now.pelvis_offset.z) c->pelvis_moved++;
+  for (int l = 0; l < MFP_LIMB_COUNT; ++l) {
+    const int32_t f = now.limbs[l].flags;
+    if (!(f & MFP_FLAG_ACTIVE)) continue;
+    c->planted += (f & MFP_FLAG_PLANTED) != 0;
+    c->releases += (before.limbs[l].flags & MFP_FLAG_PLANTED) && !(f & MFP_FLAG_PLANTED) && (f & MFP_FLAG_GROUNDED);
+    c->airborne += !(f & MFP_FLAG_GROUNDED);
+    c->reached += (f & MFP_FLAG_REACHED) != 0;
+  }
+}
+
+bool record(trace::Scenario &s, const std::string &path, long *frames_out, Coverage *cov) {
+  Recorder rec;
+  rec.ground = s.ground;
+  rec.hostile = s.hostile;
+  mfp_context_def cdef;
+  mfp_context_def_default(&cdef);
+  cdef.raycast = Recorder::callback;
+  cdef.raycast_user = &rec;
+  mfp_context *ctx = nullptr;
+  if (!check(mfp_context_create(&cdef, &ctx), "context_create")) return false;
+
+  trace_out o = {nullptr, 0, 0, 0};
+  trace_u32(&o, TRACE_MAGIC);
+  trace_u16(&o, TRACE_VERSION);
+  trace_u16(&o, 0);
+  const size_t n = s.characters.size();
+  trace_u32(&o, (uint32_t)n);
+  trace_u32(&o, (uint32_t)s.frames);
+  std::vector<mfp_character *> chars(n);
+  for (size_t i = 0; i < n; ++i) {
+    trace::CharacterSetup &c = s.characters[i];
+    trace_u32(&o, c.layer_mask);
+    trace_pelvis_def(&o, &c.pelvis);
+    trace_u8(&o, (uint32_t)c.limbs.size());
+    for (const mfp_limb_def &d : c.limbs) trace_limb_def(&o, &d);
+    mfp_character_def def;
+    mfp_character_def_default(&def);
+    def.layer_mask = c.layer_mask;
+    def.pelvis = &c.pelvis;
+    def.limb_count = (int32_t)c.limbs.size();
+    def.limbs = c.limbs.data();
+    if (!check(mfp_character_create(ctx, &def, &chars[i]), "character_create")) return false;
+  }
+
+  std::vector<std::vector<uint8_t>> slots(n);
+  std::vector<mfp_frame_input> inputs(n);
+  std::vector<mfp_frame_output> outputs(n), previous(n);
+  for (int frame = 0; frame < s.frames; ++frame) {
+    rec.frame = frame;
+    const bool many = s.step_many && s.step_many(frame);
+    trace_u8(&o, many ? TRACE_STEP_MANY : TRACE_STEP_EACH);
+    std::vector<trace::Call> calls;
+    if (s.calls) s.calls(frame, &calls);
+    trace_u16(&o, (uint32_t)calls.size());
+    for (const trace::Call &c : calls) {
+      if (!apply(chars[c.character], c, &slots[c.character])) return false;
+      write_call(&o, c);
+    }
+    s.inputs(frame, &inputs);
+    for (size_t i = 0; i < n; ++i) {
+      trace_frame_input(&o, &inputs[i], limb_mask(s.characters[i]));
+      memset(&outputs[i], 0, sizeof outputs[i]);
+      outputs[i].struct_size = sizeof outputs[i];
+    }
+    if (many) {
+      rec.begin();
+      const mfp_status st = mfp_step_many(ctx, chars.data(), inputs.data(), outputs.data(), (int32_t)n);
+      rec.write(&o, st);
+      cov->failed_steps += st != MFP_OK;
+      cov->rays += (long)rec.rays.size();
+    } else {
+      for (size_t i = 0; i < n; ++i) {
+        rec.begin();
+        const mfp_status st = mfp_step(chars[i], &inputs[i], &outputs[i]);
+        rec.write(&o, st);
+        cov->failed_steps += st != MFP_OK;
+        cov->rays += (long)rec.rays.size();
+      }
+    }
+    for (size_t i = 0; i < n; ++i) {
+      count(outputs[i], previous[i], cov);
+      previous[i] = outputs[i];
+      uint64_t state = 0;
+      mfp_state_hash(chars[i], &state);
+      trace_u64(&o, trace_output_hash(&outputs[i]));
+      trace_u64(&o, state);
+    }
+  }
+  trace_u64(&o, XXH64(o.data, o.size, 0));
+  mfp_context_destroy(ctx);
+  mfp_ground_destroy(s.ground);
+  if (o.failed) return false;
+
+  FILE *file = fopen(path.c_str(), "wb");
+  bool ok = file && fwrite(o.data, 1, o.size, file) == o.size;
+  if (file && fclose(file) != 0) ok = false;
+  free(o.data);
+  *frames_out = s.frames;
+  return ok;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  if (argc != 2) {
+    fprintf(stderr, "usage: mfp-trace-record OUT_DIR\n");
+    return 2;
+  }
+  long total = 0;
+  printf("%-12s %6s %7s %8s %9s %8s %7s %7s %7s\n", "trace", "frames", "rays", "planted", "releases",
+         "airborne", "pelvis", "reached", "failed");
+  for (trace::Scenario &s : trace::golden_scenarios()) {
+    std::string path = std::string(argv[1]) + "/" + s.name + ".mfpt";
+    long frames = 0;
+    Coverage c;
+    if (!record(s, path, &frames, &c)) {
+      fprintf(stderr, "mfp-trace-record: %s failed\n", s.name);
+      return 1;
+    }
+    printf("%-12s %6ld %7ld %8ld %9ld %8ld %7ld %7ld %7ld\n", s.name, frames, c.rays, c.planted, c.releases,
+           c.airborne, c.pelvis_moved, c.reached, c.failed_steps);
+    total += frames;
+  }
+  printf("%ld frames in all\n", total);
+  return 0;
+}

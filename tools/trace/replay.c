@@ -1,0 +1,206 @@
+/* mfp-replay: checks this build of the library against golden traces
+   (tools/trace/TRACE_FORMAT.md). It uses only the C ABI: the recorded hits
+   come back through the raycast callback, and every frame's output and state
+   hashes must equal the recorded ones.
+
+     mfp-replay TRACE...    exit 0 when every trace matches */
+#include <stdio.h>
+
+#include "trace_io.h"
+
+#define MAX_CHARACTERS 64
+
+typedef struct replay {
+    const char *name;
+    trace_in in;
+    int frame;
+    /* The callback record being replayed. */
+    int32_t result;
+    uint32_t ray_count;
+    uint64_t rays_hash;
+    int called;
+    int failed; /* set by the callback */
+    char why[256];
+} replay;
+
+static int fail(replay *r, const char *why, int character) {
+    if (!r->failed) snprintf(r->why, sizeof r->why, "frame %d, character %d: %s", r->frame, character, why);
+    r->failed = 1;
+    return 0;
+}
+
+static int32_t replay_callback(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *user) {
+    replay *r = (replay *)user;
+    r->called++;
+    if ((uint32_t)count != r->ray_count) return fail(r, "the library cast a different number of rays", -1), 1;
+    if (trace_rays_hash(rays, count) != r->rays_hash) return fail(r, "the library cast different rays", -1), 1;
+    for (int32_t i = 0; i < count; ++i)
+        if (!trace_get_hit(&r->in, &rays[i], &hits[i])) return fail(r, "bad hit record", -1), 1;
+    return r->result;
+}
+
+/* Reads the next callback record's head; its hits are read by the callback. */
+static void read_record(replay *r) {
+    r->result = trace_get_i32(&r->in);
+    r->ray_count = trace_get_u32(&r->in);
+    r->rays_hash = trace_get_u64(&r->in);
+    r->called = 0;
+}
+
+static int check_step(replay *r, mfp_status got, int character) {
+    mfp_status want = trace_get_i32(&r->in);
+    if (r->failed) return 0;
+    if (r->called != (r->ray_count > 0)) return fail(r, "the raycast callback was not called as recorded", character);
+    if (got != want) {
+        char why[128];
+        snprintf(why, sizeof why, "step returned %s, recorded %s", mfp_status_name(got), mfp_status_name(want));
+        return fail(r, why, character);
+    }
+    return 1;
+}
+
+static int apply_call(replay *r, mfp_character **chars, uint32_t count, uint8_t (*slots)[MFP_STATE_MAX_SIZE],
+                      size_t *slot_sizes) {
+    const uint32_t op = trace_get_u8(&r->in), c = trace_get_u8(&r->in);
+    if (c >= count) return fail(r, "a call names no character", (int)c);
+    mfp_character *ch = chars[c];
+    mfp_status s = MFP_OK;
+    int32_t limb, value;
+    mfp_limb_def ld;
+    mfp_pelvis_def pd;
+    switch (op) {
+        case TRACE_OP_SET_LIMB_ACTIVE:
+        case TRACE_OP_ENABLE_PLANT:
+        case TRACE_OP_DISABLE_PLANT:
+        case TRACE_OP_SET_PLANT_BLEND:
+            limb = trace_get_i32(&r->in), value = trace_get_i32(&r->in);
+            s = op == TRACE_OP_SET_LIMB_ACTIVE ? mfp_set_limb_active(ch, limb, value)
+                : op == TRACE_OP_ENABLE_PLANT  ? mfp_enable_plant(ch, limb, value)
+                : op == TRACE_OP_DISABLE_PLANT ? mfp_disable_plant(ch, limb, value)
+                                               : mfp_set_plant_blend_weight(ch, limb, value);
+            break;
+        case TRACE_OP_SET_LAYER_MASK: s = mfp_set_layer_mask(ch, (uint32_t)trace_get_i32(&r->in)); break;
+        case TRACE_OP_SET_LIMB_DEF: trace_get_limb_def(&r->in, &ld), s = mfp_set_limb_def(ch, &ld); break;
+        case TRACE_OP_SET_PELVIS_DEF: trace_get_pelvis_def(&r->in, &pd), s = mfp_set_pelvis_def(ch, &pd); break;
+        case TRACE_OP_SAVE_STATE: s = mfp_save_state(ch, slots[c], MFP_STATE_MAX_SIZE, &slot_sizes[c]); break;
+        case TRACE_OP_LOAD_STATE: s = mfp_load_state(ch, slots[c], slot_sizes[c]); break;
+        default: return fail(r, "unknown call", (int)c);
+    }
+    return s == MFP_OK ? 1 : fail(r, "a recorded run-time call failed", (int)c);
+}
+
+static int run(replay *r, uint32_t *frames_out) {
+    trace_in *in = &r->in;
+    if (in->size < 8) return fail(r, "too short", -1);
+    trace_in tail = {in->data + in->size - 8, 8, 0, 0};
+    if (trace_get_u64(&tail) != XXH64(in->data, in->size - 8, 0)) return fail(r, "file checksum mismatch", -1);
+    in->size -= 8;
+    if (trace_get_u32(in) != TRACE_MAGIC || trace_get_u16(in) != TRACE_VERSION || trace_get_u16(in) != 0)
+        return fail(r, "not a version 1 trace", -1);
+    const uint32_t count = trace_get_u32(in), frames = trace_get_u32(in);
+    if (count == 0 || count > MAX_CHARACTERS) return fail(r, "bad character count", -1);
+
+    mfp_context_def cdef;
+    mfp_context_def_default(&cdef);
+    cdef.raycast = replay_callback;
+    cdef.raycast_user = r;
+    mfp_context *ctx = NULL;
+    if (mfp_context_create(&cdef, &ctx) != MFP_OK) return fail(r, "context_create failed", -1);
+    static mfp_character *chars[MAX_CHARACTERS];
+    static uint32_t limbs[MAX_CHARACTERS];
+    static mfp_frame_input inputs[MAX_CHARACTERS];
+    static mfp_frame_output outputs[MAX_CHARACTERS];
+    static uint8_t slots[MAX_CHARACTERS][MFP_STATE_MAX_SIZE];
+    static size_t slot_sizes[MAX_CHARACTERS];
+    for (uint32_t i = 0; i < count; ++i) {
+        mfp_character_def def;
+        mfp_pelvis_def pelvis;
+        mfp_limb_def defs[MFP_LIMB_COUNT];
+        mfp_character_def_default(&def);
+        def.layer_mask = trace_get_u32(in);
+        trace_get_pelvis_def(in, &pelvis);
+        def.pelvis = &pelvis;
+        def.limb_count = (int32_t)trace_get_u8(in);
+        if (def.limb_count < 1 || def.limb_count > MFP_LIMB_COUNT) return fail(r, "bad limb count", (int)i);
+        limbs[i] = 0;
+        for (int l = 0; l < def.limb_count; ++l) {
+            trace_get_limb_def(in, &defs[l]);
+            limbs[i] |= 1u << (defs[l].limb & 3);
+        }
+        def.limbs = defs;
+        if (in->failed || mfp_character_create(ctx, &def, &chars[i]) != MFP_OK)
+            return fail(r, "character_create failed", (int)i);
+    }
+
+    for (r->frame = 0; (uint32_t)r->frame < frames && !r->failed && !in->failed; ++r->frame) {
+        const uint32_t mode = trace_get_u8(in), calls = trace_get_u16(in);
+        for (uint32_t c = 0; c < calls && !r->failed; ++c) apply_call(r, chars, count, slots, slot_sizes);
+        for (uint32_t i = 0; i < count; ++i) {
+            trace_get_frame_input(in, &inputs[i], limbs[i]);
+            memset(&outputs[i], 0, sizeof outputs[i]);
+            outputs[i].struct_size = sizeof outputs[i];
+        }
+        if (mode == TRACE_STEP_MANY) {
+            read_record(r);
+            check_step(r, mfp_step_many(ctx, chars, inputs, outputs, (int32_t)count), -1);
+        } else {
+            for (uint32_t i = 0; i < count && !r->failed; ++i) {
+                read_record(r);
+                check_step(r, mfp_step(chars[i], &inputs[i], &outputs[i]), (int)i);
+            }
+        }
+        for (uint32_t i = 0; i < count && !r->failed; ++i) {
+            uint64_t want_output = trace_get_u64(in), want_state = trace_get_u64(in), state = 0;
+            mfp_state_hash(chars[i], &state);
+            if (trace_output_hash(&outputs[i]) != want_output) fail(r, "output hash differs", (int)i);
+            else if (state != want_state) fail(r, "state hash differs", (int)i);
+        }
+    }
+    mfp_context_destroy(ctx);
+    if (r->failed) return 0;
+    if (in->failed || in->pos != in->size) return fail(r, "malformed trace", -1);
+    *frames_out = frames;
+    return 1;
+}
+
+static int replay_file(const char *path, uint32_t *frames) {
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        printf("FAIL %s: cannot open\n", path);
+        return 0;
+    }
+    static uint8_t *data;
+    size_t cap = 1 << 20, size = 0, got;
+    data = (uint8_t *)malloc(cap);
+    while (data && (got = fread(data + size, 1, cap - size, f)) > 0) {
+        size += got;
+        if (size == cap) data = (uint8_t *)realloc(data, cap *= 2);
+    }
+    fclose(f);
+    if (!data) return printf("FAIL %s: out of memory\n", path), 0;
+    replay r;
+    memset(&r, 0, sizeof r);
+    r.name = path;
+    r.in.data = data, r.in.size = size;
+    int ok = run(&r, frames);
+    if (ok) printf("ok   %s: %u frames\n", path, *frames);
+    else printf("FAIL %s: %s\n", path, r.why);
+    free(data);
+    return ok;
+}
+
+int main(int argc, char **argv) {
+    if (argc < 2) {
+        fprintf(stderr, "usage: mfp-replay TRACE...\n");
+        return 2;
+    }
+    int failed = 0;
+    unsigned long total = 0;
+    for (int i = 1; i < argc; ++i) {
+        uint32_t frames = 0;
+        if (!replay_file(argv[i], &frames)) failed++;
+        total += frames;
+    }
+    printf("%d of %d traces match (%lu frames)\n", argc - 1 - failed, argc - 1, total);
+    return failed ? 1 : 0;
+}
