@@ -35,9 +35,9 @@ CXXFLAGS_ALL := -std=c++17 $(WARN) -fPIC -fno-exceptions -fno-rtti -fvisibility=
 CFLAGS_ALL   := -std=c99 $(WARN) -fPIC $(OPT)
 FIXMATH_LIB  := -llibfixmath
 
-# Under CROSS, test binaries run through qemu-user with the target's sysroot.
+# Under CROSS, test binaries run through qemu-user (tools/qemu-run.sh).
 ifneq ($(CROSS),)
-RUN := qemu-$(shell echo $(CROSS) | sed -e 's/-.*//' -e 's/^i686$$/i386/' -e 's/^powerpc64le$$/ppc64le/' -e 's/^arm$$/arm/') -L /usr/$(CROSS:%-=%)
+RUN := $(CURDIR)/tools/qemu-run.sh $(CROSS:%-=%)
 else
 RUN :=
 endif

@@ -5,7 +5,9 @@
 #   make test-cross         i686, aarch64, armhf, ppc64el, s390x (big-endian) under qemu-user
 #   make deps-cross         installs their cross compilers, libfixmath and qemu-user
 #
-# make test runs a subset: gcc -O0, clang -O3 -ffast-math, and s390x.
+# make test runs the whole matrix (about 5 minutes on 2 cores, plus the
+# cross toolchains' installation the first time). determinism-subset (gcc
+# -O0, clang -O3 -ffast-math, s390x) is the quick version.
 
 .PHONY: check-golden test-determinism test-cross deps-cross determinism-subset
 
@@ -39,5 +41,5 @@ determinism-subset: | deps
 	@$(MAKE) --no-print-directory -s CROSS=s390x-linux-gnu- BUILD_DIR=$(B)/cross/s390x-linux-gnu check-golden
 
 ifeq ($(CROSS),)
-TEST_EXTRA += determinism-subset
+TEST_EXTRA += test-determinism test-cross
 endif
