@@ -169,7 +169,7 @@ static int replay_file(const char *path, uint32_t *frames) {
         printf("FAIL %s: cannot open\n", path);
         return 0;
     }
-    static uint8_t *data;
+    uint8_t *data;
     size_t cap = 1 << 20, size = 0, got;
     data = (uint8_t *)malloc(cap);
     while (data && (got = fread(data + size, 1, cap - size, f)) > 0) {
