@@ -117,7 +117,8 @@ $(B)/mfp-replay: $(REPLAY_OBJ) $(STATIC)
 # Every golden trace replayed by this build (CC, CXX, OPT, CROSS as given).
 test-traces: $(B)/mfp-replay | deps
 	@$(RUN) $(B)/mfp-replay $(TRACES) > $(B)/traces.log 2>&1 || { cat $(B)/traces.log; exit 1; }
-	@echo "test-traces: $$(tail -n 1 $(B)/traces.log) [$(CXX) $(OPT)$(if $(CROSS), $(CROSS))]"
+	@$(RUN) $(B)/mfp-replay --corrupt $(TRACES) >> $(B)/traces.log 2>&1 || { cat $(B)/traces.log; exit 1; }
+	@echo "test-traces: $$(grep 'traces match' $(B)/traces.log), corruptions caught [$(CXX) $(OPT)$(if $(CROSS), $(CROSS))]"
 
 # Re-records the golden traces: only for a deliberate, documented change.
 golden-traces: $(B)/mfp-trace-record | deps

@@ -3,7 +3,8 @@
    come back through the raycast callback, and every frame's output and state
    hashes must equal the recorded ones.
 
-     mfp-replay TRACE...    exit 0 when every trace matches */
+     mfp-replay TRACE...            exit 0 when every trace matches
+     mfp-replay --corrupt TRACE...  exit 0 when every corrupted copy is caught */
 #include <stdio.h>
 
 #include "trace_io.h"
@@ -163,35 +164,77 @@ static int run(replay *r, uint32_t *frames_out) {
     return 1;
 }
 
-static int replay_file(const char *path, uint32_t *frames) {
+static uint8_t *read_file(const char *path, size_t *size) {
     FILE *f = fopen(path, "rb");
-    if (!f) {
-        printf("FAIL %s: cannot open\n", path);
-        return 0;
-    }
-    uint8_t *data;
-    size_t cap = 1 << 20, size = 0, got;
-    data = (uint8_t *)malloc(cap);
-    while (data && (got = fread(data + size, 1, cap - size, f)) > 0) {
-        size += got;
-        if (size == cap) data = (uint8_t *)realloc(data, cap *= 2);
+    if (!f) return NULL;
+    size_t cap = 1 << 20, got;
+    uint8_t *data = (uint8_t *)malloc(cap);
+    *size = 0;
+    while (data && (got = fread(data + *size, 1, cap - *size, f)) > 0) {
+        *size += got;
+        if (*size == cap) data = (uint8_t *)realloc(data, cap *= 2);
     }
     fclose(f);
-    if (!data) return printf("FAIL %s: out of memory\n", path), 0;
+    return data;
+}
+
+static int replay_bytes(const char *name, const uint8_t *data, size_t size, uint32_t *frames, char *why) {
     replay r;
     memset(&r, 0, sizeof r);
-    r.name = path;
+    r.name = name;
     r.in.data = data, r.in.size = size;
     int ok = run(&r, frames);
+    if (!ok && why) strcpy(why, r.why);
+    return ok;
+}
+
+static int replay_file(const char *path, uint32_t *frames) {
+    size_t size;
+    uint8_t *data = read_file(path, &size);
+    if (!data) return printf("FAIL %s: cannot read\n", path), 0;
+    char why[256];
+    int ok = replay_bytes(path, data, size, frames, why);
     if (ok) printf("ok   %s: %u frames\n", path, *frames);
-    else printf("FAIL %s: %s\n", path, r.why);
+    else printf("FAIL %s: %s\n", path, why);
     free(data);
     return ok;
 }
 
+/* The replayer must be able to fail: a wrong magic, a wrong expected output
+   hash and a wrong expected state hash (those of the last character in the
+   last frame, just before the trailer) must each be caught, with the file's
+   checksum re-sealed so only the replay itself can notice. (A flip elsewhere
+   may be legitimately invisible: a hip position when nothing uses it.) */
+static int corrupt_file(const char *path) {
+    size_t size;
+    uint8_t *data = read_file(path, &size);
+    if (!data || size < 64) return printf("FAIL %s: cannot read\n", path), 0;
+    const size_t at[3] = {0, size - 8 - 16, size - 8 - 1};
+    static const char *const what[3] = {"magic", "expected output hash", "expected state hash"};
+    int caught = 0;
+    for (int k = 0; k < 3; ++k) {
+        data[at[k]] ^= 0x10;
+        uint64_t sum = XXH64(data, size - 8, 0);
+        for (int i = 0; i < 8; ++i) data[size - 8 + i] = (uint8_t)(sum >> (8 * i));
+        uint32_t frames = 0;
+        char why[256];
+        if (!replay_bytes(path, data, size, &frames, why)) caught++;
+        else printf("MISSED %s: a wrong %s replayed clean\n", path, what[k]);
+        data[at[k]] ^= 0x10;
+    }
+    free(data);
+    printf("%s %s: %d of 3 corruptions caught\n", caught == 3 ? "ok  " : "FAIL", path, caught);
+    return caught == 3;
+}
+
 int main(int argc, char **argv) {
+    if (argc >= 3 && strcmp(argv[1], "--corrupt") == 0) {
+        int ok = 1;
+        for (int i = 2; i < argc; ++i) ok &= corrupt_file(argv[i]);
+        return ok ? 0 : 1;
+    }
     if (argc < 2) {
-        fprintf(stderr, "usage: mfp-replay TRACE...\n");
+        fprintf(stderr, "usage: mfp-replay TRACE...  |  mfp-replay --corrupt TRACE...\n");
         return 2;
     }
     int failed = 0;
