@@ -14,8 +14,11 @@ void *system_alloc(size_t size, size_t align, void *) {
 
 void system_free(void *ptr, size_t, void *) { ::free(ptr); }
 
+// A constant (read-only after relocation), not a value built in .data.
+constexpr Allocator kSystemAllocator = {system_alloc, system_free, nullptr};
+
 }  // namespace
 
-Allocator default_allocator() { return Allocator{system_alloc, system_free, nullptr}; }
+Allocator default_allocator() { return kSystemAllocator; }
 
 }  // namespace mfp

@@ -25,18 +25,18 @@ det_cell = $(MAKE) --no-print-directory -s CC=$(1) CXX=$(2) OPT="$(subst %, ,$(4
   BUILD_DIR=$(B)/det/$(1)-$(3) check-golden
 
 test-determinism: | deps
-	@$(foreach c,$(DET_COMPILERS),$(foreach o,$(DET_OPTS),\
+	+@$(foreach c,$(DET_COMPILERS),$(foreach o,$(DET_OPTS),\
 	  $(call det_cell,$(word 1,$(subst :, ,$(c))),$(word 2,$(subst :, ,$(c))),$(word 1,$(subst :, ,$(o))),$(word 2,$(subst :, ,$(o)))) &&)) true
 
 deps-cross:
 	@for t in $(CROSS_TRIPLETS); do tools/install-deps.sh $$t- || exit 1; done
 
 test-cross: deps-cross
-	@$(foreach t,$(CROSS_TRIPLETS),$(MAKE) --no-print-directory -s CROSS=$(t)- BUILD_DIR=$(B)/cross/$(t) check-golden &&) true
+	+@$(foreach t,$(CROSS_TRIPLETS),$(MAKE) --no-print-directory -s CROSS=$(t)- BUILD_DIR=$(B)/cross/$(t) check-golden &&) true
 
 determinism-subset: | deps
-	@$(call det_cell,gcc,g++,O0,-O0)
-	@$(call det_cell,clang,clang++,O3fastmath,-O3%-ffast-math)
+	+@$(call det_cell,gcc,g++,O0,-O0)
+	+@$(call det_cell,clang,clang++,O3fastmath,-O3%-ffast-math)
 	@tools/install-deps.sh s390x-linux-gnu-
 	@$(MAKE) --no-print-directory -s CROSS=s390x-linux-gnu- BUILD_DIR=$(B)/cross/s390x-linux-gnu check-golden
 

@@ -1,0 +1,9 @@
+# check-no-globals: the built libmfp.a holds no writable data and calls none
+# of libfixmath's cached functions; libmfp.so holds only the toolchain's
+# writable symbols (an explicit allowlist in the script). DESIGN §4: no
+# global mutable state.
+.PHONY: check-no-globals
+check-no-globals: $(STATIC) $(SHARED) | deps
+	@NM="$(NM)" CROSS="$(CROSS)" CC="$(CC)" tests/check-no-globals.sh $(STATIC) $(SHARED)
+
+TEST_EXTRA += check-no-globals
