@@ -11,80 +11,9 @@
 
 #include "scenarios.h"
 #include "trace_io.h"
+#include "trace_recorder.h"
 
 namespace {
-
-// The engine side of a recording: the reference ground, hits made canonical
-// (so a trace can store them compactly), optionally corrupted; and a note
-// of what the library asked and got.
-struct Recorder {
-  mfp_ground *ground = nullptr;
-  bool hostile = false;
-  uint64_t rng = 0x243F6A8885A308D3ull;
-  int frame = 0;
-  // The current call.
-  bool called = false;
-  int32_t result = 0;
-  std::vector<mfp_ray> rays;
-  std::vector<mfp_hit> hits;
-
-  uint32_t next() {
-    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
-    return (uint32_t)(rng >> 33);
-  }
-
-  // One of the ways a callback can be wrong (DESIGN §5).
-  void corrupt(const mfp_ray &ray, mfp_hit *h) {
-    switch (next() % 8) {
-      case 0: h->hit = 7; break;
-      case 1: h->hit = 1, h->distance = -MFP_FIXED_ONE; break;
-      case 2: h->hit = 1, h->distance = ray.max_distance + 1; break;
-      case 3: h->normal = mfp_vec3{0, 0, 0}; break;
-      case 4: h->normal = ray.direction; break;  // facing away
-      case 5: h->point.x += MFP_FIXED_ONE; break;  // off the ray
-      case 6: h->hit = 1, h->distance = INT32_MIN, h->point = mfp_vec3{INT32_MIN, INT32_MAX, 0}; break;
-      default: h->hit = 0; break;  // a miss with stale fields
-    }
-  }
-
-  int32_t raycast(const mfp_ray *r, mfp_hit *h, int32_t count) {
-    called = true;
-    rays.assign(r, r + count);
-    result = 0;
-    if (mfp_ground_raycast(r, h, count, ground) != 0) result = 1;
-    for (int32_t i = 0; i < count; ++i) {
-      if (h[i].hit == 1) {
-        mfp_vec3 p = trace_canonical_point(&r[i], h[i].distance);
-        if (abs(p.x - h[i].point.x) <= 2 && abs(p.y - h[i].point.y) <= 2 && abs(p.z - h[i].point.z) <= 2)
-          h[i].point = p;
-      }
-      if (hostile && next() % 7 == 0) corrupt(r[i], &h[i]);
-    }
-    if (hostile && frame % 97 == 50) result = 3;  // the engine reports an error
-    hits.assign(h, h + count);
-    return result;
-  }
-
-  static int32_t callback(const mfp_ray *r, mfp_hit *h, int32_t count, void *user) {
-    return ((Recorder *)user)->raycast(r, h, count);
-  }
-
-  void begin() {
-    called = false;
-    rays.clear();
-    hits.clear();
-  }
-
-  // The record the replayer reads before the step, then the step's status.
-  void write(trace_out *o, mfp_status status) {
-    trace_i32(o, called ? result : 0);
-    trace_u32(o, called ? (uint32_t)rays.size() : 0);
-    trace_u64(o, called ? trace_rays_hash(rays.data(), (int32_t)rays.size()) : 0);
-    if (called)
-      for (size_t i = 0; i < rays.size(); ++i) trace_hit(o, &rays[i], &hits[i]);
-    trace_i32(o, status);
-  }
-};
 
 uint32_t limb_mask(const trace::CharacterSetup &c) {
   uint32_t m = 0;
@@ -118,21 +47,6 @@ bool apply(mfp_character *ch, const trace::Call &c, std::vector<uint8_t> *slot) 
   }
 }
 
-void write_call(trace_out *o, const trace::Call &c) {
-  trace_u8(o, (uint32_t)c.op);
-  trace_u8(o, (uint32_t)c.character);
-  switch (c.op) {
-    case TRACE_OP_SET_LAYER_MASK: trace_i32(o, c.value); break;
-    case TRACE_OP_SET_LIMB_ACTIVE:
-    case TRACE_OP_ENABLE_PLANT:
-    case TRACE_OP_DISABLE_PLANT:
-    case TRACE_OP_SET_PLANT_BLEND: trace_i32(o, c.limb), trace_i32(o, c.value); break;
-    case TRACE_OP_SET_LIMB_DEF: trace_limb_def(o, &c.limb_def); break;
-    case TRACE_OP_SET_PELVIS_DEF: trace_pelvis_def(o, &c.pelvis_def); break;
-    default: break;
-  }
-}
-
 // What a scenario exercised, to show that the suite covers every feature.
 struct Coverage {
   long planted = 0, releases = 0, airborne = 0, pelvis_moved = 0, reached = 0, failed_steps = 0, rays = 0;
@@ -151,30 +65,23 @@ void count(const mfp_frame_output &now, const mfp_frame_output &before, Coverage
 }
 
 bool record(trace::Scenario &s, const std::string &path, long *frames_out, Coverage *cov) {
-  Recorder rec;
+  trace::Recorder rec;
   rec.ground = s.ground;
   rec.hostile = s.hostile;
   mfp_context_def cdef;
   mfp_context_def_default(&cdef);
-  cdef.raycast = Recorder::callback;
+  cdef.raycast = trace::Recorder::callback;
   cdef.raycast_user = &rec;
   mfp_context *ctx = nullptr;
   if (!check(mfp_context_create(&cdef, &ctx), "context_create")) return false;
 
   trace_out o = {nullptr, 0, 0, 0};
-  trace_u32(&o, TRACE_MAGIC);
-  trace_u16(&o, TRACE_VERSION);
-  trace_u16(&o, 0);
   const size_t n = s.characters.size();
-  trace_u32(&o, (uint32_t)n);
-  trace_u32(&o, (uint32_t)s.frames);
+  trace::write_header(&o, (uint32_t)n, (uint32_t)s.frames);
   std::vector<mfp_character *> chars(n);
   for (size_t i = 0; i < n; ++i) {
     trace::CharacterSetup &c = s.characters[i];
-    trace_u32(&o, c.layer_mask);
-    trace_pelvis_def(&o, &c.pelvis);
-    trace_u8(&o, (uint32_t)c.limbs.size());
-    for (const mfp_limb_def &d : c.limbs) trace_limb_def(&o, &d);
+    trace::write_character(&o, c.layer_mask, c.pelvis, c.limbs);
     mfp_character_def def;
     mfp_character_def_default(&def);
     def.layer_mask = c.layer_mask;
@@ -196,7 +103,7 @@ bool record(trace::Scenario &s, const std::string &path, long *frames_out, Cover
     trace_u16(&o, (uint32_t)calls.size());
     for (const trace::Call &c : calls) {
       if (!apply(chars[c.character], c, &slots[c.character])) return false;
-      write_call(&o, c);
+      trace::write_call(&o, c.op, c.character, c.limb, c.value, &c.limb_def, &c.pelvis_def);
     }
     s.inputs(frame, &inputs);
     for (size_t i = 0; i < n; ++i) {
@@ -222,10 +129,7 @@ bool record(trace::Scenario &s, const std::string &path, long *frames_out, Cover
     for (size_t i = 0; i < n; ++i) {
       count(outputs[i], previous[i], cov);
       previous[i] = outputs[i];
-      uint64_t state = 0;
-      mfp_state_hash(chars[i], &state);
-      trace_u64(&o, trace_output_hash(&outputs[i]));
-      trace_u64(&o, state);
+      trace::write_hashes(&o, outputs[i], chars[i]);
     }
   }
   trace_u64(&o, XXH64(o.data, o.size, 0));
