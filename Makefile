@@ -121,14 +121,16 @@ test-traces: $(B)/mfp-replay | deps
 	@echo "test-traces: $$(grep 'traces match' $(B)/traces.log), corruptions caught [$(CXX) $(OPT)$(if $(CROSS), $(CROSS))]"
 
 # Re-records the golden traces: only for a deliberate, documented change.
-golden-traces: $(B)/mfp-trace-record | deps
+golden-traces: $(B)/mfp-trace-record $(B)/mfp-sim | deps
 	@mkdir -p tests/golden/traces
 	$(B)/mfp-trace-record tests/golden/traces
+	$(B)/mfp-sim | sed -n -e '/^final state hashes:/p' -e '/output hash/p' > tests/golden/mfp-sim-course.hash
 
 test: $(TEST_BIN) $(STATIC) $(SHARED) $(B)/mfp-sim $(B)/mfp-replay | deps
 	@RUN="$(RUN)" tests/run-tests.sh $(TEST_BIN)
 	@$(MAKE) --no-print-directory -s test-traces
-	@RUN="$(RUN)" tests/check-sim-golden.sh $(B)/mfp-sim tests/golden/mfp-sim-course.hash
+	@RUN="$(RUN)" tests/check-sim-golden.sh $(B)/mfp-sim tests/golden/mfp-sim-course.hash $(B)/mfp-replay
+	@RUN="$(RUN)" tests/check-sim.sh $(B)/mfp-sim $(B)/sim-check
 	@NM="$(NM)" tests/check-exports.sh $(SHARED)
 	@tests/check-no-float.sh core
 	@CC="$(CC)" RUN="$(RUN)" tests/check-install.sh "$(MAKE)" "$(B)"
@@ -151,11 +153,12 @@ test-sanitize: | deps
 	  $(patsubst $(B)/%,$(SAN_DIR)/%,$(TEST_BIN)) $(SAN_DIR)/mfp-sim
 	@ASAN_OPTIONS=detect_leaks=1 tests/run-tests.sh $(patsubst $(B)/%,$(SAN_DIR)/%,$(TEST_BIN)) > $(SAN_DIR)/tests.log 2>&1 \
 	  || { cat $(SAN_DIR)/tests.log; exit 1; }
-	@$(SAN_DIR)/mfp-sim --every 0 > /dev/null
+	@$(SAN_DIR)/mfp-sim --quiet --check > /dev/null
 	@echo "test-sanitize: every test program and mfp-sim clean under ASan + UBSan ($$(tail -n 1 $(SAN_DIR)/tests.log))"
 
+# The built-in course, its summary, and a picture of it.
 demo: $(B)/mfp-sim | deps
-	$(RUN) $(B)/mfp-sim
+	@$(RUN) $(B)/mfp-sim --svg $(B)/demo.svg
 
 install: $(STATIC) $(SHARED)
 	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib/pkgconfig
@@ -170,4 +173,4 @@ install: $(STATIC) $(SHARED)
 clean:
 	rm -rf $(B)
 
--include $(LIB_OBJ:.o=.d) $(SIM_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) $(RECORD_OBJ:.o=.d) $(REPLAY_OBJ:.o=.d)
+-include $(LIB_OBJ:.o=.d) $(SIM_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) $(RECORD_OBJ:.o=.d) $(REPLAY_OBJ:.o=.d) $(TEST_BIN:=.d)

@@ -1,14 +1,27 @@
 #!/bin/sh
 # Runs mfp-sim on its built-in course and compares the hash of every output
-# value (little-endian bytes) with the checked-in golden one. Every compiler,
-# flag set and architecture must print the same. A change to the golden is a
-# deliberate, documented change of behaviour. Usage: SIM GOLDEN_FILE
+# value (little-endian bytes) and every character's final state hash with
+# the checked-in golden. Every compiler, flag set and architecture must
+# print the same. Then records the course's first 240 frames as a golden
+# trace (--record) and replays it. A change to the golden is a deliberate,
+# documented change of behaviour. Usage: SIM GOLDEN_FILE [REPLAYER]
 sim="$1"
-golden=$(cat "$2")
-out=$($RUN "$sim" --every 0) || { echo "check-sim-golden: mfp-sim failed"; exit 1; }
-hash=$(echo "$out" | sed -n 's/.*output hash \([0-9a-f]*\).*/\1/p')
-if [ "$hash" != "$golden" ]; then
-  echo "check-sim-golden: mfp-sim output hash $hash, golden $golden ($2)"
+golden_file="$2"
+replay="${3:-}"
+out=$($RUN "$sim") || { echo "check-sim-golden: mfp-sim failed"; exit 1; }
+# The lines that must match: every final state hash, and the output hash.
+got=$(echo "$out" | sed -n -e '/^final state hashes:/p' -e '/output hash/p')
+if [ "$got" != "$(cat "$golden_file")" ]; then
+  echo "check-sim-golden: mfp-sim printed"
+  echo "$got"
+  echo "but the golden ($golden_file) says:"
+  cat "$golden_file"
   exit 1
 fi
-echo "check-sim-golden: mfp-sim course output hash $hash matches the golden"
+if [ -n "$replay" ]; then
+  trace=$(mktemp)
+  $RUN "$sim" --quiet --frames 240 --record "$trace" || { echo "check-sim-golden: --record failed"; exit 1; }
+  $RUN "$replay" "$trace" > /dev/null || { $RUN "$replay" "$trace"; echo "check-sim-golden: its recorded trace does not replay"; exit 1; }
+  rm -f "$trace"
+fi
+echo "check-sim-golden: mfp-sim course output and final state hashes match the golden${replay:+; its --record trace replays}"

@@ -18,7 +18,7 @@ CROSS_TRIPLETS := i686-linux-gnu aarch64-linux-gnu arm-linux-gnueabihf powerpc64
 # This build's own check: the traces, then the simulator's hash.
 check-golden: $(B)/mfp-replay $(B)/mfp-sim | deps
 	@$(MAKE) --no-print-directory -s test-traces
-	@RUN="$(RUN)" tests/check-sim-golden.sh $(B)/mfp-sim tests/golden/mfp-sim-course.hash
+	@RUN="$(RUN)" tests/check-sim-golden.sh $(B)/mfp-sim tests/golden/mfp-sim-course.hash $(B)/mfp-replay
 
 # One matrix cell: $(1) C compiler, $(2) C++ compiler, $(3) name, $(4) flags (% for spaces).
 det_cell = $(MAKE) --no-print-directory -s CC=$(1) CXX=$(2) OPT="$(subst %, ,$(4))" \

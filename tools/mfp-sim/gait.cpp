@@ -1,49 +1,91 @@
 #include "gait.h"
 
-#include <stdint.h>
+#include "angles.h"
 
 namespace sim {
 namespace {
 
-mfp_fixed mul(mfp_fixed a, mfp_fixed b) { return (mfp_fixed)(((int64_t)a * b) >> 16); }
+const mfp_vec3 kUp = {0, MFP_FIXED_ONE, 0};
 
-// Phase in [0, 1) of time t over period p.
-mfp_fixed phase(mfp_fixed t, mfp_fixed p) {
-  int64_t r = (int64_t)t % p;
-  return (mfp_fixed)((r << 16) / p);
+// The ground's height under (x, z), or fallback over a gap.
+mfp_fixed ground_height(mfp_ground *g, mfp_fixed x, mfp_fixed z, mfp_fixed fallback, mfp_fixed from) {
+  mfp_ray ray = {};
+  ray.origin = {x, from + (4 << 16), z};
+  ray.direction = {0, -MFP_FIXED_ONE, 0};
+  ray.max_distance = 12 << 16;
+  ray.layer_mask = 0xFFFFFFFFu;
+  mfp_hit hit = {};
+  if (mfp_ground_raycast(&ray, &hit, 1, g) != 0 || !hit.hit) return fallback;
+  return hit.point.y;
+}
+
+mfp_quat yaw_rotation(mfp_fixed degrees) {
+  return {0, sin_deg(degrees / 2), 0, cos_deg(degrees / 2)};
+}
+
+// Phase in [0, 1) of t over period, shifted by offset.
+mfp_fixed phase(int64_t t, mfp_fixed period, mfp_fixed offset) {
+  int64_t p = ((t << 16) / period + offset) % MFP_FIXED_ONE;
+  return (mfp_fixed)(p < 0 ? p + MFP_FIXED_ONE : p);
 }
 
 }  // namespace
 
-GaitParams default_gait() {
-  return GaitParams{78643 /* 1.2 */, 65536 /* 1.0 */, 6554 /* 0.1 */, 7864 /* 0.12 */, 7864 /* 0.12 */};
-}
+void pose(const CharacterSpec &c, mfp_ground *ground, int32_t frame, mfp_fixed dt, GaitState *state,
+          mfp_frame_input *in) {
+  static const mfp_fixed kOffsets[4] = {0, MFP_FIXED_ONE / 2, MFP_FIXED_ONE / 4, 3 * MFP_FIXED_ONE / 4};
+  const Gait &g = c.gait;
+  const Rig &rig = c.rig;
+  const int64_t t = (int64_t)frame * dt;  // Q16 seconds
+  const bool climbing = g.kind == GaitKind::kClimb;
+  const bool moving = g.kind == GaitKind::kWalk || g.kind == GaitKind::kRun || g.kind == GaitKind::kQuadrupedWalk ||
+                      climbing;
+  const mfp_fixed duty = g.kind == GaitKind::kRun ? 22938 /* 0.35 */ : MFP_FIXED_ONE / 2;
 
-void biped_pose(const GaitParams &g, mfp_fixed t, mfp_vec3 root, mfp_frame_input *in) {
-  // One stride (stance length) is speed * period / 2; a foot spends half the
-  // cycle in stance sliding back from +stride/2 to -stride/2 relative to the
-  // root (so it is still in the world), and half swinging forward.
-  const mfp_fixed stride = mul(g.speed, g.period) / 2;
-  for (int side = 0; side < 2; ++side) {
-    mfp_fixed p = phase(t + side * (g.period / 2), g.period);
-    mfp_fixed z, lift;
-    if (p < MFP_FIXED_ONE / 2) {
-      mfp_fixed s = p * 2;  // 0..1 through stance
-      z = stride / 2 - mul(stride, s);
-      lift = 0;
+  // The frame the gait moves in: up, forward (the heading, or up the wall),
+  // right.
+  const mfp_vec3 up = climbing && !c.limbs.empty() ? c.limbs[0].up : kUp;
+  mfp_fixed heading = g.heading;
+  if (g.kind == GaitKind::kTurn) heading += (mfp_fixed)((t * g.turn_rate) >> 16);
+  mfp_vec3 forward = {sin_deg(heading), 0, cos_deg(heading)};
+  mfp_vec3 right = {cos_deg(heading), 0, -sin_deg(heading)};
+  if (climbing) forward = {0, MFP_FIXED_ONE, 0}, right = {0, 0, MFP_FIXED_ONE};  // up the wall, along it
+
+  const mfp_fixed travelled = moving ? (mfp_fixed)((t * g.speed) >> 16) : 0;
+  mfp_vec3 root = add(g.start, scale(forward, travelled));
+  if (!climbing) {
+    if (!state->started) state->root_height = g.start.y;
+    state->root_height = ground_height(ground, root.x, root.z, state->root_height, state->root_height);
+    root.y = state->root_height;
+  }
+  state->started = true;
+  in->root_position = root;
+  in->root_rotation = climbing ? mfp_quat{0, 0, 0, MFP_FIXED_ONE} : yaw_rotation(heading);
+
+  const mfp_fixed stride = moving ? fmul(fmul(g.speed, g.period), duty) : 0;
+  // Idle: the hips bob 5 cm once a period.
+  const mfp_fixed bob =
+      g.kind == GaitKind::kIdle ? fmul(3277, sin_deg((mfp_fixed)(((t * 360) << 16) / g.period))) : 0;
+  for (const mfp_limb_def &d : c.limbs) {
+    const int l = d.limb;
+    const mfp_fixed p = phase(t, g.period, kOffsets[l]);
+    mfp_fixed local, lift = 0;
+    const mfp_fixed stance_end = stride / 2 - fmul(stride, MFP_FIXED_ONE - g.slide);
+    if (p < duty) {
+      local = stride / 2 - fmul(fmul(stride, MFP_FIXED_ONE - g.slide), fdiv(p, duty));
     } else {
-      mfp_fixed s = (p - MFP_FIXED_ONE / 2) * 2;  // 0..1 through swing
-      z = -stride / 2 + mul(stride, s);
-      lift = mul(mul(4 * g.lift, s), MFP_FIXED_ONE - s);  // parabola, apex at mid-swing
+      const mfp_fixed s = fdiv(p - duty, MFP_FIXED_ONE - duty);
+      local = stance_end + fmul(stride / 2 - stance_end, s);
+      if (g.kind != GaitKind::kIdle) lift = fmul(fmul(4 * g.lift, s), MFP_FIXED_ONE - s);
     }
-    mfp_limb_pose &pose = in->limbs[side];
-    const mfp_fixed x = side == 0 ? -g.hip_width : g.hip_width;
-    // The animation's stance ankle sits 2 cm low, so the foot ray reaches the
-    // ground under a flat-footed stance even at rest height.
-    pose.foot_position = {root.x + x, root.y + g.foot_height - 1311 + lift, root.z + z};
-    pose.foot_rotation = {0, 0, 0, MFP_FIXED_ONE};
-    pose.knee_position = {pose.foot_position.x, root.y + 29491 /* 0.45 */ + lift / 2, root.z + z / 2 + 3277};
-    pose.hip_position = {pose.foot_position.x, root.y + 58982 /* 0.9 */, root.z};
+    const mfp_fixed side = (l % 2 ? rig.hip_width : -rig.hip_width);
+    const mfp_fixed ahead = l >= 2 ? rig.body_length : 0;
+    const mfp_vec3 base = add(add(root, scale(right, side)), scale(forward, ahead));
+    mfp_limb_pose &pose = in->limbs[l];
+    pose.foot_position = add(add(base, scale(forward, local)), scale(up, d.foot_height - rig.ankle_drop + lift));
+    pose.foot_rotation = in->root_rotation;
+    pose.knee_position = add(add(pose.foot_position, scale(up, rig.knee_height)), scale(forward, 3277));
+    pose.hip_position = add(base, scale(up, rig.hip_height + bob));
   }
 }
 

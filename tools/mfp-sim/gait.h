@@ -1,24 +1,23 @@
-// A deterministic procedural biped walk, in integer arithmetic so the demo's
-// output hash is the same on every machine. The animation knows nothing of
-// the terrain: its feet move relative to a root that follows the ground
-// under it, as a character controller would place it.
+// The procedural FK animation of each gait (walk, run, idle, turn in place,
+// quadruped walk, climb), in integer arithmetic. The animation knows nothing
+// of the terrain beyond the height of the ground under the root, as a
+// character controller would give it.
 #pragma once
 
 #include "mfp.h"
+#include "scenario.h"
 
 namespace sim {
 
-struct GaitParams {
-  mfp_fixed speed;       // m/s along +z
-  mfp_fixed period;      // s per full cycle (two steps)
-  mfp_fixed foot_height; // ankle above the sole
-  mfp_fixed lift;        // swing apex above the stance height
-  mfp_fixed hip_width;   // half the distance between the feet
+// What a gait carries between frames.
+struct GaitState {
+  mfp_fixed root_height = 0;
+  bool started = false;
 };
 
-GaitParams default_gait();
-
-// The FK pose of both feet at time t (s) for a root at `root`.
-void biped_pose(const GaitParams &g, mfp_fixed t, mfp_vec3 root, mfp_frame_input *in);
+// The character's FK pose at frame (time frame * dt) into in (root and the
+// limbs the character has). ground gives the height under the root.
+void pose(const CharacterSpec &c, mfp_ground *ground, int32_t frame, mfp_fixed dt, GaitState *state,
+          mfp_frame_input *in);
 
 }  // namespace sim

@@ -1,0 +1,26 @@
+#!/bin/sh
+# mfp-sim on its built-in course and on every example scenario: each must
+# run and meet the stated bounds (--check: ankle error and planted drift at
+# most 1 mm, gaps falling back to FK); the course's picture must be
+# well-formed XML with every layer. Usage: check-sim.sh SIM OUT_DIR
+set -e
+sim="$1"
+out="$2"
+mkdir -p "$out"
+$RUN "$sim" --check --quiet --svg "$out/course.svg" --csv "$out/course.csv" > "$out/course.check" \
+  || { cat "$out/course.check"; echo "check-sim: the built-in course is out of bounds"; exit 1; }
+count=0
+for f in examples/*.json; do
+  [ -e "$f" ] || continue
+  name=$(basename "$f" .json)
+  $RUN "$sim" "$f" --check --quiet > "$out/$name.check" \
+    || { cat "$out/$name.check"; echo "check-sim: $f is out of bounds"; exit 1; }
+  count=$((count + 1))
+done
+xmllint --noout "$out/course.svg" || { echo "check-sim: the course's SVG is not well-formed"; exit 1; }
+for layer in terrain fk-paths ik-paths contacts plants pelvis footprints legend; do
+  grep -q "id=\"$layer\"" "$out/course.svg" || { echo "check-sim: the SVG lacks layer $layer"; exit 1; }
+done
+rows=$(wc -l < "$out/course.csv")
+[ "$rows" -gt 1000 ] || { echo "check-sim: the CSV has only $rows lines"; exit 1; }
+echo "check-sim: the built-in course and $count examples within bounds; SVG well-formed with every layer; CSV $rows lines"

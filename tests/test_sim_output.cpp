@@ -1,0 +1,409 @@
+// mfp-sim's outputs: the picture (--svg) and the per-frame trace (--csv).
+//
+// A synthetic scenario (a plane and a box step; a walking biped and an idle
+// character with three limbs) and a run record made by hand, so that every
+// expected value is known without running mfp: the SVG must be well-formed
+// XML (xmllint, from libxml2-utils) and hold every layer and the title; the
+// CSV must have its header, one row per frame per character per limb of the
+// character's definition, and read back the values put in. Writing to a
+// path that cannot be opened fails with a message.
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+// This cmocka.h (1.1.x) has no extern "C" guard of its own.
+extern "C" {
+#include <cmocka.h>
+}
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <string>
+#include <vector>
+
+// The writers are part of the mfp-sim program, not of the library: compile
+// them into this test.
+#include "../tools/mfp-sim/csv.cpp"
+#include "../tools/mfp-sim/svg.cpp"
+
+namespace {
+
+constexpr int kFrames = 200;
+constexpr double kBoxZ0 = 1.5, kBoxZ1 = 2.5, kBoxTop = 0.2;
+
+mfp_fixed fx(double v) { return mfp_fixed_from_double(v); }
+mfp_vec3 v3(double x, double y, double z) { return {fx(x), fx(y), fx(z)}; }
+
+std::string g_dir;  // the test's temp folder
+
+std::string temp_path(const char *name) { return g_dir + "/" + name; }
+
+std::string read_all(const std::string &path) {
+  std::string out;
+  FILE *f = fopen(path.c_str(), "rb");
+  if (!f) return out;
+  char buf[65536];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, f)) > 0) out.append(buf, n);
+  fclose(f);
+  return out;
+}
+
+std::vector<std::string> split(const std::string &s, char sep) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  for (;;) {
+    const size_t end = s.find(sep, start);
+    parts.push_back(s.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return parts;
+}
+
+// The synthetic ground: y = 0, and a box step 0.2 m high across z 1.5..2.5.
+double ground_y(double x, double z) { return fabs(x) <= 1 && z >= kBoxZ0 && z <= kBoxZ1 ? kBoxTop : 0; }
+
+sim::Scenario make_scenario() {
+  sim::Scenario s;
+  s.name = "synthetic step";
+  s.dt = 1092;
+  s.frames = kFrames;
+  sim::Shape plane;
+  plane.kind = sim::ShapeKind::kPlane;
+  plane.point = v3(0, 0, 0);
+  plane.vector = v3(0, 1, 0);
+  s.ground.push_back(plane);
+  sim::Shape box;
+  box.kind = sim::ShapeKind::kBox;
+  box.point = v3(0, kBoxTop / 2, (kBoxZ0 + kBoxZ1) / 2);
+  box.vector = v3(1, kBoxTop / 2, (kBoxZ1 - kBoxZ0) / 2);
+  s.ground.push_back(box);
+
+  sim::CharacterSpec walker;
+  walker.name = "walker";
+  walker.gait.kind = sim::GaitKind::kWalk;
+  walker.gait.speed = fx(1.2);
+  mfp_pelvis_def_default(&walker.pelvis);
+  for (int l = 0; l < 2; ++l) {
+    mfp_limb_def def;
+    mfp_limb_def_default(&def, l);
+    walker.limbs.push_back(def);
+  }
+  s.characters.push_back(walker);
+
+  sim::CharacterSpec idler;
+  idler.name = "idler";
+  idler.gait.kind = sim::GaitKind::kIdle;
+  idler.gait.start = v3(3, 0, 1);
+  mfp_pelvis_def_default(&idler.pelvis);
+  idler.pelvis.adjust_vertically = 1;
+  // Listed out of order: the trace goes by limb id.
+  const int ids[3] = {MFP_LIMB_LEFT_HAND, MFP_LIMB_RIGHT_FOOT, MFP_LIMB_LEFT_FOOT};
+  for (int id : ids) {
+    mfp_limb_def def;
+    mfp_limb_def_default(&def, id);
+    idler.limbs.push_back(def);
+  }
+  s.characters.push_back(idler);
+
+  s.segments.push_back({"flat", 0, 0, 75, false});
+  s.segments.push_back({"box step", 0, 75, 150, false});
+  s.segments.push_back({"beyond", 0, 150, kFrames, false});
+  s.segments.push_back({"idle", 1, 0, kFrames, false});
+  return s;
+}
+
+// A walk over the box: each foot spends half of a 1 s cycle in stance, still
+// in the world (planted after its first frame down), half swinging 12 cm up.
+sim::RunRecord make_record(const sim::Scenario &s) {
+  sim::RunRecord r;
+  const double dt = mfp_fixed_to_double(s.dt), speed = 1.2, period = 1.0, stride = speed * period / 2;
+  for (int f = 0; f < kFrames; ++f) {
+    const double t = f * dt;
+    std::vector<sim::CharacterFrame> frame(2);  // value-initialised: zeros
+    sim::CharacterFrame &w = frame[0];
+    const double root_z = speed * t;
+    w.root = v3(0, ground_y(0, root_z), root_z);
+    for (int side = 0; side < 2; ++side) {
+      double p = fmod(t + side * period / 2, period) / period;
+      double z, lift;
+      const bool stance = p < 0.5;
+      if (stance) {
+        z = stride / 2 - stride * (p * 2);
+        lift = 0;
+      } else {
+        const double q = (p - 0.5) * 2;
+        z = -stride / 2 + stride * q;
+        lift = 4 * 0.12 * q * (1 - q);
+      }
+      const double x = side == 0 ? -0.12 : 0.12;
+      const double fz = root_z + z;
+      sim::LimbFrame &l = w.limbs[side];
+      l.fk = v3(x, ground_y(0, root_z) + 0.08 + lift, fz);
+      const double gy = ground_y(x, fz);
+      l.ik = v3(x, std::max(gy + 0.1, mfp_fixed_to_double(l.fk.y)), fz);
+      l.contact = v3(x, gy, fz);
+      l.ik_weight = stance ? MFP_FIXED_ONE : fx(0.5);
+      const double prev_p = fmod(t - dt + side * period / 2 + period, period) / period;
+      const bool planted = stance && f > 0 && prev_p < 0.5;
+      l.plant_weight = planted ? MFP_FIXED_ONE : 0;
+      l.flags = MFP_FLAG_ACTIVE | (stance ? MFP_FLAG_GROUNDED : 0) | (planted ? MFP_FLAG_PLANTED : 0);
+      l.ground_error = stance ? fx(0.0001 * (f % 7)) : 0;
+    }
+    sim::CharacterFrame &i = frame[1];
+    i.root = v3(3, 0, 1);
+    i.pelvis_offset = v3(0, -0.03 * std::min(1.0, t / 2), 0);
+    for (int l = 0; l < 3; ++l) {
+      sim::LimbFrame &lf = i.limbs[l];
+      const double x = l == 0 ? 2.88 : l == 1 ? 3.12 : 2.8;
+      const double z = l == 2 ? 1.5 : 1 + 0.05 * l;
+      lf.fk = v3(x, l == 2 ? 1.1 : 0.08, z);
+      lf.ik = v3(x, l == 2 ? 1.1 : 0.1, z);
+      lf.contact = v3(x, 0, z);
+      lf.ik_weight = MFP_FIXED_ONE;
+      lf.flags = MFP_FLAG_ACTIVE | (l < 2 ? MFP_FLAG_GROUNDED | (f > 0 ? MFP_FLAG_PLANTED : 0) : 0);
+      lf.plant_weight = (lf.flags & MFP_FLAG_PLANTED) ? MFP_FIXED_ONE : 0;
+    }
+    r.frames.push_back(frame);
+  }
+  r.final_state_hash = {1, 2};
+  return r;
+}
+
+bool have_xmllint() { return system("command -v xmllint > /dev/null 2>&1") == 0; }
+
+// 0 when xmllint finds the file well-formed.
+int xmllint(const std::string &path) {
+  const std::string cmd = "xmllint --noout '" + path + "'";
+  return system(cmd.c_str());
+}
+
+void require_xmllint() {
+  if (!have_xmllint()) fail_msg("xmllint is not installed (Debian: apt-get install libxml2-utils)");
+}
+
+// ------------------------------------------------------------------- tests
+
+void test_svg_is_well_formed_with_every_layer(void **) {
+  require_xmllint();
+  const sim::Scenario s = make_scenario();
+  const sim::RunRecord r = make_record(s);
+  const std::string path = temp_path("run.svg");
+  std::string error;
+  assert_true(sim::write_svg(s, r, path.c_str(), &error));
+  assert_true(error.empty());
+  assert_int_equal(xmllint(path), 0);
+
+  const std::string svg = read_all(path);
+  const char *const layers[] = {"terrain", "fk-paths", "ik-paths", "contacts", "plants",
+                                "pelvis",  "footprints", "legend",  "segments", "axes"};
+  for (const char *id : layers) {
+    const std::string attr = std::string("<g id=\"") + id + "\"";
+    if (svg.find(attr) == std::string::npos) fail_msg("no layer %s in the SVG", id);
+    // Each layer once: ids are unique.
+    assert_true(svg.find(attr, svg.find(attr) + 1) == std::string::npos);
+  }
+  assert_true(svg.find("<title>mfp-sim: synthetic step</title>") != std::string::npos);
+  assert_true(svg.find(">mfp-sim: synthetic step</text>") != std::string::npos);
+  // Segment names, both characters, per-limb colours, the time-axis idle panel.
+  for (const char *text : {">flat<", ">box step<", ">beyond<", ">idle<", "Character 0: walker", "Character 1: idler",
+                           "placed left hand", "time (s)", "distance along the walk (m)", "height (m)"})
+    if (svg.find(text) == std::string::npos) fail_msg("the SVG lacks \"%s\"", text);
+  // Something drawn in each data layer: the walker's contacts and plants.
+  assert_true(svg.find("<circle") != std::string::npos);
+  assert_true(svg.find("l-4.5 -8h9z") != std::string::npos);
+  assert_true(svg.find("<polygon") != std::string::npos);  // terrain
+  // Reasonable size for 200 frames.
+  assert_true(svg.size() < 400000);
+}
+
+void test_csv_rows_and_values(void **) {
+  const sim::Scenario s = make_scenario();
+  const sim::RunRecord r = make_record(s);
+  const std::string path = temp_path("run.csv");
+  std::string error;
+  assert_true(sim::write_csv(s, r, path.c_str(), &error));
+
+  const std::string csv = read_all(path);
+  assert_true(!csv.empty() && csv.back() == '\n');
+  std::vector<std::string> lines = split(csv.substr(0, csv.size() - 1), '\n');
+  assert_string_equal(lines[0].c_str(),
+                      "frame,time,character,limb,fk_x,fk_y,fk_z,ik_x,ik_y,ik_z,contact_x,contact_y,contact_z,"
+                      "ik_weight,plant_weight,grounded,planted,pelvis_offset_y,ground_error,flags");
+  // Two limbs for the walker, three for the idler, every frame.
+  assert_int_equal((int)lines.size(), 1 + kFrames * (2 + 3));
+  for (size_t i = 1; i < lines.size(); ++i) assert_int_equal((int)split(lines[i], ',').size(), 20);
+
+  // Frame 57: the walker's right foot, then the idler's feet and hand by id.
+  const int f = 57;
+  const size_t base = 1 + (size_t)f * 5;
+  const char *const expected_limb[5] = {"left_foot", "right_foot", "left_foot", "right_foot", "left_hand"};
+  const char *const expected_char[5] = {"0", "0", "1", "1", "1"};
+  for (int k = 0; k < 5; ++k) {
+    const std::vector<std::string> cells = split(lines[base + (size_t)k], ',');
+    assert_string_equal(cells[0].c_str(), "57");
+    assert_string_equal(cells[2].c_str(), expected_char[k]);
+    assert_string_equal(cells[3].c_str(), expected_limb[k]);
+  }
+  const std::vector<std::string> cells = split(lines[base + 1], ',');
+  const sim::LimbFrame &l = r.frames[f][0].limbs[MFP_LIMB_RIGHT_FOOT];
+  auto fixed_at = [&](int k) { return mfp_fixed_from_double(strtod(cells[(size_t)k].c_str(), nullptr)); };
+  assert_true(fabs(strtod(cells[1].c_str(), nullptr) - f * 1092 / 65536.0) < 1e-6);
+  const mfp_fixed want[] = {l.fk.x,      l.fk.y,      l.fk.z,          l.ik.x,         l.ik.y,
+                            l.ik.z,      l.contact.x, l.contact.y,     l.contact.z,    l.ik_weight,
+                            l.plant_weight};
+  for (int k = 0; k < 11; ++k) assert_int_equal(fixed_at(4 + k), want[k]);
+  assert_int_equal(atoi(cells[15].c_str()), (l.flags & MFP_FLAG_GROUNDED) ? 1 : 0);
+  assert_int_equal(atoi(cells[16].c_str()), (l.flags & MFP_FLAG_PLANTED) ? 1 : 0);
+  assert_int_equal(fixed_at(17), r.frames[f][0].pelvis_offset.y);
+  assert_int_equal(fixed_at(18), l.ground_error);
+  assert_int_equal(atoi(cells[19].c_str()), l.flags);
+  // This frame was chosen to be a planted stance frame with a ground error.
+  assert_int_equal(l.flags, MFP_FLAG_ACTIVE | MFP_FLAG_GROUNDED | MFP_FLAG_PLANTED);
+  assert_true(l.ground_error != 0);
+  // And the idler's pelvis offset, on its rows.
+  assert_int_equal(mfp_fixed_from_double(strtod(split(lines[base + 2], ',')[17].c_str(), nullptr)),
+                   r.frames[f][1].pelvis_offset.y);
+}
+
+void test_unwritable_paths_fail_with_a_message(void **) {
+  const sim::Scenario s = make_scenario();
+  const sim::RunRecord r = make_record(s);
+  // A file where a folder should be: fails even for root.
+  const std::string file = temp_path("plain-file");
+  FILE *f = fopen(file.c_str(), "wb");
+  assert_non_null(f);
+  fclose(f);
+  const std::string bad = file + "/out";
+  std::string error;
+  assert_false(sim::write_svg(s, r, (bad + ".svg").c_str(), &error));
+  assert_true(error.find("cannot write") != std::string::npos);
+  assert_true(error.find("plain-file/out.svg") != std::string::npos);
+  error.clear();
+  assert_false(sim::write_csv(s, r, (bad + ".csv").c_str(), &error));
+  assert_true(error.find("plain-file/out.csv") != std::string::npos);
+  error.clear();
+  assert_false(sim::write_svg(s, r, "/nonexistent-mfp-folder/x.svg", &error));
+  assert_false(error.empty());
+  // No path, no error string: still no crash.
+  assert_false(sim::write_svg(s, r, nullptr, nullptr));
+  assert_false(sim::write_csv(s, r, nullptr, nullptr));
+  assert_false(sim::write_csv(s, r, bad.c_str(), nullptr));
+}
+
+void test_record_must_match_the_scenario(void **) {
+  const sim::Scenario s = make_scenario();
+  sim::RunRecord r = make_record(s);
+  r.frames[10].pop_back();
+  std::string error;
+  assert_false(sim::write_svg(s, r, temp_path("mismatch.svg").c_str(), &error));
+  assert_true(error.find("frame 10") != std::string::npos);
+  error.clear();
+  assert_false(sim::write_csv(s, r, temp_path("mismatch.csv").c_str(), &error));
+  assert_true(error.find("frame 10") != std::string::npos);
+}
+
+// Names are escaped (markup, control characters, broken UTF-8), a crowd
+// shows its first few, and an empty run is still a picture.
+void test_crowd_names_and_empty_runs(void **) {
+  require_xmllint();
+  sim::Scenario s = make_scenario();
+  sim::RunRecord r = make_record(s);
+  s.name = "crowd <of> \"ten\" & 'more' \x01 \xff\xfe caf\xc3\xa9";
+  const sim::CharacterSpec walker = s.characters[0];
+  for (int c = 2; c < 10; ++c) {
+    sim::CharacterSpec ch = walker;
+    ch.name = "w<" + std::to_string(c) + ">";
+    s.characters.push_back(ch);
+  }
+  for (auto &frame : r.frames) {
+    const sim::CharacterFrame first = frame[0];
+    for (int c = 2; c < 10; ++c) {
+      sim::CharacterFrame cf = first;
+      cf.root.x += fx(0.5 * c);
+      for (auto &l : cf.limbs) l.ik.x += fx(0.5 * c), l.fk.x += fx(0.5 * c), l.contact.x += fx(0.5 * c);
+      frame.push_back(cf);
+    }
+  }
+  const std::string path = temp_path("crowd.svg");
+  std::string error;
+  assert_true(sim::write_svg(s, r, path.c_str(), &error));
+  assert_int_equal(xmllint(path), 0);
+  const std::string svg = read_all(path);
+  assert_true(svg.find("showing the first 6 of 10 characters") != std::string::npos);
+  assert_true(svg.find("crowd &lt;of&gt; &quot;ten&quot; &amp; &apos;more&apos; ? ?? caf\xc3\xa9") != std::string::npos);
+  assert_true(svg.find("Character 5: w&lt;5&gt;") != std::string::npos);
+  assert_true(svg.find("Character 6:") == std::string::npos);
+  assert_true(sim::write_csv(s, r, temp_path("crowd.csv").c_str(), &error));
+  const std::string csv = read_all(temp_path("crowd.csv"));
+  assert_int_equal((int)split(csv, '\n').size() - 1, 1 + kFrames * (2 + 3 + 8 * 2));
+
+  sim::RunRecord empty;
+  const std::string epath = temp_path("empty.svg");
+  assert_true(sim::write_svg(s, empty, epath.c_str(), &error));
+  assert_int_equal(xmllint(epath), 0);
+  assert_true(read_all(epath).find("<g id=\"legend\"") != std::string::npos);
+  assert_true(sim::write_csv(s, empty, temp_path("empty.csv").c_str(), &error));
+  assert_int_equal((int)split(read_all(temp_path("empty.csv")), '\n').size(), 2);  // header, then ""
+}
+
+// A ground the picture cannot rebuild is a note, not a failure.
+void test_bad_ground_is_a_note(void **) {
+  require_xmllint();
+  sim::Scenario s = make_scenario();
+  const sim::RunRecord r = make_record(s);
+  sim::Shape hf;
+  hf.kind = sim::ShapeKind::kHeightfield;
+  hf.columns = 3;
+  hf.rows = 3;
+  hf.cell = MFP_FIXED_ONE;
+  hf.heights = {0, 0, 0};  // too few
+  s.ground.push_back(hf);
+  const std::string path = temp_path("bad-ground.svg");
+  std::string error;
+  assert_true(sim::write_svg(s, r, path.c_str(), &error));
+  assert_int_equal(xmllint(path), 0);
+  assert_true(read_all(path).find("terrain not drawn: ground shape 2") != std::string::npos);
+}
+
+int make_temp_dir(void **) {
+  const char *tmp = getenv("TMPDIR");
+  std::string templ = std::string(tmp && *tmp ? tmp : "/tmp") + "/mfp-sim-output-XXXXXX";
+  std::vector<char> buf(templ.begin(), templ.end());
+  buf.push_back('\0');
+  if (!mkdtemp(buf.data())) return -1;
+  g_dir = buf.data();
+  return 0;
+}
+
+// MFP_KEEP_OUTPUT=1 keeps the files (to look at the picture).
+int remove_temp_dir(void **) {
+  const char *keep = getenv("MFP_KEEP_OUTPUT");
+  if (keep && *keep && strcmp(keep, "0") != 0) {
+    printf("output kept in %s\n", g_dir.c_str());
+    return 0;
+  }
+  const char *const names[] = {"run.svg", "run.csv", "plain-file", "crowd.svg", "crowd.csv",
+                               "empty.svg", "empty.csv", "bad-ground.svg", "mismatch.svg", "mismatch.csv"};
+  for (const char *n : names) unlink(temp_path(n).c_str());
+  return rmdir(g_dir.c_str()) == 0 ? 0 : -1;
+}
+
+}  // namespace
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_svg_is_well_formed_with_every_layer),
+      cmocka_unit_test(test_csv_rows_and_values),
+      cmocka_unit_test(test_unwritable_paths_fail_with_a_message),
+      cmocka_unit_test(test_record_must_match_the_scenario),
+      cmocka_unit_test(test_crowd_names_and_empty_runs),
+      cmocka_unit_test(test_bad_ground_is_a_note),
+  };
+  return cmocka_run_group_tests(tests, make_temp_dir, remove_temp_dir);
+}

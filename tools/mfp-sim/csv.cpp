@@ -1,0 +1,113 @@
+#include "csv.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <string>
+#include <vector>
+
+namespace sim {
+namespace csv_detail {
+
+const char *const kLimbIds[MFP_LIMB_COUNT] = {"left_foot", "right_foot", "left_hand", "right_hand"};
+
+void set_error(std::string *error, const std::string &message) {
+  if (error) *error = message;
+}
+
+// The limbs a character has: those in its definition, by limb id.
+void present_limbs(const CharacterSpec &c, bool present[MFP_LIMB_COUNT]) {
+  for (int l = 0; l < MFP_LIMB_COUNT; ++l) present[l] = false;
+  for (const mfp_limb_def &def : c.limbs)
+    if (def.limb >= 0 && def.limb < MFP_LIMB_COUNT) present[def.limb] = true;
+}
+
+// The record must hold every character of the scenario in every frame.
+bool check_record(const Scenario &s, const RunRecord &r, std::string *error) {
+  for (size_t f = 0; f < r.frames.size(); ++f) {
+    if (r.frames[f].size() != s.characters.size()) {
+      char buf[160];
+      snprintf(buf, sizeof buf, "the run record has %zu characters in frame %zu, the scenario %zu",
+               r.frames[f].size(), f, s.characters.size());
+      set_error(error, buf);
+      return false;
+    }
+  }
+  return true;
+}
+
+// Q16.16 with six decimals: within 0.5e-6 of the value, under half of one
+// step (2^-17), so it reads back to the same bits.
+char *put_fixed(char *p, mfp_fixed v) {
+  return p + sprintf(p, ",%.6f", mfp_fixed_to_double(v));
+}
+
+char *put_vec(char *p, const mfp_vec3 &v) {
+  p = put_fixed(p, v.x);
+  p = put_fixed(p, v.y);
+  return put_fixed(p, v.z);
+}
+
+}  // namespace csv_detail
+
+bool write_csv(const Scenario &s, const RunRecord &r, const char *path, std::string *error) {
+  using namespace csv_detail;
+  if (!path) {
+    set_error(error, "no CSV path given");
+    return false;
+  }
+  if (!check_record(s, r, error)) return false;
+
+  FILE *file = fopen(path, "wb");
+  if (!file) {
+    set_error(error, std::string("cannot write ") + path + ": " + strerror(errno));
+    return false;
+  }
+  static const char kHeader[] =
+      "frame,time,character,limb,fk_x,fk_y,fk_z,ik_x,ik_y,ik_z,contact_x,contact_y,contact_z,"
+      "ik_weight,plant_weight,grounded,planted,pelvis_offset_y,ground_error,flags\n";
+  errno = 0;
+  bool ok = fputs(kHeader, file) >= 0;
+
+  std::vector<std::vector<bool>> present(s.characters.size(), std::vector<bool>(MFP_LIMB_COUNT));
+  for (size_t c = 0; c < s.characters.size(); ++c) {
+    bool p[MFP_LIMB_COUNT];
+    present_limbs(s.characters[c], p);
+    for (int l = 0; l < MFP_LIMB_COUNT; ++l) present[c][l] = p[l];
+  }
+  const double dt = mfp_fixed_to_double(s.dt);
+  // A row is at most 20 fields of under 24 characters each.
+  char row[640];
+  for (size_t f = 0; ok && f < r.frames.size(); ++f) {
+    const double time = (double)f * dt;
+    for (size_t c = 0; ok && c < s.characters.size(); ++c) {
+      const CharacterFrame &cf = r.frames[f][c];
+      for (int l = 0; ok && l < MFP_LIMB_COUNT; ++l) {
+        if (!present[c][l]) continue;
+        const LimbFrame &lf = cf.limbs[l];
+        char *p = row;
+        p += sprintf(p, "%zu,%.6f,%zu,%s", f, time, c, kLimbIds[l]);
+        p = put_vec(p, lf.fk);
+        p = put_vec(p, lf.ik);
+        p = put_vec(p, lf.contact);
+        p = put_fixed(p, lf.ik_weight);
+        p = put_fixed(p, lf.plant_weight);
+        p += sprintf(p, ",%d,%d", (lf.flags & MFP_FLAG_GROUNDED) ? 1 : 0, (lf.flags & MFP_FLAG_PLANTED) ? 1 : 0);
+        p = put_fixed(p, cf.pelvis_offset.y);
+        p = put_fixed(p, lf.ground_error);
+        p += sprintf(p, ",%d\n", (int)lf.flags);
+        ok = fwrite(row, 1, (size_t)(p - row), file) == (size_t)(p - row);
+      }
+    }
+  }
+  int failure = ok ? 0 : (errno ? errno : EIO);
+  if (fclose(file) != 0 && !failure) failure = errno ? errno : EIO;
+  if (failure) {
+    set_error(error, std::string("cannot write ") + path + ": " + strerror(failure));
+    return false;
+  }
+  return true;
+}
+
+}  // namespace sim
