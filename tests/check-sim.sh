@@ -17,10 +17,15 @@ for f in examples/*.json; do
     || { cat "$out/$name.check"; echo "check-sim: $f is out of bounds"; exit 1; }
   count=$((count + 1))
 done
+# A bad scenario file: a message naming the JSON path, exit 1, no crash.
+printf '{"frames": 10, "characters": [{"gait": {"kind": "walk", "sped": 1}}]}' > "$out/bad.json"
+if $RUN "$sim" "$out/bad.json" > "$out/bad.out" 2>&1; then echo "check-sim: a bad file was accepted"; exit 1; fi
+grep -q 'characters\[0\].gait.sped: unknown key' "$out/bad.out" \
+  || { cat "$out/bad.out"; echo "check-sim: the bad file's message names no JSON path"; exit 1; }
 xmllint --noout "$out/course.svg" || { echo "check-sim: the course's SVG is not well-formed"; exit 1; }
 for layer in terrain fk-paths ik-paths contacts plants pelvis footprints legend; do
   grep -q "id=\"$layer\"" "$out/course.svg" || { echo "check-sim: the SVG lacks layer $layer"; exit 1; }
 done
 rows=$(wc -l < "$out/course.csv")
 [ "$rows" -gt 1000 ] || { echo "check-sim: the CSV has only $rows lines"; exit 1; }
-echo "check-sim: the built-in course and $count examples within bounds; SVG well-formed with every layer; CSV $rows lines"
+echo "check-sim: the built-in course and $count examples within bounds; SVG well-formed with every layer; CSV $rows lines; a bad file rejected by JSON path"
