@@ -841,9 +841,22 @@ void test_examples(void **state) {
 
 }  // namespace
 
+void test_outputs(void **) {
+  Scenario s = load_ok(with("", "\"outputs\": {\"svg\": \"a.svg\", \"csv\": \"b.csv\", \"record\": \"c.mfpt\"}"));
+  assert_string_equal(s.outputs.svg.c_str(), "a.svg");
+  assert_string_equal(s.outputs.csv.c_str(), "b.csv");
+  assert_string_equal(s.outputs.record.c_str(), "c.mfpt");
+  s = load_ok(with(""));
+  assert_true(s.outputs.svg.empty() && s.outputs.csv.empty() && s.outputs.record.empty());
+  EXPECT_ERROR(with("", "\"outputs\": {\"png\": \"a.png\"}"), "$.outputs.png", "unknown key");
+  EXPECT_ERROR(with("", "\"outputs\": {\"svg\": 3}"), "$.outputs.svg", "");
+  EXPECT_ERROR(with("", "\"outputs\": []"), "$.outputs", "");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_full_round_trip),
+      cmocka_unit_test(test_outputs),
       cmocka_unit_test(test_defaults),
       cmocka_unit_test(test_bad_json),
       cmocka_unit_test(test_unknown_keys),

@@ -69,6 +69,10 @@ int main(int argc, char **argv) {
   } else {
     scenario = sim::builtin_course();
   }
+  // The scenario's own outputs, where the command line names none.
+  if (!svg && !scenario.outputs.svg.empty()) svg = scenario.outputs.svg.c_str();
+  if (!csv && !scenario.outputs.csv.empty()) csv = scenario.outputs.csv.c_str();
+  if (!options.record_path && !scenario.outputs.record.empty()) options.record_path = scenario.outputs.record.c_str();
   options.progress = !quiet && isatty(2);
 
   sim::RunRecord record;

@@ -81,8 +81,14 @@ struct Segment {
   bool expect_fk = false;                  // a gap: the feet should fall back to FK
 };
 
+// Files a run writes unless the command line names others; empty: none.
+struct Outputs {
+  std::string svg, csv, record;
+};
+
 struct Scenario {
   std::string name;
+  Outputs outputs;
   mfp_fixed dt = 1092;  // 1/60 s
   int32_t frames = 0;
   std::vector<Shape> ground;

@@ -962,7 +962,8 @@ bool Loader::segment(const json &v, const std::string &path, const std::vector<C
 
 bool Loader::load(const json &doc, Scenario *s) {
   const std::string root = "$";
-  if (!object(doc, root, {"name", "description", "dt", "duration", "frames", "ground", "characters", "segments"}))
+  if (!object(doc, root,
+              {"name", "description", "dt", "duration", "frames", "ground", "characters", "segments", "outputs"}))
     return false;
   if (const json *x = find(doc, "name"))
     if (!text(*x, key_path(root, "name"), &s->name)) return false;
@@ -1009,6 +1010,17 @@ bool Loader::load(const json &doc, Scenario *s) {
   if (!array(*chars, cp, 1, kMaxCharacters)) return false;
   for (size_t i = 0; i < chars->size(); ++i)
     if (!character((*chars)[i], index_path(cp, i), &s->characters)) return false;
+
+  if (const json *o = find(doc, "outputs")) {
+    const std::string op = key_path(root, "outputs");
+    if (!object(*o, op, {"svg", "csv", "record"})) return false;
+    if (const json *x = find(*o, "svg"))
+      if (!text(*x, key_path(op, "svg"), &s->outputs.svg)) return false;
+    if (const json *x = find(*o, "csv"))
+      if (!text(*x, key_path(op, "csv"), &s->outputs.csv)) return false;
+    if (const json *x = find(*o, "record"))
+      if (!text(*x, key_path(op, "record"), &s->outputs.record)) return false;
+  }
 
   if (const json *segs = find(doc, "segments")) {
     const std::string sp = key_path(root, "segments");
