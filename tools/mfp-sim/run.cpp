@@ -152,13 +152,7 @@ bool run_scenario(const Scenario &s, const RunOptions &options, RunRecord *out, 
   bool ok = true;
   for (size_t i = 0; i < n && ok; ++i) {
     const CharacterSpec &c = s.characters[i];
-    mfp_character_def def;
-    mfp_character_def_default(&def);
-    def.layer_mask = c.layer_mask;
-    def.pelvis = &c.pelvis;
-    def.limb_count = (int32_t)c.limbs.size();
-    def.limbs = c.limbs.data();
-    st = mfp_character_create(ctx, &def, &chars[i]);
+    st = trace::create_character(ctx, c.layer_mask, c.pelvis, c.limbs, &chars[i]);
     if (st != MFP_OK) {
       *error = c.name + ": mfp_character_create: " + mfp_status_name(st);
       ok = false;

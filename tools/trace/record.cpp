@@ -82,13 +82,8 @@ bool record(trace::Scenario &s, const std::string &path, long *frames_out, Cover
   for (size_t i = 0; i < n; ++i) {
     trace::CharacterSetup &c = s.characters[i];
     trace::write_character(&o, c.layer_mask, c.pelvis, c.limbs);
-    mfp_character_def def;
-    mfp_character_def_default(&def);
-    def.layer_mask = c.layer_mask;
-    def.pelvis = &c.pelvis;
-    def.limb_count = (int32_t)c.limbs.size();
-    def.limbs = c.limbs.data();
-    if (!check(mfp_character_create(ctx, &def, &chars[i]), "character_create")) return false;
+    if (!check(trace::create_character(ctx, c.layer_mask, c.pelvis, c.limbs, &chars[i]), "character_create"))
+      return false;
   }
 
   std::vector<std::vector<uint8_t>> slots(n);

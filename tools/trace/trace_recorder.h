@@ -119,6 +119,18 @@ inline void write_character(trace_out *o, uint32_t layer_mask, const mfp_pelvis_
   for (const mfp_limb_def &d : limbs) trace_limb_def(o, &d);
 }
 
+// Creates a character from its parts, as a trace defines it.
+inline mfp_status create_character(mfp_context *ctx, uint32_t layer_mask, const mfp_pelvis_def &pelvis,
+                                   const std::vector<mfp_limb_def> &limbs, mfp_character **out) {
+  mfp_character_def def;
+  mfp_character_def_default(&def);
+  def.layer_mask = layer_mask;
+  def.pelvis = &pelvis;
+  def.limb_count = (int32_t)limbs.size();
+  def.limbs = limbs.data();
+  return mfp_character_create(ctx, &def, out);
+}
+
 // After a frame's steps: each character's output and state hashes.
 inline void write_hashes(trace_out *o, const mfp_frame_output &out, const mfp_character *ch) {
   uint64_t state = 0;
