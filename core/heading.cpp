@@ -13,16 +13,6 @@ bool project_heading(vec3 up, vec3 direction, vec3 *out) {
   return normalize(flat, out);
 }
 
-vec3 any_perpendicular(vec3 up) {
-  // Cross with the world axis least aligned with up.
-  vec3 axis = abs(up.x) <= abs(up.y) && abs(up.x) <= abs(up.z) ? vec3{kOne, 0, 0}
-              : abs(up.y) <= abs(up.z)                         ? vec3{0, kOne, 0}
-                                                               : vec3{0, 0, kOne};
-  vec3 out = {0, 0, kOne};
-  normalize(cross_raw(axis, up), &out);
-  return out;
-}
-
 }  // namespace
 
 HeadingFrame heading_frame(vec3 up, vec3 forward, quat foot_rotation, quat root_rotation) {

@@ -2,12 +2,30 @@
 // internal product overflows). The C header publishes the same numbers.
 #pragma once
 
-#include "fixed.h"
+#include "quat.h"
 
 namespace mfp {
 
 constexpr fx kMaxCoordinate = from_int(16384);  // |position component|
 constexpr fx kMaxLimbReach = from_int(64);      // limb joint from the root, per axis
 constexpr fx kMaxLength = from_int(64);         // lengths and distances in definitions
+
+inline bool in_range(fx v, fx lo, fx hi) { return v >= lo && v <= hi; }
+inline bool is_length(fx v) { return in_range(v, 0, kMaxLength); }
+inline bool is_position(vec3 p) {
+  return in_range(p.x, -kMaxCoordinate, kMaxCoordinate) && in_range(p.y, -kMaxCoordinate, kMaxCoordinate) &&
+         in_range(p.z, -kMaxCoordinate, kMaxCoordinate);
+}
+
+// Non-zero and within 10% of unit length: |q|^2 in [0.81, 1.21]. A float
+// quaternion from an engine is always well inside; garbage is not.
+inline bool is_rotation(quat q) {
+  // Any component beyond 1.1 fails anyway; rejecting it first keeps the sum
+  // of squares far from int64 overflow.
+  const fx limit = kOne + kOne / 10 + 1;
+  if (abs(q.x) > limit || abs(q.y) > limit || abs(q.z) > limit || abs(q.w) > limit) return false;
+  const int64_t n = dot_raw(q, q), one = (int64_t)1 << 32;  // Q32.32
+  return n >= one * 81 / 100 && n <= one * 121 / 100;
+}
 
 }  // namespace mfp

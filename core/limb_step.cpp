@@ -28,14 +28,14 @@ LimbHits checked_hits(const StepScratch &s, int32_t first, Character *ch, bool k
 }
 
 // Applies the release and lift-off rules of plant.h.
-void end_plant_if_due(const LimbConfig &c, LimbState *st, const HeadingFrame &frame, vec3 fk_foot, bool grounded,
-                      const LimbHits &from_plant) {
+void end_plant_if_due(const LimbConfig &c, LimbState *st, const HeadingFrame &frame, const HeadingFrame &plant_frame,
+                      vec3 fk_foot, bool grounded, const LimbHits &from_plant) {
   PlantState &p = st->plant;
   if (!grounded) {  // lift-off (inactive limbs cast nothing, so they lift too)
     p.planted = false;
     p.awaiting_liftoff = false;
   } else if (p.planted &&
-             (!c.settings.plant_foot || !from_plant.foot.hit || plant_slipped(c, p, frame, fk_foot))) {
+             (!c.settings.plant_foot || !from_plant.foot.hit || plant_slipped(c, p, frame, plant_frame, fk_foot))) {
     p.planted = false;  // released on the ground: no new plant until lift-off
     p.awaiting_liftoff = true;
   }
@@ -117,7 +117,7 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
   const bool grounded = fk.foot.hit != 0;
 
   // Plant: end it if due, start one at touch-down, place it while it lasts.
-  end_plant_if_due(c, &st, frame, pose.foot, grounded, planted);
+  end_plant_if_due(c, &st, frame, s.plant_frames[id], pose.foot, grounded, planted);
   Placement unplanted = {};
   if (grounded) unplanted = place_foot(c, frame, fk_rotation, fk.foot, fk.toe, fk.side);
   if (plant.planted) {

@@ -33,8 +33,9 @@ HeadingFrame plant_frame(const PlantState &plant, vec3 up);
 vec3 plant_ray_base(const PlantState &plant, vec3 up, vec3 fk_foot);
 
 // Whether a plant ends this step by distance or angle (the first two release
-// rules; the callers check the others).
-bool plant_slipped(const LimbConfig &config, const PlantState &plant, const HeadingFrame &fk_frame, vec3 fk_foot);
+// rules; the callers check the others). planted is plant_frame(plant, U).
+bool plant_slipped(const LimbConfig &config, const PlantState &plant, const HeadingFrame &fk_frame,
+                   const HeadingFrame &planted, vec3 fk_foot);
 
 // The rotation about U that turns the animated heading onto the plant's.
 quat plant_yaw(const HeadingFrame &fk_frame, const HeadingFrame &plant_frame);

@@ -5,8 +5,6 @@
 namespace mfp {
 namespace {
 
-bool in_range(fx v, fx lo, fx hi) { return v >= lo && v <= hi; }
-bool is_length(fx v) { return in_range(v, 0, kMaxLength); }
 bool is_offset(vec3 v) {
   return in_range(v.x, -kMaxLength, kMaxLength) && in_range(v.y, -kMaxLength, kMaxLength) &&
          in_range(v.z, -kMaxLength, kMaxLength);

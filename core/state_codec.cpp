@@ -115,19 +115,6 @@ void visit(IO &io, Character &ch) {
 
 bool is_unit_weight(fx w) { return w >= 0 && w <= kOne; }
 
-bool is_position(vec3 p) {
-  return p.x >= -kMaxCoordinate && p.x <= kMaxCoordinate && p.y >= -kMaxCoordinate && p.y <= kMaxCoordinate &&
-         p.z >= -kMaxCoordinate && p.z <= kMaxCoordinate;
-}
-
-// A saved rotation is unit to a few ulps; allow what the C layer allows.
-bool is_rotation(quat q) {
-  const fx limit = kOne + kOne / 10 + 1;
-  if (abs(q.x) > limit || abs(q.y) > limit || abs(q.z) > limit || abs(q.w) > limit) return false;
-  const int64_t n = dot_raw(q, q), one = (int64_t)1 << 32;
-  return n >= one * 81 / 100 && n <= one * 121 / 100;
-}
-
 bool is_target(const FootTarget &t) {
   return is_position(t.position) && is_rotation(t.rotation) && is_position(t.toe_point);
 }

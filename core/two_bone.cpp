@@ -10,15 +10,6 @@ namespace {
 // with the current knee's, so the bend side cannot flip between frames.
 constexpr fx kHintBlendDistance = kOne / 100;  // 1 cm
 
-vec3 any_perpendicular(vec3 u) {
-  vec3 axis = abs(u.x) <= abs(u.y) && abs(u.x) <= abs(u.z) ? vec3{kOne, 0, 0}
-              : abs(u.y) <= abs(u.z)                       ? vec3{0, kOne, 0}
-                                                           : vec3{0, 0, kOne};
-  vec3 out = {0, kOne, 0};
-  normalize(cross_raw(axis, u), &out);
-  return out;
-}
-
 // The unit direction, normal to u, in which the knee bends.
 vec3 bend_direction(const TwoBoneInput &in, vec3 u) {
   vec3 knee_side;

@@ -6,8 +6,6 @@
 namespace mfp {
 namespace {
 
-uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
-
 fx length_of(int64_t x, int64_t y, int64_t z) {
   uint64_t m[3] = {magnitude(x), magnitude(y), magnitude(z)};
   // Three squares of at most 2^31 each sum below 2^64; halve anything larger
@@ -39,5 +37,14 @@ bool normalize(wide3 v, vec3 *out) {
 }
 
 bool normalize(vec3 v, vec3 *out) { return normalize(wide3{v.x, v.y, v.z}, out); }
+
+vec3 any_perpendicular(vec3 u) {
+  const vec3 axis = abs(u.x) <= abs(u.y) && abs(u.x) <= abs(u.z) ? vec3{kOne, 0, 0}
+                    : abs(u.y) <= abs(u.z)                       ? vec3{0, kOne, 0}
+                                                                 : vec3{0, 0, kOne};
+  vec3 out = {0, kOne, 0};
+  normalize(cross_raw(axis, u), &out);
+  return out;
+}
 
 }  // namespace mfp

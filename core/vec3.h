@@ -57,6 +57,11 @@ fx distance(vec3 a, vec3 b);
 bool normalize(vec3 v, vec3 *out);
 bool normalize(wide3 v, vec3 *out);
 
+// A unit vector normal to the unit vector u (crossed with the world axis
+// least aligned with it): for frames that must exist when their input gives
+// no direction.
+vec3 any_perpendicular(vec3 u);
+
 // The part of v normal to the unit vector n.
 inline vec3 reject(vec3 v, vec3 n) { return sub(v, scale(n, dot(v, n))); }
 

@@ -14,8 +14,6 @@ int64_t div_round(int64_t n, int64_t d) {
 
 namespace {
 
-uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
-
 // Arithmetic shift right, rounding half away from zero so that
 // normalize(-v) == -normalize(v) exactly.
 int64_t shift_right_round(int64_t v, int k) {

@@ -11,6 +11,9 @@ namespace mfp {
 // Returns false when every component is zero.
 bool normalize_components(int64_t *v, int n, int32_t *out);
 
+// |v| as unsigned: exact for INT64_MIN too.
+inline uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
+
 // n / d rounded half away from zero, d > 0.
 int64_t div_round(int64_t n, int64_t d);
 

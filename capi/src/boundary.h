@@ -17,34 +17,18 @@ inline quat to_core(mfp_quat q) { return {q.x, q.y, q.z, q.w}; }
 inline mfp_vec3 to_c(vec3 v) { return {v.x, v.y, v.z}; }
 inline mfp_quat to_c(quat q) { return {q.x, q.y, q.z, q.w}; }
 
-static_assert(kMaxCoordinate == from_int(MFP_MAX_COORDINATE), "mfp.h and core/limits.h disagree");
-static_assert(kMaxLimbReach == from_int(MFP_MAX_LIMB_REACH), "mfp.h and core/limits.h disagree");
-static_assert(kMaxLength == from_int(MFP_MAX_LENGTH), "mfp.h and core/limits.h disagree");
+// The range predicates (in_range, is_length, is_position, is_rotation) are
+// the core's (input_limits.h), with the same numbers as the header.
+static_assert(kMaxCoordinate == from_int(MFP_MAX_COORDINATE), "mfp.h and core/input_limits.h disagree");
+static_assert(kMaxLimbReach == from_int(MFP_MAX_LIMB_REACH), "mfp.h and core/input_limits.h disagree");
+static_assert(kMaxLength == from_int(MFP_MAX_LENGTH), "mfp.h and core/input_limits.h disagree");
 
-inline bool in_range(fx v, fx lo, fx hi) { return v >= lo && v <= hi; }
 inline bool is_flag(int32_t v) { return v == 0 || v == 1; }
-inline bool is_length(fx v) { return in_range(v, 0, kMaxLength); }
-inline bool is_position(vec3 p) {
-  return in_range(p.x, -kMaxCoordinate, kMaxCoordinate) && in_range(p.y, -kMaxCoordinate, kMaxCoordinate) &&
-         in_range(p.z, -kMaxCoordinate, kMaxCoordinate);
-}
 inline bool is_zero(vec3 v) { return v.x == 0 && v.y == 0 && v.z == 0; }
 // Each component within +-limit of the same component of center.
 inline bool is_within(vec3 p, vec3 center, fx limit) {
   int64_t dx = (int64_t)p.x - center.x, dy = (int64_t)p.y - center.y, dz = (int64_t)p.z - center.z;
   return dx >= -limit && dx <= limit && dy >= -limit && dy <= limit && dz >= -limit && dz <= limit;
-}
-
-// Non-zero and within 10% of unit length: |q|^2 in [0.81, 1.21]. A float
-// quaternion from an engine is always well inside; garbage is not.
-inline bool is_rotation(quat q) {
-  // Any component beyond 1.1 fails anyway; rejecting it first keeps the sum
-  // of squares far from int64 overflow.
-  const fx limit = kOne + kOne / 10 + 1;
-  if (abs(q.x) > limit || abs(q.y) > limit || abs(q.z) > limit || abs(q.w) > limit) return false;
-  int64_t n = dot_raw(q, q);  // Q32.32
-  const int64_t one = (int64_t)1 << 32;
-  return n >= one * 81 / 100 && n <= one * 121 / 100;
 }
 
 // Copies an optional C allocator (NULL: malloc/free). False when it is
