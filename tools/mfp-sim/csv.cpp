@@ -1,5 +1,7 @@
 #include "csv.h"
 
+#include "output_file.h"
+
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
@@ -12,10 +14,6 @@ namespace csv_detail {
 
 const char *const kLimbIds[MFP_LIMB_COUNT] = {"left_foot", "right_foot", "left_hand", "right_hand"};
 
-void set_error(std::string *error, const std::string &message) {
-  if (error) *error = message;
-}
-
 // The limbs a character has: those in its definition, by limb id.
 void present_limbs(const CharacterSpec &c, bool present[MFP_LIMB_COUNT]) {
   for (int l = 0; l < MFP_LIMB_COUNT; ++l) present[l] = false;
@@ -24,19 +22,6 @@ void present_limbs(const CharacterSpec &c, bool present[MFP_LIMB_COUNT]) {
 }
 
 // The record must hold every character of the scenario in every frame.
-bool check_record(const Scenario &s, const RunRecord &r, std::string *error) {
-  for (size_t f = 0; f < r.frames.size(); ++f) {
-    if (r.frames[f].size() != s.characters.size()) {
-      char buf[160];
-      snprintf(buf, sizeof buf, "the run record has %zu characters in frame %zu, the scenario %zu",
-               r.frames[f].size(), f, s.characters.size());
-      set_error(error, buf);
-      return false;
-    }
-  }
-  return true;
-}
-
 // Q16.16 with six decimals: within 0.5e-6 of the value, under half of one
 // step (2^-17), so it reads back to the same bits.
 char *put_fixed(char *p, mfp_fixed v) {
@@ -57,17 +42,13 @@ bool write_csv(const Scenario &s, const RunRecord &r, const char *path, std::str
     set_error(error, "no CSV path given");
     return false;
   }
-  if (!check_record(s, r, error)) return false;
+  if (!record_matches(s, r, error)) return false;
 
-  FILE *file = fopen(path, "wb");
-  if (!file) {
-    set_error(error, std::string("cannot write ") + path + ": " + strerror(errno));
-    return false;
-  }
+  FILE *file = open_output(path, error);
+  if (!file) return false;
   static const char kHeader[] =
       "frame,time,character,limb,fk_x,fk_y,fk_z,ik_x,ik_y,ik_z,contact_x,contact_y,contact_z,"
       "ik_weight,plant_weight,grounded,planted,pelvis_offset_y,ground_error,flags\n";
-  errno = 0;
   bool ok = fputs(kHeader, file) >= 0;
 
   std::vector<std::vector<bool>> present(s.characters.size(), std::vector<bool>(MFP_LIMB_COUNT));
@@ -101,13 +82,7 @@ bool write_csv(const Scenario &s, const RunRecord &r, const char *path, std::str
       }
     }
   }
-  int failure = ok ? 0 : (errno ? errno : EIO);
-  if (fclose(file) != 0 && !failure) failure = errno ? errno : EIO;
-  if (failure) {
-    set_error(error, std::string("cannot write ") + path + ": " + strerror(failure));
-    return false;
-  }
-  return true;
+  return close_output(file, ok, path, error);
 }
 
 }  // namespace sim

@@ -7,6 +7,7 @@
 #include "angles.h"
 #include "gait.h"
 #include "ground_build.h"
+#include "output_file.h"
 #include "trace_recorder.h"
 
 namespace sim {
@@ -111,11 +112,9 @@ bool apply(const Event &e, const CharacterSpec &spec, int i, mfp_character *ch, 
 }
 
 bool write_file(const char *path, const trace_out &o, std::string *error) {
-  FILE *f = fopen(path, "wb");
-  bool ok = f && !o.failed && fwrite(o.data, 1, o.size, f) == o.size;
-  if (f && fclose(f) != 0) ok = false;
-  if (!ok) *error = std::string("cannot write ") + path;
-  return ok;
+  if (o.failed) return *error = "out of memory recording the trace", false;
+  FILE *f = open_output(path, error);
+  return f && close_output(f, fwrite(o.data, 1, o.size, f) == o.size, path, error);
 }
 
 }  // namespace

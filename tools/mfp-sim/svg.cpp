@@ -1,5 +1,7 @@
 #include "svg.h"
 
+#include "output_file.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -906,10 +908,6 @@ double draw_legend(const bool limbs[MFP_LIMB_COUNT], double y, std::string *out)
   return y + 18;
 }
 
-void set_error(std::string *error, const std::string &message) {
-  if (error) *error = message;
-}
-
 }  // namespace svg_detail
 
 bool write_svg(const Scenario &s, const RunRecord &r, const char *path, std::string *error) {
@@ -918,15 +916,7 @@ bool write_svg(const Scenario &s, const RunRecord &r, const char *path, std::str
     set_error(error, "no SVG path given");
     return false;
   }
-  for (size_t f = 0; f < r.frames.size(); ++f) {
-    if (r.frames[f].size() != s.characters.size()) {
-      char buf[160];
-      snprintf(buf, sizeof buf, "the run record has %zu characters in frame %zu, the scenario %zu",
-               r.frames[f].size(), f, s.characters.size());
-      set_error(error, buf);
-      return false;
-    }
-  }
+  if (!record_matches(s, r, error)) return false;
 
   const int frames = (int)r.frames.size();
   const int characters = (int)s.characters.size();
@@ -1023,19 +1013,9 @@ bool write_svg(const Scenario &s, const RunRecord &r, const char *path, std::str
   doc += legend;
   doc += "</svg>\n";
 
-  FILE *file = fopen(path, "wb");
-  if (!file) {
-    set_error(error, std::string("cannot write ") + path + ": " + strerror(errno));
-    return false;
-  }
-  errno = 0;
-  int failure = fwrite(doc.data(), 1, doc.size(), file) == doc.size() ? 0 : (errno ? errno : EIO);
-  if (fclose(file) != 0 && !failure) failure = errno ? errno : EIO;
-  if (failure) {
-    set_error(error, std::string("cannot write ") + path + ": " + strerror(failure));
-    return false;
-  }
-  return true;
+  FILE *file = open_output(path, error);
+  if (!file) return false;
+  return close_output(file, fwrite(doc.data(), 1, doc.size(), file) == doc.size(), path, error);
 }
 
 }  // namespace sim
