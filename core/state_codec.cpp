@@ -135,25 +135,27 @@ void write_header(ByteWriter &w, size_t payload) {
   w.u32((uint32_t)payload);
 }
 
-size_t payload_size(const Character &ch) {
-  Character copy = ch;
-  ByteWriter counter(nullptr);
-  Save save{counter};
-  visit(save, copy);
-  return counter.size();
+// The payload's bytes, or only their count when out is null. Save reads
+// fields and never writes them, so the visitor may see the const character.
+size_t write_payload(const Character &ch, uint8_t *out) {
+  ByteWriter w(out);
+  Save save{w};
+  visit(save, const_cast<Character &>(ch));
+  return w.size();
 }
 
 }  // namespace
 
-size_t state_size(const Character &ch) { return kStateHeaderSize + payload_size(ch) + kStateChecksumSize; }
+size_t state_size(const Character &ch) {
+  return kStateHeaderSize + write_payload(ch, nullptr) + kStateChecksumSize;
+}
 
 void write_state(const Character &ch, uint8_t *out) {
-  Character copy = ch;  // the visitor takes fields by reference
-  ByteWriter w(out);
-  write_header(w, payload_size(ch));
-  Save save{w};
-  visit(save, copy);
-  w.u64(XXH64(out, w.size(), 0));
+  const size_t payload = write_payload(ch, out + kStateHeaderSize);
+  ByteWriter header(out);
+  write_header(header, payload);
+  ByteWriter checksum(out + kStateHeaderSize + payload);
+  checksum.u64(XXH64(out, kStateHeaderSize + payload, 0));
 }
 
 bool read_state(const uint8_t *data, size_t size, Character *out) {
