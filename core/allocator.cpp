@@ -2,7 +2,7 @@
 
 #include <stdlib.h>
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 void *system_alloc(size_t size, size_t align, void *) {
@@ -21,4 +21,4 @@ constexpr Allocator kSystemAllocator = {system_alloc, system_free, nullptr};
 
 Allocator default_allocator() { return kSystemAllocator; }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -4,7 +4,7 @@
 
 #include <stddef.h>
 
-namespace mfp {
+namespace mfp::core {
 
 struct Allocator {
   void *(*alloc)(size_t size, size_t align, void *user);
@@ -24,4 +24,4 @@ struct Allocator {
 // malloc/free with the requested alignment.
 Allocator default_allocator();
 
-}  // namespace mfp
+}  // namespace mfp::core

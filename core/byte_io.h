@@ -7,7 +7,7 @@
 
 #include "quat.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // Writes to out, or only counts when out is null.
 class ByteWriter {
@@ -80,4 +80,4 @@ class ByteReader {
   bool ok_ = true;
 };
 
-}  // namespace mfp
+}  // namespace mfp::core

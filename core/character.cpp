@@ -1,6 +1,6 @@
 #include "character.h"
 
-namespace mfp {
+namespace mfp::core {
 
 Character make_character(uint32_t layer_mask, const PelvisSettings &pelvis, const LimbSettings *limbs,
                          int limb_count) {
@@ -16,4 +16,4 @@ Character make_character(uint32_t layer_mask, const PelvisSettings &pelvis, cons
   return ch;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -7,7 +7,7 @@
 #include "limb_state.h"
 #include "pelvis_config.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // Three rays per limb, three more from the plant while planted (DESIGN §3.3).
 constexpr int kMaxRaysPerLimb = 6;
@@ -28,4 +28,4 @@ struct Character {
 Character make_character(uint32_t layer_mask, const PelvisSettings &pelvis, const LimbSettings *limbs,
                          int limb_count);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -4,7 +4,7 @@
 #include "limb_step.h"
 #include "pelvis.h"
 
-namespace mfp {
+namespace mfp::core {
 
 void begin_step(const Character &ch, const FrameInput &in, int32_t character_index, StepScratch *s) {
   s->ray_count = 0;
@@ -40,4 +40,4 @@ void finish_step(Character *ch, const FrameInput &in, const StepScratch &s, Fram
   }
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -11,7 +11,7 @@
 #include "heading.h"
 #include "ray.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct StepScratch {
   HeadingFrame frames[kLimbCount];        // the animated heading frames
@@ -30,4 +30,4 @@ void begin_step(const Character &ch, const FrameInput &in, int32_t character_ind
 // scratch.hits holds the engine's answers, unchecked.
 void finish_step(Character *ch, const FrameInput &in, const StepScratch &scratch, FrameOutput *out);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -1,6 +1,6 @@
 #include "debug_rays.h"
 
-namespace mfp {
+namespace mfp::core {
 
 DebugRay debug_ray(const Ray &ray, const Hit &hit) {
   static constexpr uint32_t kRgba[3] = {kDebugRgbaFoot, kDebugRgbaToe, kDebugRgbaSide};
@@ -15,4 +15,4 @@ DebugRay debug_ray(const Ray &ray, const Hit &hit) {
   return d;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -3,7 +3,7 @@
 
 #include "ray.h"
 
-namespace mfp {
+namespace mfp::core {
 
 constexpr uint32_t kDebugRgbaFoot = 0xFF0000FFu;  // red
 constexpr uint32_t kDebugRgbaToe = 0x0000FFFFu;   // blue
@@ -18,4 +18,4 @@ struct DebugRay {
 // Hit as returned by checked_hit.
 DebugRay debug_ray(const Ray &ray, const Hit &hit);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -12,7 +12,7 @@
 
 #include <libfixmath/fix16.h>
 
-namespace mfp {
+namespace mfp::core {
 
 using fx = fix16_t;
 
@@ -82,4 +82,4 @@ inline fx move_toward(fx v, fx target, fx step) {
   return v;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

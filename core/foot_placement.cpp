@@ -1,6 +1,6 @@
 #include "foot_placement.h"
 
-namespace mfp {
+namespace mfp::core {
 
 vec3 clamp_elevation(vec3 v, vec3 up, fx tan_limit) {
   fx rise = dot(v, up);
@@ -48,4 +48,4 @@ Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat r
   return p;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

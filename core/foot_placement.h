@@ -6,7 +6,7 @@
 #include "limb_config.h"
 #include "ray.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct Placement {
   // position C + U * h; rotation delta * R, the ground's tilt applied to the
@@ -25,4 +25,4 @@ Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat r
 // (given as tan theta). Exposed for tests.
 vec3 clamp_elevation(vec3 v, vec3 up, fx tan_limit);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -1,6 +1,6 @@
 #include "foot_rays.h"
 
-namespace mfp {
+namespace mfp::core {
 
 fx extra_ray_distance(const LimbConfig &config, vec3 foot, vec3 root) {
   const LimbSettings &s = config.settings;
@@ -26,4 +26,4 @@ void foot_rays(const LimbConfig &config, const HeadingFrame &frame, vec3 foot, f
   }
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -7,7 +7,7 @@
 #include "limb_config.h"
 #include "ray.h"
 
-namespace mfp {
+namespace mfp::core {
 
 constexpr int kRaysPerLimb = 3;
 
@@ -20,4 +20,4 @@ fx extra_ray_distance(const LimbConfig &config, vec3 foot, vec3 root);
 void foot_rays(const LimbConfig &config, const HeadingFrame &frame, vec3 foot, fx extra, uint32_t layer_mask,
                int32_t character, Ray out[kRaysPerLimb]);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -4,7 +4,7 @@
 
 #include "quat.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct FootTarget {
   vec3 position;   // the ankle
@@ -20,4 +20,4 @@ inline FootTarget blend(const FootTarget &a, const FootTarget &b, fx t) {
                     lerp(a.toe_point, b.toe_point, t)};
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

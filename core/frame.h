@@ -4,7 +4,7 @@
 #include "limb_config.h"
 #include "quat.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct LimbPose {
   vec3 foot;          // F: ankle
@@ -48,4 +48,4 @@ struct FrameOutput {
   LimbOutput limbs[kLimbCount];
 };
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -1,6 +1,6 @@
 #include "heading.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 // A projection shorter than 1/256 of the unit forward (within ~0.2 degrees of
@@ -27,4 +27,4 @@ HeadingFrame heading_frame(vec3 up, vec3 forward, quat foot_rotation, quat root_
   return h;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

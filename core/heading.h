@@ -3,7 +3,7 @@
 
 #include "quat.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // Right-handed: right = up x forward, so (right, up, forward) is a rotation's
 // columns (x, y, z).
@@ -18,4 +18,4 @@ struct HeadingFrame {
 // degenerate too, a fixed perpendicular of U, so the frame always exists.
 HeadingFrame heading_frame(vec3 up, vec3 forward, quat foot_rotation, quat root_rotation);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -1,6 +1,6 @@
 #include "hit_check.h"
 
-namespace mfp {
+namespace mfp::core {
 
 Hit checked_hit(const Ray &ray, const Hit &reported) {
   if (reported.hit != 1) return kMiss;
@@ -15,4 +15,4 @@ Hit checked_hit(const Ray &ray, const Hit &reported) {
   return h;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -4,7 +4,7 @@
 
 #include "ray.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // How far a reported point may be from origin + direction * distance.
 constexpr fx kHitPointTolerance = kOne / 256;
@@ -14,4 +14,4 @@ constexpr fx kHitPointTolerance = kOne / 256;
 // faces away from the ray; otherwise the same hit with a unit normal.
 Hit checked_hit(const Ray &ray, const Hit &reported);
 
-}  // namespace mfp
+}  // namespace mfp::core

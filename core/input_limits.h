@@ -4,7 +4,7 @@
 
 #include "quat.h"
 
-namespace mfp {
+namespace mfp::core {
 
 constexpr fx kMaxCoordinate = from_int(16384);  // |position component|
 constexpr fx kMaxLimbReach = from_int(64);      // limb joint from the root, per axis
@@ -28,4 +28,4 @@ inline bool is_rotation(quat q) {
   return n >= one * 81 / 100 && n <= one * 121 / 100;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -1,6 +1,6 @@
 #include "isqrt.h"
 
-namespace mfp {
+namespace mfp::core {
 
 uint32_t isqrt_floor(uint64_t v) {
   // Digit-by-digit (base 4) method: exact, constant 32 iterations at most.
@@ -26,4 +26,4 @@ uint64_t isqrt_round(uint64_t v) {
   return (v - r * r > r) ? r + 1 : r;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -8,7 +8,7 @@
 
 #include <stdint.h>
 
-namespace mfp {
+namespace mfp::core {
 
 // floor(sqrt(v)) for every 64-bit v.
 uint32_t isqrt_floor(uint64_t v);
@@ -17,4 +17,4 @@ uint32_t isqrt_floor(uint64_t v);
 // Returns a 33-bit value for v near 2^64, hence uint64_t.
 uint64_t isqrt_round(uint64_t v);
 
-}  // namespace mfp
+}  // namespace mfp::core

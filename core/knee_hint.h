@@ -4,10 +4,10 @@
 
 #include "quat.h"
 
-namespace mfp {
+namespace mfp::core {
 
 inline vec3 knee_hint(vec3 toe_point, vec3 fk_knee, vec3 fk_foot, quat root_rotation, vec3 hint_offset) {
   return add(add(toe_point, sub(fk_knee, fk_foot)), rotate(root_rotation, hint_offset));
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

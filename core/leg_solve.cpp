@@ -2,7 +2,7 @@
 
 #include "two_bone.h"
 
-namespace mfp {
+namespace mfp::core {
 
 void solve_leg(const LimbConfig &config, const LimbPose &pose, vec3 hip_offset, LimbOutput *o) {
   o->thigh_rotation = kIdentity;
@@ -24,4 +24,4 @@ void solve_leg(const LimbConfig &config, const LimbPose &pose, vec3 hip_offset, 
   if (solved.reached) o->flags |= kFlagReached;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -5,7 +5,7 @@
 #include "frame.h"
 #include "limb_config.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // Fills o's thigh_rotation, calf_rotation, knee_solved and kFlagReached from
 // its final ik_position and hint_position. The FK leg (hip, knee, ankle) is
@@ -16,4 +16,4 @@ namespace mfp {
 // (identity rotations, reached).
 void solve_leg(const LimbConfig &config, const LimbPose &pose, vec3 hip_offset, LimbOutput *o);
 
-}  // namespace mfp
+}  // namespace mfp::core

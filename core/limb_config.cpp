@@ -2,7 +2,7 @@
 
 #include "trig.h"
 
-namespace mfp {
+namespace mfp::core {
 
 LimbConfig make_limb_config(const LimbSettings &settings) {
   LimbConfig c;
@@ -16,4 +16,4 @@ LimbConfig make_limb_config(const LimbSettings &settings) {
   return c;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -5,7 +5,7 @@
 
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 constexpr int kLimbCount = 4;
 
@@ -44,4 +44,4 @@ struct LimbConfig {
 // Settings must already be validated (non-zero vectors, limits in range).
 LimbConfig make_limb_config(const LimbSettings &settings);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -1,6 +1,6 @@
 #include "limb_state.h"
 
-namespace mfp {
+namespace mfp::core {
 
 LimbState initial_limb_state(bool plant_foot) {
   LimbState s = {};
@@ -12,4 +12,4 @@ LimbState initial_limb_state(bool plant_foot) {
   return s;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

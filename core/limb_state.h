@@ -3,7 +3,7 @@
 
 #include "foot_target.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // DESIGN §3.8. A plant starts at touch-down and ends at release or lift-off;
 // see plant.h for the exact rules.
@@ -36,4 +36,4 @@ struct LimbState {
 // else 0.
 LimbState initial_limb_state(bool plant_foot);
 
-}  // namespace mfp
+}  // namespace mfp::core

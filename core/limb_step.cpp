@@ -7,7 +7,7 @@
 #include "plant.h"
 #include "transition.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 struct LimbHits {
@@ -150,4 +150,4 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
   return o;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -3,7 +3,7 @@
 
 #include "character_step.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // Appends the limb's rays (three from the FK foot, three more from its plant
 // while planted) to scratch.
@@ -12,4 +12,4 @@ void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t chara
 // Steps the limb's state and returns its output. Appends debug rays to ch.
 LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch &s);
 
-}  // namespace mfp
+}  // namespace mfp::core

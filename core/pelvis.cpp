@@ -3,7 +3,7 @@
 #include "isqrt.h"
 #include "wide_normalize.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 struct LegAlong {
@@ -81,4 +81,4 @@ vec3 pelvis_approach(const PelvisSettings &settings, vec3 current, vec3 target, 
                            (fx)div_round((int64_t)diff.z * step, remaining)});
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -5,7 +5,7 @@
 #include "pelvis_config.h"
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // One foot the pelvis considers: its hip, where its ankle goes, its up.
 struct PelvisLeg {
@@ -31,4 +31,4 @@ vec3 pelvis_approach(const PelvisSettings &settings, vec3 current, vec3 target, 
 // The damping's time constant: 0.15 s.
 constexpr fx kPelvisEaseTime = 9830;
 
-}  // namespace mfp
+}  // namespace mfp::core

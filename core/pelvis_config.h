@@ -4,7 +4,7 @@
 
 #include "fixed.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct PelvisSettings {
   bool adjust_vertically;
@@ -14,4 +14,4 @@ struct PelvisSettings {
   fx adjust_speed;  // m/s
 };
 
-}  // namespace mfp
+}  // namespace mfp::core

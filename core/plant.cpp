@@ -1,6 +1,6 @@
 #include "plant.h"
 
-namespace mfp {
+namespace mfp::core {
 
 HeadingFrame plant_frame(const PlantState &plant, vec3 up) {
   HeadingFrame f;
@@ -31,4 +31,4 @@ quat plant_yaw(const HeadingFrame &fk_frame, const HeadingFrame &plant_frame) {
   return mul(to, conjugate(from));
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

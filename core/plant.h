@@ -22,7 +22,7 @@
 #include "limb_config.h"
 #include "limb_state.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // The heading frame of the plant under the limb's current up vector (which
 // may have changed since touch-down).
@@ -40,4 +40,4 @@ bool plant_slipped(const LimbConfig &config, const PlantState &plant, const Head
 // The rotation about U that turns the animated heading onto the plant's.
 quat plant_yaw(const HeadingFrame &fk_frame, const HeadingFrame &plant_frame);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -2,7 +2,7 @@
 
 #include "wide_normalize.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 quat normalized(int64_t x, int64_t y, int64_t z, int64_t w) {
@@ -64,4 +64,4 @@ quat from_basis(vec3 x, vec3 y, vec3 z) {
   return normalized((int64_t)z.x + x.z, (int64_t)z.y + y.z, one + m22 - m00 - m11, (int64_t)x.y - y.x);
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -4,7 +4,7 @@
 
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct quat {
   fx x, y, z, w;
@@ -35,4 +35,4 @@ quat nlerp(quat a, quat b, fx t);
 // x, y, z (x = y cross z). Needs no square root beyond the final normalise.
 quat from_basis(vec3 x, vec3 y, vec3 z);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -4,7 +4,7 @@
 
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 enum RayKind : int32_t { kRayFoot = 0, kRayToe = 1, kRaySide = 2 };
 
@@ -28,4 +28,4 @@ struct Hit {
 
 constexpr Hit kMiss = {0, 0, {0, 0, 0}, {0, 0, 0}};
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -2,7 +2,7 @@
 
 #include "input_limits.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 bool is_offset(vec3 v) {
@@ -32,4 +32,4 @@ SettingsCheck check_pelvis_settings(const PelvisSettings &s) {
   return SettingsCheck::kOk;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -5,7 +5,7 @@
 #include "limb_config.h"
 #include "pelvis_config.h"
 
-namespace mfp {
+namespace mfp::core {
 
 enum class SettingsCheck {
   kOk,
@@ -16,4 +16,4 @@ enum class SettingsCheck {
 SettingsCheck check_limb_settings(const LimbSettings &s);
 SettingsCheck check_pelvis_settings(const PelvisSettings &s);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -8,7 +8,7 @@
 #include "input_limits.h"
 #include "settings_check.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 // One field list serves both directions: Save writes each field, Load reads
@@ -193,4 +193,4 @@ uint64_t state_hash(const Character &ch) {
   return r.u64();
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

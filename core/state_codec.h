@@ -10,7 +10,7 @@
 
 #include "character.h"
 
-namespace mfp {
+namespace mfp::core {
 
 constexpr uint32_t kStateMagic = 0x5350464Du;  // "MFPS" in file order
 constexpr uint16_t kStateVersion = 1;
@@ -34,4 +34,4 @@ bool read_state(const uint8_t *data, size_t size, Character *out);
 // states, for desync detection.
 uint64_t state_hash(const Character &ch);
 
-}  // namespace mfp
+}  // namespace mfp::core

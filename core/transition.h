@@ -4,7 +4,7 @@
 
 #include "fixed.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // The weight change of one step of dt seconds; a transition time of 0 (or
 // shorter than dt) is instant.
@@ -13,4 +13,4 @@ inline fx transition_step(fx dt, fx transition_time) {
   return div(dt, transition_time);  // < 1: cannot overflow
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

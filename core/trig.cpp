@@ -1,6 +1,6 @@
 #include "trig.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 // Work in Q2.30 with 64-bit products (no __int128: i686 and armhf lack it).
@@ -96,4 +96,4 @@ fx tan_deg(fx degrees) {
   return saturate(q);
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -7,7 +7,7 @@
 
 #include "fixed.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // Accurate to within 1 ulp of Q16.16 for every input.
 fx sin_deg(fx degrees);
@@ -16,4 +16,4 @@ fx cos_deg(fx degrees);
 // Saturates to kMax/kMin near +-90 degrees (mod 180).
 fx tan_deg(fx degrees);
 
-}  // namespace mfp
+}  // namespace mfp::core

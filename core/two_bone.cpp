@@ -3,7 +3,7 @@
 #include "isqrt.h"
 #include "wide_normalize.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 // Closer to the hip-target line than this, the hint's direction is blended
@@ -91,4 +91,4 @@ bool solve_two_bone(const TwoBoneInput &in, TwoBoneOutput *out) {
   return true;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

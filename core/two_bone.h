@@ -5,7 +5,7 @@
 
 #include "quat.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct TwoBoneInput {
   vec3 hip, knee, ankle;  // the chain as it is
@@ -40,4 +40,4 @@ constexpr fx kSoftZone = kOne / 10;
 //   and old bend normal onto the new ones.
 bool solve_two_bone(const TwoBoneInput &in, TwoBoneOutput *out);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -3,7 +3,7 @@
 #include "isqrt.h"
 #include "wide_normalize.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 fx length_of(int64_t x, int64_t y, int64_t z) {
@@ -47,4 +47,4 @@ vec3 any_perpendicular(vec3 u) {
   return out;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -6,7 +6,7 @@
 
 #include "fixed.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct vec3 {
   fx x, y, z;
@@ -65,4 +65,4 @@ vec3 any_perpendicular(vec3 u);
 // The part of v normal to the unit vector n.
 inline vec3 reject(vec3 v, vec3 n) { return sub(v, scale(n, dot(v, n))); }
 
-}  // namespace mfp
+}  // namespace mfp::core

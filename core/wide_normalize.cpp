@@ -2,7 +2,7 @@
 
 #include "isqrt.h"
 
-namespace mfp {
+namespace mfp::core {
 
 int64_t div_round(int64_t n, int64_t d) {
   int64_t q = n / d;
@@ -46,4 +46,4 @@ bool normalize_components(int64_t *v, int n, int32_t *out) {
   return true;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

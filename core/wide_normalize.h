@@ -5,7 +5,7 @@
 
 #include <stdint.h>
 
-namespace mfp {
+namespace mfp::core {
 
 // Normalises the n components of v in place to Q16.16 (n = 3 or 4).
 // Returns false when every component is zero.
@@ -17,4 +17,4 @@ inline uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v 
 // n / d rounded half away from zero, d > 0.
 int64_t div_round(int64_t n, int64_t d);
 
-}  // namespace mfp
+}  // namespace mfp::core

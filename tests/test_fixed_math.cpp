@@ -32,7 +32,7 @@ extern "C" {
 #include "vec3.h"
 #include "wide_normalize.h"
 
-using mfp::fx;
+using mfp::core::fx;
 
 namespace {
 
@@ -152,7 +152,7 @@ fx exact_mul(fx a, fx b) {
 }
 
 void check_mul(fx a, fx b) {
-  fx got = mfp::mul(a, b), lib = fix16_mul(a, b), exact = exact_mul(a, b);
+  fx got = mfp::core::mul(a, b), lib = fix16_mul(a, b), exact = exact_mul(a, b);
   if (got != lib || got != exact)
     failf("mul", "a=%ld b=%ld: mfp %ld fix16_mul %ld exact %ld", (long)a, (long)b, (long)got, (long)lib, (long)exact);
 }
@@ -205,14 +205,14 @@ void test_add_sub_sat(void **) {
     // The one pair where libfixmath is wrong: fix16_sadd(0, INT32_MIN) returns
     // INT32_MAX, because fix16_add's legitimate result INT32_MIN equals
     // fix16_overflow. Checked separately in test_add_sat_zero_plus_min.
-    if (!(a == 0 && b == INT32_MIN) && mfp::add_sat(a, b) != fix16_sadd(a, b))
-      failf("add_sat", "a=%ld b=%ld: mfp %ld fix16_sadd %ld", (long)a, (long)b, (long)mfp::add_sat(a, b),
+    if (!(a == 0 && b == INT32_MIN) && mfp::core::add_sat(a, b) != fix16_sadd(a, b))
+      failf("add_sat", "a=%ld b=%ld: mfp %ld fix16_sadd %ld", (long)a, (long)b, (long)mfp::core::add_sat(a, b),
             (long)fix16_sadd(a, b));
-    if (mfp::sub_sat(a, b) != fix16_ssub(a, b))
-      failf("sub_sat", "a=%ld b=%ld: mfp %ld fix16_ssub %ld", (long)a, (long)b, (long)mfp::sub_sat(a, b),
+    if (mfp::core::sub_sat(a, b) != fix16_ssub(a, b))
+      failf("sub_sat", "a=%ld b=%ld: mfp %ld fix16_ssub %ld", (long)a, (long)b, (long)mfp::core::sub_sat(a, b),
             (long)fix16_ssub(a, b));
     // And the exact rule.
-    if (mfp::add_sat(a, b) != sat((int64_t)a + b) || mfp::sub_sat(a, b) != sat((int64_t)a - b))
+    if (mfp::core::add_sat(a, b) != sat((int64_t)a + b) || mfp::core::sub_sat(a, b) != sat((int64_t)a - b))
       failf("add/sub_sat exact", "a=%ld b=%ld", (long)a, (long)b);
   };
   for (int32_t a : kEdges)
@@ -232,13 +232,13 @@ void test_add_sub_sat(void **) {
 
 // fix16_sadd(0, INT32_MIN) is INT32_MAX (a libfixmath quirk: fix16_add's
 // result INT32_MIN is mistaken for fix16_overflow, and a >= 0 picks the
-// maximum). mfp::add_sat returns the true sum, INT32_MIN. This pins both
+// maximum). mfp::core::add_sat returns the true sum, INT32_MIN. This pins both
 // facts down; which one the project wants is the lead's decision (see report).
 void test_add_sat_zero_plus_min(void **) {
   assert_int_equal(fix16_sadd(0, INT32_MIN), INT32_MAX);
   assert_int_equal(fix16_sadd(INT32_MIN, 0), INT32_MIN);
-  assert_int_equal(mfp::add_sat(0, INT32_MIN), INT32_MIN);
-  assert_int_equal(mfp::add_sat(INT32_MIN, 0), INT32_MIN);
+  assert_int_equal(mfp::core::add_sat(0, INT32_MIN), INT32_MIN);
+  assert_int_equal(mfp::core::add_sat(INT32_MIN, 0), INT32_MIN);
 }
 
 void test_round_q32(void **) {
@@ -247,7 +247,7 @@ void test_round_q32(void **) {
   auto check = [&](int64_t p) {
     ++n;
     fx want = sat(div65536_round(p));
-    if (mfp::round_q32(p) != want) failf("round_q32", "p=%lld: want %ld got %ld", (long long)p, (long)want, (long)mfp::round_q32(p));
+    if (mfp::core::round_q32(p) != want) failf("round_q32", "p=%lld: want %ld got %ld", (long long)p, (long)want, (long)mfp::core::round_q32(p));
   };
   // Exact halves and neighbours at every scale, both signs.
   for (int64_t k = -70000; k <= 70000; ++k) {
@@ -267,19 +267,19 @@ void test_round_q32(void **) {
                            (int64_t)INT32_MIN * 65536 - 32767, (int64_t)INT32_MIN * 65536 - 32768,
                            (int64_t)INT32_MIN * 65536 - 32769, (int64_t)1 << 62, -((int64_t)1 << 62), 0, -1, 1};
   for (int64_t p : edges) check(p);
-  assert_int_equal(mfp::round_q32((int64_t)INT32_MAX * 65536 + 32768), INT32_MAX);
-  assert_int_equal(mfp::round_q32(-32768), -1);
-  assert_int_equal(mfp::round_q32(-32767), 0);
-  assert_int_equal(mfp::round_q32(32768), 1);
-  assert_int_equal(mfp::round_q32(98304), 2);  // 1.5 -> 2
-  assert_int_equal(mfp::round_q32(163840), 3); // 2.5 -> 3 (not to even)
+  assert_int_equal(mfp::core::round_q32((int64_t)INT32_MAX * 65536 + 32768), INT32_MAX);
+  assert_int_equal(mfp::core::round_q32(-32768), -1);
+  assert_int_equal(mfp::core::round_q32(-32767), 0);
+  assert_int_equal(mfp::core::round_q32(32768), 1);
+  assert_int_equal(mfp::core::round_q32(98304), 2);  // 1.5 -> 2
+  assert_int_equal(mfp::core::round_q32(163840), 3); // 2.5 -> 3 (not to even)
   printf("  round_q32: %ld values exact\n", n);
   end();
 }
 
 void check_lerp(fx a, fx b, fx t) {
   fx want = sat((int64_t)a + div65536_round(((int64_t)b - a) * t));
-  fx got = mfp::lerp(a, b, t);
+  fx got = mfp::core::lerp(a, b, t);
   if (got != want) failf("lerp", "a=%ld b=%ld t=%ld: want %ld got %ld", (long)a, (long)b, (long)t, (long)want, (long)got);
   if (t == 0 && got != a) failf("lerp t=0", "a=%ld b=%ld got %ld", (long)a, (long)b, (long)got);
   if (t == 65536 && got != b) failf("lerp t=1", "a=%ld b=%ld got %ld", (long)a, (long)b, (long)got);
@@ -300,17 +300,17 @@ void test_lerp_move_toward(void **) {
     fx step = (i & 4) ? (fx)rng.range(0, INT32_MAX) : (fx)rng.range(0, 1 << (int)rng.below(31));
     int64_t gap = (int64_t)b - a;
     fx mwant = (gap >= -(int64_t)step && gap <= step) ? b : (fx)(gap > 0 ? (int64_t)a + step : (int64_t)a - step);
-    fx mgot = mfp::move_toward(a, b, step);
+    fx mgot = mfp::core::move_toward(a, b, step);
     if (mgot != mwant)
       failf("move_toward", "v=%ld target=%ld step=%ld: want %ld got %ld", (long)a, (long)b, (long)step, (long)mwant, (long)mgot);
   }
-  assert_int_equal(mfp::move_toward(INT32_MIN, INT32_MAX, INT32_MAX), -1);
-  assert_int_equal(mfp::move_toward(INT32_MAX, INT32_MIN, INT32_MAX), 0);
-  assert_int_equal(mfp::move_toward(5, 5, 0), 5);
-  assert_int_equal(mfp::move_toward(5, 9, 4), 9);
-  assert_int_equal(mfp::move_toward(5, 9, 3), 8);
-  assert_int_equal(mfp::lerp(0, 3, 32768), 2);                   // 1.5 ulp -> 2
-  assert_int_equal(mfp::lerp(0, -3, 32768), -2);
+  assert_int_equal(mfp::core::move_toward(INT32_MIN, INT32_MAX, INT32_MAX), -1);
+  assert_int_equal(mfp::core::move_toward(INT32_MAX, INT32_MIN, INT32_MAX), 0);
+  assert_int_equal(mfp::core::move_toward(5, 5, 0), 5);
+  assert_int_equal(mfp::core::move_toward(5, 9, 4), 9);
+  assert_int_equal(mfp::core::move_toward(5, 9, 3), 8);
+  assert_int_equal(mfp::core::lerp(0, 3, 32768), 2);                   // 1.5 ulp -> 2
+  assert_int_equal(mfp::core::lerp(0, -3, 32768), -2);
   printf("  lerp/move_toward: %ld cases exact\n", n);
   end();
 }
@@ -320,7 +320,7 @@ void test_lerp_move_toward(void **) {
 // boundary's range.
 void test_lerp_far_apart(void **) {
   begin();
-  const fx one = mfp::kOne, h = (fx)1 << 30;
+  const fx one = mfp::core::kOne, h = (fx)1 << 30;
   check_lerp(-h, h, one);
   check_lerp(h, -h, one);
   check_lerp(1579267140, -910123189, one);
@@ -334,11 +334,11 @@ void test_lerp_far_apart(void **) {
 // ------------------------------------------------------------ isqrt
 
 void check_isqrt(uint64_t v) {
-  uint64_t f = mfp::isqrt_floor(v);
+  uint64_t f = mfp::core::isqrt_floor(v);
   // f^2 <= v < (f+1)^2
   if (!(mul64(f, f) <= U128{0, v}) || !(U128{0, v} < mul64(f + 1, f + 1)))
     failf("isqrt_floor", "v=%llu got %llu", (unsigned long long)v, (unsigned long long)f);
-  uint64_t r = mfp::isqrt_round(v);
+  uint64_t r = mfp::core::isqrt_round(v);
   if (!is_rounded_sqrt(U128{0, v}, r)) failf("isqrt_round", "v=%llu got %llu", (unsigned long long)v, (unsigned long long)r);
 }
 
@@ -368,11 +368,11 @@ void test_isqrt(void **) {
     check_isqrt(v);
     ++n;
   }
-  assert_int_equal(mfp::isqrt_floor(UINT64_MAX), 0xFFFFFFFFu);
-  assert_true(mfp::isqrt_round(UINT64_MAX) == (uint64_t)1 << 32);
-  assert_true(mfp::isqrt_round(m * m + m) == m);
-  assert_true(mfp::isqrt_round(m * m + m + 1) == m + 1);
-  assert_true(mfp::isqrt_round(2) == 1 && mfp::isqrt_round(3) == 2 && mfp::isqrt_round(0) == 0);
+  assert_int_equal(mfp::core::isqrt_floor(UINT64_MAX), 0xFFFFFFFFu);
+  assert_true(mfp::core::isqrt_round(UINT64_MAX) == (uint64_t)1 << 32);
+  assert_true(mfp::core::isqrt_round(m * m + m) == m);
+  assert_true(mfp::core::isqrt_round(m * m + m + 1) == m + 1);
+  assert_true(mfp::core::isqrt_round(2) == 1 && mfp::core::isqrt_round(3) == 2 && mfp::core::isqrt_round(0) == 0);
   printf("  isqrt_floor/isqrt_round: %ld values exact\n", n);
   end();
 }
@@ -398,7 +398,7 @@ Worst w_sin{"sin_deg (vs double)"}, w_cos{"cos_deg (vs double)"}, w_tan{"tan_deg
 void check_trig(fx deg) {
   double s, c;
   exact_sincos(deg, &s, &c);
-  double es = mfp::sin_deg(deg) - s * 65536.0, ec = mfp::cos_deg(deg) - c * 65536.0;
+  double es = mfp::core::sin_deg(deg) - s * 65536.0, ec = mfp::core::cos_deg(deg) - c * 65536.0;
   w_sin.add(es);
   w_cos.add(ec);
   // trig.h claims 1 ulp; trig.cpp's Q30 error bound (kSinCosErr) gives half
@@ -407,7 +407,7 @@ void check_trig(fx deg) {
   if (fabs(es) > sc_tol) failf("sin_deg", "deg raw %ld (%.9f): err %.4f ulp", (long)deg, d(deg), es);
   if (fabs(ec) > sc_tol) failf("cos_deg", "deg raw %ld (%.9f): err %.4f ulp", (long)deg, d(deg), ec);
 
-  fx t = mfp::tan_deg(deg);
+  fx t = mfp::core::tan_deg(deg);
   // The poles (odd multiples of 90 degrees): the sign of double's tiny
   // cosine there is arbitrary. Checked exactly in test_trig.
   if ((int64_t)deg % (90 * 65536) == 0 && ((int64_t)deg / (90 * 65536)) % 2 != 0) return;
@@ -456,30 +456,30 @@ void test_trig(void **) {
   printf("  %-34s max %.3g ulp (tolerance uses %.3g ulp)\n", w_tan_rel.name, w_tan_rel.max,
          65536.0 * kSinCosErr * sqrt(2.0));
   // Exact values.
-  const fx one = mfp::kOne;
-  assert_int_equal(mfp::sin_deg(0), 0);
-  assert_int_equal(mfp::cos_deg(0), one);
-  assert_int_equal(mfp::sin_deg(30 * one), one / 2);
-  assert_int_equal(mfp::cos_deg(60 * one), one / 2);
-  assert_int_equal(mfp::sin_deg(90 * one), one);
-  assert_int_equal(mfp::cos_deg(90 * one), 0);
-  assert_int_equal(mfp::sin_deg(-90 * one), -one);
-  assert_int_equal(mfp::sin_deg(180 * one), 0);
-  assert_int_equal(mfp::cos_deg(180 * one), -one);
-  assert_int_equal(mfp::sin_deg(45 * one), 46341);  // 46340.950
-  assert_int_equal(mfp::cos_deg(-45 * one), 46341);
-  assert_int_equal(mfp::sin_deg(-30 * one), -one / 2);
-  assert_int_equal(mfp::cos_deg(720 * one + 60 * one), one / 2);
-  assert_int_equal(mfp::tan_deg(45 * one), one);
-  assert_int_equal(mfp::tan_deg(-45 * one), -one);
-  assert_int_equal(mfp::tan_deg(135 * one), -one);
-  assert_int_equal(mfp::tan_deg(0), 0);
-  assert_int_equal(mfp::tan_deg(180 * one), 0);
-  assert_int_equal(mfp::tan_deg(90 * one), INT32_MAX);
-  assert_int_equal(mfp::tan_deg(-270 * one), INT32_MAX);
-  assert_int_equal(mfp::tan_deg(-90 * one), INT32_MIN);
-  assert_int_equal(mfp::tan_deg(270 * one), INT32_MIN);
-  assert_int_equal(mfp::tan_deg(60 * one), 113512);  // 1.7320508 * 65536 = 113511.68
+  const fx one = mfp::core::kOne;
+  assert_int_equal(mfp::core::sin_deg(0), 0);
+  assert_int_equal(mfp::core::cos_deg(0), one);
+  assert_int_equal(mfp::core::sin_deg(30 * one), one / 2);
+  assert_int_equal(mfp::core::cos_deg(60 * one), one / 2);
+  assert_int_equal(mfp::core::sin_deg(90 * one), one);
+  assert_int_equal(mfp::core::cos_deg(90 * one), 0);
+  assert_int_equal(mfp::core::sin_deg(-90 * one), -one);
+  assert_int_equal(mfp::core::sin_deg(180 * one), 0);
+  assert_int_equal(mfp::core::cos_deg(180 * one), -one);
+  assert_int_equal(mfp::core::sin_deg(45 * one), 46341);  // 46340.950
+  assert_int_equal(mfp::core::cos_deg(-45 * one), 46341);
+  assert_int_equal(mfp::core::sin_deg(-30 * one), -one / 2);
+  assert_int_equal(mfp::core::cos_deg(720 * one + 60 * one), one / 2);
+  assert_int_equal(mfp::core::tan_deg(45 * one), one);
+  assert_int_equal(mfp::core::tan_deg(-45 * one), -one);
+  assert_int_equal(mfp::core::tan_deg(135 * one), -one);
+  assert_int_equal(mfp::core::tan_deg(0), 0);
+  assert_int_equal(mfp::core::tan_deg(180 * one), 0);
+  assert_int_equal(mfp::core::tan_deg(90 * one), INT32_MAX);
+  assert_int_equal(mfp::core::tan_deg(-270 * one), INT32_MAX);
+  assert_int_equal(mfp::core::tan_deg(-90 * one), INT32_MIN);
+  assert_int_equal(mfp::core::tan_deg(270 * one), INT32_MIN);
+  assert_int_equal(mfp::core::tan_deg(60 * one), 113512);  // 1.7320508 * 65536 = 113511.68
   end();
 }
 
@@ -502,7 +502,7 @@ void check_length_of(fx got, int64_t x, int64_t y, int64_t z, const char *what) 
           (long)got, sqrt((double)x * x + (double)y * y + (double)z * z));
 }
 
-mfp::vec3 random_vec(int kind) {
+mfp::core::vec3 random_vec(int kind) {
   switch (kind) {
     case 0: return {rng.i32(), rng.i32(), rng.i32()};                      // huge
     case 1: return {rng.scaled32(), rng.scaled32(), rng.scaled32()};       // mixed scales
@@ -512,7 +512,7 @@ mfp::vec3 random_vec(int kind) {
       return {big(), big(), big()};
     }
     default: {  // one dominant component
-      mfp::vec3 v = {(fx)rng.range(-3, 3), (fx)rng.range(-3, 3), (fx)rng.range(-3, 3)};
+      mfp::core::vec3 v = {(fx)rng.range(-3, 3), (fx)rng.range(-3, 3), (fx)rng.range(-3, 3)};
       fx *c = kind % 3 == 0 ? &v.x : (kind % 3 == 1 ? &v.y : &v.z);
       *c = rng.i32();
       return v;
@@ -524,24 +524,24 @@ void test_vec3_length_distance(void **) {
   begin();
   long n = 0;
   for (int i = 0; i < 400000; ++i, ++n) {
-    mfp::vec3 v = random_vec(i % 7);
-    check_length_of(mfp::length(v), v.x, v.y, v.z, "length");
-    mfp::vec3 a = random_vec((i / 7) % 7), b = random_vec(i % 5);
-    check_length_of(mfp::distance(a, b), (int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z, "distance");
+    mfp::core::vec3 v = random_vec(i % 7);
+    check_length_of(mfp::core::length(v), v.x, v.y, v.z, "length");
+    mfp::core::vec3 a = random_vec((i / 7) % 7), b = random_vec(i % 5);
+    check_length_of(mfp::core::distance(a, b), (int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z, "distance");
   }
   const fx M = INT32_MAX, m = INT32_MIN;
-  const mfp::vec3 edges[] = {{0, 0, 0}, {1, 0, 0}, {0, 0, -1}, {1, 1, 1}, {m, 0, 0}, {m, m, m}, {M, M, M}, {M, 0, 0},
+  const mfp::core::vec3 edges[] = {{0, 0, 0}, {1, 0, 0}, {0, 0, -1}, {1, 1, 1}, {m, 0, 0}, {m, m, m}, {M, M, M}, {M, 0, 0},
                              {m, M, m}, {46340, 46341, 0}, {3 << 16, 4 << 16, 0}};
-  for (const mfp::vec3 &a : edges) {
-    check_length_of(mfp::length(a), a.x, a.y, a.z, "length");
-    for (const mfp::vec3 &b : edges)
-      check_length_of(mfp::distance(a, b), (int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z, "distance");
+  for (const mfp::core::vec3 &a : edges) {
+    check_length_of(mfp::core::length(a), a.x, a.y, a.z, "length");
+    for (const mfp::core::vec3 &b : edges)
+      check_length_of(mfp::core::distance(a, b), (int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z, "distance");
   }
-  assert_int_equal(mfp::length({3 << 16, 4 << 16, 0}), 5 << 16);
-  assert_int_equal(mfp::length({1, 1, 1}), 2);  // sqrt(3) = 1.73
-  assert_int_equal(mfp::length({m, 0, 0}), INT32_MAX);
-  assert_int_equal(mfp::distance({M, M, M}, {m, m, m}), INT32_MAX);
-  assert_int_equal(mfp::distance({-5, 7, 1}, {-5, 7, 1}), 0);
+  assert_int_equal(mfp::core::length({3 << 16, 4 << 16, 0}), 5 << 16);
+  assert_int_equal(mfp::core::length({1, 1, 1}), 2);  // sqrt(3) = 1.73
+  assert_int_equal(mfp::core::length({m, 0, 0}), INT32_MAX);
+  assert_int_equal(mfp::core::distance({M, M, M}, {m, m, m}), INT32_MAX);
+  assert_int_equal(mfp::core::distance({-5, 7, 1}, {-5, 7, 1}), 0);
   printf("  length/distance: %ld vectors each, correctly rounded (exact 128-bit check)\n", n);
   end();
 }
@@ -579,13 +579,13 @@ void test_vec3_normalize(void **) {
   begin();
   long n = 0;
   for (int i = 0; i < 500000; ++i) {
-    mfp::vec3 v = random_vec(i % 7);
+    mfp::core::vec3 v = random_vec(i % 7);
     if (i % 11 == 0) v = {(fx)rng.range(-1, 1), (fx)rng.range(-1, 1), (fx)rng.range(-1, 1)};  // tiniest
     if (v.x == INT32_MIN) v.x = INT32_MIN + 1;  // so that -v exists
     if (v.y == INT32_MIN) v.y = INT32_MIN + 1;
     if (v.z == INT32_MIN) v.z = INT32_MIN + 1;
-    mfp::vec3 out = {12345, 23456, 34567}, neg_out = out;
-    bool ok = mfp::normalize(v, &out);
+    mfp::core::vec3 out = {12345, 23456, 34567}, neg_out = out;
+    bool ok = mfp::core::normalize(v, &out);
     if (v.x == 0 && v.y == 0 && v.z == 0) {
       if (ok || out.x != 12345 || out.y != 23456 || out.z != 34567) failf("normalize zero", "returned true or touched out");
       continue;
@@ -598,17 +598,17 @@ void test_vec3_normalize(void **) {
     int64_t vv[3] = {v.x, v.y, v.z};
     int32_t oo[3] = {out.x, out.y, out.z};
     check_direction(vv, oo, 3, w_norm_dir, "normalize");
-    mfp::vec3 nv = {-v.x, -v.y, -v.z};
-    if (!mfp::normalize(nv, &neg_out) || neg_out.x != -out.x || neg_out.y != -out.y || neg_out.z != -out.z)
+    mfp::core::vec3 nv = {-v.x, -v.y, -v.z};
+    if (!mfp::core::normalize(nv, &neg_out) || neg_out.x != -out.x || neg_out.y != -out.y || neg_out.z != -out.z)
       failf("normalize(-v)", "(%ld, %ld, %ld): not -normalize(v)", (long)v.x, (long)v.y, (long)v.z);
   }
   // INT32_MIN components.
   {
     const fx m = INT32_MIN;
-    const mfp::vec3 vs[] = {{m, 0, 0}, {m, m, m}, {m, INT32_MAX, 1}, {0, m, -1}};
-    for (const mfp::vec3 &v : vs) {
-      mfp::vec3 out;
-      assert_true(mfp::normalize(v, &out));
+    const mfp::core::vec3 vs[] = {{m, 0, 0}, {m, m, m}, {m, INT32_MAX, 1}, {0, m, -1}};
+    for (const mfp::core::vec3 &v : vs) {
+      mfp::core::vec3 out;
+      assert_true(mfp::core::normalize(v, &out));
       int64_t vv[3] = {v.x, v.y, v.z};
       int32_t oo[3] = {out.x, out.y, out.z};
       check_direction(vv, oo, 3, w_norm_dir, "normalize");
@@ -618,10 +618,10 @@ void test_vec3_normalize(void **) {
   for (int i = 0; i < 300000; ++i) {
     int b = (int)rng.below(63);
     int64_t lim = (int64_t)1 << b;
-    mfp::wide3 v = {rng.range(-lim, lim - 1), rng.range(-lim, lim - 1), rng.range(-lim, lim - 1)};
+    mfp::core::wide3 v = {rng.range(-lim, lim - 1), rng.range(-lim, lim - 1), rng.range(-lim, lim - 1)};
     if (i % 5 == 0) v.y >>= rng.below(40);
-    mfp::vec3 out = {1, 2, 3}, neg_out;
-    bool ok = mfp::normalize(v, &out);
+    mfp::core::vec3 out = {1, 2, 3}, neg_out;
+    bool ok = mfp::core::normalize(v, &out);
     if (v.x == 0 && v.y == 0 && v.z == 0) {
       if (ok || out.x != 1 || out.y != 2 || out.z != 3) failf("normalize(wide3) zero", "returned true or touched out");
       continue;
@@ -631,19 +631,19 @@ void test_vec3_normalize(void **) {
     int32_t oo[3] = {out.x, out.y, out.z};
     if (!ok) failf("normalize(wide3)", "false for non-zero");
     check_direction(vv, oo, 3, w_wide_dir, "normalize(wide3)");
-    if (!mfp::normalize(mfp::wide3{-v.x, -v.y, -v.z}, &neg_out) || neg_out.x != -out.x || neg_out.y != -out.y ||
+    if (!mfp::core::normalize(mfp::core::wide3{-v.x, -v.y, -v.z}, &neg_out) || neg_out.x != -out.x || neg_out.y != -out.y ||
         neg_out.z != -out.z)
       failf("normalize(-wide3)", "(%lld, %lld, %lld): not -normalize(v)", (long long)v.x, (long long)v.y, (long long)v.z);
   }
-  mfp::vec3 out = {7, 8, 9};
-  assert_false(mfp::normalize(mfp::kZero3, &out));
-  assert_false(mfp::normalize(mfp::wide3{0, 0, 0}, &out));
+  mfp::core::vec3 out = {7, 8, 9};
+  assert_false(mfp::core::normalize(mfp::core::kZero3, &out));
+  assert_false(mfp::core::normalize(mfp::core::wide3{0, 0, 0}, &out));
   assert_true(out.x == 7 && out.y == 8 && out.z == 9);
-  assert_true(mfp::normalize(mfp::vec3{0, -1, 0}, &out));
+  assert_true(mfp::core::normalize(mfp::core::vec3{0, -1, 0}, &out));
   assert_true(out.x == 0 && out.y == -65536 && out.z == 0);
-  assert_true(mfp::normalize(mfp::vec3{0, 0, INT32_MIN}, &out));
+  assert_true(mfp::core::normalize(mfp::core::vec3{0, 0, INT32_MIN}, &out));
   assert_true(out.x == 0 && out.y == 0 && out.z == -65536);
-  assert_true(mfp::normalize(mfp::vec3{5, 5, 0}, &out));
+  assert_true(mfp::core::normalize(mfp::core::vec3{5, 5, 0}, &out));
   assert_true(out.x == 46341 && out.y == 46341 && out.z == 0);
   w_norm_dir.print();
   w_wide_dir.print();
@@ -657,7 +657,7 @@ void test_vec3_cross_dot(void **) {
   long n = 0;
   const int64_t lim = (int64_t)1 << 30;  // cross_raw's documented input range (+-16384 m)
   for (int i = 0; i < 500000; ++i, ++n) {
-    mfp::vec3 a, b;
+    mfp::core::vec3 a, b;
     if (i & 1) {
       a = {(fx)rng.range(-lim, lim), (fx)rng.range(-lim, lim), (fx)rng.range(-lim, lim)};
       b = {(fx)rng.range(-lim, lim), (fx)rng.range(-lim, lim), (fx)rng.range(-lim, lim)};
@@ -669,23 +669,23 @@ void test_vec3_cross_dot(void **) {
     int64_t cx = (int64_t)a.y * b.z - (int64_t)a.z * b.y, cy = (int64_t)a.z * b.x - (int64_t)a.x * b.z,
             cz = (int64_t)a.x * b.y - (int64_t)a.y * b.x;
     int64_t dt = (int64_t)a.x * b.x + (int64_t)a.y * b.y + (int64_t)a.z * b.z;
-    mfp::wide3 cr = mfp::cross_raw(a, b);
+    mfp::core::wide3 cr = mfp::core::cross_raw(a, b);
     if (cr.x != cx || cr.y != cy || cr.z != cz) failf("cross_raw", "mismatch");
-    mfp::vec3 c = mfp::cross(a, b);
+    mfp::core::vec3 c = mfp::core::cross(a, b);
     if (c.x != sat(div65536_round(cx)) || c.y != sat(div65536_round(cy)) || c.z != sat(div65536_round(cz)))
       failf("cross", "(%ld %ld %ld) x (%ld %ld %ld)", (long)a.x, (long)a.y, (long)a.z, (long)b.x, (long)b.y, (long)b.z);
-    if (mfp::dot_raw(a, b) != dt) failf("dot_raw", "mismatch");
-    if (mfp::dot(a, b) != sat(div65536_round(dt))) failf("dot", "mismatch");
+    if (mfp::core::dot_raw(a, b) != dt) failf("dot_raw", "mismatch");
+    if (mfp::core::dot(a, b) != sat(div65536_round(dt))) failf("dot", "mismatch");
     // Identities: a x b is normal to a and b; a x a = 0.
-    if (mfp::cross_raw(a, a).x != 0 || mfp::cross_raw(a, a).y != 0 || mfp::cross_raw(a, a).z != 0)
+    if (mfp::core::cross_raw(a, a).x != 0 || mfp::core::cross_raw(a, a).y != 0 || mfp::core::cross_raw(a, a).z != 0)
       failf("cross_raw(a, a)", "not zero");
   }
-  const fx one = mfp::kOne;
-  mfp::vec3 z = mfp::cross({one, 0, 0}, {0, one, 0});
+  const fx one = mfp::core::kOne;
+  mfp::core::vec3 z = mfp::core::cross({one, 0, 0}, {0, one, 0});
   assert_true(z.x == 0 && z.y == 0 && z.z == one);
-  assert_int_equal(mfp::dot({one, 2 * one, 3 * one}, {4 * one, -5 * one, 6 * one}), 12 * one);
-  assert_int_equal(mfp::dot({1, 0, 0}, {32768, 0, 0}), 1);   // half away from zero
-  assert_int_equal(mfp::dot({-1, 0, 0}, {32768, 0, 0}), -1);
+  assert_int_equal(mfp::core::dot({one, 2 * one, 3 * one}, {4 * one, -5 * one, 6 * one}), 12 * one);
+  assert_int_equal(mfp::core::dot({1, 0, 0}, {32768, 0, 0}), 1);   // half away from zero
+  assert_int_equal(mfp::core::dot({-1, 0, 0}, {32768, 0, 0}), -1);
   printf("  cross/dot: %ld pairs exact (components within +-2^30)\n", n);
   end();
 }
@@ -696,10 +696,10 @@ void test_dot_documented_range(void **) {
   const fx m = 1239850262;  // floor(2^31 / sqrt(3))
   const int64_t sq = (int64_t)m * m;
   assert_true(sq <= INT64_MAX / 3);
-  assert_true(mfp::dot_raw(mfp::vec3{m, m, m}, mfp::vec3{m, m, m}) == 3 * sq);
-  assert_true(mfp::dot_raw(mfp::vec3{m, -m, m}, mfp::vec3{-m, m, -m}) == -3 * sq);
-  assert_int_equal(mfp::dot({m, m, m}, {m, m, m}), INT32_MAX);
-  assert_int_equal(mfp::dot({m, -m, m}, {-m, m, -m}), INT32_MIN);
+  assert_true(mfp::core::dot_raw(mfp::core::vec3{m, m, m}, mfp::core::vec3{m, m, m}) == 3 * sq);
+  assert_true(mfp::core::dot_raw(mfp::core::vec3{m, -m, m}, mfp::core::vec3{-m, m, -m}) == -3 * sq);
+  assert_int_equal(mfp::core::dot({m, m, m}, {m, m, m}), INT32_MAX);
+  assert_int_equal(mfp::core::dot({m, -m, m}, {-m, m, -m}), INT32_MIN);
 }
 
 // ------------------------------------------------------------- quat
@@ -707,7 +707,7 @@ void test_dot_documented_range(void **) {
 struct DQ {
   double x, y, z, w;
 };
-DQ dq(mfp::quat q) { return {d(q.x), d(q.y), d(q.z), d(q.w)}; }
+DQ dq(mfp::core::quat q) { return {d(q.x), d(q.y), d(q.z), d(q.w)}; }
 DQ dnormalize(DQ q) {
   double n = sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
   return {q.x / n, q.y / n, q.z / n, q.w / n};
@@ -725,7 +725,7 @@ DQ random_dq() {
   }
 }
 fx round_fx(double v) { return (fx)lround(v * 65536.0); }
-mfp::quat to_fx(DQ q) { return {round_fx(q.x), round_fx(q.y), round_fx(q.z), round_fx(q.w)}; }
+mfp::core::quat to_fx(DQ q) { return {round_fx(q.x), round_fx(q.y), round_fx(q.z), round_fx(q.w)}; }
 // The rotation matrix of a unit quaternion, row-major.
 void dmatrix(DQ q, double m[3][3]) {
   double x = q.x, y = q.y, z = q.z, w = q.w;
@@ -740,14 +740,14 @@ void dmatrix(DQ q, double m[3][3]) {
   m[2][2] = 1 - 2 * (x * x + y * y);
 }
 // Largest component difference in ulps between q and the Q16.16 of e, up to sign.
-double quat_err(mfp::quat q, DQ e) {
+double quat_err(mfp::core::quat q, DQ e) {
   double s = (q.x * e.x + q.y * e.y + q.z * e.z + q.w * e.w) < 0 ? -1.0 : 1.0;
   double m = fabs(q.x - s * e.x * 65536.0);
   m = fmax(m, fabs(q.y - s * e.y * 65536.0));
   m = fmax(m, fabs(q.z - s * e.z * 65536.0));
   return fmax(m, fabs(q.w - s * e.w * 65536.0));
 }
-double quat_err_signed(mfp::quat q, DQ e) {  // no sign freedom
+double quat_err_signed(mfp::core::quat q, DQ e) {  // no sign freedom
   double m = fabs(q.x - e.x * 65536.0);
   m = fmax(m, fabs(q.y - e.y * 65536.0));
   m = fmax(m, fabs(q.z - e.z * 65536.0));
@@ -763,11 +763,11 @@ void test_quat_rotate(void **) {
   const int64_t lim = (int64_t)1 << 30;  // rotate's documented range
   for (int i = 0; i < 300000; ++i) {
     DQ e = random_dq();
-    mfp::quat q = to_fx(e);
-    if (i & 1) mfp::normalize(q, &q);  // as the core would hand it over
+    mfp::core::quat q = to_fx(e);
+    if (i & 1) mfp::core::normalize(q, &q);  // as the core would hand it over
     int64_t vl = (i % 3 == 0) ? lim : ((i % 3 == 1) ? (int64_t)1 << (int)rng.below(31) : 1000);
-    mfp::vec3 v = {(fx)rng.range(-vl, vl), (fx)rng.range(-vl, vl), (fx)rng.range(-vl, vl)};
-    mfp::vec3 r = mfp::rotate(q, v);
+    mfp::core::vec3 v = {(fx)rng.range(-vl, vl), (fx)rng.range(-vl, vl), (fx)rng.range(-vl, vl)};
+    mfp::core::vec3 r = mfp::core::rotate(q, v);
 
     // (1) The formula's arithmetic on the quaternion's exact value: t = 2 u x v,
     //     v' = v + w t + u x t. Rounding t (half an ulp per component, weighted
@@ -796,17 +796,17 @@ void test_quat_rotate(void **) {
       failf("rotate", "err %.4f ulp, allowed %.4f", er, 1.5 + 2 * eps * vlen);
   }
   // Exact cases: the identity, 180 degrees about z, 90 degrees about z.
-  const fx one = mfp::kOne;
-  mfp::vec3 v = {123456789, -987654321, 5};
-  mfp::vec3 r = mfp::rotate(mfp::kIdentity, v);
+  const fx one = mfp::core::kOne;
+  mfp::core::vec3 v = {123456789, -987654321, 5};
+  mfp::core::vec3 r = mfp::core::rotate(mfp::core::kIdentity, v);
   assert_true(r == v);
-  r = mfp::rotate({0, 0, 0, one}, {one, 0, 0});
+  r = mfp::core::rotate({0, 0, 0, one}, {one, 0, 0});
   assert_true(r.x == one && r.y == 0 && r.z == 0);
-  r = mfp::rotate({0, 0, one, 0}, {one, 2 * one, 3 * one});  // 180 degrees about z
+  r = mfp::core::rotate({0, 0, one, 0}, {one, 2 * one, 3 * one});  // 180 degrees about z
   assert_true(r.x == -one && r.y == -2 * one && r.z == 3 * one);
-  mfp::quat qz;
-  assert_true(mfp::normalize(mfp::quat{0, 0, one, one}, &qz));  // 90 degrees about z
-  r = mfp::rotate(qz, {one, 0, 0});
+  mfp::core::quat qz;
+  assert_true(mfp::core::normalize(mfp::core::quat{0, 0, one, one}, &qz));  // 90 degrees about z
+  r = mfp::core::rotate(qz, {one, 0, 0});
   assert_true(abs(r.x) <= 1 && abs(r.y - one) <= 1 && r.z == 0);
   w_rot_formula.print();
   w_rot.print();
@@ -816,32 +816,32 @@ void test_quat_rotate(void **) {
 void test_quat_mul(void **) {
   begin();
   for (int i = 0; i < 300000; ++i) {
-    mfp::quat a = to_fx(random_dq()), b = to_fx(random_dq());
+    mfp::core::quat a = to_fx(random_dq()), b = to_fx(random_dq());
     if (i % 4 == 0) {  // non-unit inputs: mul normalises anyway
       a = {a.x / 3, a.y / 3, a.z / 3, a.w / 3};
     }
-    mfp::quat p = mfp::mul(a, b);
+    mfp::core::quat p = mfp::core::mul(a, b);
     // The exact product of the inputs' values, normalised (no sign freedom).
     double e = quat_err_signed(p, dnormalize(dmul(dq(a), dq(b))));
     w_qmul.add(e);
     if (e > kNormTol) failf("quat mul", "err %.4f ulp", e);
   }
-  const fx one = mfp::kOne;
+  const fx one = mfp::core::kOne;
   // Hamilton: i j = k, j i = -k; a * b applies b first.
-  mfp::quat k = mfp::mul({one, 0, 0, 0}, {0, one, 0, 0});
+  mfp::core::quat k = mfp::core::mul({one, 0, 0, 0}, {0, one, 0, 0});
   assert_true(k.x == 0 && k.y == 0 && k.z == one && k.w == 0);
-  k = mfp::mul({0, one, 0, 0}, {one, 0, 0, 0});
+  k = mfp::core::mul({0, one, 0, 0}, {one, 0, 0, 0});
   assert_true(k.x == 0 && k.y == 0 && k.z == -one && k.w == 0);
-  mfp::quat id = mfp::mul(mfp::kIdentity, mfp::kIdentity);
-  assert_true(id == mfp::kIdentity);
+  mfp::core::quat id = mfp::core::mul(mfp::core::kIdentity, mfp::core::kIdentity);
+  assert_true(id == mfp::core::kIdentity);
   // 90 about x, then 90 about z (z * x): x axis -> y axis; y axis -> z axis.
-  mfp::quat qx, qz;
-  mfp::normalize(mfp::quat{one, 0, 0, one}, &qx);
-  mfp::normalize(mfp::quat{0, 0, one, one}, &qz);
-  mfp::quat zx = mfp::mul(qz, qx);
-  mfp::vec3 r = mfp::rotate(zx, {0, one, 0});  // y -x-> z -z-> z
+  mfp::core::quat qx, qz;
+  mfp::core::normalize(mfp::core::quat{one, 0, 0, one}, &qx);
+  mfp::core::normalize(mfp::core::quat{0, 0, one, one}, &qz);
+  mfp::core::quat zx = mfp::core::mul(qz, qx);
+  mfp::core::vec3 r = mfp::core::rotate(zx, {0, one, 0});  // y -x-> z -z-> z
   assert_true(abs(r.x) <= 2 && abs(r.y) <= 2 && abs(r.z - one) <= 2);
-  r = mfp::rotate(zx, {0, 0, one});  // z -x-> -y -z-> x
+  r = mfp::core::rotate(zx, {0, 0, one});  // z -x-> -y -z-> x
   assert_true(abs(r.x - one) <= 2 && abs(r.y) <= 2 && abs(r.z) <= 2);
   w_qmul.print();
   end();
@@ -855,10 +855,10 @@ void test_quat_from_basis(void **) {
     double m[3][3];
     dmatrix(e, m);
     // Columns of the rotation matrix, rounded to Q16.16.
-    mfp::vec3 x = {round_fx(m[0][0]), round_fx(m[1][0]), round_fx(m[2][0])};
-    mfp::vec3 y = {round_fx(m[0][1]), round_fx(m[1][1]), round_fx(m[2][1])};
-    mfp::vec3 z = {round_fx(m[0][2]), round_fx(m[1][2]), round_fx(m[2][2])};
-    mfp::quat q = mfp::from_basis(x, y, z);
+    mfp::core::vec3 x = {round_fx(m[0][0]), round_fx(m[1][0]), round_fx(m[2][0])};
+    mfp::core::vec3 y = {round_fx(m[0][1]), round_fx(m[1][1]), round_fx(m[2][1])};
+    mfp::core::vec3 z = {round_fx(m[0][2]), round_fx(m[1][2]), round_fx(m[2][2])};
+    mfp::core::quat q = mfp::core::from_basis(x, y, z);
     if (fabs(e.w) >= fmax(fabs(e.x), fmax(fabs(e.y), fabs(e.z)))) ++branch_w; else ++branch_other;
     // Half-ulp matrix rounding reaches a component through sums of up to
     // three elements over 4 |largest component| >= 2, then the normalise:
@@ -867,18 +867,18 @@ void test_quat_from_basis(void **) {
     w_basis.add(err);
     if (err > 1.5) failf("from_basis", "err %.4f ulp (q = %.6f %.6f %.6f %.6f)", err, e.x, e.y, e.z, e.w);
   }
-  const fx one = mfp::kOne;
+  const fx one = mfp::core::kOne;
   // The identity, 180 degrees about each axis (trace -1: the other branches)
   // and 90 degrees about z.
-  mfp::quat q = mfp::from_basis({one, 0, 0}, {0, one, 0}, {0, 0, one});
-  assert_true(q == mfp::kIdentity);
-  q = mfp::from_basis({one, 0, 0}, {0, -one, 0}, {0, 0, -one});
+  mfp::core::quat q = mfp::core::from_basis({one, 0, 0}, {0, one, 0}, {0, 0, one});
+  assert_true(q == mfp::core::kIdentity);
+  q = mfp::core::from_basis({one, 0, 0}, {0, -one, 0}, {0, 0, -one});
   assert_true(abs(q.x) == one && q.y == 0 && q.z == 0 && q.w == 0);
-  q = mfp::from_basis({-one, 0, 0}, {0, one, 0}, {0, 0, -one});
+  q = mfp::core::from_basis({-one, 0, 0}, {0, one, 0}, {0, 0, -one});
   assert_true(q.x == 0 && abs(q.y) == one && q.z == 0 && q.w == 0);
-  q = mfp::from_basis({-one, 0, 0}, {0, -one, 0}, {0, 0, one});
+  q = mfp::core::from_basis({-one, 0, 0}, {0, -one, 0}, {0, 0, one});
   assert_true(q.x == 0 && q.y == 0 && abs(q.z) == one && q.w == 0);
-  q = mfp::from_basis({0, one, 0}, {-one, 0, 0}, {0, 0, one});
+  q = mfp::core::from_basis({0, one, 0}, {-one, 0, 0}, {0, 0, one});
   assert_true(q.x == 0 && q.y == 0 && q.z == 46341 && q.w == 46341);
   printf("  from_basis: %d cases with |w| largest, %d others\n", branch_w, branch_other);
   w_basis.print();
@@ -888,7 +888,7 @@ void test_quat_from_basis(void **) {
 void test_quat_nlerp_normalize(void **) {
   begin();
   for (int i = 0; i < 200000; ++i) {
-    mfp::quat a = to_fx(random_dq()), b = to_fx(random_dq());
+    mfp::core::quat a = to_fx(random_dq()), b = to_fx(random_dq());
     if (i % 8 == 0) b = {-a.x, -a.y, -a.z, -a.w};  // antipodal: the same rotation
     if (i % 8 == 1) b = a;
     fx t = (fx)rng.range(0, 65536);
@@ -898,7 +898,7 @@ void test_quat_nlerp_normalize(void **) {
     if (dt < 0) db = {-db.x, -db.y, -db.z, -db.w};
     double td = d(t);
     DQ mix = {da.x + (db.x - da.x) * td, da.y + (db.y - da.y) * td, da.z + (db.z - da.z) * td, da.w + (db.w - da.w) * td};
-    mfp::quat r = mfp::nlerp(a, b, t);
+    mfp::core::quat r = mfp::core::nlerp(a, b, t);
     double err = quat_err_signed(r, dnormalize(mix));
     w_nlerp.add(err);
     if (err > kNormTol) failf("nlerp", "t=%ld err %.4f ulp", (long)t, err);
@@ -906,31 +906,31 @@ void test_quat_nlerp_normalize(void **) {
     int64_t ra = (int64_t)r.x * a.x + (int64_t)r.y * a.y + (int64_t)r.z * a.z + (int64_t)r.w * a.w;
     if (ra < 0) failf("nlerp shortest arc", "result faces away from a (t=%ld)", (long)t);
     // Endpoints: a itself, and b (or -b).
-    mfp::quat r0 = mfp::nlerp(a, b, 0), r1 = mfp::nlerp(a, b, mfp::kOne);
+    mfp::core::quat r0 = mfp::core::nlerp(a, b, 0), r1 = mfp::core::nlerp(a, b, mfp::core::kOne);
     double e0 = quat_err_signed(r0, dnormalize(da)), e1 = quat_err_signed(r1, dnormalize(db));
     w_nlerp_end.add(fmax(e0, e1));
     if (e0 > kNormTol || e1 > kNormTol) failf("nlerp endpoints", "err %.4f / %.4f ulp", e0, e1);
   }
   // Unit inputs come back bit for bit at the endpoints.
-  const fx one = mfp::kOne;
-  mfp::quat qz = {0, 0, one, 0};
-  assert_true(mfp::nlerp(mfp::kIdentity, qz, 0) == mfp::kIdentity);
-  assert_true(mfp::nlerp(mfp::kIdentity, qz, one) == qz);
+  const fx one = mfp::core::kOne;
+  mfp::core::quat qz = {0, 0, one, 0};
+  assert_true(mfp::core::nlerp(mfp::core::kIdentity, qz, 0) == mfp::core::kIdentity);
+  assert_true(mfp::core::nlerp(mfp::core::kIdentity, qz, one) == qz);
   // Shortest arc: from the identity toward -identity's neighbour stays put.
-  mfp::quat far = {0, 0, 1000, -65528};  // nearly -identity: the same rotation
-  mfp::quat h = mfp::nlerp(mfp::kIdentity, far, one / 2);
+  mfp::core::quat far = {0, 0, 1000, -65528};  // nearly -identity: the same rotation
+  mfp::core::quat h = mfp::core::nlerp(mfp::core::kIdentity, far, one / 2);
   assert_true(h.w > 65500 && h.z < 0);
   // Midway between identity and 180 degrees about z: 90 degrees about z.
-  h = mfp::nlerp(mfp::kIdentity, qz, one / 2);
+  h = mfp::core::nlerp(mfp::core::kIdentity, qz, one / 2);
   assert_true(h.x == 0 && h.y == 0 && h.z == 46341 && h.w == 46341);
 
   // normalize(quat)
-  mfp::quat out = {1, 2, 3, 4};
-  assert_false(mfp::normalize(mfp::quat{0, 0, 0, 0}, &out));
+  mfp::core::quat out = {1, 2, 3, 4};
+  assert_false(mfp::core::normalize(mfp::core::quat{0, 0, 0, 0}, &out));
   assert_true(out.x == 1 && out.y == 2 && out.z == 3 && out.w == 4);
-  assert_true(mfp::normalize(mfp::quat{0, 0, 0, -7}, &out));
+  assert_true(mfp::core::normalize(mfp::core::quat{0, 0, 0, -7}, &out));
   assert_true(out.x == 0 && out.y == 0 && out.z == 0 && out.w == -one);
-  assert_true(mfp::normalize(mfp::quat{3, 3, 3, 3}, &out));
+  assert_true(mfp::core::normalize(mfp::core::quat{3, 3, 3, 3}, &out));
   assert_true(out.x == one / 2 && out.y == one / 2 && out.z == one / 2 && out.w == one / 2);
   w_nlerp.print();
   w_nlerp_end.print();

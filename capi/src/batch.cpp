@@ -2,7 +2,7 @@
 
 #include "frame_convert.h"
 
-namespace mfp {
+namespace mfp::core {
 
 bool reserve_batch(mfp_context *ctx, int32_t capacity) {
   if (capacity <= ctx->batch_capacity) return true;
@@ -68,4 +68,4 @@ mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_f
   return MFP_OK;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

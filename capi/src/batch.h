@@ -11,11 +11,11 @@
 #include "handles.h"
 
 struct mfp_batch_slot {
-  mfp::FrameInput input;
-  mfp::StepScratch scratch;
+  mfp::core::FrameInput input;
+  mfp::core::StepScratch scratch;
 };
 
-namespace mfp {
+namespace mfp::core {
 
 // Makes room for capacity characters (never shrinks). False when the
 // allocator fails; the old scratch is then kept.
@@ -27,4 +27,4 @@ void release_batch(mfp_context *ctx);
 mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                       mfp_frame_output *outputs, int32_t count);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -10,7 +10,7 @@
 #include "ray.h"
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 inline vec3 to_core(mfp_vec3 v) { return {v.x, v.y, v.z}; }
 inline quat to_core(mfp_quat q) { return {q.x, q.y, q.z, q.w}; }
@@ -43,4 +43,4 @@ inline bool to_core(const mfp_allocator *a, Allocator *out) {
   return true;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

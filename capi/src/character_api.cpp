@@ -8,7 +8,7 @@
 #include "export.h"
 #include "handles.h"
 
-using namespace mfp;
+using namespace mfp::core;
 
 MFP_EXPORT void mfp_character_def_default(mfp_character_def *def) {
   if (!def) return;

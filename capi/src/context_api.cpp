@@ -7,7 +7,7 @@
 #include "export.h"
 #include "handles.h"
 
-using namespace mfp;
+using namespace mfp::core;
 
 MFP_EXPORT void mfp_context_def_default(mfp_context_def *def) {
   if (!def) return;

@@ -6,7 +6,7 @@
 #include "export.h"
 #include "settings_check.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 // round(x * 65536) of the defaults in DESIGN §3.
@@ -109,9 +109,9 @@ mfp_pelvis_def to_c(const PelvisSettings &s) {
   return d;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core
 
-using namespace mfp;
+using namespace mfp::core;
 
 MFP_EXPORT void mfp_limb_def_default(mfp_limb_def *def, int32_t limb) {
   if (!def) return;

@@ -8,7 +8,7 @@
 #include "pelvis_config.h"
 #include "settings_check.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // MFP_OK when def is complete and in range (struct_size, ids, flags, ranges).
 mfp_status to_status(SettingsCheck c);
@@ -23,4 +23,4 @@ mfp_pelvis_def to_c(const PelvisSettings &s);
 
 inline bool is_limb_id(int32_t limb) { return limb >= 0 && limb < MFP_LIMB_COUNT; }
 
-}  // namespace mfp
+}  // namespace mfp::core

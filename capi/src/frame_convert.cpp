@@ -2,7 +2,7 @@
 
 #include "boundary.h"
 
-namespace mfp {
+namespace mfp::core {
 
 mfp_status check_frame_input(const Character &ch, const mfp_frame_input *in) {
   if (in->struct_size != sizeof(mfp_frame_input)) return MFP_ERR_STRUCT_SIZE;
@@ -55,4 +55,4 @@ void to_c(const FrameOutput &o, mfp_frame_output *out) {
   }
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

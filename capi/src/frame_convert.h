@@ -8,7 +8,7 @@
 #include "frame.h"
 #include "ray.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // MFP_OK when in is complete and in range for ch's limbs.
 mfp_status check_frame_input(const Character &ch, const mfp_frame_input *in);
@@ -21,4 +21,4 @@ mfp_ray to_c(const Ray &r);
 Hit to_core(const mfp_hit &h);
 void to_c(const FrameOutput &o, mfp_frame_output *out);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -14,13 +14,13 @@
 #include "export.h"
 
 struct mfp_ground {
-  mfp::Ground core;
+  mfp::core::Ground core;
 };
 
 namespace {
 
-using mfp::fx;
-using mfp::kMaxCoordinate;
+using mfp::core::fx;
+using mfp::core::kMaxCoordinate;
 
 bool is_layer(int32_t layer) { return layer >= 0 && layer <= 31; }
 bool is_coordinate(int64_t v) { return v >= -kMaxCoordinate && v <= kMaxCoordinate; }
@@ -29,20 +29,20 @@ bool is_coordinate(int64_t v) { return v >= -kMaxCoordinate && v <= kMaxCoordina
 
 MFP_EXPORT mfp_status mfp_ground_create(const mfp_allocator *allocator, mfp_ground **out) {
   if (!out) return MFP_ERR_NULL;
-  mfp::Allocator a;
-  if (!mfp::to_core(allocator, &a)) return MFP_ERR_NULL;  // alloc and free are required
+  mfp::core::Allocator a;
+  if (!mfp::core::to_core(allocator, &a)) return MFP_ERR_NULL;  // alloc and free are required
   void *memory = a.alloc(sizeof(mfp_ground), alignof(mfp_ground), a.user);
   if (!memory) return MFP_ERR_NO_MEMORY;
   mfp_ground *g = new (memory) mfp_ground;
-  mfp::ground_init(&g->core, a);
+  mfp::core::ground_init(&g->core, a);
   *out = g;
   return MFP_OK;
 }
 
 MFP_EXPORT void mfp_ground_destroy(mfp_ground *g) {
   if (!g) return;
-  mfp::Allocator a = g->core.allocator;
-  mfp::ground_release(&g->core);
+  mfp::core::Allocator a = g->core.allocator;
+  mfp::core::ground_release(&g->core);
   g->~mfp_ground();
   a.free(g, sizeof(mfp_ground), a.user);
 }
@@ -50,25 +50,25 @@ MFP_EXPORT void mfp_ground_destroy(mfp_ground *g) {
 MFP_EXPORT mfp_status mfp_ground_add_plane(mfp_ground *g, mfp_vec3 point, mfp_vec3 normal, int32_t layer) {
   if (!g) return MFP_ERR_NULL;
   if (!is_layer(layer)) return MFP_ERR_INVALID_ARG;
-  if (!mfp::is_position(mfp::to_core(point))) return MFP_ERR_RANGE;
-  mfp::Plane p;
-  if (!mfp::make_plane(mfp::to_core(point), mfp::to_core(normal), &p)) return MFP_ERR_INVALID_ARG;
-  return mfp::ground_add(&g->core, p, layer) ? MFP_OK : MFP_ERR_NO_MEMORY;
+  if (!mfp::core::is_position(mfp::core::to_core(point))) return MFP_ERR_RANGE;
+  mfp::core::Plane p;
+  if (!mfp::core::make_plane(mfp::core::to_core(point), mfp::core::to_core(normal), &p)) return MFP_ERR_INVALID_ARG;
+  return mfp::core::ground_add(&g->core, p, layer) ? MFP_OK : MFP_ERR_NO_MEMORY;
 }
 
 MFP_EXPORT mfp_status mfp_ground_add_box(mfp_ground *g, mfp_vec3 center, mfp_vec3 half_extents, mfp_quat rotation,
                                          int32_t layer) {
   if (!g) return MFP_ERR_NULL;
   if (!is_layer(layer)) return MFP_ERR_INVALID_ARG;
-  if (!mfp::is_position(mfp::to_core(center))) return MFP_ERR_RANGE;
+  if (!mfp::core::is_position(mfp::core::to_core(center))) return MFP_ERR_RANGE;
   const fx h[3] = {half_extents.x, half_extents.y, half_extents.z};
   for (fx v : h)
     if (v <= 0 || v > kMaxCoordinate) return MFP_ERR_RANGE;
-  if (!mfp::is_rotation(mfp::to_core(rotation))) return MFP_ERR_INVALID_ARG;
-  mfp::Box b;
-  if (!mfp::make_box(mfp::to_core(center), mfp::to_core(half_extents), mfp::to_core(rotation), &b))
+  if (!mfp::core::is_rotation(mfp::core::to_core(rotation))) return MFP_ERR_INVALID_ARG;
+  mfp::core::Box b;
+  if (!mfp::core::make_box(mfp::core::to_core(center), mfp::core::to_core(half_extents), mfp::core::to_core(rotation), &b))
     return MFP_ERR_INVALID_ARG;
-  return mfp::ground_add(&g->core, b, layer) ? MFP_OK : MFP_ERR_NO_MEMORY;
+  return mfp::core::ground_add(&g->core, b, layer) ? MFP_OK : MFP_ERR_NO_MEMORY;
 }
 
 MFP_EXPORT mfp_status mfp_ground_add_heightfield(mfp_ground *g, mfp_vec3 origin, mfp_fixed cell_size,
@@ -77,7 +77,7 @@ MFP_EXPORT mfp_status mfp_ground_add_heightfield(mfp_ground *g, mfp_vec3 origin,
   if (!g || !heights) return MFP_ERR_NULL;
   if (!is_layer(layer)) return MFP_ERR_INVALID_ARG;
   if (columns < 2 || rows < 2) return MFP_ERR_INVALID_ARG;
-  if (!mfp::is_position(mfp::to_core(origin))) return MFP_ERR_RANGE;
+  if (!mfp::core::is_position(mfp::core::to_core(origin))) return MFP_ERR_RANGE;
   if (cell_size <= 0) return MFP_ERR_RANGE;
   // The far corner must be inside the world too.
   if (!is_coordinate(origin.x + (int64_t)(columns - 1) * cell_size) ||
@@ -88,12 +88,12 @@ MFP_EXPORT mfp_status mfp_ground_add_heightfield(mfp_ground *g, mfp_vec3 origin,
   if (count > (uint64_t)SIZE_MAX / sizeof(mfp_fixed)) return MFP_ERR_NO_MEMORY;
   for (uint64_t k = 0; k < count; ++k)
     if (!is_coordinate((int64_t)origin.y + heights[k])) return MFP_ERR_RANGE;
-  mfp::Heightfield h;
-  const mfp::Allocator &a = g->core.allocator;
-  if (!mfp::heightfield_create(a, mfp::to_core(origin), cell_size, columns, rows, heights, &h))
+  mfp::core::Heightfield h;
+  const mfp::core::Allocator &a = g->core.allocator;
+  if (!mfp::core::heightfield_create(a, mfp::core::to_core(origin), cell_size, columns, rows, heights, &h))
     return MFP_ERR_NO_MEMORY;
-  if (!mfp::ground_add(&g->core, h, layer)) {
-    mfp::heightfield_release(a, &h);
+  if (!mfp::core::ground_add(&g->core, h, layer)) {
+    mfp::core::heightfield_release(a, &h);
     return MFP_ERR_NO_MEMORY;
   }
   return MFP_OK;
@@ -105,17 +105,17 @@ MFP_EXPORT mfp_status mfp_ground_add_triangles(mfp_ground *g, const mfp_vec3 *ve
   if (!is_layer(layer)) return MFP_ERR_INVALID_ARG;
   if (vertex_count < 1 || index_count < 3 || index_count % 3 != 0) return MFP_ERR_INVALID_ARG;
   for (int32_t k = 0; k < vertex_count; ++k)
-    if (!mfp::is_position(mfp::to_core(vertices[k]))) return MFP_ERR_RANGE;
+    if (!mfp::core::is_position(mfp::core::to_core(vertices[k]))) return MFP_ERR_RANGE;
   for (int32_t k = 0; k < index_count; ++k)
     if (indices[k] < 0 || indices[k] >= vertex_count) return MFP_ERR_INVALID_ARG;
-  mfp::Mesh m;
-  const mfp::Allocator &a = g->core.allocator;
-  if (!mfp::mesh_allocate(a, vertex_count, index_count, &m)) return MFP_ERR_NO_MEMORY;
-  for (int32_t k = 0; k < vertex_count; ++k) m.vertices[k] = mfp::to_core(vertices[k]);
+  mfp::core::Mesh m;
+  const mfp::core::Allocator &a = g->core.allocator;
+  if (!mfp::core::mesh_allocate(a, vertex_count, index_count, &m)) return MFP_ERR_NO_MEMORY;
+  for (int32_t k = 0; k < vertex_count; ++k) m.vertices[k] = mfp::core::to_core(vertices[k]);
   for (int32_t k = 0; k < index_count; ++k) m.indices[k] = indices[k];
-  mfp::mesh_finish(&m);
-  if (!mfp::ground_add(&g->core, m, layer)) {
-    mfp::mesh_release(a, &m);
+  mfp::core::mesh_finish(&m);
+  if (!mfp::core::ground_add(&g->core, m, layer)) {
+    mfp::core::mesh_release(a, &m);
     return MFP_ERR_NO_MEMORY;
   }
   return MFP_OK;
@@ -125,16 +125,16 @@ MFP_EXPORT int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_
   if (!ground) return MFP_ERR_NULL;
   if (count < 0) return MFP_ERR_INVALID_ARG;
   if (count > 0 && (!rays || !hits)) return MFP_ERR_NULL;
-  const mfp::Ground &g = static_cast<const mfp_ground *>(ground)->core;
+  const mfp::core::Ground &g = static_cast<const mfp_ground *>(ground)->core;
   for (int32_t k = 0; k < count; ++k) {
     const mfp_ray &r = rays[k];
-    mfp::Ray ray = {mfp::to_core(r.origin), mfp::to_core(r.direction), r.max_distance, r.layer_mask,
+    mfp::core::Ray ray = {mfp::core::to_core(r.origin), mfp::core::to_core(r.direction), r.max_distance, r.layer_mask,
                     r.character, r.limb, r.kind, r.from_plant};
-    mfp::Hit h = mfp::ground_raycast(g, ray);
+    mfp::core::Hit h = mfp::core::ground_raycast(g, ray);
     hits[k].hit = h.hit;
     hits[k].distance = h.distance;
-    hits[k].point = mfp::to_c(h.point);
-    hits[k].normal = mfp::to_c(h.normal);
+    hits[k].point = mfp::core::to_c(h.point);
+    hits[k].normal = mfp::core::to_c(h.normal);
   }
   return 0;
 }

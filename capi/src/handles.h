@@ -9,7 +9,7 @@
 struct mfp_batch_slot;  // batch.h
 
 struct mfp_context {
-  mfp::Allocator allocator;
+  mfp::core::Allocator allocator;
   mfp_raycast_fn raycast;
   void *raycast_user;
   mfp_character *characters;  // every live character, so destroy can free them
@@ -26,5 +26,5 @@ struct mfp_character {
   mfp_context *context;
   mfp_character *prev, *next;
   int32_t in_batch;  // set only while mfp_step_many checks for duplicates
-  mfp::Character core;
+  mfp::core::Character core;
 };

@@ -5,7 +5,7 @@
 #include "export.h"
 #include "handles.h"
 
-using namespace mfp;
+using namespace mfp::core;
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include "handles.h"
 #include "state_codec.h"
 
-using namespace mfp;
+using namespace mfp::core;
 
 static_assert(kMaxStateSize == MFP_STATE_MAX_SIZE, "mfp.h and core/state_codec.h disagree");
 

@@ -4,7 +4,7 @@
 #include "export.h"
 #include "frame_convert.h"
 
-using namespace mfp;
+using namespace mfp::core;
 
 namespace {
 

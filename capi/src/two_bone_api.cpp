@@ -3,7 +3,7 @@
 #include "export.h"
 #include "two_bone.h"
 
-using namespace mfp;
+using namespace mfp::core;
 
 MFP_EXPORT mfp_status mfp_solve_two_bone(const mfp_two_bone_input *in, mfp_two_bone_output *out) {
   if (!in || !out) return MFP_ERR_NULL;

@@ -8,7 +8,7 @@
 
 #include "allocator.h"
 
-namespace mfp {
+namespace mfp::core {
 
 template <typename T>
 struct Array {
@@ -41,4 +41,4 @@ struct Array {
   }
 };
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -4,7 +4,7 @@
 #include "wide_math.h"
 #include "wide_normalize.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 constexpr int64_t kAxisOne = (int64_t)1 << 27;  // the axes' unit
@@ -100,4 +100,4 @@ void intersect(const Box &b, const RayQuery &q, Nearest *best) {
   offer(best, q, t, face_sign > 0 ? u : wide3{-u.x, -u.y, -u.z});
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -7,7 +7,7 @@
 #include "ray_query.h"
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct Box {
   vec3 center;      // within +-2^30 raw
@@ -26,4 +26,4 @@ bool make_box(vec3 center, vec3 half_extents, quat rotation, Box *out);
 // then y, then z).
 void intersect(const Box &b, const RayQuery &q, Nearest *best);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -3,7 +3,7 @@
 #include "nearest.h"
 #include "ray_query.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 template <typename T>
@@ -79,4 +79,4 @@ Hit ground_raycast(const Ground &g, const Ray &ray) {
   return h;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

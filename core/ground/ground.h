@@ -15,7 +15,7 @@
 #include "plane.h"
 #include "ray.h"
 
-namespace mfp {
+namespace mfp::core {
 
 enum ShapeKind : uint8_t { kShapePlane, kShapeBox, kShapeHeightfield, kShapeMesh };
 
@@ -52,4 +52,4 @@ bool ground_add(Ground *g, const Mesh &m, int32_t layer);
 // is a miss.
 Hit ground_raycast(const Ground &g, const Ray &ray);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -3,7 +3,7 @@
 #include "triangle.h"
 #include "wide_math.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 // Raw units added around every footprint estimate; the estimates are off by
@@ -82,4 +82,4 @@ void intersect(const Heightfield &h, const RayQuery &q, Nearest *best) {
   }
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

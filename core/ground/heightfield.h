@@ -11,7 +11,7 @@
 #include "ray_query.h"
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct Heightfield {
   vec3 origin;
@@ -35,4 +35,4 @@ void heightfield_release(const Allocator &a, Heightfield *h);
 // then the cell's first triangle wins.
 void intersect(const Heightfield &h, const RayQuery &q, Nearest *best);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -1,6 +1,6 @@
 #include "int128.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 int bits64(uint64_t v) {
@@ -39,4 +39,4 @@ int64_t shift_round(i128 a, int shift) {
   return negative ? -r : r;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

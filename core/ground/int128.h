@@ -9,7 +9,7 @@
 
 #include <stdint.h>
 
-namespace mfp {
+namespace mfp::core {
 
 struct i128 {
   uint64_t lo;
@@ -55,4 +55,4 @@ int bit_length(i128 a);
 // guarantees the result fits in 64 bits.
 int64_t shift_round(i128 a, int shift);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -2,7 +2,7 @@
 
 #include "triangle.h"
 
-namespace mfp {
+namespace mfp::core {
 
 bool mesh_allocate(const Allocator &a, int32_t vertex_count, int32_t index_count, Mesh *out) {
   if (vertex_count <= 0 || index_count <= 0) return false;
@@ -48,4 +48,4 @@ void intersect(const Mesh &m, const RayQuery &q, Nearest *best) {
   }
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

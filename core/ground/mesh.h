@@ -9,7 +9,7 @@
 #include "ray_query.h"
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct Mesh {
   vec3 *vertices;  // within +-2^30 raw
@@ -29,4 +29,4 @@ void mesh_release(const Allocator &a, Mesh *m);
 // At equal distance the earlier triangle wins.
 void intersect(const Mesh &m, const RayQuery &q, Nearest *best);
 
-}  // namespace mfp
+}  // namespace mfp::core

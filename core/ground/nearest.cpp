@@ -1,6 +1,6 @@
 #include "nearest.h"
 
-namespace mfp {
+namespace mfp::core {
 
 void offer(Nearest *n, const RayQuery &q, int64_t t, wide3 facing_normal) {
   if (n->found && t >= n->t) return;
@@ -12,4 +12,4 @@ void offer(Nearest *n, const RayQuery &q, int64_t t, wide3 facing_normal) {
   n->normal = unit;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -6,7 +6,7 @@
 #include "ray_query.h"
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct Nearest {
   bool found;
@@ -24,4 +24,4 @@ inline int64_t search_limit(const Nearest &n, const RayQuery &q) { return n.foun
 // surface within 2^-16 rad is a miss: the hit contract rejects it anyway).
 void offer(Nearest *n, const RayQuery &q, int64_t t, wide3 facing_normal);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -2,7 +2,7 @@
 
 #include "wide_math.h"
 
-namespace mfp {
+namespace mfp::core {
 
 bool make_plane(vec3 point, vec3 normal, Plane *out) {
   if (normal.x == 0 && normal.y == 0 && normal.z == 0) return false;
@@ -26,4 +26,4 @@ void intersect(const Plane &p, const RayQuery &q, Nearest *best) {
   offer(best, q, t, facing);
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -5,7 +5,7 @@
 #include "ray_query.h"
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 struct Plane {
   vec3 point;    // within +-2^30 raw
@@ -18,4 +18,4 @@ bool make_plane(vec3 point, vec3 normal, Plane *out);
 // A ray parallel to the plane misses it, even one lying in it.
 void intersect(const Plane &p, const RayQuery &q, Nearest *best);
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -2,7 +2,7 @@
 
 #include "wide_math.h"
 
-namespace mfp {
+namespace mfp::core {
 
 bool prepare_ray(const Ray &ray, RayQuery *q) {
   if (ray.max_distance < 0) return false;
@@ -71,4 +71,4 @@ Bounds segment_bounds(const RayQuery &q, int64_t t0, int64_t t1) {
   return r;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -14,7 +14,7 @@
 #include "ray.h"
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // The longest parameter range a test sees. A scaled-down direction has a
 // component of at least 2^16 raw, and representable points are less than
@@ -63,4 +63,4 @@ inline bool overlap(const Bounds &a, const Bounds &b) {
   return true;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

@@ -3,7 +3,7 @@
 #include "int128.h"
 #include "wide_math.h"
 
-namespace mfp {
+namespace mfp::core {
 namespace {
 
 // d . (a x b), exactly. Each d[i] * a[j] fits in 64 bits (2^17 * 2^32.5),
@@ -56,4 +56,4 @@ void intersect_triangle(vec3 a, vec3 b, vec3 c, const RayQuery &q, const Bounds 
   offer(best, q, t, den < 0 ? n : wide3{-n.x, -n.y, -n.z});
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

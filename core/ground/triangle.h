@@ -5,7 +5,7 @@
 #include "ray_query.h"
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // Offers the hit of the ray with the closed triangle abc (vertices within
 // +-2^30 raw), if any, when the triangle's box overlaps `near`, a box around
@@ -20,4 +20,4 @@ namespace mfp {
 // equation with the normal rounded to 28 bits.
 void intersect_triangle(vec3 a, vec3 b, vec3 c, const RayQuery &q, const Bounds &near, Nearest *best);
 
-}  // namespace mfp
+}  // namespace mfp::core

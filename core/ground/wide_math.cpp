@@ -2,7 +2,7 @@
 
 #include "wide_normalize.h"
 
-namespace mfp {
+namespace mfp::core {
 
 wide3 reduce_normal(i128 x, i128 y, i128 z) {
   int bits = bit_length(x);
@@ -29,4 +29,4 @@ int64_t floor_div(int64_t a, int64_t b) {
   return q;
 }
 
-}  // namespace mfp
+}  // namespace mfp::core

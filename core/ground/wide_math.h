@@ -7,7 +7,7 @@
 #include "int128.h"
 #include "vec3.h"
 
-namespace mfp {
+namespace mfp::core {
 
 // Normals used in plane equations are kept with at most this many bits per
 // component, so that normal . (point - origin) fits in 64 bits for any two
@@ -26,4 +26,4 @@ bool div_q16(int64_t num, int64_t den, int64_t limit, int64_t *out);
 // floor(a / b), b != 0.
 int64_t floor_div(int64_t a, int64_t b);
 
-}  // namespace mfp
+}  // namespace mfp::core
