@@ -1,7 +1,9 @@
 # mfp: one Makefile for the library, tests, demo and install.
 #
 #   make            libmfp.a and libmfp.so.1.0.0 in $(BUILD_DIR)
-#   make test       the whole suite (cmocka tests, ABI and install checks)
+#   make test       the whole suite (cmocka tests, ABI and install checks,
+#                   the C#, Rust and C++ bindings)
+#   make test-bindings  only the bindings' suites
 #   make demo       runs mfp-sim on its built-in course
 #   make install    PREFIX=/usr/local DESTDIR=
 #   make clean
@@ -143,6 +145,17 @@ endif
 # which make test runs last.
 TEST_EXTRA :=
 -include $(sort $(wildcard tests/*.mk))
+
+# The language bindings: each bindings/<language>/<language>.mk defines
+# test-<language> and adds it to BINDING_TESTS. They run on the host (mono,
+# cargo), so not under CROSS.
+BINDING_TESTS :=
+-include $(sort $(wildcard bindings/*/*.mk))
+.PHONY: test-bindings
+test-bindings: $(BINDING_TESTS)
+ifeq ($(CROSS),)
+TEST_EXTRA += test-bindings
+endif
 
 # The test programs again, built by clang with AddressSanitizer and
 # UndefinedBehaviorSanitizer (any report fails), in their own build folder.
