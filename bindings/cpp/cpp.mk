@@ -1,0 +1,26 @@
+# test-cpp: the header-only C++ binding (bindings/cpp/mfp.hpp): its cmocka suite, and every golden
+# trace replayed through it (plus corrupted copies, which must be caught). Built with exceptions
+# and RTTI on, as user code is, against the static library; natively, the suite runs once more
+# built by clang with ASan + UBSan (the binding's own code instrumented).
+
+CPP_BINDING_DIR := $(B)/bindings/cpp
+CPP_BINDING_HDR := $(wildcard bindings/cpp/*.hpp bindings/cpp/mfp/*.hpp)
+CPP_BINDING_CXX := $(CXX) -std=c++17 $(WARN) $(OPT) -Ibindings/cpp -Icapi/include -Itools/trace
+
+$(CPP_BINDING_DIR)/%: bindings/cpp/tests/%.cpp $(CPP_BINDING_HDR) tools/trace/trace_io.h $(STATIC) | deps
+	@mkdir -p $(dir $@)
+	$(CPP_BINDING_CXX) -o $@ $< $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
+
+.PHONY: test-cpp
+$(CPP_BINDING_DIR)/sanitize/%: bindings/cpp/tests/%.cpp $(CPP_BINDING_HDR) tools/trace/trace_io.h $(STATIC) | deps
+	@mkdir -p $(dir $@)
+	clang++ -std=c++17 $(WARN) $(SAN_OPT) -Ibindings/cpp -Icapi/include -Itools/trace -o $@ $< $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
+
+test-cpp: $(CPP_BINDING_DIR)/test_binding $(CPP_BINDING_DIR)/replay $(CPP_BINDING_DIR)/sanitize/test_binding
+	@$(CPP_BINDING_DIR)/test_binding > $(CPP_BINDING_DIR)/test.log 2>&1 || { cat $(CPP_BINDING_DIR)/test.log; exit 1; }
+	@$(CPP_BINDING_DIR)/sanitize/test_binding > $(CPP_BINDING_DIR)/sanitize.log 2>&1 || { cat $(CPP_BINDING_DIR)/sanitize.log; exit 1; }
+	@$(CPP_BINDING_DIR)/replay $(TRACES) > $(CPP_BINDING_DIR)/replay.log 2>&1 || { cat $(CPP_BINDING_DIR)/replay.log; exit 1; }
+	@$(CPP_BINDING_DIR)/replay --corrupt $(TRACES) >> $(CPP_BINDING_DIR)/replay.log 2>&1 || { cat $(CPP_BINDING_DIR)/replay.log; exit 1; }
+	@echo "test-cpp: $$(grep 'traces match' $(CPP_BINDING_DIR)/replay.log), $$(grep 'corrupted' $(CPP_BINDING_DIR)/replay.log); $$(grep -o '[0-9]* test(s)' $(CPP_BINDING_DIR)/test.log | tail -n 1) passed (also under ASan + UBSan)"
+
+BINDING_TESTS += test-cpp
