@@ -135,7 +135,7 @@ test: $(TEST_BIN) $(STATIC) $(SHARED) $(B)/mfp-sim $(B)/mfp-replay | deps
 	@RUN="$(RUN)" tests/check-sim.sh $(B)/mfp-sim $(B)/sim-check
 	@NM="$(NM)" tests/check-exports.sh $(SHARED)
 	@tests/check-no-float.sh core
-	@CC="$(CC)" RUN="$(RUN)" tests/check-install.sh "$(MAKE)" "$(B)"
+	@CC="$(CC)" CXX="$(CXX)" RUN="$(RUN)" tests/check-install.sh "$(MAKE)" "$(B)"
 ifeq ($(CROSS),)
 	@$(MAKE) --no-print-directory -s test-sanitize
 endif
@@ -176,6 +176,9 @@ demo: $(B)/mfp-sim | deps
 install: $(STATIC) $(SHARED)
 	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib/pkgconfig
 	install -m 644 capi/include/mfp.h $(DESTDIR)$(PREFIX)/include/mfp.h
+	install -d $(DESTDIR)$(PREFIX)/include/mfp
+	install -m 644 bindings/cpp/mfp.hpp $(DESTDIR)$(PREFIX)/include/mfp.hpp
+	install -m 644 bindings/cpp/mfp/*.hpp $(DESTDIR)$(PREFIX)/include/mfp/
 	install -m 644 $(STATIC) $(DESTDIR)$(PREFIX)/lib/libmfp.a
 	install -m 755 $(SHARED) $(DESTDIR)$(PREFIX)/lib/libmfp.so.$(VERSION)
 	ln -sf libmfp.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libmfp.so.$(SOMAJOR)

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Installs into a staging directory and builds README's C example against
 # the installed header, pkg-config file and libraries (shared and static),
-# then runs both. Usage: check-install.sh MAKE BUILD_DIR
+# then runs both; then README's C++ example against the installed C++
+# binding headers. Usage: check-install.sh MAKE BUILD_DIR
 set -e
 make_cmd="$1"
 build="$2"
@@ -11,7 +12,7 @@ prefix=/opt/mfp-check
 
 $make_cmd --no-print-directory -s install BUILD_DIR="$build" PREFIX="$prefix" DESTDIR="$stage" >/dev/null
 root="$stage$prefix"
-for f in include/mfp.h lib/libmfp.a lib/libmfp.so.1.0.0 lib/libmfp.so.1 lib/libmfp.so lib/pkgconfig/mfp.pc; do
+for f in include/mfp.h include/mfp.hpp include/mfp/context.hpp include/mfp/glm.hpp lib/libmfp.a lib/libmfp.so.1.0.0 lib/libmfp.so.1 lib/libmfp.so lib/pkgconfig/mfp.pc; do
   [ -e "$root/$f" ] || { echo "check-install: $f was not installed"; exit 1; }
 done
 
@@ -31,4 +32,13 @@ LD_LIBRARY_PATH="$root/lib" $RUN "$stage/example-shared" > "$stage/out-shared"
 $RUN "$stage/example-static" > "$stage/out-static"
 cmp -s "$stage/out-shared" "$stage/out-static" || { echo "check-install: shared and static examples differ"; exit 1; }
 grep -q "placed" "$stage/out-shared" || { echo "check-install: the example printed no placement"; exit 1; }
-echo "check-install: installed, README example built (shared + static via pkg-config) and ran: $(cat "$stage/out-shared")"
+
+# The first ```cpp block: the C++ binding, from the installed headers.
+sed -n '/^```cpp$/,/^```$/p' README.md | sed '1d;$d' > "$stage/example.cpp"
+[ -s "$stage/example.cpp" ] || { echo "check-install: README.md has no C++ example"; exit 1; }
+cxx="${CXX:-c++}"
+$cxx -std=c++17 -Wall -Wextra -Werror $(pkg-config --cflags mfp) "$stage/example.cpp" -o "$stage/example-cpp" \
+  $(pkg-config --libs mfp)
+LD_LIBRARY_PATH="$root/lib" $RUN "$stage/example-cpp" > "$stage/out-cpp"
+cmp -s "$stage/out-shared" "$stage/out-cpp" || { echo "check-install: the C++ example printed something else: $(cat "$stage/out-cpp")"; exit 1; }
+echo "check-install: installed, README's C example built (shared + static via pkg-config) and ran: $(cat "$stage/out-shared"); its C++ example too"
