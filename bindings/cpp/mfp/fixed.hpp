@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 
 #include <mfp.h>
 
@@ -15,8 +16,10 @@ namespace mfp {
 // - + and - saturate to [min(), max()];
 // - * rounds to nearest, ties away from zero (libfixmath's fix16_mul rounding, bit for bit), and
 //   saturates where fix16_mul would return its overflow marker;
-// - / rounds to nearest, ties away from zero, and saturates; x / 0 saturates toward x's sign
-//   (0 / 0 is 0).
+// - / rounds the exact quotient to nearest, ties away from zero, and saturates; x / 0 throws
+//   std::domain_error, as the C# (DivideByZeroException) and Rust (a panic) bindings fail too.
+// The C# and Rust bindings' operators follow the same rules, so clients in different languages
+// compute the same bits.
 class Fixed {
 public:
     constexpr Fixed() noexcept : raw_(0) {}
@@ -45,14 +48,14 @@ public:
     friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
         return Fixed(saturate(divide_rounded(int64_t(a.raw_) * b.raw_, MFP_FIXED_ONE)), 0);
     }
-    friend constexpr Fixed operator/(Fixed a, Fixed b) noexcept {
-        if (b.raw_ == 0) return a.raw_ > 0 ? max() : a.raw_ < 0 ? min() : Fixed();
+    friend constexpr Fixed operator/(Fixed a, Fixed b) {
+        if (b.raw_ == 0) throw std::domain_error("mfp::Fixed: division by zero");
         return Fixed(saturate(divide_rounded(int64_t(a.raw_) * MFP_FIXED_ONE, b.raw_)), 0);
     }
     Fixed &operator+=(Fixed b) noexcept { return *this = *this + b; }
     Fixed &operator-=(Fixed b) noexcept { return *this = *this - b; }
     Fixed &operator*=(Fixed b) noexcept { return *this = *this * b; }
-    Fixed &operator/=(Fixed b) noexcept { return *this = *this / b; }
+    Fixed &operator/=(Fixed b) { return *this = *this / b; }
 
     friend constexpr bool operator==(Fixed a, Fixed b) noexcept { return a.raw_ == b.raw_; }
     friend constexpr bool operator!=(Fixed a, Fixed b) noexcept { return a.raw_ != b.raw_; }

@@ -63,7 +63,14 @@ void fixed_arithmetic_is_exact_rounded_and_saturating(void **) {
     assert_true(Fixed::max() * two == Fixed::max());
     assert_true(Fixed::min() * two == Fixed::min());
     assert_true(-Fixed::min() == Fixed::max());
-    assert_true(one / Fixed() == Fixed::max() && -one / Fixed() == Fixed::min() && Fixed() / Fixed() == Fixed());
+    bool threw = false;
+    try {
+        (void)(one / Fixed());
+    } catch (const std::domain_error &) {
+        threw = true;
+    }
+    assert_true(threw);
+    assert_true(Fixed::from_int(30000) / Fixed::from_double(0.25) == Fixed::max());
     assert_true(Fixed::from_int(40000) == Fixed::max() && Fixed::from_int(-40000) == Fixed::min());
     assert_true(a < b && b > a && a <= a && a != b);
 }
@@ -82,6 +89,23 @@ void fixed_multiply_matches_fix16_mul(void **) {
         ++compared;
     }
     assert_true(compared > 100000);
+}
+
+// Division is the exact quotient rounded half away from zero (by remainder: the truncated
+// quotient, one more in magnitude when twice the remainder reaches the divisor), then clamped.
+void fixed_divide_is_the_exact_quotient(void **) {
+    uint32_t seed = 777;
+    auto next = [&seed] { return seed = seed * 1664525u + 1013904223u; };
+    for (int i = 0; i < 200000; ++i) {
+        const int32_t a = int32_t(next()) >> (next() % 31), b = int32_t(next()) >> (next() % 31);
+        if (b == 0) continue;
+        const int64_t n = int64_t(a) * 65536;
+        int64_t q = n / b;
+        const int64_t r = n % b;
+        if (2 * (r < 0 ? -r : r) >= (b < 0 ? -int64_t(b) : int64_t(b))) q += (n < 0) == (b < 0) ? 1 : -1;
+        const int32_t want = q > INT32_MAX ? INT32_MAX : q < INT32_MIN ? INT32_MIN : int32_t(q);
+        assert_int_equal((mfp::Fixed::from_raw(a) / mfp::Fixed::from_raw(b)).raw(), want);
+    }
 }
 
 void fixed_conversions_round_to_nearest(void **) {
@@ -338,6 +362,7 @@ int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(fixed_arithmetic_is_exact_rounded_and_saturating),
         cmocka_unit_test(fixed_multiply_matches_fix16_mul),
+        cmocka_unit_test(fixed_divide_is_the_exact_quotient),
         cmocka_unit_test(fixed_conversions_round_to_nearest),
         cmocka_unit_test(glm_conversions_keep_values_and_quaternion_order),
         cmocka_unit_test(flat_ground_rests_the_ankle_foot_height_above_it),
