@@ -1,0 +1,120 @@
+//! The structs, handles and callback type of mfp.h, field for field.
+use core::ffi::c_void;
+
+/// Q16.16 fixed point: the same bits as libfixmath's fix16_t.
+pub type mfp_fixed = i32;
+/// 0 ok, negative error (`MFP_ERR_*`).
+pub type mfp_status = i32;
+
+/// A vector of three Q16.16 numbers.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct mfp_vec3 {
+    /// X.
+    pub x: mfp_fixed,
+    /// Y.
+    pub y: mfp_fixed,
+    /// Z.
+    pub z: mfp_fixed,
+}
+
+/// A unit quaternion: q * v * conj(q) rotates v.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct mfp_quat {
+    /// X.
+    pub x: mfp_fixed,
+    /// Y.
+    pub y: mfp_fixed,
+    /// Z.
+    pub z: mfp_fixed,
+    /// W (the scalar part).
+    pub w: mfp_fixed,
+}
+
+/// One ray of a step.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct mfp_ray {
+    /// World space.
+    pub origin: mfp_vec3,
+    /// Unit length: minus the limb's up vector.
+    pub direction: mfp_vec3,
+    /// Metres along direction.
+    pub max_distance: mfp_fixed,
+    /// The character's mask.
+    pub layer_mask: u32,
+    /// Index in the mfp_step_many batch (0 for mfp_step).
+    pub character: i32,
+    /// MFP_LIMB_*.
+    pub limb: i32,
+    /// MFP_RAY_*.
+    pub kind: i32,
+    /// 1: cast from the planted position.
+    pub from_plant: i32,
+}
+
+/// What a ray hit.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct mfp_hit {
+    /// 0 miss, 1 hit.
+    pub hit: i32,
+    /// Along the ray, 0..max_distance.
+    pub distance: mfp_fixed,
+    /// origin + direction * distance.
+    pub point: mfp_vec3,
+    /// Surface normal facing the ray origin.
+    pub normal: mfp_vec3,
+}
+
+/// The raycast callback: fills `hits[i]` for `rays[i]`; non-zero fails the step.
+pub type mfp_raycast_fn =
+    Option<unsafe extern "C" fn(rays: *const mfp_ray, hits: *mut mfp_hit, count: i32, user: *mut c_void) -> i32>;
+
+/// A custom allocator.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct mfp_allocator {
+    /// NULL on failure.
+    pub alloc: Option<unsafe extern "C" fn(size: usize, align: usize, user: *mut c_void) -> *mut c_void>,
+    /// size as allocated.
+    pub free: Option<unsafe extern "C" fn(ptr: *mut c_void, size: usize, user: *mut c_void)>,
+    /// Passed to both.
+    pub user: *mut c_void,
+}
+
+/// What mfp_context_create needs.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct mfp_context_def {
+    /// sizeof(mfp_context_def).
+    pub struct_size: u32,
+    /// Required.
+    pub raycast: mfp_raycast_fn,
+    /// The callback's last argument.
+    pub raycast_user: *mut c_void,
+    /// NULL: malloc/free.
+    pub allocator: *const mfp_allocator,
+}
+
+/// Opaque context handle.
+#[repr(C)]
+pub struct mfp_context {
+    _opaque: [u8; 0],
+    _pinned: core::marker::PhantomData<(*mut u8, core::marker::PhantomPinned)>,
+}
+
+/// Opaque character handle.
+#[repr(C)]
+pub struct mfp_character {
+    _opaque: [u8; 0],
+    _pinned: core::marker::PhantomData<(*mut u8, core::marker::PhantomPinned)>,
+}
+
+/// Opaque reference-ground handle.
+#[repr(C)]
+pub struct mfp_ground {
+    _opaque: [u8; 0],
+    _pinned: core::marker::PhantomData<(*mut u8, core::marker::PhantomPinned)>,
+}

@@ -1,0 +1,30 @@
+//! A biped standing still, shared by the behaviour tests.
+#![allow(dead_code)]
+use mfp::{CharacterDef, Fixed, FrameInput, Limb, LimbDef, Quat, Vec3};
+
+/// Two feet with the library's defaults.
+pub fn biped() -> CharacterDef {
+    CharacterDef::new(vec![LimbDef::new(Limb::LeftFoot), LimbDef::new(Limb::RightFoot)])
+}
+
+/// A sixtieth of a second with the feet at `foot_y`, 0.2 m apart, legs
+/// slightly bent, the root 1 m above them.
+pub fn standing(foot_y: f64) -> FrameInput {
+    let mut input = FrameInput::new(Fixed::from_f64(1.0 / 60.0));
+    input.root_position = Vec3::from_f64(0.0, foot_y + 1.0, 0.0);
+    for (limb, x) in [(Limb::LeftFoot, -0.1), (Limb::RightFoot, 0.1)] {
+        let pose = input.limb_mut(limb);
+        pose.foot_position = Vec3::from_f64(x, foot_y, 0.0);
+        pose.foot_rotation = Quat::IDENTITY;
+        pose.knee_position = Vec3::from_f64(x, foot_y + 0.5, 0.05);
+        pose.hip_position = Vec3::from_f64(x, foot_y + 1.0, 0.0);
+    }
+    input
+}
+
+/// A flat floor at `y` as a closure-free raycaster: a `Ground`.
+pub fn floor(y: f64) -> mfp::Ground {
+    let mut g = mfp::Ground::new().unwrap();
+    g.add_plane(Vec3::from_f64(0.0, y, 0.0), Vec3::Y, 0).unwrap();
+    g
+}

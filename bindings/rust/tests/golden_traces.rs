@@ -1,0 +1,94 @@
+//! Every golden trace replayed through the safe API, and proof that the
+//! replayer can fail.
+mod trace;
+
+use std::path::{Path, PathBuf};
+
+use trace::replay::replay;
+use trace::xxh64::xxh64;
+
+fn traces() -> Vec<PathBuf> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/golden/traces");
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "mfpt"))
+        .collect();
+    paths.sort();
+    assert!(!paths.is_empty(), "no golden traces in {}", dir.display());
+    paths
+}
+
+fn name(path: &Path) -> String {
+    path.file_name().unwrap().to_string_lossy().into_owned()
+}
+
+#[test]
+fn every_golden_trace_matches() {
+    let paths = traces();
+    let (mut matched, mut frames, mut failures) = (0, 0u64, Vec::new());
+    for path in &paths {
+        match replay(std::fs::read(path).unwrap()) {
+            Ok(n) => {
+                println!("ok   {}: {n} frames", name(path));
+                matched += 1;
+                frames += n as u64;
+            }
+            Err(why) => failures.push(format!("FAIL {}: {why}", name(path))),
+        }
+    }
+    println!("{matched} of {} golden traces match ({frames} frames)", paths.len());
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Flips one byte at `at` and re-seals the checksum, so that only the replay
+/// itself can notice.
+fn corrupted(mut data: Vec<u8>, at: usize) -> Vec<u8> {
+    data[at] ^= 0x10;
+    let body = data.len() - 8;
+    let sum = xxh64(&data[..body], 0);
+    data[body..].copy_from_slice(&sum.to_le_bytes());
+    data
+}
+
+#[test]
+fn corrupted_traces_are_reported() {
+    for path in traces() {
+        let data = std::fs::read(&path).unwrap();
+        let n = data.len();
+        // The last character's expected state hash of the last frame ends
+        // just before the 8-byte trailer; its output hash is the 8 before it.
+        let cases = [(n - 8 - 1, "state hash differs"), (n - 8 - 16, "output hash differs"), (0, "not a version 1 trace")];
+        for (at, expected) in cases {
+            match replay(corrupted(data.clone(), at)) {
+                Ok(_) => panic!("{}: a flip at byte {at} replayed clean", name(&path)),
+                Err(why) => assert!(why.contains(expected), "{}: flip at {at}: {why}", name(&path)),
+            }
+        }
+        let mut unsealed = data.clone();
+        unsealed[n / 2] ^= 1;
+        assert_eq!(replay(unsealed), Err("file checksum mismatch".to_string()));
+    }
+}
+
+/// Reference values from the C xxHash (XXH64 with XXH_INLINE_ALL, seed 0)
+/// over bytes i * 7 + 3, i = 0..100, computed once by a small C program.
+#[test]
+fn xxh64_matches_the_c_implementation() {
+    let bytes: Vec<u8> = (0..100u32).map(|i| (i * 7 + 3) as u8).collect();
+    let expected: [(usize, u64); 9] = [
+        (0, 0xef46db3751d8e999),
+        (1, 0x1f25c8d0bc1f4bb6),
+        (3, 0x31d2363f52e564c9),
+        (4, 0x9bb64b7d66ee9fda),
+        (8, 0xdab99d95c6f90092),
+        (31, 0xa2aa5f33cc4a6119),
+        (32, 0x23c3c17ef790fd97),
+        (33, 0x50a7cfc7ba588784),
+        (100, 0xa61f8d4c170fe531),
+    ];
+    for (len, hash) in expected {
+        assert_eq!(xxh64(&bytes[..len], 0), hash, "length {len}");
+    }
+    assert_eq!(xxh64(b"abc", 0), 0x44bc2cf5ad770999);
+}
