@@ -1,0 +1,75 @@
+using System;
+using System.Runtime.InteropServices;
+
+namespace Mfp
+{
+    /// <summary>A ray mfp asks the engine to cast: the raw <c>mfp_ray</c>.</summary>
+    [Serializable, StructLayout(LayoutKind.Sequential)]
+    public struct Ray
+    {
+        /// <summary>World-space start.</summary>
+        public FixedVector3 Origin;
+        /// <summary>Unit length: minus the limb's up vector.</summary>
+        public FixedVector3 Direction;
+        /// <summary>Metres along Direction.</summary>
+        public Fixed MaxDistance;
+        /// <summary>The character's layer mask: ignore layers not in it.</summary>
+        public uint LayerMask;
+        /// <summary>Index in the StepMany batch (0 for Step).</summary>
+        public int Character;
+        /// <summary>The limb that casts it.</summary>
+        public Limb Limb;
+        /// <summary>What the ray is for.</summary>
+        public RayKind Kind;
+        /// <summary>1: cast from the planted position.</summary>
+        public int FromPlant;
+    }
+
+    /// <summary>The engine's answer to one ray: the raw <c>mfp_hit</c>.</summary>
+    [Serializable, StructLayout(LayoutKind.Sequential)]
+    public struct Hit
+    {
+        /// <summary>0 miss, 1 hit.</summary>
+        public int IsHit;
+        /// <summary>Along the ray, 0..MaxDistance.</summary>
+        public Fixed Distance;
+        /// <summary>Origin + Direction * Distance (within 1/256 m).</summary>
+        public FixedVector3 Point;
+        /// <summary>Surface normal facing the ray origin; any length but zero.</summary>
+        public FixedVector3 Normal;
+
+        /// <summary>A miss (every field zero).</summary>
+        public static readonly Hit Miss = default(Hit);
+
+        /// <summary>A hit at distance with this point and normal.</summary>
+        public static Hit At(Fixed distance, FixedVector3 point, FixedVector3 normal)
+        {
+            Hit h;
+            h.IsHit = 1;
+            h.Distance = distance;
+            h.Point = point;
+            h.Normal = normal;
+            return h;
+        }
+    }
+
+    /// <summary>A ray of the last step kept for drawing: the raw <c>mfp_debug_ray</c>.</summary>
+    [Serializable, StructLayout(LayoutKind.Sequential)]
+    public struct DebugRay
+    {
+        /// <summary>The ray origin.</summary>
+        public FixedVector3 From;
+        /// <summary>Origin + direction * max distance.</summary>
+        public FixedVector3 To;
+        /// <summary>The hit, or To on a miss.</summary>
+        public FixedVector3 HitPoint;
+        /// <summary>0/1.</summary>
+        public int IsHit;
+        /// <summary>The limb that cast it.</summary>
+        public Limb Limb;
+        /// <summary>What the ray was for.</summary>
+        public RayKind Kind;
+        /// <summary>0xRRGGBBAA, MFP_DEBUG_RGBA_* by kind.</summary>
+        public uint Rgba;
+    }
+}

@@ -1,0 +1,41 @@
+# The C# binding: Mfp.dll from Runtime/*.cs, MfpTests.exe from tests/*.cs (plus the Unity adapter,
+# type-checked against tests/UnityStubs.cs), run under Mono against $(B)/libmfp.so.
+# libfixref.so is the real libfixmath, for the tests to compare Fixed's operators with.
+CS_DIR     := $(B)/csharp
+CS_RUNTIME := $(sort $(wildcard bindings/csharp/Runtime/*.cs))
+CS_UNITY   := $(sort $(wildcard bindings/csharp/Runtime/Unity/*.cs))
+CS_TESTS   := $(sort $(wildcard bindings/csharp/tests/*.cs))
+CS_FLAGS   := -langversion:7.2 -unsafe -warnaserror+ -nologo
+
+$(CS_DIR)/Mfp.dll: $(CS_RUNTIME) | deps
+	@mkdir -p $(CS_DIR)
+	@mcs $(CS_FLAGS) -target:library -doc:$(CS_DIR)/Mfp.xml -out:$@ $(CS_RUNTIME) > $(CS_DIR)/build.log 2>&1 \
+	  || { cat $(CS_DIR)/build.log; exit 1; }
+
+$(CS_DIR)/MfpTests.exe: $(CS_DIR)/Mfp.dll $(CS_TESTS) $(CS_UNITY) | deps
+	@mcs $(CS_FLAGS) -target:exe -define:UNITY_5_3_OR_NEWER -r:$(CS_DIR)/Mfp.dll -out:$@ $(CS_TESTS) $(CS_UNITY) \
+	  > $(CS_DIR)/build-tests.log 2>&1 || { cat $(CS_DIR)/build-tests.log; exit 1; }
+
+$(CS_DIR)/libfixref.so: | deps
+	@mkdir -p $(CS_DIR)
+	@$(CC) -shared -o $@ -Wl,--whole-archive $$($(CC) -print-file-name=liblibfixmath.a) -Wl,--no-whole-archive
+
+.PHONY: test-csharp
+test-csharp: $(SHARED) $(CS_DIR)/MfpTests.exe $(CS_DIR)/libfixref.so $(TRACES) | deps
+	@cd $(CS_DIR) && LD_LIBRARY_PATH=$(abspath $(CS_DIR)):$(abspath $(B)) mono MfpTests.exe $(abspath $(TRACES)) \
+	  > tests.log 2>&1 || { cat tests.log; exit 1; }
+	@tail -n 1 $(CS_DIR)/tests.log
+	@$(MAKE) --no-print-directory -s test-csharp-example
+
+# README's C# example (examples/Readme.cs, shown verbatim) must print what its C example prints.
+$(CS_DIR)/Readme.exe: bindings/csharp/examples/Readme.cs $(CS_DIR)/Mfp.dll | deps
+	@mcs $(CS_FLAGS) -target:exe -r:$(CS_DIR)/Mfp.dll -out:$@ $< > $(CS_DIR)/build-example.log 2>&1 \
+	  || { cat $(CS_DIR)/build-example.log; exit 1; }
+
+.PHONY: test-csharp-example
+test-csharp-example: $(SHARED) $(CS_DIR)/Readme.exe
+	@tests/check-readme-example.sh csharp bindings/csharp/examples/Readme.cs
+	@out=$$(cd $(CS_DIR) && LD_LIBRARY_PATH=$(abspath $(B)) mono Readme.exe) && [ "$$out" = "placed ankle y = 0.1000, ik weight 1.00" ] \
+	  || { echo "test-csharp: README's example printed '$$out'"; exit 1; }
+
+BINDING_TESTS += test-csharp

@@ -1,0 +1,73 @@
+using System;
+using System.Runtime.InteropServices;
+
+namespace Mfp.Tests
+{
+    public static class AbiTests
+    {
+        /// <summary>The start-up check passes against the built library, and each struct's size
+        /// equals mfp_abi_sizeof (checked here once more, independently of CheckAbi).</summary>
+        [Test]
+        public static void EveryStructMatchesTheLibrary()
+        {
+            Native.CheckAbi();
+            Native.EnsureAbi();
+            Type[] types =
+            {
+                typeof(FixedVector3), typeof(FixedQuaternion), typeof(Ray), typeof(Hit), typeof(NativeAllocator), typeof(ContextDef),
+                typeof(LimbDef), typeof(PelvisDef), typeof(CharacterDef), typeof(LimbPose), typeof(FrameInput), typeof(LimbOutput),
+                typeof(FrameOutput), typeof(DebugRay), typeof(TwoBoneInput), typeof(TwoBoneOutput),
+            };
+            for (int id = 1; id <= types.Length; ++id)
+                Check.Equal(Native.mfp_abi_sizeof(id), Marshal.SizeOf(types[id - 1]), types[id - 1].Name + " size");
+            Check.Equal(-1, Native.mfp_abi_sizeof(0), "unknown type id 0");
+            Check.Equal(-1, Native.mfp_abi_sizeof(17), "unknown type id 17");
+        }
+
+        /// <summary>The checker catches a wrong size, in either of its two measures.</summary>
+        [Test]
+        public static void TheSizeCheckCatchesAMismatch()
+        {
+            int size = Marshal.SizeOf(typeof(Ray));
+            Native.CheckSize(Native.MFP_TYPE_RAY, "Ray", size, size);
+            MfpAbiException e = Check.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_RAY, "Ray", size + 4, size + 4), "a ray 4 bytes too big");
+            Check.True(e.Message.Contains("Ray") && e.Message.Contains((size + 4).ToString()) && e.Message.Contains(size.ToString()), "message names the struct and both sizes: " + e.Message);
+            Check.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_RAY, "Ray", size, size - 4), "a wrong unmanaged size alone");
+            Check.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_FRAME_INPUT, "FrameInput", size, size), "the wrong struct's size");
+        }
+
+        /// <summary>The major version is checked; minor and patch may differ.</summary>
+        [Test]
+        public static void TheVersionCheckCatchesAnotherMajor()
+        {
+            uint v = Native.mfp_version();
+            Check.Equal(1u, v >> 16, "library major version");
+            Native.CheckVersion(v);
+            Native.CheckVersion(1u << 16 | 7u << 8 | 3u);
+            MfpAbiException e = Check.Throws<MfpAbiException>(() => Native.CheckVersion(2u << 16), "major 2");
+            Check.True(e.Message.Contains("2.0.0"), "message names the version: " + e.Message);
+            Check.Throws<MfpAbiException>(() => Native.CheckVersion(0), "major 0");
+        }
+
+        /// <summary>Every status has its header name; anything else is MFP_ERR_UNKNOWN.</summary>
+        [Test]
+        public static void StatusNamesComeFromTheLibrary()
+        {
+            string[] names =
+            {
+                "MFP_OK", "MFP_ERR_NULL", "MFP_ERR_STRUCT_SIZE", "MFP_ERR_INVALID_ARG", "MFP_ERR_RANGE", "MFP_ERR_NO_MEMORY",
+                "MFP_ERR_CALLBACK", "MFP_ERR_BAD_STATE", "MFP_ERR_BUFFER_TOO_SMALL", "MFP_ERR_NO_LIMB",
+            };
+            for (int i = 0; i < names.Length; ++i)
+            {
+                Check.Equal(names[i], MfpException.NameOf(-i), "name of " + (-i));
+                Check.Equal(-i, (int)Enum.Parse(typeof(Status), ((Status)(-i)).ToString()), "Status enum value " + (-i));
+            }
+            Check.Equal("MFP_ERR_UNKNOWN", MfpException.NameOf(-10), "name of -10");
+            Check.Equal("MFP_ERR_UNKNOWN", MfpException.NameOf(5), "name of 5");
+            MfpException e = new MfpException(Native.MFP_ERR_RANGE, "mfp_step");
+            Check.Equal(Status.Range, e.Status, "status");
+            Check.True(e.Message.Contains("mfp_step") && e.Message.Contains("MFP_ERR_RANGE"), "message: " + e.Message);
+        }
+    }
+}
