@@ -11,9 +11,14 @@ namespace {
 constexpr fx kHintBlendDistance = kOne / 100;  // 1 cm
 
 // The unit direction, normal to u, in which the knee bends.
-vec3 bend_direction(const TwoBoneInput &in, vec3 u) {
+vec3 bend_direction(const TwoBoneInput &in, vec3 u, fx thigh) {
+  // A knee on the hip-target line leaves only rounding in its rejection, which may point along u
+  // itself (a straight leg along a diagonal): below this it has no side. u's half-ulp error times
+  // the thigh, plus the products' own rounding.
+  const fx no_side = thigh / 8192 + 8;
+  const vec3 knee_off_line = reject(sub(in.knee, in.hip), u);
   vec3 knee_side;
-  if (!normalize(reject(sub(in.knee, in.hip), u), &knee_side)) knee_side = any_perpendicular(u);
+  if (length(knee_off_line) <= no_side || !normalize(knee_off_line, &knee_side)) knee_side = any_perpendicular(u);
   const vec3 toward_hint = reject(sub(in.hint, in.hip), u);
   const fx off_line = length(toward_hint);
   vec3 v = knee_side;
@@ -22,6 +27,12 @@ vec3 bend_direction(const TwoBoneInput &in, vec3 u) {
   } else {
     // Continuous at kHintBlendDistance; the current knee's side on the line.
     normalize(add(toward_hint, scale(knee_side, kHintBlendDistance - off_line)), &v);
+  }
+  // What rounding left along u (a few ulps at most, but fatal when v came out nearly parallel)
+  // is taken out, so the knee stays at the thigh's length.
+  if (abs(dot(v, u)) > kOne / 4096) {
+    vec3 w;
+    v = normalize(reject(v, u), &w) ? w : any_perpendicular(u);
   }
   return v;
 }
@@ -38,6 +49,32 @@ fx solve_reach(fx d, fx thigh, fx calf, fx soften) {
     reach = (fx)(full - div_round((int64_t)s * s, s + x));
   }
   return clamp(reach, abs(thigh - calf), full);
+}
+
+// sqrt(v) * 2^*extra, correctly rounded, with as many extra bits as keep the square below 2^62
+// (the root then below 2^31).
+uint64_t sqrt_with_extra_bits(uint64_t v, int *extra) {
+  int bits = 0;
+  while (bits < 64 && (v >> bits) != 0) ++bits;
+  *extra = bits >= 62 ? 0 : (62 - bits) / 2;
+  return isqrt_round(v << (2 * *extra));
+}
+
+// How far the knee sits off the hip-target line: the height over the reach side of the triangle
+// (thigh, calf, reach), by Heron's formula as h = sqrt((c - t + r)(c + t - r)) *
+// sqrt((t + r - c)(t + r + c)) / 2r. Every factor is an exact sum, so a thin triangle (a short
+// calf on a long thigh, a target next to the hip) keeps its precision, where
+// sqrt(t^2 - along^2) would cancel it away; the roots carry extra bits for the same reason.
+// reach is within |t - c|..t + c, so no factor is negative.
+fx knee_offset(fx thigh, fx calf, fx reach) {
+  if (reach == 0) return thigh;  // thigh == calf, folded onto the hip: any side, at full height
+  const int64_t t = thigh, c = calf, r = reach;
+  int extra_thin, extra_wide;
+  const uint64_t thin = sqrt_with_extra_bits((uint64_t)((c - t + r) * (c + t - r)), &extra_thin);
+  const uint64_t wide = sqrt_with_extra_bits((uint64_t)((t + r - c) * (t + r + c)), &extra_wide);
+  const int64_t scaled = div_round((int64_t)(thin * wide), 2 * r);  // h * 2^(extra_thin + extra_wide)
+  const int extra = extra_thin + extra_wide;
+  return (fx)(extra == 0 ? scaled : (scaled + ((int64_t)1 << (extra - 1))) >> extra);
 }
 
 // The rotation whose matrix columns are the bone direction, the bend normal
@@ -67,10 +104,9 @@ bool solve_two_bone(const TwoBoneInput &in, TwoBoneOutput *out) {
   fx along = 0;
   if (reach > 0) along = (fx)div_round(thigh_sq - calf_sq + (int64_t)reach * reach, 2 * (int64_t)reach);
   along = clamp(along, -thigh, thigh);
-  const int64_t h_sq = thigh_sq - (int64_t)along * along;
-  const fx off = h_sq > 0 ? (fx)isqrt_round((uint64_t)h_sq) : 0;
+  const fx off = knee_offset(thigh, calf, reach);
 
-  const vec3 v = bend_direction(in, u);
+  const vec3 v = bend_direction(in, u, thigh);
   out->knee = add(add(in.hip, scale(u, along)), scale(v, off));
   out->ankle = add(in.hip, scale(u, reach));
   out->reached = distance(out->ankle, in.target) <= kReachTolerance;
