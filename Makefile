@@ -151,6 +151,7 @@ TEST_EXTRA :=
 # cargo), so not under CROSS.
 BINDING_TESTS :=
 -include $(sort $(wildcard bindings/*/*.mk))
+-include fuzz/fuzz.mk
 .PHONY: test-bindings
 test-bindings: $(BINDING_TESTS)
 ifeq ($(CROSS),)

@@ -13,7 +13,10 @@ namespace mfp::core {
 fx sin_deg(fx degrees);
 fx cos_deg(fx degrees);
 
-// Saturates to kMax/kMin near +-90 degrees (mod 180).
+// s / c of the Q30 sine and cosine: within 1 ulp of Q16.16 (0.73 measured) while the angle is
+// within 89 degrees of a multiple of 180, which covers its one use (foot_rotation_limit, 0..89).
+// Closer to +-90 the cosine's Q30 rounding is divided by a vanishing cosine: the relative error
+// stays below 2e-5 (1.4e-5 measured), and it saturates to kMax/kMin at the pole.
 fx tan_deg(fx degrees);
 
 }  // namespace mfp::core

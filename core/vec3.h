@@ -51,9 +51,10 @@ fx length(vec3 v);
 // |a - b| without intermediate saturation.
 fx distance(vec3 a, vec3 b);
 
-// Unit vector along v, accurate to an ulp for any non-zero v however tiny or
-// large (the components are rescaled by a power of two first). Returns false
-// and leaves *out alone when v is zero.
+// Unit vector along v for any non-zero v however tiny or large (the
+// components are rescaled by a power of two first): each component within half
+// an ulp of v / |v|, plus at most 2^-10 ulp for huge v (fuzz_math checks it).
+// Returns false and leaves *out alone when v is zero.
 bool normalize(vec3 v, vec3 *out);
 bool normalize(wide3 v, vec3 *out);
 

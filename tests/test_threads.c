@@ -495,6 +495,9 @@ static void *probe_thread(void *arg) { return arg; }
 static int threads_available(void) {
     static int known = -2;
     if (known != -2) return known;
+    /* Set by make test-valgrind: a child forked under valgrind cannot always create a thread, while
+       the traced process itself can. */
+    if (getenv("MFP_THREADS_WORK")) return known = 1;
     fflush(NULL);
     const pid_t pid = fork();
     if (pid == 0) {

@@ -1,0 +1,196 @@
+// Fuzz target: sequences of C API calls on a context with a hostile raycast callback.
+// Invariants (DESIGN §5): every status is documented; successful steps give in-range outputs with
+// unit rotations; a failed call leaves the state hash of every character it names unchanged; and
+// the same sequence run again on a second context gives identical statuses and hashes.
+#include <vector>
+
+#include "fuzzed_inputs.h"
+#include "output_checks.h"
+#include "trace_io.h"
+
+namespace {
+
+const int kMaxCharacters = 4;
+
+struct Slot {
+    mfp_character *character = nullptr;
+    uint32_t limbs = 0;  // a bit per limb id it has
+    std::vector<uint8_t> saved;
+    uint64_t saved_hash = 0;  // the state hash when saved
+};
+
+// One run of the sequence; log gets every status and hash, for the second run to match.
+class Session {
+public:
+    Session(const uint8_t *bytes, size_t size) : data_(bytes, size) {
+        raycast_.data = &data_;
+        mfp_context_def def;
+        mfp_context_def_default(&def);
+        def.raycast = fuzz::hostile_raycast;
+        def.raycast_user = &raycast_;
+        if (mfp_context_create(&def, &context_) != MFP_OK) fuzz::violation("context_create failed", 0);
+    }
+    ~Session() { mfp_context_destroy(context_); }
+
+    std::vector<uint64_t> run() {
+        for (int op = 0; op < 64 && data_.remaining_bytes() > 0; ++op) call(data_.ConsumeIntegralInRange<int>(0, 13));
+        return log_;
+    }
+
+private:
+    // The status of a call on slot `s`: documented, logged, and when an error, nothing changed.
+    void after(mfp_status status, int s, uint64_t hash_before) {
+        fuzz::check_status(status);
+        log_.push_back(uint64_t(int64_t(status)));
+        if (s >= 0 && slots_[s].character) {
+            const uint64_t now = hash(s);
+            if (status != MFP_OK && now != hash_before) fuzz::violation("a failed call changed the state", status);
+            log_.push_back(now);
+        }
+    }
+    uint64_t hash(int s) const {
+        uint64_t h = 0;
+        if (slots_[s].character) mfp_state_hash(slots_[s].character, &h);
+        return h;
+    }
+    int pick() { return data_.ConsumeIntegralInRange<int>(0, kMaxCharacters - 1); }
+    int32_t limb() { return data_.ConsumeIntegralInRange<int32_t>(-1, MFP_LIMB_COUNT); }
+
+    void create(int s) {
+        mfp_limb_def limbs[MFP_LIMB_COUNT];
+        mfp_pelvis_def pelvis;
+        mfp_character_def def;
+        mfp_character_def_default(&def);
+        def.limb_count = data_.ConsumeIntegralInRange<int32_t>(0, MFP_LIMB_COUNT + 1);
+        for (int i = 0; i < MFP_LIMB_COUNT; ++i) fuzz::limb_def(data_, &limbs[i], i);
+        fuzz::pelvis_def(data_, &pelvis);
+        def.limbs = limbs;
+        def.pelvis = data_.ConsumeBool() ? &pelvis : nullptr;
+        def.layer_mask = data_.ConsumeIntegral<uint32_t>();
+        mfp_character *ch = nullptr;
+        const mfp_status status = mfp_character_create(context_, &def, &ch);
+        after(status, -1, 0);
+        if (status != MFP_OK) return;
+        mfp_character_destroy(slots_[s].character);
+        slots_[s] = Slot{ch, 0, {}};
+        for (int i = 0; i < def.limb_count; ++i) slots_[s].limbs |= 1u << limbs[i].limb;
+    }
+
+    void step(int s) {
+        mfp_frame_input in;
+        fuzz::frame_input(data_, &in);
+        mfp_frame_output out;
+        std::memset(&out, 0, sizeof out);
+        out.struct_size = data_.ConsumeIntegralInRange<int>(0, 31) == 0 ? 0 : sizeof out;
+        const mfp_frame_output before = out;
+        const uint64_t h = hash(s);
+        const mfp_status status = mfp_step(slots_[s].character, &in, &out);
+        after(status, s, h);
+        if (status != MFP_OK) {
+            if (std::memcmp(&out, &before, sizeof out) != 0) fuzz::violation("a failed step wrote its output", status);
+            return;
+        }
+        fuzz::check_output(out, slots_[s].limbs);
+        log_.push_back(trace_output_hash(&out));
+    }
+
+    void step_many() {
+        mfp_character *chars[kMaxCharacters + 1];
+        mfp_frame_input inputs[kMaxCharacters + 1];
+        mfp_frame_output outputs[kMaxCharacters + 1];
+        int slot_of[kMaxCharacters + 1];
+        int32_t count = 0;
+        for (int s = 0; s < kMaxCharacters; ++s)
+            if (slots_[s].character && data_.ConsumeBool()) slot_of[count] = s, chars[count++] = slots_[s].character;
+        if (count > 0 && data_.ConsumeIntegralInRange<int>(0, 7) == 0) slot_of[count] = slot_of[0], chars[count++] = chars[0];
+        uint64_t before[kMaxCharacters];
+        for (int s = 0; s < kMaxCharacters; ++s) before[s] = hash(s);
+        for (int32_t i = 0; i < count; ++i) {
+            fuzz::frame_input(data_, &inputs[i]);
+            std::memset(&outputs[i], 0, sizeof outputs[i]);
+            outputs[i].struct_size = sizeof outputs[i];
+        }
+        const mfp_status status = mfp_step_many(context_, chars, inputs, outputs, count);
+        fuzz::check_status(status);
+        log_.push_back(uint64_t(int64_t(status)));
+        for (int s = 0; s < kMaxCharacters; ++s) {
+            if (status != MFP_OK && hash(s) != before[s]) fuzz::violation("a failed step_many changed a state", status);
+            log_.push_back(hash(s));
+        }
+        if (status == MFP_OK)
+            for (int32_t i = 0; i < count; ++i) fuzz::check_output(outputs[i], slots_[slot_of[i]].limbs);
+    }
+
+    void save_or_load(int s) {
+        Slot &slot = slots_[s];
+        const uint64_t h = hash(s);
+        if (data_.ConsumeBool() || slot.saved.empty()) {
+            uint8_t buffer[MFP_STATE_MAX_SIZE];
+            size_t written = 0;
+            const size_t capacity = data_.ConsumeBool() ? sizeof buffer : data_.ConsumeIntegralInRange<size_t>(0, sizeof buffer);
+            const mfp_status status = mfp_save_state(slot.character, buffer, capacity, &written);
+            after(status, s, h);
+            if (status == MFP_OK) slot.saved.assign(buffer, buffer + written), slot.saved_hash = h;
+            return;
+        }
+        std::vector<uint8_t> bytes = slot.saved;
+        const bool corrupt = data_.ConsumeBool();
+        if (corrupt)  // one byte changed: the checksum must catch it
+            bytes[data_.ConsumeIntegralInRange<size_t>(0, bytes.size() - 1)] ^= data_.ConsumeIntegralInRange<uint8_t>(1, 255);
+        const mfp_status status = mfp_load_state(slot.character, bytes.data(), bytes.size());
+        after(status, s, h);
+        if (corrupt && status != MFP_ERR_BAD_STATE) fuzz::violation("a corrupted state loaded", status);
+        if (!corrupt && (status != MFP_OK || hash(s) != slot.saved_hash)) fuzz::violation("a saved state did not round-trip", status);
+    }
+
+    void call(int op) {
+        const int s = pick();
+        Slot &slot = slots_[s];
+        if (op == 0 || !slot.character) return create(s);
+        const uint64_t h = hash(s);
+        mfp_character *ch = slot.character;
+        switch (op) {
+            case 1: mfp_character_destroy(ch), slot = Slot{}; log_.push_back(1); return;
+            case 2: return after(mfp_set_limb_active(ch, limb(), data_.ConsumeIntegralInRange<int32_t>(-1, 2)), s, h);
+            case 3: return after(mfp_set_layer_mask(ch, data_.ConsumeIntegral<uint32_t>()), s, h);
+            case 4: return after(mfp_enable_plant(ch, limb(), fuzz::fixed_in(data_, -1, 10)), s, h);
+            case 5: return after(mfp_disable_plant(ch, limb(), fuzz::fixed_in(data_, -1, 10)), s, h);
+            case 6: return after(mfp_set_plant_blend_weight(ch, limb(), fuzz::fixed_in(data_, -0.5, 1.5)), s, h);
+            case 7: {
+                mfp_limb_def def;
+                fuzz::limb_def(data_, &def, limb());
+                return after(mfp_set_limb_def(ch, &def), s, h);
+            }
+            case 8: {
+                mfp_pelvis_def def;
+                fuzz::pelvis_def(data_, &def);
+                return after(mfp_set_pelvis_def(ch, &def), s, h);
+            }
+            case 9: return step_many();
+            case 10: return save_or_load(s);
+            case 11: {
+                mfp_debug_ray rays[3 * 2 * MFP_LIMB_COUNT];
+                int32_t count = 0;
+                const int32_t capacity = data_.ConsumeIntegralInRange<int32_t>(-1, 24);
+                return after(mfp_get_debug_rays(ch, capacity > 0 ? rays : nullptr, capacity, &count), s, h);
+            }
+            case 12: return after(mfp_context_reserve(context_, data_.ConsumeIntegralInRange<int32_t>(-2, 8)), s, h);
+            default: return step(s);
+        }
+    }
+
+    FuzzedDataProvider data_;
+    fuzz::HostileRaycast raycast_;
+    mfp_context *context_ = nullptr;
+    Slot slots_[kMaxCharacters];
+    std::vector<uint64_t> log_;
+};
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *bytes, size_t size) {
+    const std::vector<uint64_t> first = Session(bytes, size).run();
+    const std::vector<uint64_t> second = Session(bytes, size).run();
+    if (first != second) fuzz::violation("the same calls on a second context gave different results", 0);
+    return 0;
+}
