@@ -100,7 +100,7 @@ $(SHARED): $(LIB_OBJ) capi/mfp.map
 # Tests link the static library: C++ tests also reach core/ internals.
 $(B)/tests/%: tests/%.c $(STATIC) $(TEST_SUPPORT_OBJ) | deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS_ALL) -Itests/support $(CFLAGS_ALL) -c $< -o $@.o
+	$(CC) $(CPPFLAGS_ALL) -MT $@ -Itests/support $(CFLAGS_ALL) -c $< -o $@.o
 	$(CXX) $(OPT) -o $@ $@.o $(TEST_SUPPORT_OBJ) $(STATIC) -lcmocka $(FIXMATH_LIB) -lm -pthread
 
 $(B)/tests/%: tests/%.cpp $(STATIC) $(TEST_SUPPORT_OBJ) | deps
@@ -130,6 +130,7 @@ golden-traces: $(B)/mfp-trace-record $(B)/mfp-sim | deps
 
 test: $(TEST_BIN) $(STATIC) $(SHARED) $(B)/mfp-sim $(B)/mfp-replay | deps
 	@RUN="$(RUN)" tests/run-tests.sh $(TEST_BIN)
+	@RUN="$(RUN)" tests/check-contract-table.sh $(B)/tests/test_contract
 	@$(MAKE) --no-print-directory -s test-traces
 	@RUN="$(RUN)" tests/check-sim-golden.sh $(B)/mfp-sim tests/golden/mfp-sim-course.hash $(B)/mfp-replay
 	@RUN="$(RUN)" tests/check-sim.sh $(B)/mfp-sim $(B)/sim-check

@@ -23,7 +23,12 @@
  * Input ranges (checked; anything outside gives MFP_ERR_RANGE):
  * - positions within +-MFP_MAX_COORDINATE metres on every axis;
  * - every limb joint within MFP_MAX_LIMB_REACH metres of the root, per axis;
- * - lengths and distances in definitions within 0..MFP_MAX_LENGTH metres.
+ * - lengths and distances in definitions within 0..MFP_MAX_LENGTH metres;
+ * - dt within 0 < dt <= 1 s; angles, weights, speeds and soften as each
+ *   field documents.
+ * Within these, every product that could leave Q16.16 is taken in 64 bits
+ * and the rest saturates, so nothing wraps. README's "Bad input" table lists
+ * the status of every function for every kind of bad input.
  */
 #ifndef MFP_H
 #define MFP_H
@@ -64,9 +69,12 @@ typedef int32_t mfp_status;
 #define MFP_ERR_STRUCT_SIZE -2      /* struct_size is not this library's sizeof */
 #define MFP_ERR_INVALID_ARG -3      /* not a valid value of its kind: an unknown limb id or layer, a flag
                                        other than 0/1, a duplicate limb, a zero vector, a rotation not
-                                       within 10% of unit length, a count or index that does not fit */
-#define MFP_ERR_RANGE -4            /* a number (position, length, time, angle, weight, speed) outside
-                                       its documented range */
+                                       within 10% of unit length, a count or index that does not fit its
+                                       data (an index past the vertices, a heightfield under 2 x 2, a
+                                       character listed twice) */
+#define MFP_ERR_RANGE -4            /* a number (position, length, time, angle, weight, speed, and a
+                                       count such as limb_count or a capacity that is negative or past
+                                       its limit) outside its documented range */
 #define MFP_ERR_NO_MEMORY -5        /* the allocator returned NULL */
 #define MFP_ERR_CALLBACK -6         /* the raycast callback reported an error */
 #define MFP_ERR_BAD_STATE -7        /* a malformed state buffer */
