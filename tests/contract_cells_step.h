@@ -40,18 +40,22 @@ CELL(step_range) {
     if (k > 3) return CELL_DONE;
     return step_with(f, in);
 }
-/* Contradicting hits act as misses: the step succeeds, exactly as it would with every ray missing. */
-CELL(step_hostile) {
-    if (k > 0) return CELL_DONE;
+/* Contradicting hits act as misses: `run` on f with hostile hits must end exactly as on a twin
+   whose rays all miss (both characters' states, every output). */
+static mfp_status same_as_misses(fixture *f, mfp_status (*run)(fixture *)) {
     fixture twin;
     fixture_open(&twin);
     f->rays = RAYS_HOSTILE, twin.rays = RAYS_MISS;
-    const mfp_status a = mfp_step(f->ch, &f->in, &f->out), b = mfp_step(twin.ch, &twin.in, &twin.out);
-    uint64_t ha = 0, hb = 0;
-    mfp_state_hash(f->ch, &ha), mfp_state_hash(twin.ch, &hb);
-    const int same = a == b && ha == hb && memcmp(&f->out, &twin.out, sizeof f->out) == 0;
+    const mfp_status a = run(f), b = run(&twin);
+    snapshot x, y;
+    take_snapshot(f, &x), take_snapshot(&twin, &y);
     fixture_close(&twin);
-    return same ? a : CELL_DIFFERS;
+    return a == b && snapshot_difference(&x, &y) == NULL ? a : CELL_DIFFERS;
+}
+static mfp_status step_once(fixture *f) { return mfp_step(f->ch, &f->in, &f->out); }
+CELL(step_hostile) {
+    SUB(0, same_as_misses(f, step_once))
+    return CELL_DONE;
 }
 CELL(step_callback) {
     f->rays = RAYS_FAIL;
@@ -106,17 +110,10 @@ CELL(many_range) {
     SUB(1, step_many(f, f->ctx, f->ch, f->other))
     return CELL_DONE;
 }
+static mfp_status step_both(fixture *f) { return step_many(f, f->ctx, f->ch, f->other); }
 CELL(many_hostile) {
-    if (k > 0) return CELL_DONE;
-    fixture twin;
-    fixture_open(&twin);
-    f->rays = RAYS_HOSTILE, twin.rays = RAYS_MISS;
-    const mfp_status a = step_many(f, f->ctx, f->ch, f->other), b = step_many(&twin, twin.ctx, twin.ch, twin.other);
-    uint64_t ha = 0, hb = 0;
-    mfp_state_hash(f->other, &ha), mfp_state_hash(twin.other, &hb);
-    const int same = a == b && ha == hb && memcmp(f->outputs, twin.outputs, sizeof f->outputs) == 0;
-    fixture_close(&twin);
-    return same ? a : CELL_DIFFERS;
+    SUB(0, same_as_misses(f, step_both))
+    return CELL_DONE;
 }
 CELL(many_callback) {
     f->rays = RAYS_FAIL;
