@@ -5,6 +5,7 @@
 #                   the C#, Rust and C++ bindings)
 #   make test-bindings  only the bindings' suites
 #   make demo       runs mfp-sim on its built-in course
+#   make bench      the benchmarks (figures, no pass/fail)
 #   make install    PREFIX=/usr/local DESTDIR=
 #   make clean
 #
@@ -153,6 +154,7 @@ TEST_EXTRA :=
 BINDING_TESTS :=
 -include $(sort $(wildcard bindings/*/*.mk))
 -include fuzz/fuzz.mk
+-include tools/bench/bench.mk
 .PHONY: test-bindings
 test-bindings: $(BINDING_TESTS)
 ifeq ($(CROSS),)
