@@ -23,9 +23,8 @@ void BM_step_many(benchmark::State &state) {
     int frame = 0;
     long steps = 0;
     for (auto _ : state) {
-        state.PauseTiming();
+        // The engine's side of a frame, filling the poses, is timed too: 244 bytes a character.
         for (int i = 0; i < count; ++i) inputs[size_t(i)] = cycles[size_t(i)][size_t((frame + i) % bench::kCycle)];
-        state.ResumeTiming();
         if (mfp_step_many(ctx, chars.data(), inputs.data(), outputs.data(), count) != MFP_OK)
             state.SkipWithError("step_many failed");
         benchmark::DoNotOptimize(outputs.data());
