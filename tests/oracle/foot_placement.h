@@ -1,0 +1,74 @@
+// DESIGN §3 steps 4 and 5: where the foot goes on the ground and how it
+// tilts (core/foot_placement.cpp), and the target form every placement and
+// blend takes (core/foot_target.h).
+#pragma once
+
+#include "foot_rays.h"
+
+namespace oracle {
+
+/// Where a foot goes and how it is turned.
+template <class T>
+struct FootTarget {
+  Vec3<T> position;   ///< the ankle
+  Quat<T> rotation;   ///< the foot, world space
+  Vec3<T> toe_point;  ///< where the knee hint starts
+};
+
+/// a at t <= 0, b at t >= 1 (both exactly), lerp / nlerp between.
+template <class T>
+FootTarget<T> blend(const FootTarget<T> &a, const FootTarget<T> &b, T t) {
+  if (t <= T(0)) return a;
+  if (t >= T(1)) return b;
+  return FootTarget<T>{lerp(a.position, b.position, t), nlerp(a.rotation, b.rotation, t),
+                       lerp(a.toe_point, b.toe_point, t)};
+}
+
+/// A placement: the target, and the foot ray's contact and unit normal.
+template <class T>
+struct Placement {
+  FootTarget<T> target;  ///< position C + U h, rotation delta * R, toe_point C + toe
+  Vec3<T> contact;       ///< C
+  Vec3<T> normal;        ///< the foot hit's normal
+};
+
+/// v with its elevation out of the plane normal to up limited to +-theta (given as tan theta).
+template <class T>
+Vec3<T> clamp_elevation(const Vec3<T> &v, const Vec3<T> &up, T tan_limit) {
+  const T rise = glm::dot(v, up);
+  const Vec3<T> flat = v - up * rise;
+  const T limit = glm::length(flat) * tan_limit;
+  if (rise > limit) return flat + up * limit;
+  if (rise < -limit) return flat - up * limit;
+  return v;
+}
+
+/// Needs a checked foot hit; a missed toe or side leaves that axis level with the heading.
+template <class T>
+Placement<T> place_foot(const LimbConfig<T> &c, const HeadingFrame<T> &frame, const Quat<T> &rotation,
+                        const Hit<T> &foot, const Hit<T> &toe, const Hit<T> &side) {
+  const Vec3<T> contact = foot.point;
+  Vec3<T> to_toe = toe.hit ? toe.point - contact : frame.forward * c.foot_length;
+  Vec3<T> to_side = side.hit ? side.point - contact : frame.right * c.foot_half_width;
+  to_toe = clamp_elevation(to_toe, frame.up, c.tan_rotation_limit);
+  to_side = clamp_elevation(to_side, frame.up, c.tan_rotation_limit);
+
+  // Ground frame: forward along the toe, up normal to the toe-side plane on
+  // U's side, made orthogonal to forward.
+  Vec3<T> ground_forward = frame.forward, ground_up = frame.up, n;
+  normalize_to(to_toe, &ground_forward);
+  if (normalize_to(glm::cross(to_toe, to_side), &n)) {
+    if (glm::dot(n, frame.up) < T(0)) n = -n;
+    normalize_to(reject(n, ground_forward), &ground_up);
+  }
+  Vec3<T> ground_right = frame.right;
+  normalize_to(glm::cross(ground_up, ground_forward), &ground_right);
+
+  const Quat<T> heading = from_basis(frame.right, frame.up, frame.forward);
+  const Quat<T> ground = from_basis(ground_right, ground_up, ground_forward);
+  const Quat<T> delta = mul(ground, glm::conjugate(heading));
+  return Placement<T>{{contact + frame.up * c.foot_height, mul(delta, rotation), contact + to_toe}, contact,
+                      foot.normal};
+}
+
+}  // namespace oracle

@@ -1,0 +1,118 @@
+// DESIGN §3 step 10: closed-form two-bone IK by the law of cosines, with
+// soft reach and hint blending near the hip-target line (core/two_bone.cpp;
+// mfp.h's mfp_solve_two_bone documents the rules).
+#pragma once
+
+#include <algorithm>
+
+#include "math.h"
+
+namespace oracle {
+
+/// The chain as it is, where the ankle should go, and where the knee bends.
+template <class T>
+struct TwoBoneInput {
+  Vec3<T> hip, knee, ankle;  ///< current joints
+  Vec3<T> target;            ///< where the ankle should go
+  Vec3<T> hint;              ///< the knee bends toward it
+  T soften;                  ///< 0 off .. 1
+};
+
+/// The solve, as mfp_two_bone_output.
+template <class T>
+struct TwoBoneOutput {
+  Quat<T> upper_rotation;  ///< world delta of the thigh (left-multiplied)
+  Quat<T> lower_rotation;  ///< world delta of the calf (left-multiplied)
+  Vec3<T> knee, ankle;     ///< solved joints
+  bool reached;            ///< the ankle is within 1/1024 m of the target
+};
+
+/// Closer to the hip-target line than this (m), the hint's side is blended with the current knee's.
+template <class T>
+constexpr T kHintBlendDistance = T(0.01);
+
+/// The unit direction, normal to u, in which the knee bends.
+template <class T>
+Vec3<T> bend_direction(const TwoBoneInput<T> &in, const Vec3<T> &u, T thigh) {
+  // The library's "no side" radius (its rounding, thigh / 8192 + 8 ulps), kept so
+  // both decide alike for a knee on the hip-target line.
+  const T no_side = thigh / T(8192) + T(8) / T(65536);
+  const Vec3<T> knee_off_line = reject(in.knee - in.hip, u);
+  Vec3<T> knee_side;
+  if (glm::length(knee_off_line) <= no_side || !normalize_to(knee_off_line, &knee_side))
+    knee_side = any_perpendicular(u);
+  const Vec3<T> toward_hint = reject(in.hint - in.hip, u);
+  const T off_line = glm::length(toward_hint);
+  Vec3<T> v = knee_side;
+  if (off_line >= kHintBlendDistance<T>)
+    normalize_to(toward_hint, &v);
+  else
+    normalize_to(toward_hint + knee_side * (kHintBlendDistance<T> - off_line), &v);
+  // Exactly normal to u (the library only corrects what its rounding left).
+  Vec3<T> w;
+  return normalize_to(reject(v, u), &w) ? w : any_perpendicular(u);
+}
+
+/// The reach used: d, softened past L - s (s = soften * L / 10), within |t - c|..t + c.
+template <class T>
+T solve_reach(T d, T thigh, T calf, T soften) {
+  const T full = thigh + calf;
+  const T s = soften * T(0.1) * full;
+  T reach = d;
+  if (s > T(0) && d > full - s) reach = full - s * s / (s + d - (full - s));
+  return std::clamp(reach, std::abs(thigh - calf), full);
+}
+
+/// The knee's height over the reach side of the triangle (thigh, calf, reach), by Heron's formula.
+template <class T>
+T knee_offset(T t, T c, T r) {
+  if (r == T(0)) return t;
+  const T thin = std::max((c - t + r) * (c + t - r), T(0));
+  const T wide = std::max((t + r - c) * (t + r + c), T(0));
+  return std::sqrt(thin) * std::sqrt(wide) / (T(2) * r);
+}
+
+/// The rotation whose columns are the bone direction, the bend normal made normal to it, and their cross.
+template <class T>
+Quat<T> bone_frame(const Vec3<T> &bone, const Vec3<T> &bend) {
+  Vec3<T> n = any_perpendicular(bone);
+  normalize_to(reject(bend, bone), &n);
+  Vec3<T> third(0, 0, 1);
+  normalize_to(glm::cross(bone, n), &third);
+  return from_basis(bone, n, third);
+}
+
+/// False when a bone has zero length; else the solve (see mfp_solve_two_bone).
+template <class T>
+bool solve_two_bone(const TwoBoneInput<T> &in, TwoBoneOutput<T> *out) {
+  const T thigh = glm::distance(in.hip, in.knee), calf = glm::distance(in.knee, in.ankle);
+  if (thigh == T(0) || calf == T(0)) return false;
+  const Vec3<T> to_target = in.target - in.hip;
+  Vec3<T> u;
+  if (!normalize_to(to_target, &u) && !normalize_to(in.ankle - in.hip, &u)) normalize_to(in.knee - in.hip, &u);
+  const T reach = solve_reach(glm::length(to_target), thigh, calf, in.soften);
+
+  T along = reach > T(0) ? (thigh * thigh - calf * calf + reach * reach) / (T(2) * reach) : T(0);
+  along = std::clamp(along, -thigh, thigh);
+  const T off = knee_offset(thigh, calf, reach);
+  const Vec3<T> v = bend_direction(in, u, thigh);
+  out->knee = in.hip + u * along + v * off;
+  out->ankle = in.hip + u * reach;
+  out->reached = glm::distance(out->ankle, in.target) <= T(1) / T(1024);
+
+  // Hinge-preserving deltas: (old bone, old bend normal) -> (new, new).
+  Vec3<T> bend_new = any_perpendicular(u);
+  normalize_to(glm::cross(v, u), &bend_new);
+  const Vec3<T> thigh_old = in.knee - in.hip, calf_old = in.ankle - in.knee;
+  Vec3<T> bend_old = bend_new;  // a straight leg has no old plane
+  normalize_to(glm::cross(thigh_old, calf_old), &bend_old);
+  const Vec3<T> t_old = glm::normalize(thigh_old), c_old = glm::normalize(calf_old);
+  Vec3<T> t_new = u, c_new = u;
+  normalize_to(out->knee - in.hip, &t_new);
+  normalize_to(out->ankle - out->knee, &c_new);
+  out->upper_rotation = mul(bone_frame(t_new, bend_new), glm::conjugate(bone_frame(t_old, bend_old)));
+  out->lower_rotation = mul(bone_frame(c_new, bend_new), glm::conjugate(bone_frame(c_old, bend_old)));
+  return true;
+}
+
+}  // namespace oracle
