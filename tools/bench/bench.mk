@@ -8,7 +8,7 @@ BENCH_ARGS ?=
 $(B)/mfp-bench: $(BENCH_SRC) $(wildcard tools/bench/*.h tests/oracle/*.h) $(STATIC) | deps
 	@mkdir -p $(dir $@)
 	$(CXX) -std=c++17 $(WARN) $(OPT) -Icapi/include -Itests -o $@ $(BENCH_SRC) $(STATIC) $(FIXMATH_LIB) \
-	  -lbenchmark_main -lbenchmark -pthread -lm
+	  -lbenchmark -pthread -lm
 
 .PHONY: bench
 bench: $(B)/mfp-bench
