@@ -329,6 +329,46 @@ static void legs_solved_in_a_step_match_the_solver(void **state) {
     scene_close(&s);
 }
 
+static void tune_soft_leg(mfp_limb_def *d) {
+    d->solve_leg = 1;
+    d->leg_soften = MFP_FIXED_ONE;
+}
+
+/* A nearly straight FK leg is inside the soft zone, where a softened solve is shorter than the FK
+   leg. Fading the IK out must bring the leg back to FK smoothly: the knee's last move, onto the FK
+   knee when the weight reaches 0 and the solve stops, is no bigger than its moves during the fade
+   (the weight falls by dt / transition_time = 1/12 a frame). */
+static void a_softened_leg_fades_out_without_a_pop(void **state) {
+    (void)state;
+    scene s;
+    const int32_t left[1] = {MFP_LIMB_LEFT_FOOT};
+    scene_open(&s, left, 1, tune_soft_leg);
+    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
+    mfp_frame_input in = test_frame(DT, v3(0, 0, 0), quat_axis_angle(0, 1, 0, 0));
+    test_frame_set_limb(&in, 0, v3(0, 0.1, 0), quat_axis_angle(0, 1, 0, 0));
+    in.limbs[0].knee_position = v3(0, 0.5, 0.01); /* 1 cm of bend over a 0.9 m leg */
+    in.limbs[0].hip_position = v3(0, 0.9, 0);
+    mfp_frame_output out = test_output();
+    for (int n = 0; n < 60; ++n) out = step(&s, &in);
+    assert_int_equal(out.limbs[0].ik_weight, MFP_FIXED_ONE);
+    assert_int_equal(mfp_set_limb_active(s.ch, 0, 0), MFP_OK);
+    double largest_fade_move = 0, last_move = -1;
+    mfp_vec3 knee = out.limbs[0].knee_solved;
+    for (int n = 0; n < 30 && last_move < 0; ++n) {
+        out = step(&s, &in);
+        const double move = len3(sub3(D(out.limbs[0].knee_solved), D(knee)));
+        knee = out.limbs[0].knee_solved;
+        if (out.limbs[0].ik_weight == 0) last_move = move;
+        else if (move > largest_fade_move) largest_fade_move = move;
+    }
+    assert_true(last_move >= 0); /* the fade ended */
+    assert_memory_equal(&knee, &in.limbs[0].knee_position, sizeof knee);
+    print_message("softened fade-out: knee moves at most %.2f mm a frame, last %.2f mm\n", largest_fade_move * 1000,
+                  last_move * 1000);
+    assert_true(last_move <= largest_fade_move + 1e-4);
+    scene_close(&s);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(reachable_targets_are_reached_with_the_bones_kept),
@@ -337,6 +377,7 @@ int main(void) {
         cmocka_unit_test(a_smooth_sweep_gives_a_smooth_knee_path),
         cmocka_unit_test(bad_input_gets_a_status),
         cmocka_unit_test(legs_solved_in_a_step_match_the_solver),
+        cmocka_unit_test(a_softened_leg_fades_out_without_a_pop),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -349,8 +349,10 @@ typedef struct mfp_limb_output {
    knee_position and foot_position + pelvis_offset (feet; a hand's chain is
    not moved), target = ik_position, hint = that knee moved toward
    hint_position by ik_weight (so in FK the leg keeps its own plane), soften
-   = leg_soften. With ik_weight 0 and no pelvis offset the leg is exactly the
-   FK leg. A bone of zero length leaves it unsolved (no MFP_FLAG_REACHED). */
+   = leg_soften * ik_weight (softening fades with the IK, so a nearly straight
+   leg does not pop back when the weight reaches 0). With ik_weight 0 and no
+   pelvis offset the leg is exactly the FK leg. A bone of zero length leaves
+   it unsolved (no MFP_FLAG_REACHED). */
 
 typedef struct mfp_frame_output {
     uint32_t struct_size;        /* sizeof(mfp_frame_output) */

@@ -20,7 +20,7 @@ void solve_leg(T soften, const LimbPose<T> &pose, const Vec3<T> &hip_offset, Lim
   }
   const Vec3<T> knee = pose.knee + hip_offset;
   const TwoBoneInput<T> in = {pose.hip + hip_offset, knee, pose.foot + hip_offset, o->ik_position,
-                              lerp(knee, o->hint_position, o->ik_weight), soften};
+                              lerp(knee, o->hint_position, o->ik_weight), soften * o->ik_weight};
   TwoBoneOutput<T> solved;
   if (!solve_two_bone(in, &solved)) return;  // a bone of zero length
   o->thigh_rotation = solved.upper_rotation;
