@@ -41,8 +41,19 @@ bool normalize_components(int64_t *v, int n, int32_t *out) {
 
   uint64_t sum = 0;  // <= 4 * 2^60
   for (int i = 0; i < n; ++i) sum += (uint64_t)(s[i] * s[i]);
-  int64_t len = (int64_t)isqrt_round(sum);  // >= 2^29 - 1
-  for (int i = 0; i < n; ++i) out[i] = (int32_t)div_round(s[i] * 65536, len);
+  const uint64_t len = isqrt_round(sum);  // 2^29 - 1 .. 2^31
+  // Each component s * 65536 / len rounded half away from zero, as div_round would, with one
+  // division for all of them: q from a reciprocal is the floor or one below it (|s| <= 2^30, so
+  // |s| * inv < 2^63 and its error is under 2^-16), and the exact remainder settles it.
+  const uint64_t inv = ((uint64_t)1 << 62) / len;
+  for (int i = 0; i < n; ++i) {
+    const uint64_t a = magnitude(s[i]);
+    uint64_t q = (a * inv) >> 46;
+    uint64_t r = (a << 16) - q * len;
+    if (r >= len) ++q, r -= len;
+    if (2 * r >= len) ++q;
+    out[i] = s[i] < 0 ? -(int32_t)q : (int32_t)q;
+  }
   return true;
 }
 
