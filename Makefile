@@ -33,7 +33,7 @@ SOMAJOR := 1
 
 B := $(BUILD_DIR)
 WARN := -Wall -Wextra -Werror
-CPPFLAGS_ALL := -Icore -Icapi/include -Itools/trace -MMD -MP
+CPPFLAGS_ALL := -Icore -Icapi/include -Itools/trace -MMD -MP -D_FILE_OFFSET_BITS=64
 CXXFLAGS_ALL := -std=c++17 $(WARN) -fPIC -fno-exceptions -fno-rtti -fvisibility=hidden $(OPT)
 CFLAGS_ALL   := -std=c99 $(WARN) -fPIC $(OPT)
 FIXMATH_LIB  := -llibfixmath
