@@ -9,7 +9,7 @@ constexpr fx kMinProjection = kOne / 256;
 
 bool project_heading(vec3 up, vec3 direction, vec3 *out) {
   vec3 flat = reject(direction, up);
-  if (length(flat) < kMinProjection) return false;
+  if (length_below(flat, kMinProjection)) return false;
   return normalize(flat, out);
 }
 

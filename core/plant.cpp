@@ -19,7 +19,7 @@ vec3 plant_ray_base(const PlantState &plant, vec3 up, vec3 fk_foot) {
 bool plant_slipped(const LimbConfig &config, const PlantState &plant, const HeadingFrame &fk_frame,
                    const HeadingFrame &planted, vec3 fk_foot) {
   const vec3 drift = reject(sub(fk_foot, plant.point), fk_frame.up);
-  if (length(drift) > config.settings.disable_plant_distance) return true;
+  if (length_exceeds(drift, config.settings.disable_plant_distance)) return true;
   // Both headings are unit and normal to U: their dot is the cosine of the
   // yaw between them.
   return dot(fk_frame.forward, planted.forward) < config.cos_release_angle;

@@ -50,6 +50,11 @@ inline vec3 cross(vec3 a, vec3 b) {
 fx length(vec3 v);
 // |a - b| without intermediate saturation.
 fx distance(vec3 a, vec3 b);
+// distance(a, b) > limit and length(v) > limit / < limit, exactly (the same answer for every
+// input), but by comparing squares: no square root in the usual case.
+bool distance_exceeds(vec3 a, vec3 b, fx limit);
+bool length_exceeds(vec3 v, fx limit);
+bool length_below(vec3 v, fx limit);
 
 // Unit vector along v for any non-zero v however tiny or large (the
 // components are rescaled by a power of two first): each component within half
