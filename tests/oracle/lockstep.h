@@ -98,65 +98,33 @@ struct LockstepCharacter {
   explicit LockstepCharacter(const mfp_character_def &def) : dbl(def), dbl_slot(def), flt(def), flt_slot(def) {}
 };
 
+/// The recorded run-time call on one oracle (its saved copy standing for the library's state slot).
+template <class T>
+void apply_to_oracle(const trace_call &c, Character<T> *oracle, Character<T> *saved) {
+  switch (c.op) {
+    case TRACE_OP_SET_LIMB_ACTIVE: oracle->set_limb_active(c.limb, c.value != 0); break;
+    case TRACE_OP_ENABLE_PLANT: oracle->enable_plant(c.limb, to_scalar<T>(c.value)); break;
+    case TRACE_OP_DISABLE_PLANT: oracle->disable_plant(c.limb, to_scalar<T>(c.value)); break;
+    case TRACE_OP_SET_PLANT_BLEND: oracle->set_plant_blend_weight(c.limb, to_scalar<T>(c.value)); break;
+    case TRACE_OP_SET_LAYER_MASK: oracle->set_layer_mask((uint32_t)c.value); break;
+    case TRACE_OP_SET_LIMB_DEF: oracle->set_limb_def(c.limb_def); break;
+    case TRACE_OP_SET_PELVIS_DEF: oracle->set_pelvis_def(c.pelvis_def); break;
+    case TRACE_OP_SAVE_STATE: *saved = *oracle; break;
+    case TRACE_OP_LOAD_STATE: *oracle = *saved; break;
+    default: break;
+  }
+}
+
 /// Applies one recorded run-time call to the library and both oracles.
 inline void apply_call(LockstepReplay *r, std::vector<LockstepCharacter> &chars) {
-  const uint32_t op = trace_get_u8(&r->in), c = trace_get_u8(&r->in);
-  if (c >= chars.size()) return r->report("a call names no character", (int)c);
-  LockstepCharacter &t = chars[c];
-  mfp_status s = MFP_OK;
-  int32_t limb, value;
-  mfp_limb_def ld;
-  mfp_pelvis_def pd;
-  switch (op) {
-    case TRACE_OP_SET_LIMB_ACTIVE:
-    case TRACE_OP_ENABLE_PLANT:
-    case TRACE_OP_DISABLE_PLANT:
-    case TRACE_OP_SET_PLANT_BLEND:
-      limb = trace_get_i32(&r->in), value = trace_get_i32(&r->in);
-      if (op == TRACE_OP_SET_LIMB_ACTIVE) {
-        s = mfp_set_limb_active(t.library, limb, value);
-        t.dbl.set_limb_active(limb, value != 0), t.flt.set_limb_active(limb, value != 0);
-      } else if (op == TRACE_OP_ENABLE_PLANT) {
-        s = mfp_enable_plant(t.library, limb, value);
-        t.dbl.enable_plant(limb, to_scalar<double>(value));
-        t.flt.enable_plant(limb, to_scalar<float>(value));
-      } else if (op == TRACE_OP_DISABLE_PLANT) {
-        s = mfp_disable_plant(t.library, limb, value);
-        t.dbl.disable_plant(limb, to_scalar<double>(value));
-        t.flt.disable_plant(limb, to_scalar<float>(value));
-      } else {
-        s = mfp_set_plant_blend_weight(t.library, limb, value);
-        t.dbl.set_plant_blend_weight(limb, to_scalar<double>(value));
-        t.flt.set_plant_blend_weight(limb, to_scalar<float>(value));
-      }
-      break;
-    case TRACE_OP_SET_LAYER_MASK: {
-      const uint32_t mask = (uint32_t)trace_get_i32(&r->in);
-      s = mfp_set_layer_mask(t.library, mask);
-      t.dbl.set_layer_mask(mask), t.flt.set_layer_mask(mask);
-      break;
-    }
-    case TRACE_OP_SET_LIMB_DEF:
-      trace_get_limb_def(&r->in, &ld);
-      s = mfp_set_limb_def(t.library, &ld);
-      t.dbl.set_limb_def(ld), t.flt.set_limb_def(ld);
-      break;
-    case TRACE_OP_SET_PELVIS_DEF:
-      trace_get_pelvis_def(&r->in, &pd);
-      s = mfp_set_pelvis_def(t.library, &pd);
-      t.dbl.set_pelvis_def(pd), t.flt.set_pelvis_def(pd);
-      break;
-    case TRACE_OP_SAVE_STATE:
-      s = mfp_save_state(t.library, t.slot, sizeof t.slot, &t.slot_size);
-      t.dbl_slot = t.dbl, t.flt_slot = t.flt;
-      break;
-    case TRACE_OP_LOAD_STATE:
-      s = mfp_load_state(t.library, t.slot, t.slot_size);
-      t.dbl = t.dbl_slot, t.flt = t.flt_slot;
-      break;
-    default: return r->report("unknown call", (int)c);
-  }
-  if (s != MFP_OK) r->report("a recorded run-time call failed", (int)c);
+  trace_call call;
+  if (!trace_get_call(&r->in, &call)) return r->report("unknown call", (int)call.character);
+  if (call.character >= chars.size()) return r->report("a call names no character", (int)call.character);
+  LockstepCharacter &t = chars[call.character];
+  if (trace_apply_call(&call, t.library, t.slot, &t.slot_size) != MFP_OK)
+    r->report("a recorded run-time call failed", (int)call.character);
+  apply_to_oracle(call, &t.dbl, &t.dbl_slot);
+  apply_to_oracle(call, &t.flt, &t.flt_slot);
 }
 
 /// Checks a step's status and callback use against the record, as replay.c does.

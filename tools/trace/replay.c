@@ -62,32 +62,13 @@ static int check_step(replay *r, mfp_status got, int character) {
 
 static int apply_call(replay *r, mfp_character **chars, uint32_t count, uint8_t (*slots)[MFP_STATE_MAX_SIZE],
                       size_t *slot_sizes) {
-    const uint32_t op = trace_get_u8(&r->in), c = trace_get_u8(&r->in);
-    if (c >= count) return fail(r, "a call names no character", (int)c);
-    mfp_character *ch = chars[c];
-    mfp_status s = MFP_OK;
-    int32_t limb, value;
-    mfp_limb_def ld;
-    mfp_pelvis_def pd;
-    switch (op) {
-        case TRACE_OP_SET_LIMB_ACTIVE:
-        case TRACE_OP_ENABLE_PLANT:
-        case TRACE_OP_DISABLE_PLANT:
-        case TRACE_OP_SET_PLANT_BLEND:
-            limb = trace_get_i32(&r->in), value = trace_get_i32(&r->in);
-            s = op == TRACE_OP_SET_LIMB_ACTIVE ? mfp_set_limb_active(ch, limb, value)
-                : op == TRACE_OP_ENABLE_PLANT  ? mfp_enable_plant(ch, limb, value)
-                : op == TRACE_OP_DISABLE_PLANT ? mfp_disable_plant(ch, limb, value)
-                                               : mfp_set_plant_blend_weight(ch, limb, value);
-            break;
-        case TRACE_OP_SET_LAYER_MASK: s = mfp_set_layer_mask(ch, (uint32_t)trace_get_i32(&r->in)); break;
-        case TRACE_OP_SET_LIMB_DEF: trace_get_limb_def(&r->in, &ld), s = mfp_set_limb_def(ch, &ld); break;
-        case TRACE_OP_SET_PELVIS_DEF: trace_get_pelvis_def(&r->in, &pd), s = mfp_set_pelvis_def(ch, &pd); break;
-        case TRACE_OP_SAVE_STATE: s = mfp_save_state(ch, slots[c], MFP_STATE_MAX_SIZE, &slot_sizes[c]); break;
-        case TRACE_OP_LOAD_STATE: s = mfp_load_state(ch, slots[c], slot_sizes[c]); break;
-        default: return fail(r, "unknown call", (int)c);
-    }
-    return s == MFP_OK ? 1 : fail(r, "a recorded run-time call failed", (int)c);
+    trace_call call;
+    if (!trace_get_call(&r->in, &call)) return fail(r, "unknown call", (int)call.character);
+    if (call.character >= count) return fail(r, "a call names no character", (int)call.character);
+    const uint32_t c = call.character;
+    if (trace_apply_call(&call, chars[c], slots[c], &slot_sizes[c]) != MFP_OK)
+        return fail(r, "a recorded run-time call failed", (int)c);
+    return 1;
 }
 
 static int run(replay *r, uint32_t *frames_out) {

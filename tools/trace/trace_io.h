@@ -132,6 +132,53 @@ static inline void trace_get_pelvis_def(trace_in *in, mfp_pelvis_def *d) {
     TRACE_PELVIS_DEF_FIELDS(TRACE_GET_FIELD, d)
 }
 
+/* ----------------------------------------------------- run-time calls */
+
+/* One recorded run-time call, decoded; the arguments its op does not take
+   stay zero. */
+typedef struct trace_call {
+    uint32_t op;        /* TRACE_OP_* */
+    uint32_t character; /* index in the trace */
+    int32_t limb, value; /* value: the flag, mask, speed or weight */
+    mfp_limb_def limb_def;
+    mfp_pelvis_def pelvis_def;
+} trace_call;
+
+/* False for an unknown op (the call's arguments cannot be skipped then). */
+static inline int trace_get_call(trace_in *in, trace_call *c) {
+    memset(c, 0, sizeof *c);
+    c->op = trace_get_u8(in), c->character = trace_get_u8(in);
+    switch (c->op) {
+        case TRACE_OP_SET_LIMB_ACTIVE:
+        case TRACE_OP_ENABLE_PLANT:
+        case TRACE_OP_DISABLE_PLANT:
+        case TRACE_OP_SET_PLANT_BLEND: c->limb = trace_get_i32(in), c->value = trace_get_i32(in); return 1;
+        case TRACE_OP_SET_LAYER_MASK: c->value = trace_get_i32(in); return 1;
+        case TRACE_OP_SET_LIMB_DEF: trace_get_limb_def(in, &c->limb_def); return 1;
+        case TRACE_OP_SET_PELVIS_DEF: trace_get_pelvis_def(in, &c->pelvis_def); return 1;
+        case TRACE_OP_SAVE_STATE:
+        case TRACE_OP_LOAD_STATE: return 1;
+        default: return 0;
+    }
+}
+
+/* Makes the call on the library's character; save and load use its one
+   state slot. */
+static inline mfp_status trace_apply_call(const trace_call *c, mfp_character *ch, uint8_t *slot, size_t *slot_size) {
+    switch (c->op) {
+        case TRACE_OP_SET_LIMB_ACTIVE: return mfp_set_limb_active(ch, c->limb, c->value);
+        case TRACE_OP_ENABLE_PLANT: return mfp_enable_plant(ch, c->limb, c->value);
+        case TRACE_OP_DISABLE_PLANT: return mfp_disable_plant(ch, c->limb, c->value);
+        case TRACE_OP_SET_PLANT_BLEND: return mfp_set_plant_blend_weight(ch, c->limb, c->value);
+        case TRACE_OP_SET_LAYER_MASK: return mfp_set_layer_mask(ch, (uint32_t)c->value);
+        case TRACE_OP_SET_LIMB_DEF: return mfp_set_limb_def(ch, &c->limb_def);
+        case TRACE_OP_SET_PELVIS_DEF: return mfp_set_pelvis_def(ch, &c->pelvis_def);
+        case TRACE_OP_SAVE_STATE: return mfp_save_state(ch, slot, MFP_STATE_MAX_SIZE, slot_size);
+        case TRACE_OP_LOAD_STATE: return mfp_load_state(ch, slot, *slot_size);
+        default: return MFP_ERR_INVALID_ARG;
+    }
+}
+
 /* ------------------------------------------------- frame inputs and hits */
 
 /* dt, root, then each present limb's pose (limbs_present: bit per limb id). */

@@ -122,33 +122,23 @@ private:
         if (record_.result != 0) throw RecordedCallbackFailure{};
     }
 
+    // The recorded call through the binding (its decoding is trace_io.h's).
     void apply_call() {
-        const uint32_t op = trace_get_u8(&in_), c = trace_get_u8(&in_);
-        if (c >= characters_.size()) fail("a call names no character", c);
-        mfp::Character &ch = characters_[c];
-        if (op >= TRACE_OP_SET_LIMB_ACTIVE && op <= TRACE_OP_SET_PLANT_BLEND && op != TRACE_OP_SET_LAYER_MASK) {
-            const int32_t limb = trace_get_i32(&in_), value = trace_get_i32(&in_);
-            const mfp::Fixed fixed = mfp::Fixed::from_raw(value);
-            if (op == TRACE_OP_SET_LIMB_ACTIVE) ch.set_limb_active(limb, value != 0);
-            if (op == TRACE_OP_ENABLE_PLANT) ch.enable_plant(limb, fixed);
-            if (op == TRACE_OP_DISABLE_PLANT) ch.disable_plant(limb, fixed);
-            if (op == TRACE_OP_SET_PLANT_BLEND) ch.set_plant_blend_weight(limb, fixed);
-        } else if (op == TRACE_OP_SET_LAYER_MASK) {
-            ch.set_layer_mask(trace_get_u32(&in_));
-        } else if (op == TRACE_OP_SET_LIMB_DEF) {
-            mfp::LimbDef def(0);
-            trace_get_limb_def(&in_, &def);
-            ch.set_limb_def(def);
-        } else if (op == TRACE_OP_SET_PELVIS_DEF) {
-            mfp::PelvisDef def;
-            trace_get_pelvis_def(&in_, &def);
-            ch.set_pelvis_def(def);
-        } else if (op == TRACE_OP_SAVE_STATE) {
-            slots_[c] = ch.save_state();
-        } else if (op == TRACE_OP_LOAD_STATE) {
-            ch.load_state(slots_[c]);
-        } else {
-            fail("unknown call", c);
+        trace_call call;
+        if (!trace_get_call(&in_, &call)) fail("unknown call", call.character);
+        if (call.character >= characters_.size()) fail("a call names no character", call.character);
+        mfp::Character &ch = characters_[call.character];
+        const mfp::Fixed value = mfp::Fixed::from_raw(call.value);
+        switch (call.op) {
+            case TRACE_OP_SET_LIMB_ACTIVE: ch.set_limb_active(call.limb, call.value != 0); break;
+            case TRACE_OP_ENABLE_PLANT: ch.enable_plant(call.limb, value); break;
+            case TRACE_OP_DISABLE_PLANT: ch.disable_plant(call.limb, value); break;
+            case TRACE_OP_SET_PLANT_BLEND: ch.set_plant_blend_weight(call.limb, value); break;
+            case TRACE_OP_SET_LAYER_MASK: ch.set_layer_mask(uint32_t(call.value)); break;
+            case TRACE_OP_SET_LIMB_DEF: ch.set_limb_def(call.limb_def); break;
+            case TRACE_OP_SET_PELVIS_DEF: ch.set_pelvis_def(call.pelvis_def); break;
+            case TRACE_OP_SAVE_STATE: slots_[call.character] = ch.save_state(); break;
+            default: ch.load_state(slots_[call.character]); break;
         }
     }
 
