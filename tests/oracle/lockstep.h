@@ -190,28 +190,20 @@ bool replay_lockstep(LockstepReplay &r, Visit &&visit, long *frames_out) {
   std::vector<LockstepCharacter> chars;
   chars.reserve(count);
   for (uint32_t i = 0; i < count && r.failure.empty(); ++i) {
-    mfp_character_def def;
-    mfp_pelvis_def pelvis;
-    mfp_limb_def defs[MFP_LIMB_COUNT];
-    mfp_character_def_default(&def);
-    def.layer_mask = trace_get_u32(in);
-    trace_get_pelvis_def(in, &pelvis);
-    def.pelvis = &pelvis;
-    def.limb_count = (int32_t)trace_get_u8(in);
-    if (def.limb_count < 1 || def.limb_count > MFP_LIMB_COUNT) {
-      r.report("bad limb count", (int)i);
+    trace_character c;
+    if (!trace_get_character(in, &c)) {
+      r.report("bad character record", (int)i);
       break;
     }
-    for (int l = 0; l < def.limb_count; ++l) trace_get_limb_def(in, &defs[l]);
-    def.limbs = defs;
+    const mfp_character_def def = trace_character_def(&c);
     mfp_character *ch = nullptr;
-    if (in->failed || mfp_character_create(ctx, &def, &ch) != MFP_OK) {
+    if (mfp_character_create(ctx, &def, &ch) != MFP_OK) {
       r.report("character_create failed", (int)i);
       break;
     }
     chars.emplace_back(def);
     chars.back().library = ch;
-    for (int l = 0; l < def.limb_count; ++l) chars.back().limbs |= 1u << (defs[l].limb & 3);
+    chars.back().limbs = c.limbs_present;
   }
 
   std::vector<mfp_character *> handles;

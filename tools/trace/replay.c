@@ -95,23 +95,11 @@ static int run(replay *r, uint32_t *frames_out) {
     static uint8_t slots[MAX_CHARACTERS][MFP_STATE_MAX_SIZE];
     static size_t slot_sizes[MAX_CHARACTERS];
     for (uint32_t i = 0; i < count; ++i) {
-        mfp_character_def def;
-        mfp_pelvis_def pelvis;
-        mfp_limb_def defs[MFP_LIMB_COUNT];
-        mfp_character_def_default(&def);
-        def.layer_mask = trace_get_u32(in);
-        trace_get_pelvis_def(in, &pelvis);
-        def.pelvis = &pelvis;
-        def.limb_count = (int32_t)trace_get_u8(in);
-        if (def.limb_count < 1 || def.limb_count > MFP_LIMB_COUNT) return fail(r, "bad limb count", (int)i);
-        limbs[i] = 0;
-        for (int l = 0; l < def.limb_count; ++l) {
-            trace_get_limb_def(in, &defs[l]);
-            limbs[i] |= 1u << (defs[l].limb & 3);
-        }
-        def.limbs = defs;
-        if (in->failed || mfp_character_create(ctx, &def, &chars[i]) != MFP_OK)
-            return fail(r, "character_create failed", (int)i);
+        trace_character c;
+        if (!trace_get_character(in, &c)) return fail(r, "bad character record", (int)i);
+        limbs[i] = c.limbs_present;
+        const mfp_character_def def = trace_character_def(&c);
+        if (mfp_character_create(ctx, &def, &chars[i]) != MFP_OK) return fail(r, "character_create failed", (int)i);
     }
 
     for (r->frame = 0; (uint32_t)r->frame < frames && !r->failed && !in->failed; ++r->frame) {

@@ -132,6 +132,43 @@ static inline void trace_get_pelvis_def(trace_in *in, mfp_pelvis_def *d) {
     TRACE_PELVIS_DEF_FIELDS(TRACE_GET_FIELD, d)
 }
 
+/* ---------------------------------------------------------- characters */
+
+/* A recorded character, decoded: its definition's parts, and a bit per limb
+   id it has (what trace_get_frame_input needs). */
+typedef struct trace_character {
+    uint32_t layer_mask;
+    mfp_pelvis_def pelvis;
+    int32_t limb_count;
+    mfp_limb_def limbs[MFP_LIMB_COUNT];
+    uint32_t limbs_present;
+} trace_character;
+
+/* False for a limb count outside 1..4 (or a truncated trace). */
+static inline int trace_get_character(trace_in *in, trace_character *c) {
+    memset(c, 0, sizeof *c);
+    c->layer_mask = trace_get_u32(in);
+    trace_get_pelvis_def(in, &c->pelvis);
+    c->limb_count = (int32_t)trace_get_u8(in);
+    if (c->limb_count < 1 || c->limb_count > MFP_LIMB_COUNT) return 0;
+    for (int l = 0; l < c->limb_count; ++l) {
+        trace_get_limb_def(in, &c->limbs[l]);
+        c->limbs_present |= 1u << (c->limbs[l].limb & 3);
+    }
+    return !in->failed;
+}
+
+/* The mfp_character_def of a decoded character; it points into *c. */
+static inline mfp_character_def trace_character_def(const trace_character *c) {
+    mfp_character_def def;
+    mfp_character_def_default(&def);
+    def.layer_mask = c->layer_mask;
+    def.pelvis = &c->pelvis;
+    def.limb_count = c->limb_count;
+    def.limbs = c->limbs;
+    return def;
+}
+
 /* ----------------------------------------------------- run-time calls */
 
 /* One recorded run-time call, decoded; the arguments its op does not take

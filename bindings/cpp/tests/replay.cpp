@@ -80,15 +80,13 @@ public:
 
 private:
     mfp::Character create(const mfp::Context &context) {
-        const uint32_t mask = trace_get_u32(&in_);
-        mfp::PelvisDef pelvis;
-        trace_get_pelvis_def(&in_, &pelvis);
-        std::vector<mfp::LimbDef> limbs(trace_get_u8(&in_), mfp::LimbDef(0));
-        uint32_t present = 0;
-        for (mfp::LimbDef &def : limbs) trace_get_limb_def(&in_, &def), present |= 1u << (def.limb & 3);
-        limbs_.push_back(present);
+        trace_character c;
+        if (!trace_get_character(&in_, &c)) throw Mismatch{"bad character record"};
+        limbs_.push_back(c.limbs_present);
         outputs_.emplace_back();
-        return mfp::Character(context, limbs, &pelvis, mask);
+        // Through the binding's limb-list constructor, as an engine would build a character.
+        const std::vector<mfp::LimbDef> limbs(c.limbs, c.limbs + c.limb_count);
+        return mfp::Character(context, limbs, &c.pelvis, c.layer_mask);
     }
 
     // A step with its recorded callback record and status: a recorded error must be thrown as
