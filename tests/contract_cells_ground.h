@@ -19,7 +19,7 @@ static mfp_status solve(fixture *f, mfp_two_bone_input in) {
     const mfp_status s = mfp_solve_two_bone(&in, &out);
     const unsigned char *bytes = (const unsigned char *)&out;
     for (size_t i = 0; i < sizeof out; ++i)
-        if (s != MFP_OK && bytes[i] != 0x5A) f->created = NULL;  /* the snapshot sees it as a written out-parameter */
+        if (s != MFP_OK && bytes[i] != 0x5A) f->output_written = 1;
     return s;
 }
 CELL(solve_null) {
@@ -118,11 +118,11 @@ CELL(raycast_invalid) {
 }
 
 CELL(checked_null) { SUB(0, mfp_fixed_from_double_checked(1.0, NULL)) return CELL_DONE; }
-/* The value it would write goes through the fixture's sentinel. */
+/* The value it would write lands in the fixture's sentinel, which must survive. */
 CELL(checked_range) {
     const double values[4] = {1e10, -1e10, INFINITY, NAN};
     if (k > 3) return CELL_DONE;
-    return mfp_fixed_from_double_checked(values[k], (mfp_fixed *)&f->created);
+    return mfp_fixed_from_double_checked(values[k], &f->converted);
 }
 
 #endif

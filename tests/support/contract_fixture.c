@@ -83,6 +83,7 @@ void fixture_open(fixture *f) {
     for (int i = 0; i < 2; ++i) fixture_pose(&f->inputs[i]), clear_output(&f->outputs[i]);
     mfp_save_state(f->ch, f->state, sizeof f->state, &f->state_size);
     f->created = CONTRACT_SENTINEL;
+    f->converted = CONTRACT_FIXED_SENTINEL;
 }
 
 void fixture_close(fixture *f) {
@@ -109,6 +110,8 @@ void take_snapshot(const fixture *f, snapshot *s) {
     s->out = f->out;
     s->outputs[0] = f->outputs[0], s->outputs[1] = f->outputs[1];
     s->created = f->created;
+    s->converted = f->converted;
+    s->output_written = f->output_written;
 }
 
 const char *snapshot_difference(const snapshot *a, const snapshot *b) {
@@ -119,6 +122,7 @@ const char *snapshot_difference(const snapshot *a, const snapshot *b) {
     if (memcmp(a->probe, b->probe, sizeof a->probe)) return "the ground";
     if (memcmp(&a->out, &b->out, sizeof a->out) || memcmp(a->outputs, b->outputs, sizeof a->outputs))
         return "an output";
-    if (a->created != b->created) return "a create's out-parameter";
+    if (a->created != b->created || a->converted != b->converted) return "an out-parameter";
+    if (a->output_written != b->output_written) return "the solver's output";
     return NULL;
 }

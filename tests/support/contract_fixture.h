@@ -31,9 +31,14 @@ typedef struct fixture {
     size_t state_size;
     /* What a create call would write: must stay this sentinel on failure. */
     void *created;
+    /* What mfp_fixed_from_double_checked would write: likewise. */
+    mfp_fixed converted;
+    /* Set by a cell whose failed call wrote its (fixture-less) output anyway. */
+    int output_written;
 } fixture;
 
 #define CONTRACT_SENTINEL ((void *)0x5A5A)
+#define CONTRACT_FIXED_SENTINEL 0x5A5A5A5A
 
 void fixture_open(fixture *f);
 void fixture_close(fixture *f);
@@ -48,6 +53,8 @@ typedef struct snapshot {
     mfp_hit probe[4]; /* the ground's answers to four fixed rays */
     mfp_frame_output out, outputs[2];
     void *created;
+    mfp_fixed converted;
+    int output_written;
 } snapshot;
 
 void take_snapshot(const fixture *f, snapshot *s);
