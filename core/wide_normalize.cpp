@@ -22,31 +22,41 @@ int64_t shift_right_round(int64_t v, int k) {
   return v < 0 ? -(int64_t)m : (int64_t)m;
 }
 
-}  // namespace
+// The shifts that bring the largest magnitude into [2^29, 2^30]: left by *up or right by *down,
+// the least that does (what stepping one bit at a time would find).
+void scale_shifts(uint64_t largest, int *up, int *down) {
+  const int bits = 64 - __builtin_clzll(largest);  // largest in [2^(bits-1), 2^bits)
+  *up = largest < ((uint64_t)1 << 29) ? 30 - bits : 0;
+  *down = 0;
+  if (largest > ((uint64_t)1 << 30)) {
+    *down = bits - 31;  // leaves [2^30, 2^31): one more unless exactly 2^30
+    if ((largest >> *down) > ((uint64_t)1 << 30)) ++*down;
+  }
+}
 
-bool normalize_components(int64_t *v, int n, int32_t *out) {
+// Unrolled for each vector size.
+template <int N>
+bool normalize_n(const int64_t *v, int32_t *out) {
   uint64_t largest = 0;
-  for (int i = 0; i < n; ++i) {
-    uint64_t m = magnitude(v[i]);
-    if (m > largest) largest = m;
+  for (int i = 0; i < N; ++i) {
+    const uint64_t m = magnitude(v[i]);
+    largest = m > largest ? m : largest;
   }
   if (largest == 0) return false;
 
-  int64_t s[4];
-  const uint64_t low = (uint64_t)1 << 29, high = (uint64_t)1 << 30;
-  int up = 0, down = 0;
-  while ((largest << up) < low) ++up;
-  while ((largest >> down) > high) ++down;
-  for (int i = 0; i < n; ++i) s[i] = down ? shift_right_round(v[i], down) : v[i] * ((int64_t)1 << up);
+  int up, down;
+  scale_shifts(largest, &up, &down);
+  int64_t s[N];
+  for (int i = 0; i < N; ++i) s[i] = down ? shift_right_round(v[i], down) : v[i] * ((int64_t)1 << up);
 
   uint64_t sum = 0;  // <= 4 * 2^60
-  for (int i = 0; i < n; ++i) sum += (uint64_t)(s[i] * s[i]);
+  for (int i = 0; i < N; ++i) sum += (uint64_t)(s[i] * s[i]);
   const uint64_t len = isqrt_round(sum);  // 2^29 - 1 .. 2^31
   // Each component s * 65536 / len rounded half away from zero, as div_round would, with one
   // division for all of them: q from a reciprocal is the floor or one below it (|s| <= 2^30, so
   // |s| * inv < 2^63 and its error is under 2^-16), and the exact remainder settles it.
   const uint64_t inv = ((uint64_t)1 << 62) / len;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < N; ++i) {
     const uint64_t a = magnitude(s[i]);
     uint64_t q = (a * inv) >> 46;
     uint64_t r = (a << 16) - q * len;
@@ -55,6 +65,12 @@ bool normalize_components(int64_t *v, int n, int32_t *out) {
     out[i] = s[i] < 0 ? -(int32_t)q : (int32_t)q;
   }
   return true;
+}
+
+}  // namespace
+
+bool normalize_components(int64_t *v, int n, int32_t *out) {
+  return n == 3 ? normalize_n<3>(v, out) : normalize_n<4>(v, out);
 }
 
 }  // namespace mfp::core
