@@ -11,8 +11,8 @@ vec3 clamp_elevation(vec3 v, vec3 up, fx tan_limit) {
   return v;
 }
 
-Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat rotation, const Hit &foot,
-                     const Hit &toe, const Hit &side) {
+Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat heading, quat rotation,
+                     const Hit &foot, const Hit &toe, const Hit &side) {
   const LimbSettings &s = config.settings;
   const vec3 c = foot.point;
   // A missed toe or side ray: that axis stays level with the heading.
@@ -35,7 +35,6 @@ Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat r
   normalize(cross_raw(ground_up, ground_forward), &ground_right);
 
   // delta takes the heading frame (fy, U) onto the ground frame (gf, gu).
-  quat heading = from_basis(frame.right, frame.up, frame.forward);
   quat ground = from_basis(ground_right, ground_up, ground_forward);
   quat delta = mul(ground, conjugate(heading));
 

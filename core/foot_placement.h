@@ -13,13 +13,13 @@ struct Placement {
   // given rotation; toe_point C + toe (clamped).
   FootTarget target;
   vec3 contact;  // C
-  vec3 normal;   // the foot ray's surface normal
+  vec3 normal;   // the foot ray's surface normal, as reported (not unit)
 };
 
 // Needs a foot hit; toe and side may be misses (then the foot is taken flat
-// along that axis). Hits must have been through checked_hit.
-Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat rotation, const Hit &foot,
-                     const Hit &toe, const Hit &side);
+// along that axis). Hits must have been through checked_hit. heading is heading_rotation(frame).
+Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat heading, quat rotation,
+                     const Hit &foot, const Hit &toe, const Hit &side);
 
 // v with its elevation out of the plane normal to U limited to +-theta
 // (given as tan theta). Exposed for tests.

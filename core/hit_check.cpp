@@ -7,12 +7,10 @@ Hit checked_hit(const Ray &ray, const Hit &reported) {
   if (reported.distance < 0 || reported.distance > ray.max_distance) return kMiss;
   vec3 expected = add(ray.origin, scale(ray.direction, reported.distance));
   if (distance_exceeds(expected, reported.point, kHitPointTolerance)) return kMiss;
-  vec3 normal;
-  if (!normalize(reported.normal, &normal)) return kMiss;
-  if (dot_raw(normal, ray.direction) > 0) return kMiss;
-  Hit h = reported;
-  h.normal = normal;
-  return h;
+  // Only the foot ray's normal is ever used as a direction, so it alone is normalised, later
+  // (contact_normal). Facing is judged on the normal as reported, before any rounding.
+  if (reported.normal == kZero3 || dot_raw(reported.normal, ray.direction) > 0) return kMiss;
+  return reported;
 }
 
 }  // namespace mfp::core

@@ -11,7 +11,7 @@ constexpr fx kHitPointTolerance = kOne / 256;
 
 // The hit as mfp uses it: a miss when hit is not 0 or 1, the distance is
 // outside 0..max_distance, the point is off the ray, or the normal is zero or
-// faces away from the ray; otherwise the same hit with a unit normal.
+// faces away from the ray; otherwise the same hit, its normal as reported (any non-zero length).
 Hit checked_hit(const Ray &ray, const Hit &reported);
 
 }  // namespace mfp::core

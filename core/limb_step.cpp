@@ -119,10 +119,13 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
   // Plant: end it if due, start one at touch-down, place it while it lasts.
   end_plant_if_due(c, &st, frame, s.plant_frames[id], pose.foot, grounded, planted);
   Placement unplanted = {};
-  if (grounded) unplanted = place_foot(c, frame, fk_rotation, fk.foot, fk.toe, fk.side);
+  const quat heading = grounded || plant.planted ? heading_rotation(frame) : kIdentity;
+  if (grounded) unplanted = place_foot(c, frame, heading, fk_rotation, fk.foot, fk.toe, fk.side);
   if (plant.planted) {
-    quat yawed = mul(plant_yaw(frame, s.plant_frames[id]), fk_rotation);
-    plant.held = place_foot(c, s.plant_frames[id], yawed, planted.foot, planted.toe, planted.side).target;
+    const HeadingFrame &plant_frame = s.plant_frames[id];
+    const quat plant_heading = heading_rotation(plant_frame);
+    const quat yawed = mul(plant_yaw(heading, plant_heading), fk_rotation);
+    plant.held = place_foot(c, plant_frame, plant_heading, yawed, planted.foot, planted.toe, planted.side).target;
   } else if (grounded && st.active && c.settings.plant_foot && !plant.awaiting_liftoff) {
     plant.planted = true;  // touch-down: the plant is this very placement
     plant.point = unplanted.target.position;
@@ -139,7 +142,7 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
     st.has_target = true;
     st.target = blend(unplanted.target, plant.held, plant_weight);
     st.contact_point = unplanted.contact;
-    st.contact_normal = unplanted.normal;
+    normalize(unplanted.normal, &st.contact_normal);  // non-zero: checked_hit
   }
   st.ik_weight = move_toward(st.ik_weight, grounded ? kOne : 0, step);
 

@@ -25,10 +25,6 @@ bool plant_slipped(const LimbConfig &config, const PlantState &plant, const Head
   return dot(fk_frame.forward, planted.forward) < config.cos_release_angle;
 }
 
-quat plant_yaw(const HeadingFrame &fk_frame, const HeadingFrame &plant_frame) {
-  quat from = from_basis(fk_frame.right, fk_frame.up, fk_frame.forward);
-  quat to = from_basis(plant_frame.right, plant_frame.up, plant_frame.forward);
-  return mul(to, conjugate(from));
-}
+quat plant_yaw(quat fk_heading, quat plant_heading) { return mul(plant_heading, conjugate(fk_heading)); }
 
 }  // namespace mfp::core
