@@ -18,7 +18,7 @@ vec3 bend_direction(const TwoBoneInput &in, vec3 u, fx thigh) {
   const fx no_side = thigh / 8192 + 8;
   const vec3 knee_off_line = reject(sub(in.knee, in.hip), u);
   vec3 knee_side;
-  if (length(knee_off_line) <= no_side || !normalize(knee_off_line, &knee_side)) knee_side = any_perpendicular(u);
+  if (!length_exceeds(knee_off_line, no_side) || !normalize(knee_off_line, &knee_side)) knee_side = any_perpendicular(u);
   const vec3 toward_hint = reject(sub(in.hint, in.hip), u);
   const fx off_line = length(toward_hint);
   vec3 v = knee_side;
@@ -54,8 +54,7 @@ fx solve_reach(fx d, fx thigh, fx calf, fx soften) {
 // sqrt(v) * 2^*extra, correctly rounded, with as many extra bits as keep the square below 2^62
 // (the root then below 2^31).
 uint64_t sqrt_with_extra_bits(uint64_t v, int *extra) {
-  int bits = 0;
-  while (bits < 64 && (v >> bits) != 0) ++bits;
+  const int bits = v == 0 ? 0 : 64 - __builtin_clzll(v);
   *extra = bits >= 62 ? 0 : (62 - bits) / 2;
   return isqrt_round(v << (2 * *extra));
 }
@@ -80,8 +79,8 @@ fx knee_offset(fx thigh, fx calf, fx reach) {
 // The rotation whose matrix columns are the bone direction, the bend normal
 // (made normal to the bone) and their cross product.
 quat bone_frame(vec3 bone, vec3 bend) {
-  vec3 n = any_perpendicular(bone);
-  normalize(reject(bend, bone), &n);
+  vec3 n;
+  if (!normalize(reject(bend, bone), &n)) n = any_perpendicular(bone);
   vec3 third = {0, 0, kOne};
   normalize(cross_raw(bone, n), &third);
   return from_basis(bone, n, third);
@@ -109,11 +108,11 @@ bool solve_two_bone(const TwoBoneInput &in, TwoBoneOutput *out) {
   const vec3 v = bend_direction(in, u, thigh);
   out->knee = add(add(in.hip, scale(u, along)), scale(v, off));
   out->ankle = add(in.hip, scale(u, reach));
-  out->reached = distance(out->ankle, in.target) <= kReachTolerance;
+  out->reached = !distance_exceeds(out->ankle, in.target, kReachTolerance);
 
   // Hinge-preserving deltas: (old bone, old bend normal) -> (new, new).
-  vec3 bend_new = any_perpendicular(u);
-  normalize(cross_raw(v, u), &bend_new);
+  vec3 bend_new;
+  if (!normalize(cross_raw(v, u), &bend_new)) bend_new = any_perpendicular(u);
   const vec3 thigh_old = sub(in.knee, in.hip), calf_old = sub(in.ankle, in.knee);
   vec3 bend_old;
   if (!normalize(cross_raw(thigh_old, calf_old), &bend_old)) bend_old = bend_new;  // straight: no old plane
