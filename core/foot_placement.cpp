@@ -34,13 +34,13 @@ Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat h
   vec3 ground_right = frame.right;
   normalize(cross_raw(ground_up, ground_forward), &ground_right);
 
-  // delta takes the heading frame (fy, U) onto the ground frame (gf, gu).
+  // ground * heading^-1 takes the heading frame (fy, U) onto the ground frame (gf, gu); it is
+  // applied to the given rotation with one rounding.
   quat ground = from_basis(ground_right, ground_up, ground_forward);
-  quat delta = mul(ground, conjugate(heading));
 
   Placement p;
   p.target.position = add(c, scale(frame.up, s.foot_height));
-  p.target.rotation = mul(delta, rotation);
+  p.target.rotation = mul(ground, conjugate(heading), rotation);
   p.target.toe_point = add(c, to_toe);
   p.contact = c;
   p.normal = foot.normal;

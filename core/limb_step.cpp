@@ -124,7 +124,8 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
   if (plant.planted) {
     const HeadingFrame &plant_frame = s.plant_frames[id];
     const quat plant_heading = heading_rotation(plant_frame);
-    const quat yawed = mul(plant_yaw(heading, plant_heading), fk_rotation);
+    // The plant's yaw (the rotation about U from the animated heading onto the plant's) applied.
+    const quat yawed = mul(plant_heading, conjugate(heading), fk_rotation);
     plant.held = place_foot(c, plant_frame, plant_heading, yawed, planted.foot, planted.toe, planted.side).target;
   } else if (grounded && st.active && c.settings.plant_foot && !plant.awaiting_liftoff) {
     plant.planted = true;  // touch-down: the plant is this very placement

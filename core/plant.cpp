@@ -25,6 +25,4 @@ bool plant_slipped(const LimbConfig &config, const PlantState &plant, const Head
   return dot(fk_frame.forward, planted.forward) < config.cos_release_angle;
 }
 
-quat plant_yaw(quat fk_heading, quat plant_heading) { return mul(plant_heading, conjugate(fk_heading)); }
-
 }  // namespace mfp::core

@@ -37,8 +37,4 @@ vec3 plant_ray_base(const PlantState &plant, vec3 up, vec3 fk_foot);
 bool plant_slipped(const LimbConfig &config, const PlantState &plant, const HeadingFrame &fk_frame,
                    const HeadingFrame &planted, vec3 fk_foot);
 
-// The rotation about U that turns the animated heading onto the plant's, from the two frames'
-// heading_rotation.
-quat plant_yaw(quat fk_heading, quat plant_heading);
-
 }  // namespace mfp::core

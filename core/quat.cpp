@@ -20,13 +20,32 @@ bool normalize(quat q, quat *out) {
   return true;
 }
 
+// The Hamilton product's components, unrounded: Q32.32 for Q16.16 a, and Q48.48 for a Q32.32 a
+// (a unit quaternion's Q32.32 components are below 2^33 and c's below 2^17, so four products of
+// them stay below 2^52).
+template <class A>
+void product(const A a[4], quat b, int64_t out[4]) {
+  const int64_t ax = a[0], ay = a[1], az = a[2], aw = a[3];
+  out[0] = aw * b.x + ax * b.w + ay * b.z - az * b.y;
+  out[1] = aw * b.y - ax * b.z + ay * b.w + az * b.x;
+  out[2] = aw * b.z + ax * b.y - ay * b.x + az * b.w;
+  out[3] = aw * b.w - ax * b.x - ay * b.y - az * b.z;
+}
+
 quat mul(quat a, quat b) {
-  // Unrounded Q32.32 components; normalising them is scale-free.
-  int64_t x = (int64_t)a.w * b.x + (int64_t)a.x * b.w + (int64_t)a.y * b.z - (int64_t)a.z * b.y;
-  int64_t y = (int64_t)a.w * b.y - (int64_t)a.x * b.z + (int64_t)a.y * b.w + (int64_t)a.z * b.x;
-  int64_t z = (int64_t)a.w * b.z + (int64_t)a.x * b.y - (int64_t)a.y * b.x + (int64_t)a.z * b.w;
-  int64_t w = (int64_t)a.w * b.w - (int64_t)a.x * b.x - (int64_t)a.y * b.y - (int64_t)a.z * b.z;
-  return normalized(x, y, z, w);
+  // Normalising the unrounded components is scale-free.
+  const fx pa[4] = {a.x, a.y, a.z, a.w};
+  int64_t p[4];
+  product(pa, b, p);
+  return normalized(p[0], p[1], p[2], p[3]);
+}
+
+quat mul(quat a, quat b, quat c) {
+  const fx pa[4] = {a.x, a.y, a.z, a.w};
+  int64_t ab[4], abc[4];
+  product(pa, b, ab);
+  product(ab, c, abc);
+  return normalized(abc[0], abc[1], abc[2], abc[3]);
 }
 
 vec3 rotate(quat q, vec3 v) {
@@ -49,19 +68,22 @@ quat nlerp(quat a, quat b, fx t) {
   return normalized(x, y, z, w);
 }
 
-quat from_basis(vec3 x, vec3 y, vec3 z) {
+quat from_matrix(const int64_t m[3][3], int64_t one) {
   // Shepperd's method, with every candidate scaled by 4 times its largest
   // component: then no square root is needed, only the normalise.
-  int64_t m00 = x.x, m11 = y.y, m22 = z.z;
-  int64_t trace = m00 + m11 + m22;
-  const int64_t one = kOne;
-  if (trace > 0)
-    return normalized((int64_t)y.z - z.y, (int64_t)z.x - x.z, (int64_t)x.y - y.x, one + trace);
+  const int64_t m00 = m[0][0], m11 = m[1][1], m22 = m[2][2];
+  const int64_t trace = m00 + m11 + m22;
+  if (trace > 0) return normalized(m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1], one + trace);
   if (m00 >= m11 && m00 >= m22)
-    return normalized(one + m00 - m11 - m22, (int64_t)y.x + x.y, (int64_t)z.x + x.z, (int64_t)y.z - z.y);
+    return normalized(one + m00 - m11 - m22, m[0][1] + m[1][0], m[0][2] + m[2][0], m[2][1] - m[1][2]);
   if (m11 >= m22)
-    return normalized((int64_t)y.x + x.y, one + m11 - m00 - m22, (int64_t)z.y + y.z, (int64_t)z.x - x.z);
-  return normalized((int64_t)z.x + x.z, (int64_t)z.y + y.z, one + m22 - m00 - m11, (int64_t)x.y - y.x);
+    return normalized(m[0][1] + m[1][0], one + m11 - m00 - m22, m[1][2] + m[2][1], m[0][2] - m[2][0]);
+  return normalized(m[0][2] + m[2][0], m[1][2] + m[2][1], one + m22 - m00 - m11, m[1][0] - m[0][1]);
+}
+
+quat from_basis(vec3 x, vec3 y, vec3 z) {
+  const int64_t m[3][3] = {{x.x, y.x, z.x}, {x.y, y.y, z.y}, {x.z, y.z, z.z}};
+  return from_matrix(m, kOne);
 }
 
 }  // namespace mfp::core

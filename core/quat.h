@@ -22,6 +22,9 @@ inline int64_t dot_raw(quat a, quat b) {
 // Product, renormalised so chains of products do not drift.
 quat mul(quat a, quat b);
 
+// a * b * c with one rounding: a * b is kept exact (Q32.32) and multiplied by c.
+quat mul(quat a, quat b, quat c);
+
 // Rotates v (any magnitude up to +-2^30 raw) by the unit quaternion q.
 vec3 rotate(quat q, vec3 v);
 
@@ -34,5 +37,9 @@ quat nlerp(quat a, quat b, fx t);
 // The rotation whose matrix has the orthonormal, right-handed columns
 // x, y, z (x = y cross z). Needs no square root beyond the final normalise.
 quat from_basis(vec3 x, vec3 y, vec3 z);
+
+// The same for a rotation matrix m[row][column] of raw entries in which 1 is `one` (kOne for
+// Q16.16 entries, 2^32 for Q32.32 ones); entries within +-2 * one, one <= 2^32.
+quat from_matrix(const int64_t m[3][3], int64_t one);
 
 }  // namespace mfp::core

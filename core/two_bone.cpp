@@ -76,14 +76,20 @@ fx knee_offset(fx thigh, fx calf, fx reach) {
   return (fx)(extra == 0 ? scaled : (scaled + ((int64_t)1 << (extra - 1))) >> extra);
 }
 
-// The rotation whose matrix columns are the bone direction, the bend normal
-// (made normal to the bone) and their cross product.
-quat bone_frame(vec3 bone, vec3 bend) {
-  vec3 n;
-  if (!normalize(reject(bend, bone), &n)) n = any_perpendicular(bone);
-  vec3 third = {0, 0, kOne};
-  normalize(cross_raw(bone, n), &third);
-  return from_basis(bone, n, third);
+// The rotation taking a bone's old frame onto its new one, each frame the unit bone direction,
+// the unit bend normal (normal to the bone) and their cross product: the matrix N O^T of the two
+// frames, in Q32.32, and one quaternion from it (the final normalise absorbs the frames' rounding).
+quat bone_delta(vec3 old_bone, vec3 old_bend, vec3 new_bone, vec3 new_bend) {
+  const vec3 old_third = cross(old_bone, old_bend), new_third = cross(new_bone, new_bend);
+  const fx o[3][3] = {{old_bone.x, old_bone.y, old_bone.z}, {old_bend.x, old_bend.y, old_bend.z},
+                      {old_third.x, old_third.y, old_third.z}};
+  const fx n[3][3] = {{new_bone.x, new_bone.y, new_bone.z}, {new_bend.x, new_bend.y, new_bend.z},
+                      {new_third.x, new_third.y, new_third.z}};
+  int64_t m[3][3];
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col)
+      m[row][col] = (int64_t)n[0][row] * o[0][col] + (int64_t)n[1][row] * o[1][col] + (int64_t)n[2][row] * o[2][col];
+  return from_matrix(m, (int64_t)1 << 32);
 }
 
 }  // namespace
@@ -114,15 +120,17 @@ bool solve_two_bone(const TwoBoneInput &in, TwoBoneOutput *out) {
   vec3 bend_new;
   if (!normalize(cross_raw(v, u), &bend_new)) bend_new = any_perpendicular(u);
   const vec3 thigh_old = sub(in.knee, in.hip), calf_old = sub(in.ankle, in.knee);
-  vec3 bend_old;
-  if (!normalize(cross_raw(thigh_old, calf_old), &bend_old)) bend_old = bend_new;  // straight: no old plane
   vec3 t_old, c_old, t_new, c_new;
   normalize(thigh_old, &t_old);
   normalize(calf_old, &c_old);
+  vec3 bend_old;
+  if (!normalize(cross_raw(thigh_old, calf_old), &bend_old) &&  // straight: no old plane, so the new
+      !normalize(reject(bend_new, t_old), &bend_old))           // one, made normal to the old bones
+    bend_old = any_perpendicular(t_old);
   if (!normalize(sub(out->knee, in.hip), &t_new)) t_new = u;
   if (!normalize(sub(out->ankle, out->knee), &c_new)) c_new = u;
-  out->upper_rotation = mul(bone_frame(t_new, bend_new), conjugate(bone_frame(t_old, bend_old)));
-  out->lower_rotation = mul(bone_frame(c_new, bend_new), conjugate(bone_frame(c_old, bend_old)));
+  out->upper_rotation = bone_delta(t_old, bend_old, t_new, bend_new);
+  out->lower_rotation = bone_delta(c_old, bend_old, c_new, bend_new);
   return true;
 }
 
