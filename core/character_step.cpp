@@ -6,20 +6,20 @@
 
 namespace mfp::core {
 
-void begin_step(const Character &ch, const FrameInput &in, int32_t character_index, StepScratch *s) {
+void begin_step(const Character &ch, const FrameInput &in, int32_t character_index, StepScratch *s, Ray *rays) {
   s->ray_count = 0;
   for (int id = 0; id < kLimbCount; ++id) {
     s->first_ray[id] = -1;
     s->first_plant_ray[id] = -1;
-    if (ch.present[id]) begin_limb(ch, id, in, character_index, s);
+    if (ch.present[id]) begin_limb(ch, id, in, character_index, s, rays);
   }
 }
 
-void finish_step(Character *ch, const FrameInput &in, const StepScratch &s, FrameOutput *out) {
+void finish_step(Character *ch, const FrameInput &in, const StepScratch &s, const Hit *hits, FrameOutput *out) {
   *out = {};
   ch->debug_ray_count = 0;
   for (int id = 0; id < kLimbCount; ++id)
-    if (ch->present[id]) out->limbs[id] = finish_limb(ch, id, in, s);
+    if (ch->present[id]) out->limbs[id] = finish_limb(ch, id, in, s, hits);
 
   // The pelvis considers the feet that are placed at all, where they go.
   PelvisLeg legs[2];

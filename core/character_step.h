@@ -13,21 +13,32 @@
 
 namespace mfp::core {
 
+// Of a ray cast, what its hit is checked against besides what the limb knows (its direction
+// is down the limb's U, its kind its place in the limb's three).
+struct CastRay {
+  vec3 origin;
+  fx max_distance;
+};
+
+// What the first half leaves for the second: the frames, which cost normalisations, and the
+// rays' geometry, small (the engine's copies are the C layer's).
 struct StepScratch {
   HeadingFrame frames[kLimbCount];        // the animated heading frames
   HeadingFrame plant_frames[kLimbCount];  // the plants' (planted limbs only)
   quat fk_rotation[kLimbCount];           // the FK foot rotations, normalised
   int32_t first_ray[kLimbCount];          // -1: the limb cast nothing
   int32_t first_plant_ray[kLimbCount];    // -1: not planted
-  int32_t ray_count;
-  Ray rays[kMaxRaysPerCharacter];
-  Hit hits[kMaxRaysPerCharacter];  // filled by the caller
+  int32_t ray_count;                      // rays written by begin_step
+  CastRay cast[kMaxRaysPerCharacter];     // rays[i]'s origin and length
 };
 
-// Fills scratch.rays (character index goes on every ray) and the frames.
-void begin_step(const Character &ch, const FrameInput &in, int32_t character_index, StepScratch *scratch);
+// Fills the frames and writes the character's rays to rays[0..scratch.ray_count), at most
+// kMaxRaysPerCharacter (the character index goes on every ray).
+void begin_step(const Character &ch, const FrameInput &in, int32_t character_index, StepScratch *scratch,
+                Ray *rays);
 
-// scratch.hits holds the engine's answers, unchecked.
-void finish_step(Character *ch, const FrameInput &in, const StepScratch &scratch, FrameOutput *out);
+// hits[i] is the engine's answer, unchecked, to begin_step's rays[i].
+void finish_step(Character *ch, const FrameInput &in, const StepScratch &scratch, const Hit *hits,
+                 FrameOutput *out);
 
 }  // namespace mfp::core

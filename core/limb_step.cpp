@@ -14,15 +14,33 @@ struct LimbHits {
   Hit foot, toe, side;
 };
 
-// The three checked hits of the rays starting at first (all misses for -1).
-LimbHits checked_hits(const StepScratch &s, int32_t first, Character *ch, bool keep_debug) {
+// Appends the limb's three rays from base under frame to rays and their geometry to s.cast.
+void cast_rays(const Character &ch, int id, const FrameInput &in, const HeadingFrame &frame, vec3 base,
+               int32_t from_plant, int32_t character_index, StepScratch *s, Ray *rays) {
+  const LimbConfig &c = ch.config[id];
+  const fx extra = extra_ray_distance(c, in.limbs[id].foot, in.root);
+  Ray *out = &rays[s->ray_count];
+  foot_rays(c, frame, base, extra, ch.layer_mask, character_index, out);
+  for (int k = 0; k < kRaysPerLimb; ++k) {
+    out[k].from_plant = from_plant;
+    s->cast[s->ray_count + k] = CastRay{out[k].origin, out[k].max_distance};
+  }
+  s->ray_count += kRaysPerLimb;
+}
+
+// The three checked hits of the limb's rays from first (all misses for -1).
+LimbHits checked_hits(const StepScratch &s, const Hit *hits, int32_t first, int32_t from_plant, Character *ch,
+                      int id) {
   LimbHits h = {kMiss, kMiss, kMiss};
   if (first < 0) return h;
+  const LimbConfig &c = ch->config[id];
+  const vec3 down = neg(c.up);  // as foot_rays casts them
   Hit *slots[kRaysPerLimb] = {&h.foot, &h.toe, &h.side};
-  for (int k = 0; k < kRaysPerLimb; ++k) {
-    const Ray &ray = s.rays[first + k];
-    *slots[ray.kind] = checked_hit(ray, s.hits[first + k]);
-    if (keep_debug) ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, *slots[ray.kind]);
+  for (int kind = 0; kind < kRaysPerLimb; ++kind) {
+    const CastRay &cast = s.cast[first + kind];
+    const Ray ray = {cast.origin, down, cast.max_distance, ch->layer_mask, 0, id, kind, from_plant};
+    *slots[kind] = checked_hit(ray, hits[first + kind]);
+    if (c.settings.debug_rays) ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, *slots[kind]);
   }
   return h;
 }
@@ -77,7 +95,8 @@ LimbOutput blended_output(const LimbConfig &c, const LimbState &st, const Headin
 
 }  // namespace
 
-void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t character_index, StepScratch *s) {
+void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t character_index, StepScratch *s,
+                Ray *rays) {
   s->first_ray[id] = -1;
   s->first_plant_ray[id] = -1;
   const LimbConfig &c = ch.config[id];
@@ -88,22 +107,17 @@ void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t chara
   s->frames[id] = heading_frame(c.up, c.forward, s->fk_rotation[id], in.root_rotation);
   if (!st.active) return;  // inactive limbs cast nothing
 
-  const fx extra = extra_ray_distance(c, pose.foot, in.root);
   s->first_ray[id] = s->ray_count;
-  foot_rays(c, s->frames[id], pose.foot, extra, ch.layer_mask, character_index, &s->rays[s->ray_count]);
-  s->ray_count += kRaysPerLimb;
+  cast_rays(ch, id, in, s->frames[id], pose.foot, 0, character_index, s, rays);
   if (!st.plant.planted) return;
 
   // The same rays from the plant, so a planted foot follows the ground there.
   s->plant_frames[id] = plant_frame(st.plant, c.up);
-  const vec3 base = plant_ray_base(st.plant, c.up, pose.foot);
   s->first_plant_ray[id] = s->ray_count;
-  foot_rays(c, s->plant_frames[id], base, extra, ch.layer_mask, character_index, &s->rays[s->ray_count]);
-  for (int k = 0; k < kRaysPerLimb; ++k) s->rays[s->ray_count + k].from_plant = 1;
-  s->ray_count += kRaysPerLimb;
+  cast_rays(ch, id, in, s->plant_frames[id], plant_ray_base(st.plant, c.up, pose.foot), 1, character_index, s, rays);
 }
 
-LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch &s) {
+LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch &s, const Hit *hits) {
   const LimbConfig &c = ch->config[id];
   LimbState &st = ch->state[id];
   PlantState &plant = st.plant;
@@ -112,8 +126,8 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
   const quat fk_rotation = s.fk_rotation[id];
   const fx step = transition_step(in.dt, c.settings.transition_time);
 
-  const LimbHits fk = checked_hits(s, s.first_ray[id], ch, c.settings.debug_rays);
-  const LimbHits planted = checked_hits(s, s.first_plant_ray[id], ch, c.settings.debug_rays);
+  const LimbHits fk = checked_hits(s, hits, s.first_ray[id], 0, ch, id);
+  const LimbHits planted = checked_hits(s, hits, s.first_plant_ray[id], 1, ch, id);
   const bool grounded = fk.foot.hit != 0;
 
   // Plant: end it if due, start one at touch-down, place it while it lasts.

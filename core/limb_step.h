@@ -5,11 +5,13 @@
 
 namespace mfp::core {
 
-// Appends the limb's rays (three from the FK foot, three more from its plant
-// while planted) to scratch.
-void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t character_index, StepScratch *s);
+// Fills the limb's frames and appends its rays (three from the FK foot, three more from its
+// plant while planted) to rays[s.ray_count..].
+void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t character_index, StepScratch *s,
+                Ray *rays);
 
-// Steps the limb's state and returns its output. Appends debug rays to ch.
-LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch &s);
+// Steps the limb's state and returns its output, from the hits of the rays begin_limb cast
+// (hits indexed like those rays). Appends debug rays to ch.
+LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch &s, const Hit *hits);
 
 }  // namespace mfp::core

@@ -44,8 +44,9 @@ mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_f
   for (int32_t i = 0; i < count; ++i) {
     mfp_batch_slot &slot = ctx->slots[i];
     slot.input = to_core(chars[i]->core, inputs[i]);
-    begin_step(chars[i]->core, slot.input, i, &slot.scratch);
-    for (int32_t r = 0; r < slot.scratch.ray_count; ++r) ctx->rays[total + r] = to_c(slot.scratch.rays[r]);
+    Ray rays[kMaxRaysPerCharacter];
+    begin_step(chars[i]->core, slot.input, i, &slot.scratch, rays);
+    for (int32_t r = 0; r < slot.scratch.ray_count; ++r) ctx->rays[total + r] = to_c(rays[r]);
     total += slot.scratch.ray_count;
   }
   if (total > 0) {
@@ -59,10 +60,11 @@ mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_f
   int32_t first = 0;
   for (int32_t i = 0; i < count; ++i) {
     mfp_batch_slot &slot = ctx->slots[i];
-    for (int32_t r = 0; r < slot.scratch.ray_count; ++r) slot.scratch.hits[r] = to_core(ctx->hits[first + r]);
+    Hit hits[kMaxRaysPerCharacter];
+    for (int32_t r = 0; r < slot.scratch.ray_count; ++r) hits[r] = to_core(ctx->hits[first + r]);
     first += slot.scratch.ray_count;
     FrameOutput output;
-    finish_step(&chars[i]->core, slot.input, slot.scratch, &output);
+    finish_step(&chars[i]->core, slot.input, slot.scratch, hits, &output);
     to_c(output, &outputs[i]);
   }
   return MFP_OK;
