@@ -17,7 +17,7 @@ struct LimbHits {
 // Appends the limb's three rays from base under frame to rays and their geometry to s.cast.
 void cast_rays(const Character &ch, int id, const FrameInput &in, const HeadingFrame &frame, vec3 base,
                int32_t from_plant, int32_t character_index, StepScratch *s, Ray *rays) {
-  const LimbConfig &c = ch.config[id];
+  const LimbConfig &c = ch.config(id);
   const fx extra = extra_ray_distance(c, in.limbs[id].foot, in.root);
   Ray *out = &rays[s->ray_count];
   foot_rays(c, frame, base, extra, ch.layer_mask, character_index, out);
@@ -33,14 +33,16 @@ LimbHits checked_hits(const StepScratch &s, const Hit *hits, int32_t first, int3
                       int id) {
   LimbHits h = {kMiss, kMiss, kMiss};
   if (first < 0) return h;
-  const LimbConfig &c = ch->config[id];
+  const LimbConfig &c = ch->config(id);
   const vec3 down = neg(c.up);  // as foot_rays casts them
   Hit *slots[kRaysPerLimb] = {&h.foot, &h.toe, &h.side};
   for (int kind = 0; kind < kRaysPerLimb; ++kind) {
     const CastRay &cast = s.cast[first + kind];
     const Ray ray = {cast.origin, down, cast.max_distance, ch->layer_mask, 0, id, kind, from_plant};
     *slots[kind] = checked_hit(ray, hits[first + kind]);
-    if (c.settings.debug_rays) ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, *slots[kind]);
+    // A limb that draws them gave the character room for every limb's (place_character).
+    if (c.settings.debug_rays && ch->debug_ray_count < ch->debug_ray_capacity)
+      ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, *slots[kind]);
   }
   return h;
 }
@@ -99,8 +101,8 @@ void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t chara
                 Ray *rays) {
   s->first_ray[id] = -1;
   s->first_plant_ray[id] = -1;
-  const LimbConfig &c = ch.config[id];
-  const LimbState &st = ch.state[id];
+  const LimbConfig &c = ch.config(id);
+  const LimbState &st = ch.state(id);
   const LimbPose &pose = in.limbs[id];
   s->fk_rotation[id] = kIdentity;
   normalize(pose.foot_rotation, &s->fk_rotation[id]);
@@ -118,8 +120,8 @@ void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t chara
 }
 
 LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch &s, const Hit *hits) {
-  const LimbConfig &c = ch->config[id];
-  LimbState &st = ch->state[id];
+  const LimbConfig &c = ch->config(id);
+  LimbState &st = ch->state(id);
   PlantState &plant = st.plant;
   const LimbPose &pose = in.limbs[id];
   const HeadingFrame &frame = s.frames[id];

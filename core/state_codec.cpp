@@ -101,15 +101,15 @@ void visit(IO &io, PelvisSettings &p) {
 }
 
 template <class IO>
-void visit(IO &io, Character &ch) {
+void visit(IO &io, CharacterImage &ch) {
   io.field(ch.layer_mask);
   visit(io, ch.pelvis);
   io.field(ch.pelvis_offset);
   io.presence(ch.present);
   for (int id = 0; id < kLimbCount; ++id) {
     if (!ch.present[id]) continue;
-    visit(io, ch.config[id].settings);
-    visit(io, ch.state[id]);
+    visit(io, ch.limbs[id].config.settings);
+    visit(io, ch.limbs[id].state);
   }
 }
 
@@ -135,12 +135,12 @@ void write_header(ByteWriter &w, size_t payload) {
   w.u32((uint32_t)payload);
 }
 
-// The payload's bytes, or only their count when out is null. Save reads
-// fields and never writes them, so the visitor may see the const character.
+// The payload's bytes, or only their count when out is null.
 size_t write_payload(const Character &ch, uint8_t *out) {
   ByteWriter w(out);
   Save save{w};
-  visit(save, const_cast<Character &>(ch));
+  CharacterImage image = image_of(ch);  // Save only reads it
+  visit(save, image);
   return w.size();
 }
 
@@ -158,7 +158,7 @@ void write_state(const Character &ch, uint8_t *out) {
   checksum.u64(XXH64(out, kStateHeaderSize + payload, 0));
 }
 
-bool read_state(const uint8_t *data, size_t size, Character *out) {
+bool read_state(const uint8_t *data, size_t size, CharacterImage *out) {
   if (size < kStateHeaderSize + kStateChecksumSize) return false;
   ByteReader header(data, kStateHeaderSize);
   if (header.u32() != kStateMagic || header.u16() != kStateVersion || header.u16() != 0) return false;
@@ -167,7 +167,7 @@ bool read_state(const uint8_t *data, size_t size, Character *out) {
   ByteReader checksum(data + body, kStateChecksumSize);
   if (checksum.u64() != XXH64(data, body, 0)) return false;
 
-  Character ch = {};
+  CharacterImage ch = {};
   ByteReader r(data + kStateHeaderSize, body - kStateHeaderSize);
   Load load{r};
   visit(load, ch);
@@ -175,12 +175,11 @@ bool read_state(const uint8_t *data, size_t size, Character *out) {
   if (check_pelvis_settings(ch.pelvis) != SettingsCheck::kOk || !is_position(ch.pelvis_offset)) return false;
   for (int id = 0; id < kLimbCount; ++id) {
     if (!ch.present[id]) continue;
-    LimbSettings &s = ch.config[id].settings;
+    LimbSettings &s = ch.limbs[id].config.settings;
     s.limb = id;
-    if (check_limb_settings(s) != SettingsCheck::kOk || !is_valid(ch.state[id])) return false;
-    ch.config[id] = make_limb_config(s);
+    if (check_limb_settings(s) != SettingsCheck::kOk || !is_valid(ch.limbs[id].state)) return false;
+    ch.limbs[id].config = make_limb_config(s);
   }
-  ch.debug_ray_count = 0;
   *out = ch;
   return true;
 }

@@ -27,8 +27,8 @@ void write_state(const Character &ch, uint8_t *out);
 // False for anything malformed: bad magic, version or reserved field, a size
 // that disagrees with the payload (truncated or extra bytes), a bad
 // checksum, a flag byte other than 0/1, settings out of range, run-time
-// values out of range. *out is written only on success (debug rays cleared).
-bool read_state(const uint8_t *data, size_t size, Character *out);
+// values out of range. *out is written only on success.
+bool read_state(const uint8_t *data, size_t size, CharacterImage *out);
 
 // The checksum of the state's bytes: equal on every platform for equal
 // states, for desync detection.

@@ -185,10 +185,12 @@ mfp_status mfp_context_create(const mfp_context_def *def, mfp_context **out);
 /* Destroys the context and every character still in it. NULL is a no-op. */
 void mfp_context_destroy(mfp_context *ctx);
 /* Stepping never allocates: the context keeps scratch (rays, hits, per
-   character working space) for as many characters as it has ever held at
-   once, grown by mfp_character_create. reserve grows it up front for
-   `characters` characters (it never shrinks), e.g. before a crowd spawns.
-   MFP_ERR_RANGE for a negative count, MFP_ERR_NO_MEMORY. */
+   character working space) for as many characters, and as many rays as they
+   can cast (6 per limb), as it has ever held at once, grown by
+   mfp_character_create and by mfp_load_state of a state with more limbs.
+   reserve grows it up front for `characters` characters of up to four limbs
+   (it never shrinks), e.g. before a crowd spawns. MFP_ERR_RANGE for a negative
+   count, MFP_ERR_NO_MEMORY. */
 mfp_status mfp_context_reserve(mfp_context *ctx, int32_t characters);
 
 /* -------------------------------------------------------------- characters */
@@ -255,7 +257,9 @@ typedef struct mfp_character_def {
 void mfp_character_def_default(mfp_character_def *def);
 
 /* Every limb starts active, at IK weight 0 (FK): on ground it fades in over
-   transition_time. */
+   transition_time. One allocation, sized to the limbs given (and debug-ray
+   room only when one of them draws them), plus the context's scratch when it
+   must grow. */
 mfp_status mfp_character_create(mfp_context *ctx, const mfp_character_def *def, mfp_character **out);
 void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
 
@@ -297,7 +301,9 @@ mfp_status mfp_set_plant_blend_weight(mfp_character *ch, int32_t limb, mfp_fixed
 mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_t limb, mfp_fixed *out);
 /* Re-tune a limb at run time (up vector, extra ray, ...). def->limb picks the
    limb, which must exist. Keeps the limb's run-time state (weights, held
-   target, activation). */
+   target, activation). A character keeps room for debug rays only while a limb
+   draws them, so the first limb to turn debug_rays on allocates it:
+   MFP_ERR_NO_MEMORY, and nothing changed, when the allocator fails. */
 mfp_status mfp_set_limb_def(mfp_character *ch, const mfp_limb_def *def);
 /* The getters need out->struct_size set (e.g. by the *_default function), so
    that an older caller's smaller struct is never overrun. */
@@ -417,7 +423,10 @@ mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size_t capacity
    MFP_ERR_BAD_STATE, and ch unchanged, on anything malformed: bad magic,
    version or reserved bytes, truncated or extra bytes, a bad checksum, a flag
    byte other than 0/1, a definition or run-time value out of range. The
-   loaded character has no debug rays until its next step. */
+   loaded character has no debug rays until its next step. A character holds
+   only the limbs it has, so a state with more limbs (or with debug rays where
+   the character had none) allocates: MFP_ERR_NO_MEMORY, and ch unchanged,
+   when the allocator fails. */
 mfp_status mfp_load_state(mfp_character *ch, const void *buffer, size_t size);
 /* A 64-bit hash of the state (its checksum): equal states hash equal on every
    platform. Compare it across clients every frame to detect a desync. */

@@ -4,37 +4,43 @@
 
 namespace mfp::core {
 
-bool reserve_batch(mfp_context *ctx, int32_t capacity) {
-  if (capacity <= ctx->batch_capacity) return true;
+// Scratch holds nothing between steps, so growing it need not copy.
+bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays) {
   const Allocator &a = ctx->allocator;
-  const size_t rays = (size_t)capacity * kMaxRaysPerCharacter;
-  mfp_batch_slot *slots = a.allocate_array<mfp_batch_slot>((size_t)capacity);
-  mfp_ray *ray_buffer = a.allocate_array<mfp_ray>(rays);
-  mfp_hit *hit_buffer = a.allocate_array<mfp_hit>(rays);
-  if (!slots || !ray_buffer || !hit_buffer) {
-    a.free_array(slots, (size_t)capacity);
-    a.free_array(ray_buffer, rays);
-    a.free_array(hit_buffer, rays);
-    return false;
+  if (characters > ctx->batch_capacity) {
+    mfp_batch_slot *slots = a.allocate_array<mfp_batch_slot>((size_t)characters);
+    if (!slots) return false;
+    a.free_array(ctx->slots, (size_t)ctx->batch_capacity);
+    ctx->slots = slots;
+    ctx->batch_capacity = characters;
   }
-  release_batch(ctx);  // scratch holds nothing between steps
-  ctx->slots = slots;
-  ctx->rays = ray_buffer;
-  ctx->hits = hit_buffer;
-  ctx->batch_capacity = capacity;
+  if (rays > ctx->ray_capacity) {
+    mfp_ray *ray_buffer = a.allocate_array<mfp_ray>((size_t)rays);
+    mfp_hit *hit_buffer = a.allocate_array<mfp_hit>((size_t)rays);
+    if (!ray_buffer || !hit_buffer) {
+      a.free_array(ray_buffer, (size_t)rays);
+      a.free_array(hit_buffer, (size_t)rays);
+      return false;
+    }
+    a.free_array(ctx->rays, (size_t)ctx->ray_capacity);
+    a.free_array(ctx->hits, (size_t)ctx->ray_capacity);
+    ctx->rays = ray_buffer;
+    ctx->hits = hit_buffer;
+    ctx->ray_capacity = rays;
+  }
   return true;
 }
 
 void release_batch(mfp_context *ctx) {
   const Allocator &a = ctx->allocator;
-  const size_t rays = (size_t)ctx->batch_capacity * kMaxRaysPerCharacter;
   a.free_array(ctx->slots, (size_t)ctx->batch_capacity);
-  a.free_array(ctx->rays, rays);
-  a.free_array(ctx->hits, rays);
+  a.free_array(ctx->rays, (size_t)ctx->ray_capacity);
+  a.free_array(ctx->hits, (size_t)ctx->ray_capacity);
   ctx->slots = nullptr;
   ctx->rays = nullptr;
   ctx->hits = nullptr;
   ctx->batch_capacity = 0;
+  ctx->ray_capacity = 0;
 }
 
 mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,

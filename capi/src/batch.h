@@ -1,7 +1,7 @@
 // Stepping a batch of characters around one raycast call: mfp_step is a
 // batch of one, so the two are bit-identical by construction. The scratch
-// lives in the context and grows only in mfp_context_reserve and
-// mfp_character_create.
+// lives in the context and grows only in mfp_context_reserve,
+// mfp_character_create and mfp_load_state (a state with more limbs).
 #pragma once
 
 #include "mfp.h"
@@ -17,13 +17,14 @@ struct mfp_batch_slot {
 
 namespace mfp::core {
 
-// Makes room for capacity characters (never shrinks). False when the
-// allocator fails; the old scratch is then kept.
-bool reserve_batch(mfp_context *ctx, int32_t capacity);
+// Makes room for a step of up to `characters` characters casting up to `rays` rays in all
+// (never shrinks). False when the allocator fails; what could not grow is kept.
+bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays);
 void release_batch(mfp_context *ctx);
 
-// chars[0..count) are distinct characters of ctx, count <= its capacity, and
-// inputs and outputs are checked. On a callback error nothing changes.
+// chars[0..count) are distinct characters of ctx (so count is within its capacity and their
+// rays within its ray capacity), and inputs and outputs are checked. On a callback error
+// nothing changes.
 mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                       mfp_frame_output *outputs, int32_t count);
 

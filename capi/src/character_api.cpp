@@ -4,6 +4,7 @@
 
 #include "batch.h"
 #include "boundary.h"
+#include "character_storage.h"
 #include "defs.h"
 #include "export.h"
 #include "handles.h"
@@ -55,15 +56,15 @@ MFP_EXPORT mfp_status mfp_character_create(mfp_context *ctx, const mfp_character
   if (ctx->character_count + 1 > ctx->batch_capacity) {
     const int32_t grown = ctx->batch_capacity * 2 > ctx->character_count + 1 ? ctx->batch_capacity * 2
                                                                                : ctx->character_count + 1;
-    if (!reserve_batch(ctx, grown)) return MFP_ERR_NO_MEMORY;
+    if (!reserve_batch(ctx, grown, ctx->ray_capacity)) return MFP_ERR_NO_MEMORY;
   }
-  const Allocator &a = ctx->allocator;
-  void *memory = a.alloc(sizeof(mfp_character), alignof(mfp_character), a.user);
-  if (!memory) return MFP_ERR_NO_MEMORY;
-  mfp_character *ch = new (memory) mfp_character{ctx, nullptr, ctx->characters, 0,
-                                                 make_character(def->layer_mask, to_core(pelvis), limbs,
-                                                                def->limb_count)};
+  const int32_t rays = kMaxRaysPerLimb * def->limb_count;
+  if (!reserve_for_rays(ctx, rays)) return MFP_ERR_NO_MEMORY;
+  mfp_character *ch = new_character(ctx, make_character(def->layer_mask, to_core(pelvis), limbs, def->limb_count));
+  if (!ch) return MFP_ERR_NO_MEMORY;
+  ch->next = ctx->characters;
   ctx->character_count++;
+  ctx->ray_demand += rays;
   if (ctx->characters) ctx->characters->prev = ch;
   ctx->characters = ch;
   *out = ch;
@@ -77,5 +78,6 @@ MFP_EXPORT void mfp_character_destroy(mfp_character *ch) {
   else ctx->characters = ch->next;
   if (ch->next) ch->next->prev = ch->prev;
   ctx->character_count--;
-  ctx->allocator.free(ch, sizeof(mfp_character), ctx->allocator.user);
+  ctx->ray_demand -= kMaxRaysPerLimb * ch->core.limb_count;
+  free_character(ch);
 }

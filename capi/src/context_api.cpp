@@ -4,6 +4,7 @@
 
 #include "batch.h"
 #include "boundary.h"
+#include "character_storage.h"
 #include "export.h"
 #include "handles.h"
 
@@ -23,14 +24,17 @@ MFP_EXPORT mfp_status mfp_context_create(const mfp_context_def *def, mfp_context
   if (!to_core(def->allocator, &allocator)) return MFP_ERR_NULL;
   void *memory = allocator.alloc(sizeof(mfp_context), alignof(mfp_context), allocator.user);
   if (!memory) return MFP_ERR_NO_MEMORY;
-  *out = new (memory) mfp_context{allocator, def->raycast, def->raycast_user, nullptr, 0, 0, nullptr, nullptr, nullptr};
+  *out = new (memory) mfp_context{allocator, def->raycast, def->raycast_user, nullptr, 0, 0, 0, 0, nullptr, nullptr, nullptr};
   return MFP_OK;
 }
 
 MFP_EXPORT mfp_status mfp_context_reserve(mfp_context *ctx, int32_t characters) {
   if (!ctx) return MFP_ERR_NULL;
   if (characters < 0) return MFP_ERR_RANGE;
-  return reserve_batch(ctx, characters) ? MFP_OK : MFP_ERR_NO_MEMORY;
+  // Characters of any size: four limbs each.
+  const int64_t rays = (int64_t)characters * kMaxRaysPerCharacter;
+  if (rays > INT32_MAX) return MFP_ERR_NO_MEMORY;
+  return reserve_batch(ctx, characters, (int32_t)rays) ? MFP_OK : MFP_ERR_NO_MEMORY;
 }
 
 MFP_EXPORT void mfp_context_destroy(mfp_context *ctx) {
@@ -38,7 +42,7 @@ MFP_EXPORT void mfp_context_destroy(mfp_context *ctx) {
   Allocator allocator = ctx->allocator;
   for (mfp_character *ch = ctx->characters; ch;) {
     mfp_character *next = ch->next;
-    allocator.free(ch, sizeof(mfp_character), allocator.user);
+    free_character(ch);
     ch = next;
   }
   release_batch(ctx);

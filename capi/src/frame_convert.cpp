@@ -11,7 +11,7 @@ mfp_status check_frame_input(const Character &ch, const mfp_frame_input *in) {
   if (!is_position(root)) return MFP_ERR_RANGE;
   if (!is_rotation(to_core(in->root_rotation))) return MFP_ERR_INVALID_ARG;
   for (int id = 0; id < kLimbCount; ++id) {
-    if (!ch.present[id]) continue;
+    if (!ch.present(id)) continue;
     const mfp_limb_pose &p = in->limbs[id];
     const mfp_vec3 joints[3] = {p.foot_position, p.knee_position, p.hip_position};
     for (mfp_vec3 joint : joints) {
@@ -29,7 +29,7 @@ FrameInput to_core(const Character &ch, const mfp_frame_input &in) {
   f.root = to_core(in.root_position);
   normalize(to_core(in.root_rotation), &f.root_rotation);
   for (int id = 0; id < kLimbCount; ++id) {
-    if (!ch.present[id]) continue;
+    if (!ch.present(id)) continue;
     const mfp_limb_pose &p = in.limbs[id];
     f.limbs[id] = LimbPose{to_core(p.foot_position), to_core(p.foot_rotation), to_core(p.knee_position),
                            to_core(p.hip_position)};

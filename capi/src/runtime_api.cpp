@@ -1,6 +1,7 @@
 // The original component's run-time functions: activation, layer mask, the
 // plant blend weight, and re-tuning limbs and the pelvis.
 #include "boundary.h"
+#include "character_storage.h"
 #include "defs.h"
 #include "export.h"
 #include "handles.h"
@@ -13,7 +14,7 @@ namespace {
 mfp_status find_limb(const mfp_character *ch, int32_t limb) {
   if (!ch) return MFP_ERR_NULL;
   if (!is_limb_id(limb)) return MFP_ERR_INVALID_ARG;
-  if (!ch->core.present[limb]) return MFP_ERR_NO_LIMB;
+  if (!ch->core.present(limb)) return MFP_ERR_NO_LIMB;
   return MFP_OK;
 }
 
@@ -21,7 +22,7 @@ mfp_status start_plant_ramp(mfp_character *ch, int32_t limb, fx target, fx blend
   mfp_status s = find_limb(ch, limb);
   if (s != MFP_OK) return s;
   if (blend_speed < 0) return MFP_ERR_RANGE;
-  LimbState &st = ch->core.state[limb];
+  LimbState &st = ch->core.state(limb);
   st.plant_blend_target = target;
   st.plant_blend_speed = blend_speed;
   return MFP_OK;
@@ -33,7 +34,7 @@ MFP_EXPORT mfp_status mfp_set_limb_active(mfp_character *ch, int32_t limb, int32
   mfp_status s = find_limb(ch, limb);
   if (s != MFP_OK) return s;
   if (!is_flag(active)) return MFP_ERR_INVALID_ARG;
-  ch->core.state[limb].active = active != 0;
+  ch->core.state(limb).active = active != 0;
   return MFP_OK;
 }
 
@@ -41,7 +42,7 @@ MFP_EXPORT mfp_status mfp_is_limb_active(const mfp_character *ch, int32_t limb, 
   mfp_status s = find_limb(ch, limb);
   if (s != MFP_OK) return s;
   if (!out) return MFP_ERR_NULL;
-  *out = ch->core.state[limb].active ? 1 : 0;
+  *out = ch->core.state(limb).active ? 1 : 0;
   return MFP_OK;
 }
 
@@ -69,7 +70,7 @@ MFP_EXPORT mfp_status mfp_set_plant_blend_weight(mfp_character *ch, int32_t limb
   mfp_status s = find_limb(ch, limb);
   if (s != MFP_OK) return s;
   if (!in_range(weight, 0, kOne)) return MFP_ERR_RANGE;
-  LimbState &st = ch->core.state[limb];
+  LimbState &st = ch->core.state(limb);
   st.plant_blend_weight = weight;
   st.plant_blend_target = weight;
   st.plant_blend_speed = 0;
@@ -80,7 +81,7 @@ MFP_EXPORT mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_
   mfp_status s = find_limb(ch, limb);
   if (s != MFP_OK) return s;
   if (!out) return MFP_ERR_NULL;
-  *out = ch->core.state[limb].plant_blend_weight;
+  *out = ch->core.state(limb).plant_blend_weight;
   return MFP_OK;
 }
 
@@ -91,7 +92,14 @@ MFP_EXPORT mfp_status mfp_set_limb_def(mfp_character *ch, const mfp_limb_def *de
   s = find_limb(ch, def->limb);
   if (s != MFP_OK) return s;
   // Only the definition changes: weights, the held target and activation stay.
-  ch->core.config[def->limb] = make_limb_config(to_core(*def));
+  const LimbConfig config = make_limb_config(to_core(*def));
+  if (config.settings.debug_rays && ch->core.debug_ray_capacity == 0) {
+    // The first limb to draw debug rays: the character needs room for them (it had none to keep).
+    CharacterImage image = image_of(ch->core);
+    image.limbs[def->limb].config = config;
+    return replace_character(ch, image) ? MFP_OK : MFP_ERR_NO_MEMORY;
+  }
+  ch->core.config(def->limb) = config;
   return MFP_OK;
 }
 
@@ -100,7 +108,7 @@ MFP_EXPORT mfp_status mfp_get_limb_def(const mfp_character *ch, int32_t limb, mf
   if (s != MFP_OK) return s;
   if (!out) return MFP_ERR_NULL;
   if (out->struct_size != sizeof(mfp_limb_def)) return MFP_ERR_STRUCT_SIZE;
-  *out = to_c(ch->core.config[limb].settings);
+  *out = to_c(ch->core.config(limb).settings);
   return MFP_OK;
 }
 

@@ -1,4 +1,5 @@
 // Saving, loading and hashing a character's state (rollback netcode).
+#include "character_storage.h"
 #include "export.h"
 #include "handles.h"
 #include "state_codec.h"
@@ -19,9 +20,14 @@ MFP_EXPORT mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size
 
 MFP_EXPORT mfp_status mfp_load_state(mfp_character *ch, const void *buffer, size_t size) {
   if (!ch || !buffer) return MFP_ERR_NULL;
-  Character loaded;
+  CharacterImage loaded;
   if (!read_state((const uint8_t *)buffer, size, &loaded)) return MFP_ERR_BAD_STATE;
-  ch->core = loaded;
+  // A state may bring more limbs (or debug rays) than the character had room for.
+  int32_t limbs = 0;
+  for (bool present : loaded.present) limbs += present ? 1 : 0;
+  const int32_t ray_change = kMaxRaysPerLimb * (limbs - ch->core.limb_count);
+  if (!reserve_for_rays(ch->context, ray_change) || !replace_character(ch, loaded)) return MFP_ERR_NO_MEMORY;
+  ch->context->ray_demand += ray_change;
   return MFP_OK;
 }
 

@@ -104,6 +104,7 @@ double angle_between_deg(const double a[3], const double b[3]) {
 static void *counting_alloc(size_t size, size_t align, void *user) {
     test_counting_allocator *c = (test_counting_allocator *)user;
     void *p = NULL;
+    if (c->refuse) return NULL;
     if (align < sizeof(void *)) align = sizeof(void *);
     if (posix_memalign(&p, align, size ? size : 1) != 0) return NULL;
     c->allocs++;

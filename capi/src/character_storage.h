@@ -1,0 +1,25 @@
+// A character's storage (its limbs and debug rays, sized to what it has) and the step scratch
+// its context keeps for it, allocated, re-allocated and freed with the context's allocator.
+#pragma once
+
+#include "handles.h"
+
+namespace mfp::core {
+
+// A new character of ctx with image's limbs, its storage in the handle's own allocation: one
+// allocation. Null when the allocator fails. Not yet linked into ctx.
+mfp_character *new_character(mfp_context *ctx, const CharacterImage &image);
+
+// Makes ch's core the character of image, in new storage when the old is too small. False, and
+// nothing changed, when the allocator fails. ch's debug rays are cleared.
+bool replace_character(mfp_character *ch, const CharacterImage &image);
+
+// Frees ch's storage and then ch.
+void free_character(mfp_character *ch);
+
+// Room in ctx's batch scratch for a step after its ray demand changes by ray_change (a
+// character's limbs added or replaced): grown geometrically, never shrunk. False when the
+// allocator fails; the old scratch is then kept.
+bool reserve_for_rays(mfp_context *ctx, int32_t ray_change);
+
+}  // namespace mfp::core
