@@ -24,15 +24,20 @@ Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat h
   // Ground frame: forward along the toe vector, up normal to the toe-side
   // plane on U's side (the cross product's U component is positive for any
   // elevations below 90 degrees), then made orthogonal to forward.
+  // The plane's normal stays wide (30 bits) until its one normalisation, and ground_right, the
+  // cross of two orthonormal vectors, is unit without one (from_basis normalises the result).
+  // Without a plane (toe and side vectors parallel), U is kept, which need not be normal to the
+  // toe vector: then the cross is normalised.
   vec3 ground_forward = frame.forward, ground_up = frame.up;
   normalize(to_toe, &ground_forward);
-  vec3 n;
-  if (normalize(cross_raw(to_toe, to_side), &n)) {
-    if (dot_raw(n, frame.up) < 0) n = neg(n);
-    normalize(reject(n, ground_forward), &ground_up);
+  wide3 n;
+  bool orthonormal = false;
+  if (scale_to_30_bits(cross_raw(to_toe, to_side), &n)) {
+    if (dot_scaled(n, frame.up) < 0) n = wide3{-n.x, -n.y, -n.z};
+    orthonormal = normalize(reject_scaled(n, ground_forward), &ground_up);
   }
-  vec3 ground_right = frame.right;
-  normalize(cross_raw(ground_up, ground_forward), &ground_right);
+  vec3 ground_right = cross(ground_up, ground_forward);
+  if (!orthonormal) normalize(cross_raw(ground_up, ground_forward), &ground_right);
 
   // ground * heading^-1 takes the heading frame (fy, U) onto the ground frame (gf, gu); it is
   // applied to the given rotation with one rounding.

@@ -21,9 +21,9 @@ HeadingFrame heading_frame(vec3 up, vec3 forward, quat foot_rotation, quat root_
   if (!project_heading(up, rotate(foot_rotation, forward), &h.forward) &&
       !project_heading(up, rotate(root_rotation, forward), &h.forward))
     h.forward = any_perpendicular(up);
-  // up and forward are orthonormal, so their cross product is unit already;
-  // normalising removes the rounding.
-  normalize(cross_raw(up, h.forward), &h.right);
+  // up and forward are orthonormal, so their cross product is unit already (to its rounding,
+  // which from_basis's normalisation absorbs where the frame becomes a rotation).
+  h.right = cross(up, h.forward);
   return h;
 }
 

@@ -8,7 +8,7 @@ HeadingFrame plant_frame(const PlantState &plant, vec3 up) {
   f.forward = plant.forward;
   // Re-orthogonalised: a re-tuned up vector must not skew the frame.
   normalize(reject(plant.forward, up), &f.forward);
-  normalize(cross_raw(up, f.forward), &f.right);
+  f.right = cross(up, f.forward);  // unit: see heading_frame
   return f;
 }
 

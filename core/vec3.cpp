@@ -71,6 +71,21 @@ bool normalize(wide3 v, vec3 *out) {
 
 bool normalize(vec3 v, vec3 *out) { return normalize(wide3{v.x, v.y, v.z}, out); }
 
+bool scale_to_30_bits(wide3 v, wide3 *out) {
+  const int64_t c[3] = {v.x, v.y, v.z};
+  int64_t s[3];
+  if (!scale_components(c, 3, s)) return false;
+  *out = wide3{s[0], s[1], s[2]};
+  return true;
+}
+
+wide3 reject_scaled(wide3 v, vec3 n) {
+  // |along| < 2^31 (|v| <= 2^30 sqrt(3)), so each product stays below 2^48.
+  const int64_t along = round_q32_wide(dot_scaled(v, n));
+  return wide3{v.x - round_q32_wide(along * n.x), v.y - round_q32_wide(along * n.y),
+               v.z - round_q32_wide(along * n.z)};
+}
+
 vec3 any_perpendicular(vec3 u) {
   const vec3 axis = abs(u.x) <= abs(u.y) && abs(u.x) <= abs(u.z) ? vec3{kOne, 0, 0}
                     : abs(u.y) <= abs(u.z)                       ? vec3{0, kOne, 0}

@@ -71,4 +71,14 @@ vec3 any_perpendicular(vec3 u);
 // The part of v normal to the unit vector n.
 inline vec3 reject(vec3 v, vec3 n) { return sub(v, scale(n, dot(v, n))); }
 
+// A wide vector of any size (a raw cross product) times a power of two that brings its largest
+// component into [2^29, 2^30] (scale_components): its direction with 30 bits, small enough for
+// the products below. False, and *out untouched, for zero.
+bool scale_to_30_bits(wide3 v, wide3 *out);
+
+// For such a scaled v: its dot with a Q16.16 vector, in v's units times 2^16 (below 2^48 for a
+// unit a), and its part normal to the unit vector n, in v's units.
+inline int64_t dot_scaled(wide3 v, vec3 a) { return v.x * a.x + v.y * a.y + v.z * a.z; }
+wide3 reject_scaled(wide3 v, vec3 n);
+
 }  // namespace mfp::core

@@ -34,20 +34,25 @@ void scale_shifts(uint64_t largest, int *up, int *down) {
   }
 }
 
-// Unrolled for each vector size.
 template <int N>
-bool normalize_n(const int64_t *v, int32_t *out) {
+bool scale_n(const int64_t *v, int64_t *s) {
   uint64_t largest = 0;
   for (int i = 0; i < N; ++i) {
     const uint64_t m = magnitude(v[i]);
     largest = m > largest ? m : largest;
   }
   if (largest == 0) return false;
-
   int up, down;
   scale_shifts(largest, &up, &down);
-  int64_t s[N];
   for (int i = 0; i < N; ++i) s[i] = down ? shift_right_round(v[i], down) : v[i] * ((int64_t)1 << up);
+  return true;
+}
+
+// Unrolled for each vector size.
+template <int N>
+bool normalize_n(const int64_t *v, int32_t *out) {
+  int64_t s[N];
+  if (!scale_n<N>(v, s)) return false;
 
   uint64_t sum = 0;  // <= 4 * 2^60
   for (int i = 0; i < N; ++i) sum += (uint64_t)(s[i] * s[i]);
@@ -71,6 +76,10 @@ bool normalize_n(const int64_t *v, int32_t *out) {
 
 bool normalize_components(int64_t *v, int n, int32_t *out) {
   return n == 3 ? normalize_n<3>(v, out) : normalize_n<4>(v, out);
+}
+
+bool scale_components(const int64_t *v, int n, int64_t *out) {
+  return n == 3 ? scale_n<3>(v, out) : scale_n<4>(v, out);
 }
 
 }  // namespace mfp::core

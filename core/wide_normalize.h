@@ -11,6 +11,11 @@ namespace mfp::core {
 // Returns false when every component is zero.
 bool normalize_components(int64_t *v, int n, int32_t *out);
 
+// normalize_components' first step alone: v times a power of two (rounded half away from zero
+// when it is a division) so that its largest component lies in [2^29, 2^30]. False when every
+// component is zero.
+bool scale_components(const int64_t *v, int n, int64_t *out);
+
 // |v| as unsigned: exact for INT64_MIN too.
 inline uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
 
