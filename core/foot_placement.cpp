@@ -11,23 +11,15 @@ vec3 clamp_elevation(vec3 v, vec3 up, fx tan_limit) {
   return v;
 }
 
-Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat heading, quat rotation,
-                     const Hit &foot, const Hit &toe, const Hit &side) {
-  const LimbSettings &s = config.settings;
-  const vec3 c = foot.point;
-  // A missed toe or side ray: that axis stays level with the heading.
-  vec3 to_toe = toe.hit ? sub(toe.point, c) : scale(frame.forward, s.foot_length);
-  vec3 to_side = side.hit ? sub(side.point, c) : scale(frame.right, s.foot_half_width);
-  to_toe = clamp_elevation(to_toe, frame.up, config.tan_rotation_limit);
-  to_side = clamp_elevation(to_side, frame.up, config.tan_rotation_limit);
+namespace {
 
-  // Ground frame: forward along the toe vector, up normal to the toe-side
-  // plane on U's side (the cross product's U component is positive for any
-  // elevations below 90 degrees), then made orthogonal to forward.
-  // The plane's normal stays wide (30 bits) until its one normalisation, and ground_right, the
-  // cross of two orthonormal vectors, is unit without one (from_basis normalises the result).
-  // Without a plane (toe and side vectors parallel), U is kept, which need not be normal to the
-  // toe vector: then the cross is normalised.
+// The ground frame's rotation: forward along the toe vector, up normal to the toe-side plane on
+// U's side (the cross product's U component is positive for any elevations below 90 degrees),
+// then made orthogonal to forward. The plane's normal stays wide (30 bits) until its one
+// normalisation, and ground_right, the cross of two orthonormal vectors, is unit without one
+// (from_basis normalises the result). Without a plane (toe and side vectors parallel), U is
+// kept, which need not be normal to the toe vector: then the cross is normalised.
+quat ground_rotation(const HeadingFrame &frame, vec3 to_toe, vec3 to_side) {
   vec3 ground_forward = frame.forward, ground_up = frame.up;
   normalize(to_toe, &ground_forward);
   wide3 n;
@@ -38,14 +30,29 @@ Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat h
   }
   vec3 ground_right = cross(ground_up, ground_forward);
   if (!orthonormal) normalize(cross_raw(ground_up, ground_forward), &ground_right);
+  return from_basis(ground_right, ground_up, ground_forward);
+}
 
-  // ground * heading^-1 takes the heading frame (fy, U) onto the ground frame (gf, gu); it is
-  // applied to the given rotation with one rounding.
-  quat ground = from_basis(ground_right, ground_up, ground_forward);
+}  // namespace
+
+Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat heading, quat rotation,
+                     const Hit &foot, const Hit &toe, const Hit &side, bool tilt) {
+  const LimbSettings &s = config.settings;
+  const vec3 c = foot.point;
+  // A missed toe or side ray: that axis stays level with the heading.
+  vec3 to_toe = toe.hit ? sub(toe.point, c) : scale(frame.forward, s.foot_length);
+  to_toe = clamp_elevation(to_toe, frame.up, config.tan_rotation_limit);
 
   Placement p;
   p.target.position = add(c, scale(frame.up, s.foot_height));
-  p.target.rotation = mul(ground, conjugate(heading), rotation);
+  p.target.rotation = rotation;
+  if (tilt) {
+    vec3 to_side = side.hit ? sub(side.point, c) : scale(frame.right, s.foot_half_width);
+    to_side = clamp_elevation(to_side, frame.up, config.tan_rotation_limit);
+    // ground * heading^-1 takes the heading frame (fy, U) onto the ground frame (gf, gu); it is
+    // applied to the given rotation with one rounding.
+    p.target.rotation = mul(ground_rotation(frame, to_toe, to_side), conjugate(heading), rotation);
+  }
   p.target.toe_point = add(c, to_toe);
   p.contact = c;
   p.normal = foot.normal;

@@ -134,9 +134,15 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
 
   // Plant: end it if due, start one at touch-down, place it while it lasts.
   end_plant_if_due(c, &st, frame, s.plant_frames[id], pose.foot, grounded, planted);
+  st.plant_blend_weight =
+      move_toward(st.plant_blend_weight, st.plant_blend_target, mul_sat(st.plant_blend_speed, in.dt));
+  // A plant that goes on at full blend weight replaces the unplanted target outright (blend at
+  // weight 1 is exact), so that placement's rotation would only be thrown away.
+  const bool unplanted_rotation_used = !(plant.planted && st.plant_blend_weight == kOne);
   Placement unplanted = {};
   const quat heading = grounded || plant.planted ? heading_rotation(frame) : kIdentity;
-  if (grounded) unplanted = place_foot(c, frame, heading, fk_rotation, fk.foot, fk.toe, fk.side);
+  if (grounded)
+    unplanted = place_foot(c, frame, heading, fk_rotation, fk.foot, fk.toe, fk.side, unplanted_rotation_used);
   if (plant.planted) {
     const HeadingFrame &plant_frame = s.plant_frames[id];
     const quat plant_heading = heading_rotation(plant_frame);
@@ -150,8 +156,6 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
     plant.held = unplanted.target;
   }
   plant.plantedness = plant.planted ? kOne : move_toward(plant.plantedness, 0, step);
-  st.plant_blend_weight =
-      move_toward(st.plant_blend_weight, st.plant_blend_target, mul_sat(st.plant_blend_speed, in.dt));
   const fx plant_weight = mul(st.plant_blend_weight, plant.plantedness);
 
   // The target: unplanted and planted blended, held while the weight fades.
