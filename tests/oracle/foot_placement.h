@@ -44,13 +44,18 @@ Vec3<T> clamp_elevation(const Vec3<T> &v, const Vec3<T> &up, T tan_limit) {
 }
 
 /// Needs a checked foot hit; a missed toe or side leaves that axis level with the heading.
+/// heading is heading_rotation(frame). tilt false: the ground's tilt is not worked out and the
+/// rotation is the given one (for a placement whose rotation nobody uses; the library skips it
+/// too).
 template <class T>
-Placement<T> place_foot(const LimbConfig<T> &c, const HeadingFrame<T> &frame, const Quat<T> &rotation,
-                        const Hit<T> &foot, const Hit<T> &toe, const Hit<T> &side) {
+Placement<T> place_foot(const LimbConfig<T> &c, const HeadingFrame<T> &frame, const Quat<T> &heading,
+                        const Quat<T> &rotation, const Hit<T> &foot, const Hit<T> &toe, const Hit<T> &side,
+                        bool tilt = true) {
   const Vec3<T> contact = foot.point;
   Vec3<T> to_toe = toe.hit ? toe.point - contact : frame.forward * c.foot_length;
-  Vec3<T> to_side = side.hit ? side.point - contact : frame.right * c.foot_half_width;
   to_toe = clamp_elevation(to_toe, frame.up, c.tan_rotation_limit);
+  if (!tilt) return Placement<T>{{contact + frame.up * c.foot_height, rotation, contact + to_toe}, contact, foot.normal};
+  Vec3<T> to_side = side.hit ? side.point - contact : frame.right * c.foot_half_width;
   to_side = clamp_elevation(to_side, frame.up, c.tan_rotation_limit);
 
   // Ground frame: forward along the toe, up normal to the toe-side plane on
@@ -64,7 +69,6 @@ Placement<T> place_foot(const LimbConfig<T> &c, const HeadingFrame<T> &frame, co
   Vec3<T> ground_right = frame.right;
   normalize_to(glm::cross(ground_up, ground_forward), &ground_right);
 
-  const Quat<T> heading = from_basis(frame.right, frame.up, frame.forward);
   const Quat<T> ground = from_basis(ground_right, ground_up, ground_forward);
   const Quat<T> delta = mul(ground, glm::conjugate(heading));
   return Placement<T>{{contact + frame.up * c.foot_height, mul(delta, rotation), contact + to_toe}, contact,

@@ -133,11 +133,19 @@ LimbOutput<T> finish_limb(const LimbConfig<T> &c, LimbState<T> *st, const LimbSc
     plant.planted = false;
     plant.awaiting_liftoff = true;
   }
+  st->plant_blend_weight = move_toward(st->plant_blend_weight, st->plant_blend_target, st->plant_blend_speed * dt);
+  // Planted at full blend weight, the unplanted target is replaced outright: its tilt is skipped.
+  const bool unplanted_rotation_used = !(plant.planted && st->plant_blend_weight == T(1));
   Placement<T> unplanted = {};
-  if (grounded) unplanted = place_foot(c, s.frame, s.fk_rotation, fk.foot, fk.toe, fk.side);
+  const Quat<T> heading = heading_rotation(s.frame);
+  if (grounded)
+    unplanted = place_foot(c, s.frame, heading, s.fk_rotation, fk.foot, fk.toe, fk.side, unplanted_rotation_used);
   if (plant.planted) {
-    const Quat<T> yawed = mul(plant_yaw(s.frame, s.plant_frame), s.fk_rotation);
-    st->plant_held = place_foot(c, s.plant_frame, yawed, planted.foot, planted.toe, planted.side).target;
+    // The plant's yaw (the rotation about U from the animated heading onto the plant's) applied.
+    const Quat<T> plant_heading = heading_rotation(s.plant_frame);
+    const Quat<T> yawed = mul(mul(plant_heading, glm::conjugate(heading)), s.fk_rotation);
+    st->plant_held =
+        place_foot(c, s.plant_frame, plant_heading, yawed, planted.foot, planted.toe, planted.side).target;
   } else if (grounded && st->active && c.plant_foot && !plant.awaiting_liftoff) {
     plant.planted = true;  // touch-down: the plant is this very placement
     plant.point = unplanted.target.position;
@@ -145,7 +153,6 @@ LimbOutput<T> finish_limb(const LimbConfig<T> &c, LimbState<T> *st, const LimbSc
     st->plant_held = unplanted.target;
   }
   plant.plantedness = plant.planted ? T(1) : move_toward(plant.plantedness, T(0), step);
-  st->plant_blend_weight = move_toward(st->plant_blend_weight, st->plant_blend_target, st->plant_blend_speed * dt);
   const T plant_weight = st->plant_blend_weight * plant.plantedness;
 
   if (grounded) {

@@ -42,12 +42,10 @@ bool plant_slipped(T release_distance, T cos_release_angle, const PlantState<T> 
   return glm::dot(fk_frame.forward, planted.forward) < cos_release_angle;
 }
 
-/// The rotation about U that turns the animated heading onto the plant's.
+/// The rotation whose columns are the frame's (right, up, forward).
 template <class T>
-Quat<T> plant_yaw(const HeadingFrame<T> &fk_frame, const HeadingFrame<T> &plant_frame) {
-  const Quat<T> from = from_basis(fk_frame.right, fk_frame.up, fk_frame.forward);
-  const Quat<T> to = from_basis(plant_frame.right, plant_frame.up, plant_frame.forward);
-  return mul(to, glm::conjugate(from));
+Quat<T> heading_rotation(const HeadingFrame<T> &f) {
+  return from_basis(f.right, f.up, f.forward);
 }
 
 }  // namespace oracle
