@@ -10,23 +10,29 @@ namespace {
 // with the current knee's, so the bend side cannot flip between frames.
 constexpr fx kHintBlendDistance = kOne / 100;  // 1 cm
 
-// The unit direction, normal to u, in which the knee bends.
-vec3 bend_direction(const TwoBoneInput &in, vec3 u, fx thigh) {
+// The side of the hip-target line (unit direction u) the current knee is on.
+vec3 knee_side(const TwoBoneInput &in, vec3 u, fx thigh) {
   // A knee on the hip-target line leaves only rounding in its rejection, which may point along u
   // itself (a straight leg along a diagonal): below this it has no side. u's half-ulp error times
   // the thigh, plus the products' own rounding.
   const fx no_side = thigh / 8192 + 8;
   const vec3 knee_off_line = reject(sub(in.knee, in.hip), u);
-  vec3 knee_side;
-  if (!length_exceeds(knee_off_line, no_side) || !normalize(knee_off_line, &knee_side)) knee_side = any_perpendicular(u);
+  vec3 side;
+  if (!length_exceeds(knee_off_line, no_side) || !normalize(knee_off_line, &side)) side = any_perpendicular(u);
+  return side;
+}
+
+// The unit direction, normal to u, in which the knee bends.
+vec3 bend_direction(const TwoBoneInput &in, vec3 u, fx thigh) {
   const vec3 toward_hint = reject(sub(in.hint, in.hip), u);
-  const fx off_line = length(toward_hint);
-  vec3 v = knee_side;
-  if (off_line >= kHintBlendDistance) {
-    normalize(toward_hint, &v);
+  vec3 v;
+  if (!length_below(toward_hint, kHintBlendDistance)) {
+    normalize(toward_hint, &v);  // at least 1 cm: never zero
   } else {
     // Continuous at kHintBlendDistance; the current knee's side on the line.
-    normalize(add(toward_hint, scale(knee_side, kHintBlendDistance - off_line)), &v);
+    const vec3 side = knee_side(in, u, thigh);
+    v = side;
+    normalize(add(toward_hint, scale(side, kHintBlendDistance - length(toward_hint))), &v);
   }
   // What rounding left along u (a few ulps at most, but fatal when v came out nearly parallel)
   // is taken out, so the knee stays at the thigh's length.
