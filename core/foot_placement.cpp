@@ -13,13 +13,13 @@ vec3 clamp_elevation(vec3 v, vec3 up, fx tan_limit) {
 
 namespace {
 
-// The ground frame's rotation: forward along the toe vector, up normal to the toe-side plane on
+// The ground frame: forward along the toe vector, up normal to the toe-side plane on
 // U's side (the cross product's U component is positive for any elevations below 90 degrees),
 // then made orthogonal to forward. The plane's normal stays wide (30 bits) until its one
 // normalisation, and ground_right, the cross of two orthonormal vectors, is unit without one
-// (from_basis normalises the result). Without a plane (toe and side vectors parallel), U is
+// (rotation_between normalises the result). Without a plane (toe and side vectors parallel), U is
 // kept, which need not be normal to the toe vector: then the cross is normalised.
-quat ground_rotation(const HeadingFrame &frame, vec3 to_toe, vec3 to_side) {
+Frame ground_frame(const HeadingFrame &frame, vec3 to_toe, vec3 to_side) {
   vec3 ground_forward = frame.forward, ground_up = frame.up;
   normalize(to_toe, &ground_forward);
   wide3 n;
@@ -30,12 +30,12 @@ quat ground_rotation(const HeadingFrame &frame, vec3 to_toe, vec3 to_side) {
   }
   vec3 ground_right = cross(ground_up, ground_forward);
   if (!orthonormal) normalize(cross_raw(ground_up, ground_forward), &ground_right);
-  return from_basis(ground_right, ground_up, ground_forward);
+  return Frame{ground_right, ground_up, ground_forward};
 }
 
 }  // namespace
 
-Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat heading, quat rotation,
+Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, const HeadingFrame &of, quat rotation,
                      const Hit &foot, const Hit &toe, const Hit &side, bool tilt) {
   const LimbSettings &s = config.settings;
   const vec3 c = foot.point;
@@ -49,9 +49,9 @@ Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat h
   if (tilt) {
     vec3 to_side = side.hit ? sub(side.point, c) : scale(frame.right, s.foot_half_width);
     to_side = clamp_elevation(to_side, frame.up, config.tan_rotation_limit);
-    // ground * heading^-1 takes the heading frame (fy, U) onto the ground frame (gf, gu); it is
-    // applied to the given rotation with one rounding.
-    p.target.rotation = mul(ground_rotation(frame, to_toe, to_side), conjugate(heading), rotation);
+    // The rotation taking the heading frame onto the ground frame, applied to the given one with
+    // one rounding.
+    p.target.rotation = rotation_between(axes(of), ground_frame(frame, to_toe, to_side), rotation);
   }
   p.target.toe_point = add(c, to_toe);
   p.contact = c;

@@ -17,10 +17,13 @@ struct Placement {
 };
 
 // Needs a foot hit; toe and side may be misses (then the foot is taken flat
-// along that axis). Hits must have been through checked_hit. heading is heading_rotation(frame).
-// Without tilt the ground's tilt is not worked out (the side ray is not even looked at) and the
-// rotation is the given one: for a placement whose rotation nobody uses.
-Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, quat heading, quat rotation,
+// along that axis). Hits must have been through checked_hit; frame is the one the rays were cast
+// under. The rotation is tilted from the heading frame `of` onto the ground's: the FK frame for
+// both placements, since a plant's yaw (the plant frame times the FK one's inverse) followed by
+// the tilt from the plant frame is the tilt from the FK frame. Without tilt the ground's tilt
+// is not worked out (the side ray is not even looked at) and the rotation is the given one: for
+// a placement whose rotation nobody uses.
+Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, const HeadingFrame &of, quat rotation,
                      const Hit &foot, const Hit &toe, const Hit &side, bool tilt = true);
 
 // v with its elevation out of the plane normal to U limited to +-theta

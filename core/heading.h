@@ -18,8 +18,7 @@ struct HeadingFrame {
 // degenerate too, a fixed perpendicular of U, so the frame always exists.
 HeadingFrame heading_frame(vec3 up, vec3 forward, quat foot_rotation, quat root_rotation);
 
-// The rotation whose matrix columns are (right, up, forward). Computed once per frame by the
-// callers that need it (a placement, the plant yaw), not for every frame.
-inline quat heading_rotation(const HeadingFrame &f) { return from_basis(f.right, f.up, f.forward); }
+// The frame as a rotation's columns (right, up, forward).
+inline Frame axes(const HeadingFrame &f) { return Frame{f.right, f.up, f.forward}; }
 
 }  // namespace mfp::core

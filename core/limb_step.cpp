@@ -140,15 +140,13 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
   // weight 1 is exact), so that placement's rotation would only be thrown away.
   const bool unplanted_rotation_used = !(plant.planted && st.plant_blend_weight == kOne);
   Placement unplanted = {};
-  const quat heading = grounded || plant.planted ? heading_rotation(frame) : kIdentity;
   if (grounded)
-    unplanted = place_foot(c, frame, heading, fk_rotation, fk.foot, fk.toe, fk.side, unplanted_rotation_used);
+    unplanted = place_foot(c, frame, frame, fk_rotation, fk.foot, fk.toe, fk.side, unplanted_rotation_used);
   if (plant.planted) {
-    const HeadingFrame &plant_frame = s.plant_frames[id];
-    const quat plant_heading = heading_rotation(plant_frame);
-    // The plant's yaw (the rotation about U from the animated heading onto the plant's) applied.
-    const quat yawed = mul(plant_heading, conjugate(heading), fk_rotation);
-    plant.held = place_foot(c, plant_frame, plant_heading, yawed, planted.foot, planted.toe, planted.side).target;
+    // The FK rotation turned by the plant's yaw (about U, from the animated heading onto the
+    // plant's) and tilted onto the ground under the plant: in one, the tilt from the FK frame.
+    plant.held =
+        place_foot(c, s.plant_frames[id], frame, fk_rotation, planted.foot, planted.toe, planted.side).target;
   } else if (grounded && st.active && c.settings.plant_foot && !plant.awaiting_liftoff) {
     plant.planted = true;  // touch-down: the plant is this very placement
     plant.point = unplanted.target.position;

@@ -20,9 +20,8 @@ bool normalize(quat q, quat *out) {
   return true;
 }
 
-// The Hamilton product's components, unrounded: Q32.32 for Q16.16 a, and Q48.48 for a Q32.32 a
-// (a unit quaternion's Q32.32 components are below 2^33 and c's below 2^17, so four products of
-// them stay below 2^52).
+// The Hamilton product a * b's components, unrounded, for a Q16.16 b: Q32.32 for a Q16.16 a;
+// a wide a (an unnormalised quaternion within 2^35) keeps four products below 2^53.
 template <class A>
 void product(const A a[4], quat b, int64_t out[4]) {
   const int64_t ax = a[0], ay = a[1], az = a[2], aw = a[3];
@@ -38,14 +37,6 @@ quat mul(quat a, quat b) {
   int64_t p[4];
   product(pa, b, p);
   return normalized(p[0], p[1], p[2], p[3]);
-}
-
-quat mul(quat a, quat b, quat c) {
-  const fx pa[4] = {a.x, a.y, a.z, a.w};
-  int64_t ab[4], abc[4];
-  product(pa, b, ab);
-  product(ab, c, abc);
-  return normalized(abc[0], abc[1], abc[2], abc[3]);
 }
 
 vec3 rotate(quat q, vec3 v) {
@@ -68,17 +59,58 @@ quat nlerp(quat a, quat b, fx t) {
   return normalized(x, y, z, w);
 }
 
-quat from_matrix(const int64_t m[3][3], int64_t one) {
-  // Shepperd's method, with every candidate scaled by 4 times its largest
-  // component: then no square root is needed, only the normalise.
+namespace {
+
+// Shepperd's method, with every candidate scaled by 4 times its largest component: then no
+// square root is needed, only a normalise. q is that unnormalised quaternion (x, y, z, w), its
+// components within +-8 * one.
+void matrix_quaternion(const int64_t m[3][3], int64_t one, int64_t q[4]) {
   const int64_t m00 = m[0][0], m11 = m[1][1], m22 = m[2][2];
   const int64_t trace = m00 + m11 + m22;
-  if (trace > 0) return normalized(m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1], one + trace);
-  if (m00 >= m11 && m00 >= m22)
-    return normalized(one + m00 - m11 - m22, m[0][1] + m[1][0], m[0][2] + m[2][0], m[2][1] - m[1][2]);
-  if (m11 >= m22)
-    return normalized(m[0][1] + m[1][0], one + m11 - m00 - m22, m[1][2] + m[2][1], m[0][2] - m[2][0]);
-  return normalized(m[0][2] + m[2][0], m[1][2] + m[2][1], one + m22 - m00 - m11, m[1][0] - m[0][1]);
+  int64_t c[4];
+  if (trace > 0) {
+    c[0] = m[2][1] - m[1][2], c[1] = m[0][2] - m[2][0], c[2] = m[1][0] - m[0][1], c[3] = one + trace;
+  } else if (m00 >= m11 && m00 >= m22) {
+    c[0] = one + m00 - m11 - m22, c[1] = m[0][1] + m[1][0], c[2] = m[0][2] + m[2][0], c[3] = m[2][1] - m[1][2];
+  } else if (m11 >= m22) {
+    c[0] = m[0][1] + m[1][0], c[1] = one + m11 - m00 - m22, c[2] = m[1][2] + m[2][1], c[3] = m[0][2] - m[2][0];
+  } else {
+    c[0] = m[0][2] + m[2][0], c[1] = m[1][2] + m[2][1], c[2] = one + m22 - m00 - m11, c[3] = m[1][0] - m[0][1];
+  }
+  for (int i = 0; i < 4; ++i) q[i] = c[i];
+}
+
+// to * from^T in Q32.32.
+void frame_matrix(const Frame &from, const Frame &to, int64_t m[3][3]) {
+  const fx f[3][3] = {{from.x.x, from.x.y, from.x.z}, {from.y.x, from.y.y, from.y.z}, {from.z.x, from.z.y, from.z.z}};
+  const fx t[3][3] = {{to.x.x, to.x.y, to.x.z}, {to.y.x, to.y.y, to.y.z}, {to.z.x, to.z.y, to.z.z}};
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col)
+      m[row][col] = (int64_t)t[0][row] * f[0][col] + (int64_t)t[1][row] * f[1][col] + (int64_t)t[2][row] * f[2][col];
+}
+
+constexpr int64_t kOneQ32 = (int64_t)1 << 32;
+
+}  // namespace
+
+quat from_matrix(const int64_t m[3][3], int64_t one) {
+  int64_t q[4];
+  matrix_quaternion(m, one, q);
+  return normalized(q[0], q[1], q[2], q[3]);
+}
+
+quat rotation_between(const Frame &from, const Frame &to) {
+  int64_t m[3][3];
+  frame_matrix(from, to, m);
+  return from_matrix(m, kOneQ32);
+}
+
+quat rotation_between(const Frame &from, const Frame &to, quat r) {
+  int64_t m[3][3], q[4], p[4];
+  frame_matrix(from, to, m);
+  matrix_quaternion(m, kOneQ32, q);  // within 2^35, times r's 2^16: four products below 2^53
+  product(q, r, p);
+  return normalized(p[0], p[1], p[2], p[3]);
 }
 
 quat from_basis(vec3 x, vec3 y, vec3 z) {

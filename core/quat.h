@@ -22,9 +22,6 @@ inline int64_t dot_raw(quat a, quat b) {
 // Product, renormalised so chains of products do not drift.
 quat mul(quat a, quat b);
 
-// a * b * c with one rounding: a * b is kept exact (Q32.32) and multiplied by c.
-quat mul(quat a, quat b, quat c);
-
 // Rotates v (any magnitude up to +-2^30 raw) by the unit quaternion q.
 vec3 rotate(quat q, vec3 v);
 
@@ -41,5 +38,17 @@ quat from_basis(vec3 x, vec3 y, vec3 z);
 // The same for a rotation matrix m[row][column] of raw entries in which 1 is `one` (kOne for
 // Q16.16 entries, 2^32 for Q32.32 ones); entries within +-2 * one, one <= 2^32.
 quat from_matrix(const int64_t m[3][3], int64_t one);
+
+// An orthonormal, right-handed frame: a rotation's matrix columns (x = y cross z).
+struct Frame {
+  vec3 x, y, z;
+};
+
+// The rotation taking frame `from` onto frame `to`: the matrix to * from^T, in Q32.32, and one
+// quaternion from it, so the frames' own rounding is absorbed by its one normalisation.
+quat rotation_between(const Frame &from, const Frame &to);
+
+// rotation_between(from, to) * r, rounded once.
+quat rotation_between(const Frame &from, const Frame &to, quat r);
 
 }  // namespace mfp::core

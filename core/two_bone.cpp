@@ -83,19 +83,10 @@ fx knee_offset(fx thigh, fx calf, fx reach) {
 }
 
 // The rotation taking a bone's old frame onto its new one, each frame the unit bone direction,
-// the unit bend normal (normal to the bone) and their cross product: the matrix N O^T of the two
-// frames, in Q32.32, and one quaternion from it (the final normalise absorbs the frames' rounding).
+// the unit bend normal (normal to the bone) and their cross product.
 quat bone_delta(vec3 old_bone, vec3 old_bend, vec3 new_bone, vec3 new_bend) {
-  const vec3 old_third = cross(old_bone, old_bend), new_third = cross(new_bone, new_bend);
-  const fx o[3][3] = {{old_bone.x, old_bone.y, old_bone.z}, {old_bend.x, old_bend.y, old_bend.z},
-                      {old_third.x, old_third.y, old_third.z}};
-  const fx n[3][3] = {{new_bone.x, new_bone.y, new_bone.z}, {new_bend.x, new_bend.y, new_bend.z},
-                      {new_third.x, new_third.y, new_third.z}};
-  int64_t m[3][3];
-  for (int row = 0; row < 3; ++row)
-    for (int col = 0; col < 3; ++col)
-      m[row][col] = (int64_t)n[0][row] * o[0][col] + (int64_t)n[1][row] * o[1][col] + (int64_t)n[2][row] * o[2][col];
-  return from_matrix(m, (int64_t)1 << 32);
+  return rotation_between(Frame{old_bone, old_bend, cross(old_bone, old_bend)},
+                          Frame{new_bone, new_bend, cross(new_bone, new_bend)});
 }
 
 }  // namespace

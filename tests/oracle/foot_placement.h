@@ -44,7 +44,8 @@ Vec3<T> clamp_elevation(const Vec3<T> &v, const Vec3<T> &up, T tan_limit) {
 }
 
 /// Needs a checked foot hit; a missed toe or side leaves that axis level with the heading.
-/// heading is heading_rotation(frame). tilt false: the ground's tilt is not worked out and the
+/// frame is the one the rays were cast under; heading the rotation of the frame the given
+/// rotation is tilted from (the FK frame's, for the planted placement too). tilt false: the ground's tilt is not worked out and the
 /// rotation is the given one (for a placement whose rotation nobody uses; the library skips it
 /// too).
 template <class T>

@@ -141,11 +141,10 @@ LimbOutput<T> finish_limb(const LimbConfig<T> &c, LimbState<T> *st, const LimbSc
   if (grounded)
     unplanted = place_foot(c, s.frame, heading, s.fk_rotation, fk.foot, fk.toe, fk.side, unplanted_rotation_used);
   if (plant.planted) {
-    // The plant's yaw (the rotation about U from the animated heading onto the plant's) applied.
-    const Quat<T> plant_heading = heading_rotation(s.plant_frame);
-    const Quat<T> yawed = mul(mul(plant_heading, glm::conjugate(heading)), s.fk_rotation);
+    // The plant's yaw (plant heading times the FK one's inverse) and then the tilt from the plant
+    // frame onto the ground under it: together the tilt from the FK frame, as the library does.
     st->plant_held =
-        place_foot(c, s.plant_frame, plant_heading, yawed, planted.foot, planted.toe, planted.side).target;
+        place_foot(c, s.plant_frame, heading, s.fk_rotation, planted.foot, planted.toe, planted.side).target;
   } else if (grounded && st->active && c.plant_foot && !plant.awaiting_liftoff) {
     plant.planted = true;  // touch-down: the plant is this very placement
     plant.point = unplanted.target.position;
