@@ -58,7 +58,8 @@ bool length_below(vec3 v, fx limit);
 
 // Unit vector along v for any non-zero v however tiny or large (the
 // components are rescaled by a power of two first): each component within half
-// an ulp of v / |v|, plus at most 2^-10 ulp for huge v (fuzz_math checks it).
+// an ulp of v / |v|, plus at most 2^-12 ulp (test_fixed_math and fuzz_math
+// check it), by a reciprocal square root: no root, no division.
 // Returns false and leaves *out alone when v is zero.
 bool normalize(vec3 v, vec3 *out);
 bool normalize(wide3 v, vec3 *out);

@@ -54,19 +54,17 @@ bool normalize_n(const int64_t *v, int32_t *out) {
   int64_t s[N];
   if (!scale_n<N>(v, s)) return false;
 
-  uint64_t sum = 0;  // <= 4 * 2^60
+  uint64_t sum = 0;  // [2^58, 2^62]
   for (int i = 0; i < N; ++i) sum += (uint64_t)(s[i] * s[i]);
-  const uint64_t len = isqrt_round(sum);  // 2^29 - 1 .. 2^31
-  // Each component s * 65536 / len rounded half away from zero, as div_round would, with one
-  // division for all of them: q from a reciprocal is the floor or one below it (|s| <= 2^30, so
-  // |s| * inv < 2^63 and its error is under 2^-16), and the exact remainder settles it.
-  const uint64_t inv = ((uint64_t)1 << 62) / len;
+  // 65536 / sqrt(sum) = y 2^(shift / 2 - 46) for y = rsqrt_q30 of the top 32 bits of sum << shift
+  // (shift 0, 2 or 4): each component s y / 2^k rounded half away from zero, no root and no
+  // division. y's relative error (2^-29) and the dropped bits (2^-31) keep a component within
+  // 2^-12 ulp of s / |s| before the rounding (measured: 2^-14).
+  const int shift = __builtin_clzll(sum) & ~1;
+  const uint64_t y = rsqrt_q30((sum << shift) >> 32);  // (2^30, 2^31]
+  const int k = 46 - shift / 2;
   for (int i = 0; i < N; ++i) {
-    const uint64_t a = magnitude(s[i]);
-    uint64_t q = (a * inv) >> 46;
-    uint64_t r = (a << 16) - q * len;
-    if (r >= len) ++q, r -= len;
-    if (2 * r >= len) ++q;
+    const uint64_t q = (magnitude(s[i]) * y + ((uint64_t)1 << (k - 1))) >> k;  // |s| y < 2^61
     out[i] = s[i] < 0 ? -(int32_t)q : (int32_t)q;
   }
   return true;

@@ -4,7 +4,7 @@
 // - core mul: the exact product rounded (within half an ulp), or fix16_mul's overflow marker.
 // - isqrt_round: within half a unit of the real square root.
 // - sin_deg, cos_deg: within 1 ulp; tan_deg within trig.h's bounds, saturating at the poles.
-// - normalize(vec3): each component within half an ulp of v / |v| (plus 2^-10 ulp, vec3.h).
+// - normalize(vec3): each component within half an ulp of v / |v| (plus 2^-12 ulp, vec3.h).
 #include <cmath>
 #include <cstring>
 
@@ -99,7 +99,7 @@ void normalisation(FuzzedDataProvider &d) {
     const double len = std::sqrt(double(v.x) * v.x + double(v.y) * v.y + double(v.z) * v.z);
     const double want[3] = {v.x / len, v.y / len, v.z / len}, got[3] = {n.x * kUlp, n.y * kUlp, n.z * kUlp};
     for (int i = 0; i < 3; ++i)
-        if (std::fabs(got[i] - want[i]) > kUlp * (0.5 + 1.0 / 1024)) {
+        if (std::fabs(got[i] - want[i]) > kUlp * (0.5 + 1.0 / 4096)) {
             std::fprintf(stderr, "normalize(%d, %d, %d) = (%d, %d, %d)\n", v.x, v.y, v.z, n.x, n.y, n.z);
             violation("normalize not within half an ulp", i);
         }

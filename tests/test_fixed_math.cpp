@@ -546,13 +546,13 @@ void test_vec3_length_distance(void **) {
   end();
 }
 
-// vec3.h claims "accurate to an ulp". The algorithm does better, and this
-// holds it to that: the components are scaled so the largest is >= 2^29, the
-// length is the correctly rounded isqrt (relative error <= 2^-30), and each
-// component is one rounded division, so the error is half an ulp plus about
-// 65536 * 2^-29 = 2^-13 ulp. The same bound serves every user of
-// normalize_components (quat normalise, mul, nlerp).
-const double kNormTol = 0.5 + 0x1p-8;
+// vec3.h claims half an ulp plus 2^-12, and this holds it to that: the
+// components are scaled so the largest is >= 2^29 and multiplied by a
+// reciprocal square root within a relative 2^-29 (isqrt.h), with the sum's
+// low 32 bits dropped (2^-31), so the error before the one rounding is about
+// 65536 * 2^-28.7 = 2^-12.7 ulp. The same bound serves every user of
+// normalize_components (quat normalise, mul, nlerp, from_basis).
+const double kNormTol = 0.5 + 0x1p-12;
 
 // The exact direction of v in doubles, as Q16.16.
 void check_direction(const int64_t *v, const int32_t *out, int n, Worst &w, const char *what) {
