@@ -96,7 +96,7 @@ bool solve_two_bone(const TwoBoneInput &in, TwoBoneOutput *out) {
   if (thigh == 0 || calf == 0) return false;
 
   const vec3 to_target = sub(in.target, in.hip);
-  vec3 u;
+  vec3 u = {0, kOne, 0};  // always replaced: a thigh of non-zero length has knee != hip
   if (!normalize(to_target, &u) && !normalize(sub(in.ankle, in.hip), &u)) normalize(sub(in.knee, in.hip), &u);
   const fx reach = solve_reach(length(to_target), thigh, calf, in.soften);
 

@@ -88,7 +88,7 @@ bool solve_two_bone(const TwoBoneInput<T> &in, TwoBoneOutput<T> *out) {
   const T thigh = glm::distance(in.hip, in.knee), calf = glm::distance(in.knee, in.ankle);
   if (thigh == T(0) || calf == T(0)) return false;
   const Vec3<T> to_target = in.target - in.hip;
-  Vec3<T> u;
+  Vec3<T> u(T(0), T(1), T(0));  // always replaced: a thigh of non-zero length has knee != hip
   if (!normalize_to(to_target, &u) && !normalize_to(in.ankle - in.hip, &u)) normalize_to(in.knee - in.hip, &u);
   const T reach = solve_reach(glm::length(to_target), thigh, calf, in.soften);
 
