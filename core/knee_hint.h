@@ -6,8 +6,9 @@
 
 namespace mfp::core {
 
-inline vec3 knee_hint(vec3 toe_point, vec3 fk_knee, vec3 fk_foot, quat root_rotation, vec3 hint_offset) {
-  return add(add(toe_point, sub(fk_knee, fk_foot)), rotate(root_rotation, hint_offset));
+// offset is Q * hint_offset, the same for a limb's FK and placed hints, so it is rotated once.
+inline vec3 knee_hint(vec3 toe_point, vec3 fk_knee, vec3 fk_foot, vec3 offset) {
+  return add(add(toe_point, sub(fk_knee, fk_foot)), offset);
 }
 
 }  // namespace mfp::core
