@@ -89,7 +89,8 @@ public:
         return Fixed::from_raw(weight);
     }
 
-    // Re-tuning at run time; def.limb picks the limb.
+    // Re-tuning at run time; def.limb picks the limb. The first limb to turn debug rays on
+    // allocates their room (Error MFP_ERR_NO_MEMORY, nothing changed, when that fails).
     void set_limb_def(const mfp_limb_def &def) { detail::check(mfp_set_limb_def(character_, &def), "mfp_set_limb_def"); }
     LimbDef limb_def(int32_t limb) const {
         LimbDef def(limb);
@@ -130,6 +131,8 @@ public:
         detail::check(mfp_save_state(character_, buffer, capacity, &written), "mfp_save_state");
         return written;
     }
+    // MFP_ERR_BAD_STATE for malformed bytes; MFP_ERR_NO_MEMORY when a state with more limbs
+    // (or debug rays) than the character has room for cannot be given it. Either way unchanged.
     void load_state(const void *bytes, size_t size) {
         detail::check(mfp_load_state(character_, bytes, size), "mfp_load_state");
     }

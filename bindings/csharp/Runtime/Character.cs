@@ -82,7 +82,9 @@ namespace Mfp
             return Fixed.FromRaw(raw);
         }
 
-        /// <summary>Re-tunes the limb def.Limb, keeping its run-time state.</summary>
+        /// <summary>Re-tunes the limb def.Limb, keeping its run-time state. MfpException
+        /// MFP_ERR_NO_MEMORY, nothing changed, when it is the first limb to turn debug rays on
+        /// and their room cannot be allocated.</summary>
         public unsafe void SetLimbDef(LimbDef def)
         {
             def.StructSize = (uint)sizeof(LimbDef);
@@ -194,7 +196,9 @@ namespace Mfp
         }
 
         /// <summary>Replaces the state with the first size bytes of buffer; MfpException
-        /// MFP_ERR_BAD_STATE, and the character unchanged, when they are malformed.</summary>
+        /// MFP_ERR_BAD_STATE, and the character unchanged, when they are malformed, and
+        /// MFP_ERR_NO_MEMORY, unchanged too, when a state with more limbs (or debug rays) than
+        /// the character has room for cannot be given it.</summary>
         public unsafe void LoadState(byte[] buffer, int size)
         {
             if (buffer == null) throw new ArgumentNullException("buffer");

@@ -100,6 +100,8 @@ impl<'ctx> Character<'ctx> {
     }
 
     /// Re-tunes the limb `def.limb`, which must exist, keeping its run-time state.
+    /// [`crate::Error::NoMemory`], nothing changed, when it is the first limb to turn
+    /// debug rays on and their room cannot be allocated.
     pub fn set_limb_def(&mut self, def: &LimbDef) -> Result<()> {
         let raw = def.to_raw();
         // SAFETY: live character, valid definition.
@@ -183,7 +185,9 @@ impl<'ctx> Character<'ctx> {
     }
 
     /// Replaces the state (definitions and limb set included) with a saved
-    /// one; [`crate::Error::BadState`] and nothing changed for malformed bytes.
+    /// one; [`crate::Error::BadState`] and nothing changed for malformed bytes,
+    /// [`crate::Error::NoMemory`] and nothing changed when a state with more
+    /// limbs (or debug rays) than the character has room for cannot be given it.
     pub fn load_state(&mut self, state: &[u8]) -> Result<()> {
         // SAFETY: live character; state.len() bytes are readable.
         check(unsafe { sys::mfp_load_state(self.as_raw(), state.as_ptr().cast(), state.len()) })
