@@ -24,7 +24,26 @@ struct FlatRaycast {
     }
 };
 
-void float_step_biped(benchmark::State &state, bool solve_leg) {
+// The reference ground's float twin: a general ray-plane intersection against the same plane
+// (through the origin, normal +y), as a float engine's query of one plane would do it.
+struct PlaneRaycast {
+    glm::vec3 point{0, 0, 0}, normal{0, 1, 0};
+    void operator()(const oracle::Ray<float> *rays, oracle::Hit<float> *hits, int count) const {
+        for (int i = 0; i < count; ++i) {
+            const oracle::Ray<float> &r = rays[i];
+            oracle::Hit<float> &h = hits[i];
+            const float facing = glm::dot(r.direction, normal);
+            const float t = facing < 0 ? glm::dot(point - r.origin, normal) / facing : -1;
+            h.hit = t >= 0 && t <= r.max_distance;
+            h.distance = h.hit ? t : 0;
+            h.point = r.origin + r.direction * h.distance;
+            h.normal = normal;
+        }
+    }
+};
+
+template <class Raycast>
+void float_step_biped(benchmark::State &state, bool solve_leg, const Raycast &raycast) {
     mfp_limb_def limbs[2];
     for (int i = 0; i < 2; ++i) mfp_limb_def_default(&limbs[i], i), limbs[i].solve_leg = solve_leg ? 1 : 0;
     mfp_pelvis_def pelvis;
@@ -38,17 +57,20 @@ void float_step_biped(benchmark::State &state, bool solve_leg) {
     oracle::Output<float> out;
     int frame = 0;
     for (auto _ : state) {
-        ch.step(cycle[size_t(frame)], FlatRaycast(), &out);
+        ch.step(cycle[size_t(frame)], raycast, &out);
         benchmark::DoNotOptimize(out);
         frame = (frame + 1) % bench::kCycle;
     }
     state.counters["limb_steps"] = benchmark::Counter(double(state.iterations()) * 2, benchmark::Counter::kIsRate);
 }
 
-void BM_float_step_trivial_callback(benchmark::State &state) { float_step_biped(state, false); }
+void BM_float_step_trivial_callback(benchmark::State &state) { float_step_biped(state, false, FlatRaycast()); }
 BENCHMARK(BM_float_step_trivial_callback);
 
-void BM_float_step_leg_solve(benchmark::State &state) { float_step_biped(state, true); }
+void BM_float_step_reference_ground(benchmark::State &state) { float_step_biped(state, false, PlaneRaycast()); }
+BENCHMARK(BM_float_step_reference_ground);
+
+void BM_float_step_leg_solve(benchmark::State &state) { float_step_biped(state, true, FlatRaycast()); }
 BENCHMARK(BM_float_step_leg_solve);
 
 void BM_float_solve_two_bone(benchmark::State &state) {
