@@ -43,18 +43,29 @@ vec3 bend_direction(const TwoBoneInput &in, vec3 u, fx thigh) {
   return v;
 }
 
-// The reach actually used: d, softened near full extension, within what the
-// bones can span.
-fx solve_reach(fx d, fx thigh, fx calf, fx soften) {
+// The reach actually used: d, softened near full extension, within what the bones can span.
+// In the soft zone also how far it falls short of full extension, in Q32.32: the knee's offset
+// grows as the root of that shortfall, so Q16.16 would quantise the bend (a 1-ulp shortfall is a
+// 2.6 mm offset on a 0.9 m leg).
+struct Reach {
+  fx reach;
+  int64_t shortfall_q32;  // thigh + calf - reach, times 2^32; -1 outside the soft zone
+};
+
+Reach solve_reach(fx d, fx thigh, fx calf, fx soften) {
   const fx full = add_sat(thigh, calf);
   fx reach = d;
+  int64_t shortfall = -1;
   const fx s = mul(mul(soften, kSoftZone), full);
   if (s > 0 && d > full - s) {
-    // L - s^2 / (s + x), x = d - (L - s): C1 at x = 0, approaches L.
+    // L - s^2 / (s + x), x = d - (L - s): C1 at x = 0, approaches L. s is at most a tenth of
+    // two bones within the input limits (33 m, 2^21 raw), so s^2 * 2^16 stays below 2^59.
     const int64_t x = (int64_t)d - (full - s);
     reach = (fx)(full - div_round((int64_t)s * s, s + x));
+    shortfall = div_round(((int64_t)s * s) << 16, s + x);
   }
-  return clamp(reach, abs(thigh - calf), full);
+  const fx clamped = clamp(reach, abs(thigh - calf), full);
+  return Reach{clamped, clamped == reach ? shortfall : -1};
 }
 
 // sqrt(v) * 2^*extra, correctly rounded, with as many extra bits as keep the square below 2^62
@@ -70,15 +81,26 @@ uint64_t sqrt_with_extra_bits(uint64_t v, int *extra) {
 // sqrt((t + r - c)(t + r + c)) / 2r. Every factor is an exact sum, so a thin triangle (a short
 // calf on a long thigh, a target next to the hip) keeps its precision, where
 // sqrt(t^2 - along^2) would cancel it away; the roots carry extra bits for the same reason.
-// reach is within |t - c|..t + c, so no factor is negative.
-fx knee_offset(fx thigh, fx calf, fx reach) {
-  if (reach == 0) return thigh;  // thigh == calf, folded onto the hip: any side, at full height
-  const int64_t t = thigh, c = calf, r = reach;
+// reach is within |t - c|..t + c, so no factor is negative. In the soft zone the factor
+// c + t - r is the Q32.32 shortfall: the product is then Q48.48 (below 2^62 within the input
+// limits), its root Q24.24, 8 bits more to drop.
+fx knee_offset(fx thigh, fx calf, const Reach &reach) {
+  if (reach.reach == 0) return thigh;  // thigh == calf, folded onto the hip: any side, at full height
+  const int64_t t = thigh, c = calf, r = reach.reach;
   int extra_thin, extra_wide;
-  const uint64_t thin = sqrt_with_extra_bits((uint64_t)((c - t + r) * (c + t - r)), &extra_thin);
+  uint64_t thin;
+  if (reach.shortfall_q32 >= 0) {
+    thin = sqrt_with_extra_bits((uint64_t)(c - t + r) * (uint64_t)reach.shortfall_q32, &extra_thin);
+    extra_thin += 8;
+  } else {
+    thin = sqrt_with_extra_bits((uint64_t)((c - t + r) * (c + t - r)), &extra_thin);
+  }
   const uint64_t wide = sqrt_with_extra_bits((uint64_t)((t + r - c) * (t + r + c)), &extra_wide);
   const int64_t scaled = div_round((int64_t)(thin * wide), 2 * r);  // h * 2^(extra_thin + extra_wide)
   const int extra = extra_thin + extra_wide;
+  // scaled < 2^62 (each root below 2^31 once it carries extra bits), so past 62 extra bits (a
+  // soft-zone shortfall of an ulp's fraction on bones of a few ulps) h rounds to 0.
+  if (extra > 62) return 0;
   return (fx)(extra == 0 ? scaled : (scaled + ((int64_t)1 << (extra - 1))) >> extra);
 }
 
@@ -98,7 +120,8 @@ bool solve_two_bone(const TwoBoneInput &in, TwoBoneOutput *out) {
   const vec3 to_target = sub(in.target, in.hip);
   vec3 u = {0, kOne, 0};  // always replaced: a thigh of non-zero length has knee != hip
   if (!normalize(to_target, &u) && !normalize(sub(in.ankle, in.hip), &u)) normalize(sub(in.knee, in.hip), &u);
-  const fx reach = solve_reach(length(to_target), thigh, calf, in.soften);
+  const Reach solved_reach = solve_reach(length(to_target), thigh, calf, in.soften);
+  const fx reach = solved_reach.reach;
 
   // Law of cosines: the knee projects onto the hip-target line at
   // a = (thigh^2 - calf^2 + reach^2) / (2 reach), and sits h off it.
@@ -106,7 +129,7 @@ bool solve_two_bone(const TwoBoneInput &in, TwoBoneOutput *out) {
   fx along = 0;
   if (reach > 0) along = (fx)div_round(thigh_sq - calf_sq + (int64_t)reach * reach, 2 * (int64_t)reach);
   along = clamp(along, -thigh, thigh);
-  const fx off = knee_offset(thigh, calf, reach);
+  const fx off = knee_offset(thigh, calf, solved_reach);
 
   const vec3 v = bend_direction(in, u, thigh);
   out->knee = add(add(in.hip, scale(u, along)), scale(v, off));

@@ -258,14 +258,14 @@ void error_measures_are_right(void **state) {
 //   short vector: there rounding to Q16.16 moves the exact solve itself (the
 //   knee by more than 0.05 mm, or a bone by more than 0.02 degrees, for
 //   2 ulps of target or hint along any axis);
-// - softened: the target is in the soft zone (leg_soften), where the
-//   library's reach L - s^2 / (s + x) is rounded to Q16.16 while L - reach is
-//   a few ulps or less (see the report: the knee bend there is quantised);
-//   it is printed, not bounded;
+// - softened: the target is in the soft zone (leg_soften), where the knee's
+//   offset grows as the root of the reach's shortfall from full extension
+//   (the library carries that shortfall in Q32.32, so it is not quantised);
 // - the rest, which must meet the leg-solve bounds (0.5 mm, and 0.05 degrees
-//   for the bone rotations); ill-conditioned chains must meet them beyond
-//   their own 2-ulp sensitivity. The ankle is bounded everywhere, and the
-//   reached flags must agree but within the ankle's error of the tolerance.
+//   for the bone rotations); ill-conditioned and softened chains must meet
+//   them beyond their own 2-ulp sensitivity. The ankle is bounded everywhere,
+//   and the reached flags must agree but within the ankle's error of the
+//   tolerance.
 void two_bone_solve_within_half_a_millimetre(void **state) {
   (void)state;
   uint64_t seed = 12345;
@@ -345,11 +345,9 @@ void two_bone_solve_within_half_a_millimetre(void **state) {
                  oracle::angle_degrees(oracle::to_quat<double>(got.lower_rotation), want.lower_rotation));
     knee[kind].add(knee_error, "chain", i, -1);
     rotation[kind].add(rotation_error, "chain", i, -1);
-    // Where not softened, the error beyond what 2 ulps of input explain must be within the bounds.
-    if (!softened) {
-      excess_knee.add(knee_error - knee_sensitivity, "chain", i, -1);
-      excess_rotation.add(rotation_error - rotation_sensitivity, "chain", i, -1);
-    }
+    // The error beyond what 2 ulps of input explain must be within the bounds.
+    excess_knee.add(knee_error - knee_sensitivity, "chain", i, -1);
+    excess_rotation.add(rotation_error - rotation_sensitivity, "chain", i, -1);
     ankle.add(oracle::distance(oracle::to_vec<double>(got.ankle), want.ankle), "chain", i, -1);
     // The flag compares a distance the library has within 0.05 mm (the ankle bound above, 0.03 mm measured).
     if (std::abs(glm::distance(want.ankle, oin.target) - 1.0 / 1024) < 0.05e-3) flag_thresholds++;
@@ -361,8 +359,8 @@ void two_bone_solve_within_half_a_millimetre(void **state) {
     print_worst(kind_names[k], "bone rotation", rotation[k], 1, " degrees");
   }
   print_worst("two-bone", "ankle (all chains)", ankle, 1e3, " mm");
-  print_worst("two-bone not softened", "knee beyond its 2-ulp sensitivity", excess_knee, 1e3, " mm");
-  print_worst("two-bone not softened", "rotation beyond its 2-ulp sensitivity", excess_rotation, 1, " degrees");
+  print_worst("two-bone", "knee beyond its 2-ulp sensitivity", excess_knee, 1e3, " mm");
+  print_worst("two-bone", "rotation beyond its 2-ulp sensitivity", excess_rotation, 1, " degrees");
   print_message("two-bone: %d reached flags at the tolerance, %d disagreeing\n", flag_thresholds, flag_disagreements);
   assert_int_equal(flag_disagreements, 0);
   assert_true(counts[kWell] > kChains / 2);
