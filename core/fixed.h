@@ -75,6 +75,9 @@ inline fx lerp(fx a, fx b, fx t) {
   return saturate((int64_t)a + round_q32_wide(((int64_t)b - a) * t));
 }
 
+// |v| as unsigned: exact for INT64_MIN too.
+inline uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
+
 // Moves v toward target by at most step (step >= 0).
 inline fx move_toward(fx v, fx target, fx step) {
   if (v < target) return (int64_t)target - v <= step ? target : v + step;

@@ -20,40 +20,9 @@ fx length_of(int64_t x, int64_t y, int64_t z) {
   return r > (uint64_t)kMax ? kMax : (fx)r;
 }
 
-// The sum of squares when no component exceeds 2^31 (length_of takes no shortcut there), so
-// that isqrt_round(*sum) is the length before kMax clamps it; false otherwise.
-bool plain_sum_of_squares(int64_t x, int64_t y, int64_t z, uint64_t *sum) {
-  const uint64_t m[3] = {magnitude(x), magnitude(y), magnitude(z)};
-  const uint64_t top = (uint64_t)1 << 31;
-  if (m[0] > top || m[1] > top || m[2] > top) return false;
-  *sum = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];  // <= 3 * 2^62
-  return true;
-}
-
-// length_of(x, y, z) > limit. isqrt_round(s) > L exactly when s > L^2 + L (integers), and the
-// clamp to kMax only matters when L is kMax itself.
-bool exceeds(int64_t x, int64_t y, int64_t z, fx limit) {
-  uint64_t sum;
-  if (limit < 0) return true;
-  if (!plain_sum_of_squares(x, y, z, &sum)) return length_of(x, y, z) > limit;
-  const uint64_t l = (uint64_t)limit;
-  return limit < kMax && sum > l * l + l;
-}
-
 }  // namespace
 
-bool distance_exceeds(vec3 a, vec3 b, fx limit) {
-  return exceeds((int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z, limit);
-}
-bool length_exceeds(vec3 v, fx limit) { return exceeds(v.x, v.y, v.z, limit); }
-bool length_below(vec3 v, fx limit) {
-  // isqrt_round(s) < L exactly when s <= L^2 - L; such a length is below kMax, so never clamped.
-  uint64_t sum;
-  if (limit <= 0) return false;
-  if (!plain_sum_of_squares(v.x, v.y, v.z, &sum)) return length(v) < limit;
-  const uint64_t l = (uint64_t)limit;
-  return sum <= l * l - l;
-}
+fx vec3_detail::wide_length(int64_t x, int64_t y, int64_t z) { return length_of(x, y, z); }
 
 fx length(vec3 v) { return length_of(v.x, v.y, v.z); }
 

@@ -51,10 +51,11 @@ fx length(vec3 v);
 // |a - b| without intermediate saturation.
 fx distance(vec3 a, vec3 b);
 // distance(a, b) > limit and length(v) > limit / < limit, exactly (the same answer for every
-// input), but by comparing squares: no square root in the usual case.
-bool distance_exceeds(vec3 a, vec3 b, fx limit);
-bool length_exceeds(vec3 v, fx limit);
-bool length_below(vec3 v, fx limit);
+// input), but by comparing squares: no square root in the usual case. Inline: the hit check
+// calls the first for every ray.
+inline bool distance_exceeds(vec3 a, vec3 b, fx limit);
+inline bool length_exceeds(vec3 v, fx limit);
+inline bool length_below(vec3 v, fx limit);
 
 // Unit vector along v for any non-zero v however tiny or large (the
 // components are rescaled by a power of two first): each component within half
@@ -81,5 +82,45 @@ bool scale_to_30_bits(wide3 v, wide3 *out);
 // unit a), and its part normal to the unit vector n, in v's units.
 inline int64_t dot_scaled(wide3 v, vec3 a) { return v.x * a.x + v.y * a.y + v.z * a.z; }
 wide3 reject_scaled(wide3 v, vec3 n);
+
+namespace vec3_detail {
+
+// The sum of squares when no component exceeds 2^31 (length_of takes no shortcut there), so
+// that isqrt_round(*sum) is the length before kMax clamps it; false otherwise.
+inline bool plain_sum_of_squares(int64_t x, int64_t y, int64_t z, uint64_t *sum) {
+  const uint64_t m[3] = {magnitude(x), magnitude(y), magnitude(z)};
+  const uint64_t top = (uint64_t)1 << 31;
+  if (m[0] > top || m[1] > top || m[2] > top) return false;
+  *sum = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];  // <= 3 * 2^62
+  return true;
+}
+
+// The length of (x, y, z), as length() computes it, for the rare inputs past 2^31.
+fx wide_length(int64_t x, int64_t y, int64_t z);
+
+// length(x, y, z) > limit. isqrt_round(s) > L exactly when s > L^2 + L (integers), and the
+// clamp to kMax only matters when L is kMax itself.
+inline bool exceeds(int64_t x, int64_t y, int64_t z, fx limit) {
+  uint64_t sum;
+  if (limit < 0) return true;
+  if (!plain_sum_of_squares(x, y, z, &sum)) return wide_length(x, y, z) > limit;
+  const uint64_t l = (uint64_t)limit;
+  return limit < kMax && sum > l * l + l;
+}
+
+}  // namespace vec3_detail
+
+inline bool distance_exceeds(vec3 a, vec3 b, fx limit) {
+  return vec3_detail::exceeds((int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z, limit);
+}
+inline bool length_exceeds(vec3 v, fx limit) { return vec3_detail::exceeds(v.x, v.y, v.z, limit); }
+inline bool length_below(vec3 v, fx limit) {
+  // isqrt_round(s) < L exactly when s <= L^2 - L; such a length is below kMax, so never clamped.
+  uint64_t sum;
+  if (limit <= 0) return false;
+  if (!vec3_detail::plain_sum_of_squares(v.x, v.y, v.z, &sum)) return length(v) < limit;
+  const uint64_t l = (uint64_t)limit;
+  return sum <= l * l - l;
+}
 
 }  // namespace mfp::core

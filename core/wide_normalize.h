@@ -3,7 +3,7 @@
 // [2^29, 2^30], then divides by the correctly rounded length.
 #pragma once
 
-#include <stdint.h>
+#include "fixed.h"
 
 namespace mfp::core {
 
@@ -15,9 +15,6 @@ bool normalize_components(int64_t *v, int n, int32_t *out);
 // when it is a division) so that its largest component lies in [2^29, 2^30]. False when every
 // component is zero.
 bool scale_components(const int64_t *v, int n, int64_t *out);
-
-// |v| as unsigned: exact for INT64_MIN too.
-inline uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
 
 // n / d rounded half away from zero, d > 0.
 int64_t div_round(int64_t n, int64_t d);
