@@ -22,7 +22,7 @@ HeadingFrame heading_frame(vec3 up, vec3 forward, quat foot_rotation, quat root_
       !project_heading(up, rotate(root_rotation, forward), &h.forward))
     h.forward = any_perpendicular(up);
   // up and forward are orthonormal, so their cross product is unit already (to its rounding,
-  // which from_basis's normalisation absorbs where the frame becomes a rotation).
+  // which rotation_between's normalisation absorbs where the frame becomes a rotation).
   h.right = cross(up, h.forward);
   return h;
 }

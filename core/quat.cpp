@@ -93,16 +93,11 @@ constexpr int64_t kOneQ32 = (int64_t)1 << 32;
 
 }  // namespace
 
-quat from_matrix(const int64_t m[3][3], int64_t one) {
-  int64_t q[4];
-  matrix_quaternion(m, one, q);
-  return normalized(q[0], q[1], q[2], q[3]);
-}
-
 quat rotation_between(const Frame &from, const Frame &to) {
-  int64_t m[3][3];
+  int64_t m[3][3], q[4];
   frame_matrix(from, to, m);
-  return from_matrix(m, kOneQ32);
+  matrix_quaternion(m, kOneQ32, q);
+  return normalized(q[0], q[1], q[2], q[3]);
 }
 
 quat rotation_between(const Frame &from, const Frame &to, quat r) {
@@ -111,11 +106,6 @@ quat rotation_between(const Frame &from, const Frame &to, quat r) {
   matrix_quaternion(m, kOneQ32, q);  // within 2^35, times r's 2^16: four products below 2^53
   product(q, r, p);
   return normalized(p[0], p[1], p[2], p[3]);
-}
-
-quat from_basis(vec3 x, vec3 y, vec3 z) {
-  const int64_t m[3][3] = {{x.x, y.x, z.x}, {x.y, y.y, z.y}, {x.z, y.z, z.z}};
-  return from_matrix(m, kOne);
 }
 
 }  // namespace mfp::core

@@ -31,21 +31,14 @@ bool normalize(quat q, quat *out);
 // Normalised linear interpolation along the shorter arc; t in 0..1.
 quat nlerp(quat a, quat b, fx t);
 
-// The rotation whose matrix has the orthonormal, right-handed columns
-// x, y, z (x = y cross z). Needs no square root beyond the final normalise.
-quat from_basis(vec3 x, vec3 y, vec3 z);
-
-// The same for a rotation matrix m[row][column] of raw entries in which 1 is `one` (kOne for
-// Q16.16 entries, 2^32 for Q32.32 ones); entries within +-2 * one, one <= 2^32.
-quat from_matrix(const int64_t m[3][3], int64_t one);
-
 // An orthonormal, right-handed frame: a rotation's matrix columns (x = y cross z).
 struct Frame {
   vec3 x, y, z;
 };
 
 // The rotation taking frame `from` onto frame `to`: the matrix to * from^T, in Q32.32, and one
-// quaternion from it, so the frames' own rounding is absorbed by its one normalisation.
+// quaternion from it (Shepperd's method: no square root beyond the normalise), so the frames'
+// own rounding is absorbed by its one normalisation.
 quat rotation_between(const Frame &from, const Frame &to);
 
 // rotation_between(from, to) * r, rounded once.

@@ -551,7 +551,7 @@ void test_vec3_length_distance(void **) {
 // reciprocal square root within a relative 2^-29 (isqrt.h), with the sum's
 // low 32 bits dropped (2^-31), so the error before the one rounding is about
 // 65536 * 2^-28.7 = 2^-12.7 ulp. The same bound serves every user of
-// normalize_components (quat normalise, mul, nlerp, from_basis).
+// normalize_components (quat normalise, mul, nlerp, rotation_between).
 const double kNormTol = 0.5 + 0x1p-12;
 
 // The exact direction of v in doubles, as Q16.16.
@@ -755,7 +755,7 @@ double quat_err_signed(mfp::core::quat q, DQ e) {  // no sign freedom
 }
 
 Worst w_rot{"rotate vs exact rotation (excess)"}, w_rot_formula{"rotate vs v+2w(uxv)+2ux(uxv)"},
-    w_qmul{"quat mul (normalised product)"}, w_basis{"from_basis (up to sign)"}, w_nlerp{"nlerp"},
+    w_qmul{"quat mul (normalised product)"}, w_basis{"rotation_between(identity, F) (up to sign)"}, w_between{"rotation_between(A, B, r)"}, w_nlerp{"nlerp"},
     w_nlerp_end{"nlerp endpoints"};
 
 void test_quat_rotate(void **) {
@@ -847,41 +847,64 @@ void test_quat_mul(void **) {
   end();
 }
 
-void test_quat_from_basis(void **) {
+// The frame whose columns are the rotation e's matrix, rounded to Q16.16.
+mfp::core::Frame rounded_frame(DQ e) {
+  double m[3][3];
+  dmatrix(e, m);
+  return {{round_fx(m[0][0]), round_fx(m[1][0]), round_fx(m[2][0])},
+          {round_fx(m[0][1]), round_fx(m[1][1]), round_fx(m[2][1])},
+          {round_fx(m[0][2]), round_fx(m[1][2]), round_fx(m[2][2])}};
+}
+
+void test_quat_rotation_between(void **) {
   begin();
+  const fx one = mfp::core::kOne;
+  const mfp::core::Frame identity = {{one, 0, 0}, {0, one, 0}, {0, 0, one}};
   int branch_w = 0, branch_other = 0;
   for (int i = 0; i < 300000; ++i) {
+    // From the identity: the rotation whose matrix the frame is (Shepperd's four branches).
     DQ e = random_dq();
-    double m[3][3];
-    dmatrix(e, m);
-    // Columns of the rotation matrix, rounded to Q16.16.
-    mfp::core::vec3 x = {round_fx(m[0][0]), round_fx(m[1][0]), round_fx(m[2][0])};
-    mfp::core::vec3 y = {round_fx(m[0][1]), round_fx(m[1][1]), round_fx(m[2][1])};
-    mfp::core::vec3 z = {round_fx(m[0][2]), round_fx(m[1][2]), round_fx(m[2][2])};
-    mfp::core::quat q = mfp::core::from_basis(x, y, z);
+    mfp::core::quat q = mfp::core::rotation_between(identity, rounded_frame(e));
     if (fabs(e.w) >= fmax(fabs(e.x), fmax(fabs(e.y), fabs(e.z)))) ++branch_w; else ++branch_other;
     // Half-ulp matrix rounding reaches a component through sums of up to
     // three elements over 4 |largest component| >= 2, then the normalise:
     // about 1.3 ulp at worst.
     double err = quat_err(q, e);
     w_basis.add(err);
-    if (err > 1.5) failf("from_basis", "err %.4f ulp (q = %.6f %.6f %.6f %.6f)", err, e.x, e.y, e.z, e.w);
+    if (err > 1.5) failf("rotation_between", "err %.4f ulp (q = %.6f %.6f %.6f %.6f)", err, e.x, e.y, e.z, e.w);
+    // Between two frames, applied to a third rotation: b a^-1 r, with both frames' rounding
+    // (each entry of G F^T is three products of half-ulp-rounded entries) and one rounding.
+    DQ a = random_dq(), b = random_dq(), r = random_dq();
+    const mfp::core::quat r_fx = to_fx(r);
+    const DQ want = dmul(dmul(b, DQ{-a.x, -a.y, -a.z, a.w}), dq(r_fx));
+    q = mfp::core::rotation_between(rounded_frame(a), rounded_frame(b), r_fx);
+    err = quat_err(q, dnormalize(want));
+    w_between.add(err);
+    if (err > 3.0) failf("rotation_between(a, b, r)", "err %.4f ulp", err);
   }
-  const fx one = mfp::core::kOne;
   // The identity, 180 degrees about each axis (trace -1: the other branches)
   // and 90 degrees about z.
-  mfp::core::quat q = mfp::core::from_basis({one, 0, 0}, {0, one, 0}, {0, 0, one});
+  auto from = [&identity](mfp::core::vec3 x, mfp::core::vec3 y, mfp::core::vec3 z) {
+    return mfp::core::rotation_between(identity, mfp::core::Frame{x, y, z});
+  };
+  mfp::core::quat q = from({one, 0, 0}, {0, one, 0}, {0, 0, one});
   assert_true(q == mfp::core::kIdentity);
-  q = mfp::core::from_basis({one, 0, 0}, {0, -one, 0}, {0, 0, -one});
+  q = from({one, 0, 0}, {0, -one, 0}, {0, 0, -one});
   assert_true(abs(q.x) == one && q.y == 0 && q.z == 0 && q.w == 0);
-  q = mfp::core::from_basis({-one, 0, 0}, {0, one, 0}, {0, 0, -one});
+  q = from({-one, 0, 0}, {0, one, 0}, {0, 0, -one});
   assert_true(q.x == 0 && abs(q.y) == one && q.z == 0 && q.w == 0);
-  q = mfp::core::from_basis({-one, 0, 0}, {0, -one, 0}, {0, 0, one});
+  q = from({-one, 0, 0}, {0, -one, 0}, {0, 0, one});
   assert_true(q.x == 0 && q.y == 0 && abs(q.z) == one && q.w == 0);
-  q = mfp::core::from_basis({0, one, 0}, {-one, 0, 0}, {0, 0, one});
+  q = from({0, one, 0}, {-one, 0, 0}, {0, 0, one});
   assert_true(q.x == 0 && q.y == 0 && q.z == 46341 && q.w == 46341);
-  printf("  from_basis: %d cases with |w| largest, %d others\n", branch_w, branch_other);
+  // A frame onto itself is the identity, and applied to r gives r.
+  const mfp::core::Frame f = rounded_frame(random_dq());
+  const mfp::core::quat r = to_fx(random_dq());
+  assert_true(quat_err(mfp::core::rotation_between(f, f), DQ{0, 0, 0, 1}) <= 1.5);
+  assert_true(quat_err(mfp::core::rotation_between(f, f, r), dnormalize(dq(r))) <= 1.5);
+  printf("  rotation_between: %d cases with |w| largest, %d others\n", branch_w, branch_other);
   w_basis.print();
+  w_between.print();
   end();
 }
 
@@ -955,7 +978,7 @@ int main(void) {
       cmocka_unit_test(test_dot_documented_range),
       cmocka_unit_test(test_quat_rotate),
       cmocka_unit_test(test_quat_mul),
-      cmocka_unit_test(test_quat_from_basis),
+      cmocka_unit_test(test_quat_rotation_between),
       cmocka_unit_test(test_quat_nlerp_normalize),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

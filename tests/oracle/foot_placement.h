@@ -44,12 +44,12 @@ Vec3<T> clamp_elevation(const Vec3<T> &v, const Vec3<T> &up, T tan_limit) {
 }
 
 /// Needs a checked foot hit; a missed toe or side leaves that axis level with the heading.
-/// frame is the one the rays were cast under; heading the rotation of the frame the given
-/// rotation is tilted from (the FK frame's, for the planted placement too). tilt false: the ground's tilt is not worked out and the
-/// rotation is the given one (for a placement whose rotation nobody uses; the library skips it
-/// too).
+/// frame is the one the rays were cast under; `of` the frame the given rotation is tilted from
+/// (the FK frame, for the planted placement too). tilt false: the ground's tilt is not worked
+/// out and the rotation is the given one (for a placement whose rotation nobody uses; the
+/// library skips it too).
 template <class T>
-Placement<T> place_foot(const LimbConfig<T> &c, const HeadingFrame<T> &frame, const Quat<T> &heading,
+Placement<T> place_foot(const LimbConfig<T> &c, const HeadingFrame<T> &frame, const HeadingFrame<T> &of,
                         const Quat<T> &rotation, const Hit<T> &foot, const Hit<T> &toe, const Hit<T> &side,
                         bool tilt = true) {
   const Vec3<T> contact = foot.point;
@@ -70,10 +70,11 @@ Placement<T> place_foot(const LimbConfig<T> &c, const HeadingFrame<T> &frame, co
   Vec3<T> ground_right = frame.right;
   normalize_to(glm::cross(ground_up, ground_forward), &ground_right);
 
-  const Quat<T> ground = from_basis(ground_right, ground_up, ground_forward);
-  const Quat<T> delta = mul(ground, glm::conjugate(heading));
-  return Placement<T>{{contact + frame.up * c.foot_height, mul(delta, rotation), contact + to_toe}, contact,
-                      foot.normal};
+  // The rotation from the heading frame `of` onto the ground frame, applied to the given one.
+  const Quat<T> tilt_rotation =
+      rotation_between(of.right, of.up, of.forward, ground_right, ground_up, ground_forward);
+  return Placement<T>{{contact + frame.up * c.foot_height, mul(tilt_rotation, rotation), contact + to_toe},
+                      contact, foot.normal};
 }
 
 }  // namespace oracle

@@ -137,14 +137,13 @@ LimbOutput<T> finish_limb(const LimbConfig<T> &c, LimbState<T> *st, const LimbSc
   // Planted at full blend weight, the unplanted target is replaced outright: its tilt is skipped.
   const bool unplanted_rotation_used = !(plant.planted && st->plant_blend_weight == T(1));
   Placement<T> unplanted = {};
-  const Quat<T> heading = heading_rotation(s.frame);
   if (grounded)
-    unplanted = place_foot(c, s.frame, heading, s.fk_rotation, fk.foot, fk.toe, fk.side, unplanted_rotation_used);
+    unplanted = place_foot(c, s.frame, s.frame, s.fk_rotation, fk.foot, fk.toe, fk.side, unplanted_rotation_used);
   if (plant.planted) {
     // The plant's yaw (plant heading times the FK one's inverse) and then the tilt from the plant
     // frame onto the ground under it: together the tilt from the FK frame, as the library does.
     st->plant_held =
-        place_foot(c, s.plant_frame, heading, s.fk_rotation, planted.foot, planted.toe, planted.side).target;
+        place_foot(c, s.plant_frame, s.frame, s.fk_rotation, planted.foot, planted.toe, planted.side).target;
   } else if (grounded && st->active && c.plant_foot && !plant.awaiting_liftoff) {
     plant.planted = true;  // touch-down: the plant is this very placement
     plant.point = unplanted.target.position;

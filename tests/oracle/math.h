@@ -36,10 +36,13 @@ Vec3<T> any_perpendicular(const Vec3<T> &u) {
   return out;
 }
 
-/// The rotation whose matrix has the orthonormal right-handed columns x, y, z.
+/// The rotation taking the frame with columns (fx, fy, fz) onto (tx, ty, tz): the matrix
+/// T F^T as one quaternion (core/quat.h rotation_between).
 template <class T>
-Quat<T> from_basis(const Vec3<T> &x, const Vec3<T> &y, const Vec3<T> &z) {
-  return glm::normalize(glm::quat_cast(glm::mat<3, 3, T>(x, y, z)));
+Quat<T> rotation_between(const Vec3<T> &fx, const Vec3<T> &fy, const Vec3<T> &fz, const Vec3<T> &tx,
+                         const Vec3<T> &ty, const Vec3<T> &tz) {
+  const glm::mat<3, 3, T> from(fx, fy, fz), to(tx, ty, tz);
+  return glm::normalize(glm::quat_cast(to * glm::transpose(from)));
 }
 
 /// a * b (b applied first), renormalised as the library's product is.

@@ -42,10 +42,6 @@ bool plant_slipped(T release_distance, T cos_release_angle, const PlantState<T> 
   return glm::dot(fk_frame.forward, planted.forward) < cos_release_angle;
 }
 
-/// The rotation whose columns are the frame's (right, up, forward).
-template <class T>
-Quat<T> heading_rotation(const HeadingFrame<T> &f) {
-  return from_basis(f.right, f.up, f.forward);
-}
+
 
 }  // namespace oracle

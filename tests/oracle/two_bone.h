@@ -72,14 +72,13 @@ T knee_offset(T t, T c, T r) {
   return std::sqrt(thin) * std::sqrt(wide) / (T(2) * r);
 }
 
-/// The rotation whose columns are the bone direction, the bend normal made normal to it, and their cross.
+/// The rotation taking a bone's old frame onto its new one, each frame the bone direction, the
+/// bend normal (normal to it) and their cross.
 template <class T>
-Quat<T> bone_frame(const Vec3<T> &bone, const Vec3<T> &bend) {
-  Vec3<T> n = any_perpendicular(bone);
-  normalize_to(reject(bend, bone), &n);
-  Vec3<T> third(0, 0, 1);
-  normalize_to(glm::cross(bone, n), &third);
-  return from_basis(bone, n, third);
+Quat<T> bone_delta(const Vec3<T> &old_bone, const Vec3<T> &old_bend, const Vec3<T> &new_bone,
+                   const Vec3<T> &new_bend) {
+  return rotation_between(old_bone, old_bend, glm::cross(old_bone, old_bend), new_bone, new_bend,
+                          glm::cross(new_bone, new_bend));
 }
 
 /// False when a bone has zero length; else the solve (see mfp_solve_two_bone).
@@ -104,14 +103,15 @@ bool solve_two_bone(const TwoBoneInput<T> &in, TwoBoneOutput<T> *out) {
   Vec3<T> bend_new = any_perpendicular(u);
   normalize_to(glm::cross(v, u), &bend_new);
   const Vec3<T> thigh_old = in.knee - in.hip, calf_old = in.ankle - in.knee;
-  Vec3<T> bend_old = bend_new;  // a straight leg has no old plane
-  normalize_to(glm::cross(thigh_old, calf_old), &bend_old);
   const Vec3<T> t_old = glm::normalize(thigh_old), c_old = glm::normalize(calf_old);
+  // A straight leg has no old plane: the new one, made normal to the old bones.
+  Vec3<T> bend_old = any_perpendicular(t_old);
+  if (!normalize_to(glm::cross(thigh_old, calf_old), &bend_old)) normalize_to(reject(bend_new, t_old), &bend_old);
   Vec3<T> t_new = u, c_new = u;
   normalize_to(out->knee - in.hip, &t_new);
   normalize_to(out->ankle - out->knee, &c_new);
-  out->upper_rotation = mul(bone_frame(t_new, bend_new), glm::conjugate(bone_frame(t_old, bend_old)));
-  out->lower_rotation = mul(bone_frame(c_new, bend_new), glm::conjugate(bone_frame(c_old, bend_old)));
+  out->upper_rotation = bone_delta(t_old, bend_old, t_new, bend_new);
+  out->lower_rotation = bone_delta(c_old, bend_old, c_new, bend_new);
   return true;
 }
 
