@@ -24,4 +24,7 @@ inline int64_t search_limit(const Nearest &n, const RayQuery &q) { return n.foun
 // surface within 2^-16 rad is a miss: the hit contract rejects it anyway).
 void offer(Nearest *n, const RayQuery &q, int64_t t, wide3 facing_normal);
 
+// The same for a normal already normalised (a plane's, once).
+void offer_unit(Nearest *n, const RayQuery &q, int64_t t, vec3 facing_unit);
+
 }  // namespace mfp::core

@@ -9,7 +9,7 @@ bool make_plane(vec3 point, vec3 normal, Plane *out) {
   out->point = point;
   // Scaling does not move the plane: t = n.(p - o) / n.d is scale-free.
   out->normal = reduce_normal(make_i128(normal.x), make_i128(normal.y), make_i128(normal.z));
-  return true;
+  return normalize(out->normal, &out->unit);
 }
 
 void intersect(const Plane &p, const RayQuery &q, Nearest *best) {
@@ -22,8 +22,7 @@ void intersect(const Plane &p, const RayQuery &q, Nearest *best) {
   if (num != 0 && (num < 0) != (den < 0)) return;  // behind the origin
   int64_t t;
   if (!div_q16(num < 0 ? -num : num, den < 0 ? -den : den, search_limit(*best, q), &t)) return;
-  wide3 facing = den < 0 ? n : wide3{-n.x, -n.y, -n.z};
-  offer(best, q, t, facing);
+  offer_unit(best, q, t, den < 0 ? p.unit : neg(p.unit));
 }
 
 }  // namespace mfp::core

@@ -10,6 +10,7 @@ namespace mfp::core {
 struct Plane {
   vec3 point;    // within +-2^30 raw
   wide3 normal;  // the normal as given, scaled down to 28 bits if larger
+  vec3 unit;     // normal normalised once (normalize(-n) is exactly -normalize(n))
 };
 
 // False for a zero normal. point within +-2^30 raw.
