@@ -13,13 +13,6 @@
 
 namespace mfp::core {
 
-// Of a ray cast, what its hit is checked against besides what the limb knows (its direction
-// is down the limb's U, its kind its place in the limb's three).
-struct CastRay {
-  vec3 origin;
-  fx max_distance;
-};
-
 // What the first half leaves for the second: the frames, which cost normalisations, and the
 // rays' geometry, small (the engine's copies are the C layer's).
 struct StepScratch {
@@ -29,7 +22,7 @@ struct StepScratch {
   int32_t first_ray[kLimbCount];          // -1: the limb cast nothing
   int32_t first_plant_ray[kLimbCount];    // -1: not planted
   int32_t ray_count;                      // rays written by begin_step
-  CastRay cast[kMaxRaysPerCharacter];     // rays[i]'s origin and length
+  CastRay *cast;  // the caller's room for the rays' geometry: cast[i] for rays[i], 6 per limb
 };
 
 // Fills the frames and writes the character's rays to rays[0..scratch.ray_count), at most

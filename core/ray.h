@@ -28,4 +28,11 @@ struct Hit {
 
 constexpr Hit kMiss = {0, 0, {0, 0, 0}, {0, 0, 0}};
 
+// Of a ray cast, what its hit is checked against besides what the limb knows (its direction
+// is down the limb's U, its kind its place in the limb's three).
+struct CastRay {
+  vec3 origin;
+  fx max_distance;
+};
+
 }  // namespace mfp::core

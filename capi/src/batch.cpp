@@ -17,15 +17,19 @@ bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays) {
   if (rays > ctx->ray_capacity) {
     mfp_ray *ray_buffer = a.allocate_array<mfp_ray>((size_t)rays);
     mfp_hit *hit_buffer = a.allocate_array<mfp_hit>((size_t)rays);
-    if (!ray_buffer || !hit_buffer) {
+    CastRay *cast_buffer = a.allocate_array<CastRay>((size_t)rays);
+    if (!ray_buffer || !hit_buffer || !cast_buffer) {
       a.free_array(ray_buffer, (size_t)rays);
       a.free_array(hit_buffer, (size_t)rays);
+      a.free_array(cast_buffer, (size_t)rays);
       return false;
     }
     a.free_array(ctx->rays, (size_t)ctx->ray_capacity);
     a.free_array(ctx->hits, (size_t)ctx->ray_capacity);
+    a.free_array(ctx->cast, (size_t)ctx->ray_capacity);
     ctx->rays = ray_buffer;
     ctx->hits = hit_buffer;
+    ctx->cast = cast_buffer;
     ctx->ray_capacity = rays;
   }
   return true;
@@ -36,9 +40,11 @@ void release_batch(mfp_context *ctx) {
   a.free_array(ctx->slots, (size_t)ctx->batch_capacity);
   a.free_array(ctx->rays, (size_t)ctx->ray_capacity);
   a.free_array(ctx->hits, (size_t)ctx->ray_capacity);
+  a.free_array(ctx->cast, (size_t)ctx->ray_capacity);
   ctx->slots = nullptr;
   ctx->rays = nullptr;
   ctx->hits = nullptr;
+  ctx->cast = nullptr;
   ctx->batch_capacity = 0;
   ctx->ray_capacity = 0;
 }
@@ -51,6 +57,7 @@ mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_f
     mfp_batch_slot &slot = ctx->slots[i];
     slot.input = to_core(chars[i]->core, inputs[i]);
     Ray rays[kMaxRaysPerCharacter];
+    slot.scratch.cast = ctx->cast + total;  // within ray_capacity: the batch's characters are distinct
     begin_step(chars[i]->core, slot.input, i, &slot.scratch, rays);
     for (int32_t r = 0; r < slot.scratch.ray_count; ++r) ctx->rays[total + r] = to_c(rays[r]);
     total += slot.scratch.ray_count;

@@ -22,6 +22,7 @@ struct mfp_context {
   mfp_batch_slot *slots;
   mfp_ray *rays;
   mfp_hit *hits;
+  mfp::core::CastRay *cast;  // the rays' geometry, kept for the hit checks
 };
 
 struct mfp_character {
