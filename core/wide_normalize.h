@@ -1,6 +1,7 @@
 // Shared by vec3 and quat normalisation: scales a vector of 64-bit raw
 // components by a power of two so its largest component lands in
-// [2^29, 2^30], then divides by the correctly rounded length.
+// [2^29, 2^30], then multiplies by a reciprocal square root of the sum of
+// squares (isqrt.h rsqrt_q30) and rounds once.
 #pragma once
 
 #include "fixed.h"
