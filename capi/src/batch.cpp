@@ -3,6 +3,34 @@
 #include "frame_convert.h"
 
 namespace mfp::core {
+namespace {
+
+// The per-ray scratch: what the engine is asked and answers, and the geometry the hit checks
+// keep. Allocated and freed together.
+struct RayBuffers {
+  mfp_ray *rays;
+  mfp_hit *hits;
+  CastRay *cast;
+};
+
+void free_ray_buffers(const Allocator &a, const RayBuffers &b, size_t count) {
+  a.free_array(b.rays, count);
+  a.free_array(b.hits, count);
+  a.free_array(b.cast, count);
+}
+
+bool allocate_ray_buffers(const Allocator &a, size_t count, RayBuffers *out) {
+  const RayBuffers b = {a.allocate_array<mfp_ray>(count), a.allocate_array<mfp_hit>(count),
+                        a.allocate_array<CastRay>(count)};
+  if (!b.rays || !b.hits || !b.cast) {
+    free_ray_buffers(a, b, count);
+    return false;
+  }
+  *out = b;
+  return true;
+}
+
+}  // namespace
 
 // Scratch holds nothing between steps, so growing it need not copy.
 bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays) {
@@ -15,21 +43,12 @@ bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays) {
     ctx->batch_capacity = characters;
   }
   if (rays > ctx->ray_capacity) {
-    mfp_ray *ray_buffer = a.allocate_array<mfp_ray>((size_t)rays);
-    mfp_hit *hit_buffer = a.allocate_array<mfp_hit>((size_t)rays);
-    CastRay *cast_buffer = a.allocate_array<CastRay>((size_t)rays);
-    if (!ray_buffer || !hit_buffer || !cast_buffer) {
-      a.free_array(ray_buffer, (size_t)rays);
-      a.free_array(hit_buffer, (size_t)rays);
-      a.free_array(cast_buffer, (size_t)rays);
-      return false;
-    }
-    a.free_array(ctx->rays, (size_t)ctx->ray_capacity);
-    a.free_array(ctx->hits, (size_t)ctx->ray_capacity);
-    a.free_array(ctx->cast, (size_t)ctx->ray_capacity);
-    ctx->rays = ray_buffer;
-    ctx->hits = hit_buffer;
-    ctx->cast = cast_buffer;
+    RayBuffers grown;
+    if (!allocate_ray_buffers(a, (size_t)rays, &grown)) return false;
+    free_ray_buffers(a, RayBuffers{ctx->rays, ctx->hits, ctx->cast}, (size_t)ctx->ray_capacity);
+    ctx->rays = grown.rays;
+    ctx->hits = grown.hits;
+    ctx->cast = grown.cast;
     ctx->ray_capacity = rays;
   }
   return true;
@@ -38,9 +57,7 @@ bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays) {
 void release_batch(mfp_context *ctx) {
   const Allocator &a = ctx->allocator;
   a.free_array(ctx->slots, (size_t)ctx->batch_capacity);
-  a.free_array(ctx->rays, (size_t)ctx->ray_capacity);
-  a.free_array(ctx->hits, (size_t)ctx->ray_capacity);
-  a.free_array(ctx->cast, (size_t)ctx->ray_capacity);
+  free_ray_buffers(a, RayBuffers{ctx->rays, ctx->hits, ctx->cast}, (size_t)ctx->ray_capacity);
   ctx->slots = nullptr;
   ctx->rays = nullptr;
   ctx->hits = nullptr;
