@@ -34,9 +34,12 @@ vec3 bend_direction(const TwoBoneInput &in, vec3 u, fx thigh) {
     v = side;
     normalize(add(toward_hint, scale(side, kHintBlendDistance - length(toward_hint))), &v);
   }
-  // What rounding left along u (a few ulps at most, but fatal when v came out nearly parallel)
-  // is taken out, so the knee stays at the thigh's length.
-  if (abs(dot(v, u)) > kOne / 4096) {
+  // What rounding left along u is taken out, so the knee stays at the thigh's length: a part
+  // dot(v, u) along u moves the knee's distance from the hip by about along * off * dot / thigh.
+  // A v that came out nearly along u (knee and hint both within rounding of a long hip-target
+  // line: fuzz_two_bone's 41 m thigh, off by 9 mm) leaves a short rejection whose direction is
+  // known to a few ulps only, so a second rejection settles it; below 4 ulps it is rounding.
+  for (int pass = 0; pass < 2 && abs(dot(v, u)) > 4; ++pass) {
     vec3 w;
     v = normalize(reject(v, u), &w) ? w : any_perpendicular(u);
   }
