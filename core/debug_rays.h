@@ -15,7 +15,7 @@ struct DebugRay {
   uint32_t rgba;
 };
 
-// Hit as returned by checked_hit.
+// hit: the reported hit if hit_is_valid passed it, kMiss otherwise.
 DebugRay debug_ray(const Ray &ray, const Hit &hit);
 
 }  // namespace mfp::core

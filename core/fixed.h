@@ -25,9 +25,11 @@ constexpr fx kOverflow = INT32_MIN;
 
 constexpr fx from_int(int32_t v) { return (fx)(v * kOne); }
 
-// Saturates a 64-bit raw value to the fix16 range.
+// Saturates a 64-bit raw value to the fix16 range. Written as one unsigned range test that is
+// expected to pass: it runs for nearly every operation of a step, and almost never clamps.
 constexpr fx saturate(int64_t v) {
-  return v > kMax ? kMax : (v < kMin ? kMin : (fx)v);
+  if (__builtin_expect((uint64_t)v + 0x80000000u <= 0xFFFFFFFFu, 1)) return (fx)v;
+  return v < 0 ? kMin : kMax;
 }
 
 // Rounds a raw Q32.32 value to Q16.16 by the fix16_mul rule (halves away
@@ -61,8 +63,17 @@ inline fx mul(fx a, fx b) {
 inline fx mul_sat(fx a, fx b) { return round_q32((int64_t)a * b); }
 
 inline fx div(fx a, fx b) { return fix16_div(a, b); }
-inline fx add_sat(fx a, fx b) { return saturate((int64_t)a + b); }
-inline fx sub_sat(fx a, fx b) { return saturate((int64_t)a - b); }
+// An overflowing sum or difference has the sign of a.
+inline fx add_sat(fx a, fx b) {
+  fx r;
+  if (__builtin_expect(!__builtin_add_overflow(a, b, &r), 1)) return r;
+  return a < 0 ? kMin : kMax;
+}
+inline fx sub_sat(fx a, fx b) {
+  fx r;
+  if (__builtin_expect(!__builtin_sub_overflow(a, b, &r), 1)) return r;
+  return a < 0 ? kMin : kMax;
+}
 
 inline fx abs(fx a) { return a < 0 ? (a == kMin ? kMax : -a) : a; }
 inline fx min(fx a, fx b) { return a < b ? a : b; }

@@ -9,19 +9,18 @@ namespace mfp::core {
 // How far a reported point may be from origin + direction * distance.
 constexpr fx kHitPointTolerance = kOne / 256;
 
-// The hit as mfp uses it: a miss when hit is not 0 or 1, the distance is
-// outside 0..max_distance, the point is off the ray, or the normal is zero or
-// faces away from the ray; otherwise the same hit, its normal as reported (any non-zero length).
-// Inline: it runs for every ray of every step.
-inline Hit checked_hit(const Ray &ray, const Hit &reported) {
-  if (reported.hit != 1) return kMiss;
-  if (reported.distance < 0 || reported.distance > ray.max_distance) return kMiss;
-  const vec3 expected = add(ray.origin, scale(ray.direction, reported.distance));
-  if (distance_exceeds(expected, reported.point, kHitPointTolerance)) return kMiss;
+// Whether the hit of a ray cast from `cast` along the unit `direction` is one mfp uses: not when
+// hit is not 1, the distance is outside 0..max_distance, the point is off the ray, or the normal is
+// zero or faces away from the ray. A hit that passes is used as reported (its normal any non-zero
+// length); one that fails is a miss. Inline: it runs for every ray of every step.
+inline bool hit_is_valid(const CastRay &cast, vec3 direction, const Hit &reported) {
+  if (reported.hit != 1) return false;
+  if (reported.distance < 0 || reported.distance > cast.max_distance) return false;
+  const vec3 expected = add(cast.origin, scale(direction, reported.distance));
+  if (distance_exceeds(expected, reported.point, kHitPointTolerance)) return false;
   // Only the foot ray's normal is ever used as a direction, so it alone is normalised, later
   // (contact_normal). Facing is judged on the normal as reported, before any rounding.
-  if (reported.normal == kZero3 || dot_raw(reported.normal, ray.direction) > 0) return kMiss;
-  return reported;
+  return reported.normal != kZero3 && dot_raw(reported.normal, direction) <= 0;
 }
 
 }  // namespace mfp::core

@@ -10,8 +10,9 @@
 namespace mfp::core {
 namespace {
 
+// The limb's three checked hits: each the reported hit, or kMiss.
 struct LimbHits {
-  Hit foot, toe, side;
+  const Hit *foot, *toe, *side;
 };
 
 // Appends the limb's three rays from base under frame to rays and their geometry to s.cast.
@@ -30,20 +31,22 @@ void cast_rays(const Character &ch, int id, const HeadingFrame &frame, vec3 base
 // The three checked hits of the limb's rays from first (all misses for -1).
 LimbHits checked_hits(const StepScratch &s, const Hit *hits, int32_t first, int32_t from_plant, Character *ch,
                       int id) {
-  LimbHits h = {kMiss, kMiss, kMiss};
-  if (first < 0) return h;
-  const LimbConfig &c = ch->config(id);
-  const vec3 down = neg(c.up);  // as foot_rays casts them
-  Hit *slots[kRaysPerLimb] = {&h.foot, &h.toe, &h.side};
-  for (int kind = 0; kind < kRaysPerLimb; ++kind) {
-    const CastRay &cast = s.cast[first + kind];
-    const Ray ray = {cast.origin, down, cast.max_distance, ch->layer_mask, 0, id, kind, from_plant};
-    *slots[kind] = checked_hit(ray, hits[first + kind]);
-    // A limb that draws them gave the character room for every limb's (place_character).
-    if (c.settings.debug_rays && ch->debug_ray_count < ch->debug_ray_capacity)
-      ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, *slots[kind]);
+  const Hit *checked[kRaysPerLimb] = {&kMiss, &kMiss, &kMiss};
+  if (first >= 0) {
+    const LimbConfig &c = ch->config(id);
+    const vec3 down = neg(c.up);  // as foot_rays casts them
+    for (int kind = 0; kind < kRaysPerLimb; ++kind) {
+      const CastRay &cast = s.cast[first + kind];
+      const Hit &reported = hits[first + kind];
+      if (hit_is_valid(cast, down, reported)) checked[kind] = &reported;
+      // A limb that draws them gave the character room for every limb's (place_character).
+      if (c.settings.debug_rays && ch->debug_ray_count < ch->debug_ray_capacity) {
+        const Ray ray = {cast.origin, down, cast.max_distance, ch->layer_mask, 0, id, kind, from_plant};
+        ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, *checked[kind]);
+      }
+    }
   }
-  return h;
+  return LimbHits{checked[0], checked[1], checked[2]};
 }
 
 // Applies the release and lift-off rules of plant.h.
@@ -54,7 +57,7 @@ void end_plant_if_due(const LimbConfig &c, LimbState *st, const HeadingFrame &fr
     p.planted = false;
     p.awaiting_liftoff = false;
   } else if (p.planted &&
-             (!c.settings.plant_foot || !from_plant.foot.hit || plant_slipped(c, p, frame, plant_frame, fk_foot))) {
+             (!c.settings.plant_foot || !from_plant.foot->hit || plant_slipped(c, p, frame, plant_frame, fk_foot))) {
     p.planted = false;  // released on the ground: no new plant until lift-off
     p.awaiting_liftoff = true;
   }
@@ -130,7 +133,7 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
 
   const LimbHits fk = checked_hits(s, hits, s.first_ray[id], 0, ch, id);
   const LimbHits planted = checked_hits(s, hits, s.first_plant_ray[id], 1, ch, id);
-  const bool grounded = fk.foot.hit != 0;
+  const bool grounded = fk.foot->hit != 0;
 
   // Plant: end it if due, start one at touch-down, place it while it lasts.
   end_plant_if_due(c, &st, frame, s.plant_frames[id], pose.foot, grounded, planted);
@@ -141,12 +144,12 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
   const bool unplanted_rotation_used = !(plant.planted && st.plant_blend_weight == kOne);
   Placement unplanted = {};
   if (grounded)
-    unplanted = place_foot(c, frame, frame, fk_rotation, fk.foot, fk.toe, fk.side, unplanted_rotation_used);
+    unplanted = place_foot(c, frame, frame, fk_rotation, *fk.foot, *fk.toe, *fk.side, unplanted_rotation_used);
   if (plant.planted) {
     // The FK rotation turned by the plant's yaw (about U, from the animated heading onto the
     // plant's) and tilted onto the ground under the plant: in one, the tilt from the FK frame.
     plant.held =
-        place_foot(c, s.plant_frames[id], frame, fk_rotation, planted.foot, planted.toe, planted.side).target;
+        place_foot(c, s.plant_frames[id], frame, fk_rotation, *planted.foot, *planted.toe, *planted.side).target;
   } else if (grounded && st.active && c.settings.plant_foot && !plant.awaiting_liftoff) {
     plant.planted = true;  // touch-down: the plant is this very placement
     plant.point = unplanted.target.position;
@@ -161,14 +164,14 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
     st.has_target = true;
     st.target = blend(unplanted.target, plant.held, plant_weight);
     st.contact_point = unplanted.contact;
-    normalize(unplanted.normal, &st.contact_normal);  // non-zero: checked_hit
+    normalize(unplanted.normal, &st.contact_normal);  // non-zero: hit_is_valid
   }
   st.ik_weight = move_toward(st.ik_weight, grounded ? kOne : 0, step);
 
   LimbOutput o = blended_output(c, st, frame, pose, fk_rotation, in);
   o.plant_weight = plant_weight;
   o.flags = (st.active ? kFlagActive : 0) | (plant.planted ? kFlagPlanted : 0);
-  if (grounded) o.flags |= kFlagGrounded | (fk.toe.hit ? kFlagToeHit : 0) | (fk.side.hit ? kFlagSideHit : 0);
+  if (grounded) o.flags |= kFlagGrounded | (fk.toe->hit ? kFlagToeHit : 0) | (fk.side->hit ? kFlagSideHit : 0);
   return o;
 }
 

@@ -22,8 +22,6 @@ fx length_of(int64_t x, int64_t y, int64_t z) {
 
 }  // namespace
 
-fx vec3_detail::wide_length(int64_t x, int64_t y, int64_t z) { return length_of(x, y, z); }
-
 fx length(vec3 v) { return length_of(v.x, v.y, v.z); }
 
 fx distance(vec3 a, vec3 b) {

@@ -86,27 +86,25 @@ wide3 reject_scaled(wide3 v, vec3 n);
 
 namespace vec3_detail {
 
-// The sum of squares when no component exceeds 2^31 (length_of takes no shortcut there), so
-// that isqrt_round(*sum) is the length before kMax clamps it; false otherwise.
-inline bool plain_sum_of_squares(int64_t x, int64_t y, int64_t z, uint64_t *sum) {
-  const uint64_t m[3] = {magnitude(x), magnitude(y), magnitude(z)};
-  const uint64_t top = (uint64_t)1 << 31;
-  if (m[0] > top || m[1] > top || m[2] > top) return false;
-  *sum = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];  // <= 3 * 2^62
-  return true;
+// length(x, y, z) > limit, exactly as length() would answer, with no square root. A component
+// past the limit decides it (the rounded root is at least the largest component, and below kMax
+// only kMax clamps); otherwise the squares, each at most 2^62, sum without overflow, and
+// isqrt_round(s) > L exactly when s > L^2 + L (integers).
+inline bool exceeds(int64_t x, int64_t y, int64_t z, fx limit) {
+  if (limit < 0) return true;
+  if (limit == kMax) return false;  // length() clamps to kMax
+  const uint64_t l = (uint64_t)limit, mx = magnitude(x), my = magnitude(y), mz = magnitude(z);
+  if (mx > l || my > l || mz > l) return true;
+  return mx * mx + my * my + mz * mz > l * l + l;
 }
 
-// The length of (x, y, z), as length() computes it, for the rare inputs past 2^31.
-fx wide_length(int64_t x, int64_t y, int64_t z);
-
-// length(x, y, z) > limit. isqrt_round(s) > L exactly when s > L^2 + L (integers), and the
-// clamp to kMax only matters when L is kMax itself.
-inline bool exceeds(int64_t x, int64_t y, int64_t z, fx limit) {
-  uint64_t sum;
-  if (limit < 0) return true;
-  if (!plain_sum_of_squares(x, y, z, &sum)) return wide_length(x, y, z) > limit;
-  const uint64_t l = (uint64_t)limit;
-  return limit < kMax && sum > l * l + l;
+// length(x, y, z) < limit, likewise: a component at the limit or past it rules it out, and
+// isqrt_round(s) < L exactly when s <= L^2 - L.
+inline bool below(int64_t x, int64_t y, int64_t z, fx limit) {
+  if (limit <= 0) return false;
+  const uint64_t l = (uint64_t)limit, mx = magnitude(x), my = magnitude(y), mz = magnitude(z);
+  if (mx >= l || my >= l || mz >= l) return false;
+  return mx * mx + my * my + mz * mz <= l * l - l;
 }
 
 }  // namespace vec3_detail
@@ -115,13 +113,6 @@ inline bool distance_exceeds(vec3 a, vec3 b, fx limit) {
   return vec3_detail::exceeds((int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z, limit);
 }
 inline bool length_exceeds(vec3 v, fx limit) { return vec3_detail::exceeds(v.x, v.y, v.z, limit); }
-inline bool length_below(vec3 v, fx limit) {
-  // isqrt_round(s) < L exactly when s <= L^2 - L; such a length is below kMax, so never clamped.
-  uint64_t sum;
-  if (limit <= 0) return false;
-  if (!vec3_detail::plain_sum_of_squares(v.x, v.y, v.z, &sum)) return length(v) < limit;
-  const uint64_t l = (uint64_t)limit;
-  return sum <= l * l - l;
-}
+inline bool length_below(vec3 v, fx limit) { return vec3_detail::below(v.x, v.y, v.z, limit); }
 
 }  // namespace mfp::core

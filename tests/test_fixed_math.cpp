@@ -546,6 +546,36 @@ void test_vec3_length_distance(void **) {
   end();
 }
 
+// distance_exceeds, length_exceeds and length_below compare squares instead of taking the root;
+// they must give length()'s answer (proven correctly rounded above) for every input and limit,
+// the limits right at the length and the clamped kMax included.
+void check_comparisons(mfp::core::vec3 a, mfp::core::vec3 b, fx limit, long *n) {
+  using namespace mfp::core;
+  const fx d = distance(a, b), l = length(a);
+  ++*n;
+  if (distance_exceeds(a, b, limit) != (d > limit))
+    failf("distance_exceeds", "(%d, %d, %d)-(%d, %d, %d) vs %d: distance %d", a.x, a.y, a.z, b.x, b.y, b.z, limit, d);
+  if (length_exceeds(a, limit) != (l > limit))
+    failf("length_exceeds", "(%d, %d, %d) vs %d: length %d", a.x, a.y, a.z, limit, l);
+  if (length_below(a, limit) != (l < limit))
+    failf("length_below", "(%d, %d, %d) vs %d: length %d", a.x, a.y, a.z, limit, l);
+}
+
+void test_vec3_length_comparisons(void **) {
+  begin();
+  long n = 0;
+  const fx M = INT32_MAX;
+  for (int i = 0; i < 300000; ++i) {
+    const mfp::core::vec3 a = random_vec(i % 7), b = random_vec((i / 7) % 7);
+    const fx d = mfp::core::distance(a, b), l = mfp::core::length(a);
+    const fx limits[] = {d, l, d - 1, l - 1, d == M ? M : d + 1, l == M ? M : l + 1, rng.i32(),
+                         0, -1, M, M - 1, (fx)rng.below(1 << 16)};
+    for (fx limit : limits) check_comparisons(a, b, limit, &n);
+  }
+  printf("  distance_exceeds/length_exceeds/length_below: %ld comparisons, all as length() answers\n", n);
+  end();
+}
+
 // vec3.h claims half an ulp plus 2^-12, and this holds it to that: the
 // components are scaled so the largest is >= 2^29 and multiplied by a
 // reciprocal square root within a relative 2^-29 (isqrt.h), with the sum's
@@ -973,6 +1003,7 @@ int main(void) {
       cmocka_unit_test(test_isqrt),
       cmocka_unit_test(test_trig),
       cmocka_unit_test(test_vec3_length_distance),
+      cmocka_unit_test(test_vec3_length_comparisons),
       cmocka_unit_test(test_vec3_normalize),
       cmocka_unit_test(test_vec3_cross_dot),
       cmocka_unit_test(test_dot_documented_range),
