@@ -2,9 +2,30 @@
 
 namespace mfp::core {
 
+namespace {
+
+// A lower bound of length(v) without a root: the largest component, or the components' sum over
+// sqrt(3) (the constant rounded down), whichever is more.
+fx length_lower_bound(vec3 v) {
+  const uint64_t x = magnitude(v.x), y = magnitude(v.y), z = magnitude(v.z);
+  uint64_t bound = (x + y + z) * 37837 >> 16;  // 37837 / 65536 < 1 / sqrt(3)
+  bound = x > bound ? x : bound;
+  bound = y > bound ? y : bound;
+  bound = z > bound ? z : bound;
+  return bound > (uint64_t)kMax ? kMax : (fx)bound;
+}
+
+}  // namespace
+
 vec3 clamp_elevation(vec3 v, vec3 up, fx tan_limit) {
   fx rise = dot(v, up);
   vec3 flat = sub(v, scale(up, rise));
+  // The limit grows with the length, so a rise within the limit of a lower bound of it needs no
+  // root: the usual case, a slope well inside the rotation limit.
+  if (tan_limit >= 0) {
+    const fx within = mul_sat(length_lower_bound(flat), tan_limit);
+    if (rise <= within && rise >= -within) return v;
+  }
   fx limit = mul_sat(length(flat), tan_limit);
   if (rise > limit) return add(flat, scale(up, limit));
   if (rise < -limit) return sub(flat, scale(up, limit));

@@ -26,6 +26,7 @@ extern "C" {
 #include <libfixmath/fix16.h>
 
 #include "fixed.h"
+#include "foot_placement.h"
 #include "isqrt.h"
 #include "quat.h"
 #include "trig.h"
@@ -576,6 +577,57 @@ void test_vec3_length_comparisons(void **) {
   end();
 }
 
+// clamp_elevation limits v's elevation out of the plane normal to up to theta. Its shortcut (no
+// root while the rise is inside the limit of a lower bound of the length) must not change a bit,
+// so every answer is compared with the plain formula; and for moderate vectors the answer is
+// compared with the same clamp in double, within the roundings' 2 + 2 tan(theta) ulps.
+mfp::core::vec3 plain_clamp_elevation(mfp::core::vec3 v, mfp::core::vec3 up, fx tan_limit) {
+  using namespace mfp::core;
+  const fx rise = dot(v, up);
+  const vec3 flat = sub(v, scale(up, rise));
+  const fx limit = mul_sat(length(flat), tan_limit);
+  if (rise > limit) return add(flat, scale(up, limit));
+  if (rise < -limit) return sub(flat, scale(up, limit));
+  return v;
+}
+
+void test_clamp_elevation(void **) {
+  using namespace mfp::core;
+  begin();
+  long n = 0, clamped = 0;
+  double worst = 0;
+  for (int i = 0; i < 400000; ++i) {
+    vec3 up = {0, kOne, 0};
+    if (i % 4) normalize(vec3{rng.scaled32(), rng.scaled32(), rng.scaled32()}, &up);
+    const bool moderate = i % 3 != 0;
+    vec3 v = moderate ? vec3{(fx)rng.range(-(10 << 16), 10 << 16), (fx)rng.range(-(10 << 16), 10 << 16),
+                             (fx)rng.range(-(10 << 16), 10 << 16)}
+                      : random_vec(i % 7);
+    const fx tan_limit = i % 5 == 0 ? (fx)rng.range(0, 60 << 16) : tan_deg((fx)rng.range(0, 89 << 16));
+    const vec3 got = clamp_elevation(v, up, tan_limit), want = plain_clamp_elevation(v, up, tan_limit);
+    ++n;
+    if (!(got == want))
+      failf("clamp_elevation", "v (%d, %d, %d) up (%d, %d, %d) tan %d: (%d, %d, %d), plainly (%d, %d, %d)", v.x, v.y,
+            v.z, up.x, up.y, up.z, tan_limit, got.x, got.y, got.z, want.x, want.y, want.z);
+    if (!moderate) continue;
+    const double u[3] = {up.x / 65536.0, up.y / 65536.0, up.z / 65536.0}, w[3] = {v.x / 65536.0, v.y / 65536.0, v.z / 65536.0};
+    const double t = tan_limit / 65536.0, rise = w[0] * u[0] + w[1] * u[1] + w[2] * u[2];
+    const double flat[3] = {w[0] - u[0] * rise, w[1] - u[1] * rise, w[2] - u[2] * rise};
+    const double limit = sqrt(flat[0] * flat[0] + flat[1] * flat[1] + flat[2] * flat[2]) * t;
+    const double r = rise > limit ? limit : (rise < -limit ? -limit : rise);
+    clamped += r != rise;
+    const double tol = (2 + 2 * t) / 65536.0;
+    for (int k = 0; k < 3; ++k) {
+      const double e = fabs((&got.x)[k] / 65536.0 - (flat[k] + u[k] * r));
+      worst = e > worst ? e : worst;
+      if (e > tol) failf("clamp_elevation vs double", "v (%d, %d, %d) tan %d: component %d off by %.3g m", v.x, v.y, v.z, tan_limit, k, e);
+    }
+  }
+  printf("  clamp_elevation: %ld cases (%ld clamped), as the plain formula; worst %.2f ulp from double\n", n, clamped,
+         worst * 65536.0);
+  end();
+}
+
 // vec3.h claims half an ulp plus 2^-12, and this holds it to that: the
 // components are scaled so the largest is >= 2^29 and multiplied by a
 // reciprocal square root within a relative 2^-29 (isqrt.h), with the sum's
@@ -1004,6 +1056,7 @@ int main(void) {
       cmocka_unit_test(test_trig),
       cmocka_unit_test(test_vec3_length_distance),
       cmocka_unit_test(test_vec3_length_comparisons),
+      cmocka_unit_test(test_clamp_elevation),
       cmocka_unit_test(test_vec3_normalize),
       cmocka_unit_test(test_vec3_cross_dot),
       cmocka_unit_test(test_dot_documented_range),
