@@ -16,10 +16,13 @@ void begin_step(const Character &ch, const FrameInput &in, int32_t character_ind
 }
 
 void finish_step(Character *ch, const FrameInput &in, const StepScratch &s, const Hit *hits, FrameOutput *out) {
-  *out = {};
   ch->debug_ray_count = 0;
-  for (int id = 0; id < kLimbCount; ++id)
-    if (ch->present(id)) out->limbs[id] = finish_limb(ch, id, in, s, hits);
+  for (int id = 0; id < kLimbCount; ++id) {
+    if (ch->present(id))
+      finish_limb(ch, id, in, s, hits, &out->limbs[id]);
+    else
+      out->limbs[id] = LimbOutput{};  // absent limbs are zeroed
+  }
 
   // The pelvis considers the feet that are placed at all, where they go.
   PelvisLeg legs[2];

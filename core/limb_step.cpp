@@ -63,8 +63,9 @@ void end_plant_if_due(const LimbConfig &c, LimbState *st, const HeadingFrame &fr
   }
 }
 
-LimbOutput blended_output(const LimbConfig &c, const LimbState &st, const HeadingFrame &frame,
-                          const LimbPose &pose, quat fk_rotation, const FrameInput &in) {
+// Every field of *o but plant_weight and flags.
+void blended_output(const LimbConfig &c, const LimbState &st, const HeadingFrame &frame, const LimbPose &pose,
+                    quat fk_rotation, const FrameInput &in, LimbOutput *o) {
   const LimbSettings &s = c.settings;
   // The FK hint is the placed formula with the contact foot-height below the
   // FK ankle and a level toe, so the hint moves continuously with the weight.
@@ -73,27 +74,25 @@ LimbOutput blended_output(const LimbConfig &c, const LimbState &st, const Headin
   const vec3 fk_hint = knee_hint(fk_toe, pose.knee, pose.foot, offset);
   const vec3 placed_hint = st.has_target ? knee_hint(st.target.toe_point, pose.knee, pose.foot, offset) : fk_hint;
 
-  LimbOutput o = {};
   const fx w = st.ik_weight;
   if (w == 0 || !st.has_target) {
     // Exactly the FK pose, rotation bits included.
-    o.ik_position = pose.foot;
-    o.ik_rotation = pose.foot_rotation;
-    o.hint_position = fk_hint;
+    o->ik_position = pose.foot;
+    o->ik_rotation = pose.foot_rotation;
+    o->hint_position = fk_hint;
   } else {
     FootTarget fk = {pose.foot, fk_rotation, fk_toe};
     FootTarget t = blend(fk, st.target, w);
-    o.ik_position = t.position;
-    o.ik_rotation = t.rotation;
-    o.hint_position = w == kOne ? placed_hint : lerp(fk_hint, placed_hint, w);
+    o->ik_position = t.position;
+    o->ik_rotation = t.rotation;
+    o->hint_position = w == kOne ? placed_hint : lerp(fk_hint, placed_hint, w);
   }
-  o.ik_weight = w;
-  o.contact_point = st.contact_point;
-  o.contact_normal = st.contact_normal;
-  o.thigh_rotation = kIdentity;
-  o.calf_rotation = kIdentity;
-  o.knee_solved = pose.knee;
-  return o;
+  o->ik_weight = w;
+  o->contact_point = st.contact_point;
+  o->contact_normal = st.contact_normal;
+  o->thigh_rotation = kIdentity;
+  o->calf_rotation = kIdentity;
+  o->knee_solved = pose.knee;
 }
 
 }  // namespace
@@ -122,7 +121,8 @@ void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t chara
             rays);
 }
 
-LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch &s, const Hit *hits) {
+void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch &s, const Hit *hits,
+                 LimbOutput *o) {
   const LimbConfig &c = ch->config(id);
   LimbState &st = ch->state(id);
   PlantState &plant = st.plant;
@@ -168,11 +168,10 @@ LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepSc
   }
   st.ik_weight = move_toward(st.ik_weight, grounded ? kOne : 0, step);
 
-  LimbOutput o = blended_output(c, st, frame, pose, fk_rotation, in);
-  o.plant_weight = plant_weight;
-  o.flags = (st.active ? kFlagActive : 0) | (plant.planted ? kFlagPlanted : 0);
-  if (grounded) o.flags |= kFlagGrounded | (fk.toe->hit ? kFlagToeHit : 0) | (fk.side->hit ? kFlagSideHit : 0);
-  return o;
+  blended_output(c, st, frame, pose, fk_rotation, in, o);
+  o->plant_weight = plant_weight;
+  o->flags = (st.active ? kFlagActive : 0) | (plant.planted ? kFlagPlanted : 0);
+  if (grounded) o->flags |= kFlagGrounded | (fk.toe->hit ? kFlagToeHit : 0) | (fk.side->hit ? kFlagSideHit : 0);
 }
 
 }  // namespace mfp::core

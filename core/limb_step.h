@@ -10,8 +10,9 @@ namespace mfp::core {
 void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t character_index, StepScratch *s,
                 Ray *rays);
 
-// Steps the limb's state and returns its output, from the hits of the rays begin_limb cast
-// (hits indexed like those rays). Appends debug rays to ch.
-LimbOutput finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch &s, const Hit *hits);
+// Steps the limb's state and writes every field of its output, from the hits of the rays
+// begin_limb cast (hits indexed like those rays). Appends debug rays to ch.
+void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch &s, const Hit *hits,
+                 LimbOutput *out);
 
 }  // namespace mfp::core

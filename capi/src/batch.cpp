@@ -72,11 +72,11 @@ mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_f
   int32_t total = 0;
   for (int32_t i = 0; i < count; ++i) {
     mfp_batch_slot &slot = ctx->slots[i];
-    slot.input = to_core(chars[i]->core, inputs[i]);
+    to_core(chars[i]->core, inputs[i], &slot.input);
     Ray rays[kMaxRaysPerCharacter];
     slot.scratch.cast = ctx->cast + total;  // within ray_capacity: the batch's characters are distinct
     begin_step(chars[i]->core, slot.input, i, &slot.scratch, rays);
-    for (int32_t r = 0; r < slot.scratch.ray_count; ++r) ctx->rays[total + r] = to_c(rays[r]);
+    to_c(rays, slot.scratch.ray_count, ctx->rays + total);
     total += slot.scratch.ray_count;
   }
   if (total > 0) {
@@ -91,7 +91,7 @@ mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_f
   for (int32_t i = 0; i < count; ++i) {
     mfp_batch_slot &slot = ctx->slots[i];
     Hit hits[kMaxRaysPerCharacter];
-    for (int32_t r = 0; r < slot.scratch.ray_count; ++r) hits[r] = to_core(ctx->hits[first + r]);
+    to_core(ctx->hits + first, slot.scratch.ray_count, hits);
     first += slot.scratch.ray_count;
     FrameOutput output;
     finish_step(&chars[i]->core, slot.input, slot.scratch, hits, &output);
