@@ -8,7 +8,7 @@ namespace {
 quat normalized(int64_t x, int64_t y, int64_t z, int64_t w) {
   int64_t c[4] = {x, y, z, w};
   int32_t r[4];
-  if (!normalize_components(c, 4, r)) return kIdentity;
+  if (!normalize_components<4>(c, r)) return kIdentity;
   return {r[0], r[1], r[2], r[3]};
 }
 

@@ -31,7 +31,7 @@ fx distance(vec3 a, vec3 b) {
 bool normalize(wide3 v, vec3 *out) {
   int64_t c[3] = {v.x, v.y, v.z};
   int32_t r[3];
-  if (!normalize_components(c, 3, r)) return false;
+  if (!normalize_components<3>(c, r)) return false;
   *out = {r[0], r[1], r[2]};
   return true;
 }

@@ -48,42 +48,7 @@ bool scale_n(const int64_t *v, int64_t *s) {
   return true;
 }
 
-// Unrolled for each vector size.
-template <int N>
-bool normalize_n(const int64_t *v, int32_t *out) {
-  // Components below 2^30 need no scaling: scaling up by 2^k is exact and the shifts below absorb
-  // it, so the result is the same bit for bit. Only larger ones are scaled down (with rounding).
-  uint64_t any = 0;
-  for (int i = 0; i < N; ++i) any |= magnitude(v[i]);
-  if (any == 0) return false;
-  int64_t scaled[N];
-  const int64_t *s = v;
-  if (any >> 30) {
-    scale_n<N>(v, scaled);
-    s = scaled;
-  }
-
-  uint64_t sum = 0;  // below 2^62 either way
-  for (int i = 0; i < N; ++i) sum += (uint64_t)(s[i] * s[i]);
-  // 65536 / sqrt(sum) = y 2^(shift / 2 - 46) for y = rsqrt_q30 of the top 32 bits of sum << shift
-  // (shift even): each component s y / 2^k rounded half away from zero, no root and no
-  // division. y's relative error (2^-29) and the dropped bits (2^-31) keep a component within
-  // 2^-12 ulp of s / |s| before the rounding (measured: 2^-14).
-  const int shift = __builtin_clzll(sum) & ~1;
-  const uint64_t y = rsqrt_q30((sum << shift) >> 32);  // (2^30, 2^31]
-  const int k = 46 - shift / 2;                         // >= 15
-  for (int i = 0; i < N; ++i) {
-    const uint64_t q = (magnitude(s[i]) * y + ((uint64_t)1 << (k - 1))) >> k;  // |s| y < 2^61
-    out[i] = s[i] < 0 ? -(int32_t)q : (int32_t)q;
-  }
-  return true;
-}
-
 }  // namespace
-
-bool normalize_components(int64_t *v, int n, int32_t *out) {
-  return n == 3 ? normalize_n<3>(v, out) : normalize_n<4>(v, out);
-}
 
 bool scale_components(const int64_t *v, int n, int64_t *out) {
   return n == 3 ? scale_n<3>(v, out) : scale_n<4>(v, out);
