@@ -15,9 +15,16 @@ constexpr int kRaysPerLimb = 3;
 // within foot_ground_threshold of the root along U and min otherwise.
 fx extra_ray_distance(const LimbConfig &config, vec3 foot, vec3 root);
 
+// How far the foot, toe and side rays reach with extra ray distance e: the same for the FK and
+// the plant's rays of a step.
+struct RayLengths {
+  fx length[kRaysPerLimb];  // by RayKind
+};
+RayLengths ray_lengths(const LimbConfig &config, fx extra);
+
 // The foot, toe and side rays (in that order, RayKind values) cast along -U
-// from origin above the FK foot.
-void foot_rays(const LimbConfig &config, const HeadingFrame &frame, vec3 foot, fx extra, uint32_t layer_mask,
-               int32_t character, Ray out[kRaysPerLimb]);
+// from origin above foot.
+void foot_rays(const LimbConfig &config, const HeadingFrame &frame, vec3 foot, const RayLengths &lengths,
+               uint32_t layer_mask, int32_t character, int32_t from_plant, Ray out[kRaysPerLimb]);
 
 }  // namespace mfp::core

@@ -16,15 +16,11 @@ struct LimbHits {
 };
 
 // Appends the limb's three rays from base under frame to rays and their geometry to s.cast.
-void cast_rays(const Character &ch, int id, const HeadingFrame &frame, vec3 base, fx extra, int32_t from_plant,
-               int32_t character_index, StepScratch *s, Ray *rays) {
-  const LimbConfig &c = ch.config(id);
+void cast_rays(const Character &ch, int id, const HeadingFrame &frame, vec3 base, const RayLengths &lengths,
+               int32_t from_plant, int32_t character_index, StepScratch *s, Ray *rays) {
   Ray *out = &rays[s->ray_count];
-  foot_rays(c, frame, base, extra, ch.layer_mask, character_index, out);
-  for (int k = 0; k < kRaysPerLimb; ++k) {
-    out[k].from_plant = from_plant;
-    s->cast[s->ray_count + k] = CastRay{out[k].origin, out[k].max_distance};
-  }
+  foot_rays(ch.config(id), frame, base, lengths, ch.layer_mask, character_index, from_plant, out);
+  for (int k = 0; k < kRaysPerLimb; ++k) s->cast[s->ray_count + k] = CastRay{out[k].origin, out[k].max_distance};
   s->ray_count += kRaysPerLimb;
 }
 
@@ -109,15 +105,15 @@ void begin_limb(const Character &ch, int id, const FrameInput &in, int32_t chara
   s->frames[id] = heading_frame(c.up, c.forward, s->fk_rotation[id], in.root_rotation);
   if (!st.active) return;  // inactive limbs cast nothing
 
-  const fx extra = extra_ray_distance(c, pose.foot, in.root);
+  const RayLengths lengths = ray_lengths(c, extra_ray_distance(c, pose.foot, in.root));
   s->first_ray[id] = s->ray_count;
-  cast_rays(ch, id, s->frames[id], pose.foot, extra, 0, character_index, s, rays);
+  cast_rays(ch, id, s->frames[id], pose.foot, lengths, 0, character_index, s, rays);
   if (!st.plant.planted) return;
 
   // The same rays from the plant, so a planted foot follows the ground there.
   s->plant_frames[id] = plant_frame(st.plant, c.up);
   s->first_plant_ray[id] = s->ray_count;
-  cast_rays(ch, id, s->plant_frames[id], plant_ray_base(st.plant, c.up, pose.foot), extra, 1, character_index, s,
+  cast_rays(ch, id, s->plant_frames[id], plant_ray_base(st.plant, c.up, pose.foot), lengths, 1, character_index, s,
             rays);
 }
 
