@@ -19,6 +19,7 @@ fx length_lower_bound(vec3 v) {
 
 vec3 clamp_elevation(vec3 v, vec3 up, fx tan_limit) {
   fx rise = dot(v, up);
+  if (rise == 0 && tan_limit >= 0) return v;  // level (flat ground): within any limit
   vec3 flat = sub(v, scale(up, rise));
   // The limit grows with the length, so a rise within the limit of a lower bound of it needs no
   // root: the usual case, a slope well inside the rotation limit.

@@ -603,6 +603,7 @@ void test_clamp_elevation(void **) {
     vec3 v = moderate ? vec3{(fx)rng.range(-(10 << 16), 10 << 16), (fx)rng.range(-(10 << 16), 10 << 16),
                              (fx)rng.range(-(10 << 16), 10 << 16)}
                       : random_vec(i % 7);
+    if (i % 8 == 0) v.y = 0;  // level along up = (0, 1, 0): no rise at all
     const fx tan_limit = i % 5 == 0 ? (fx)rng.range(0, 60 << 16) : tan_deg((fx)rng.range(0, 89 << 16));
     const vec3 got = clamp_elevation(v, up, tan_limit), want = plain_clamp_elevation(v, up, tan_limit);
     ++n;
