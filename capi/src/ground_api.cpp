@@ -4,6 +4,7 @@
 #include <new>
 
 #include "boundary.h"
+#include "frame_convert.h"
 #include "ground/box.h"
 #include "ground/ground.h"
 #include "ground/heightfield.h"
@@ -127,14 +128,10 @@ MFP_EXPORT int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_
   if (count > 0 && (!rays || !hits)) return MFP_ERR_NULL;
   const mfp::core::Ground &g = static_cast<const mfp_ground *>(ground)->core;
   for (int32_t k = 0; k < count; ++k) {
-    const mfp_ray &r = rays[k];
-    mfp::core::Ray ray = {mfp::core::to_core(r.origin), mfp::core::to_core(r.direction), r.max_distance, r.layer_mask,
-                    r.character, r.limb, r.kind, r.from_plant};
-    mfp::core::Hit h = mfp::core::ground_raycast(g, ray);
-    hits[k].hit = h.hit;
-    hits[k].distance = h.distance;
-    hits[k].point = mfp::core::to_c(h.point);
-    hits[k].normal = mfp::core::to_c(h.normal);
+    mfp::core::Ray ray;
+    mfp::core::to_core(&rays[k], 1, &ray);
+    const mfp::core::Hit h = mfp::core::ground_raycast(g, ray);
+    mfp::core::to_c(&h, 1, &hits[k]);
   }
   return 0;
 }

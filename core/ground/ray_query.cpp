@@ -6,23 +6,21 @@ namespace mfp::core {
 
 bool prepare_ray(const Ray &ray, RayQuery *q) {
   if (ray.max_distance < 0) return false;
-  int64_t d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
-  int64_t largest = 0;
-  for (int64_t c : d) {
-    int64_t m = c < 0 ? -c : c;
-    if (m > largest) largest = m;
-  }
-  if (largest == 0) return false;
-  int shift = 0;
-  while ((largest >> shift) >= ((int64_t)1 << 17)) ++shift;
+  const int64_t d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
+  // The largest component's top bit is its magnitudes' OR's: every component below 2^17 (any
+  // unit direction) needs no shift, and a larger one the shift that brings it below.
+  const uint64_t any = magnitude(d[0]) | magnitude(d[1]) | magnitude(d[2]);
+  if (any == 0) return false;
+  const int bits = 64 - __builtin_clzll(any);
+  const int shift = bits > 17 ? bits - 17 : 0;
   for (int i = 0; i < 3; ++i) {
+    int64_t c = d[i];
     if (shift) {
       // Round half away from zero, symmetric in sign.
-      int64_t m = d[i] < 0 ? -d[i] : d[i];
-      m = (m + ((int64_t)1 << (shift - 1))) >> shift;
-      d[i] = d[i] < 0 ? -m : m;
+      const int64_t m = (int64_t)((magnitude(c) + ((uint64_t)1 << (shift - 1))) >> shift);
+      c = c < 0 ? -m : m;
     }
-    q->d[i] = d[i];
+    q->d[i] = c;
   }
   q->o[0] = ray.origin.x;
   q->o[1] = ray.origin.y;
