@@ -66,7 +66,8 @@ void blended_output(const LimbConfig &c, const LimbState &st, const HeadingFrame
   // The FK hint is the placed formula with the contact foot-height below the
   // FK ankle and a level toe, so the hint moves continuously with the weight.
   vec3 fk_toe = add(sub(pose.foot, scale(frame.up, s.foot_height)), scale(frame.forward, s.foot_length));
-  const vec3 offset = rotate(in.root_rotation, s.ik_hint_offset);
+  // No offset (the default) rotates to none, exactly.
+  const vec3 offset = s.ik_hint_offset == kZero3 ? kZero3 : rotate(in.root_rotation, s.ik_hint_offset);
   const vec3 fk_hint = knee_hint(fk_toe, pose.knee, pose.foot, offset);
   const vec3 placed_hint = st.has_target ? knee_hint(st.target.toe_point, pose.knee, pose.foot, offset) : fk_hint;
 
