@@ -58,23 +58,21 @@ Frame ground_frame(const HeadingFrame &frame, vec3 to_toe, vec3 to_side) {
 }  // namespace
 
 Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, const HeadingFrame &of, quat rotation,
-                     const Hit &foot, const Hit &toe, const Hit &side, bool tilt) {
+                     const Hit &foot, const Hit &toe, const Hit &side) {
   const LimbSettings &s = config.settings;
   const vec3 c = foot.point;
   // A missed toe or side ray: that axis stays level with the heading.
   vec3 to_toe = toe.hit ? sub(toe.point, c) : scale(frame.forward, s.foot_length);
   to_toe = clamp_elevation(to_toe, frame.up, config.tan_rotation_limit);
 
+  vec3 to_side = side.hit ? sub(side.point, c) : scale(frame.right, s.foot_half_width);
+  to_side = clamp_elevation(to_side, frame.up, config.tan_rotation_limit);
+
   Placement p;
   p.target.position = add(c, scale(frame.up, s.foot_height));
-  p.target.rotation = rotation;
-  if (tilt) {
-    vec3 to_side = side.hit ? sub(side.point, c) : scale(frame.right, s.foot_half_width);
-    to_side = clamp_elevation(to_side, frame.up, config.tan_rotation_limit);
-    // The rotation taking the heading frame onto the ground frame, applied to the given one with
-    // one rounding.
-    p.target.rotation = rotation_between(axes(of), ground_frame(frame, to_toe, to_side), rotation);
-  }
+  // The rotation taking the heading frame onto the ground frame, applied to the given one with
+  // one rounding.
+  p.target.rotation = rotation_between(axes(of), ground_frame(frame, to_toe, to_side), rotation);
   p.target.toe_point = add(c, to_toe);
   p.contact = c;
   p.normal = foot.normal;

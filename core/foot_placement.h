@@ -16,15 +16,13 @@ struct Placement {
   vec3 normal;   // the foot ray's surface normal, as reported (not unit)
 };
 
-// Needs a foot hit; toe and side may be misses (then the foot is taken flat
-// along that axis). Hits must have passed hit_is_valid (a failed one is kMiss); frame is the one the rays were cast
-// under. The rotation is tilted from the heading frame `of` onto the ground's: the FK frame for
-// both placements, since a plant's yaw (the plant frame times the FK one's inverse) followed by
-// the tilt from the plant frame is the tilt from the FK frame. Without tilt the ground's tilt
-// is not worked out (the side ray is not even looked at) and the rotation is the given one: for
-// a placement whose rotation nobody uses.
+// Needs a foot hit; toe and side may be misses (then the foot is taken flat along that axis).
+// Hits must have passed hit_is_valid (a failed one is kMiss); frame is the one the rays were
+// cast under. The rotation is tilted from the heading frame `of` onto the ground's: the FK frame
+// for both placements, since a plant's yaw (the plant frame times the FK one's inverse) followed
+// by the tilt from the plant frame is the tilt from the FK frame.
 Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, const HeadingFrame &of, quat rotation,
-                     const Hit &foot, const Hit &toe, const Hit &side, bool tilt = true);
+                     const Hit &foot, const Hit &toe, const Hit &side);
 
 // v with its elevation out of the plane normal to U limited to +-theta
 // (given as tan theta). Exposed for tests.

@@ -137,11 +137,15 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
   st.plant_blend_weight =
       move_toward(st.plant_blend_weight, st.plant_blend_target, mul_sat(st.plant_blend_speed, in.dt));
   // A plant that goes on at full blend weight replaces the unplanted target outright (blend at
-  // weight 1 is exact), so that placement's rotation would only be thrown away.
-  const bool unplanted_rotation_used = !(plant.planted && st.plant_blend_weight == kOne);
+  // weight 1 is exact): of that placement only the contact and its normal, the foot hit's, are used.
+  const bool unplanted_target_used = !(plant.planted && st.plant_blend_weight == kOne);
   Placement unplanted = {};
-  if (grounded)
-    unplanted = place_foot(c, frame, frame, fk_rotation, *fk.foot, *fk.toe, *fk.side, unplanted_rotation_used);
+  if (grounded && unplanted_target_used) {
+    unplanted = place_foot(c, frame, frame, fk_rotation, *fk.foot, *fk.toe, *fk.side);
+  } else if (grounded) {
+    unplanted.contact = fk.foot->point;
+    unplanted.normal = fk.foot->normal;
+  }
   if (plant.planted) {
     // The FK rotation turned by the plant's yaw (about U, from the animated heading onto the
     // plant's) and tilted onto the ground under the plant: in one, the tilt from the FK frame.

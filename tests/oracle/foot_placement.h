@@ -45,17 +45,13 @@ Vec3<T> clamp_elevation(const Vec3<T> &v, const Vec3<T> &up, T tan_limit) {
 
 /// Needs a checked foot hit; a missed toe or side leaves that axis level with the heading.
 /// frame is the one the rays were cast under; `of` the frame the given rotation is tilted from
-/// (the FK frame, for the planted placement too). tilt false: the ground's tilt is not worked
-/// out and the rotation is the given one (for a placement whose rotation nobody uses; the
-/// library skips it too).
+/// (the FK frame, for the planted placement too).
 template <class T>
 Placement<T> place_foot(const LimbConfig<T> &c, const HeadingFrame<T> &frame, const HeadingFrame<T> &of,
-                        const Quat<T> &rotation, const Hit<T> &foot, const Hit<T> &toe, const Hit<T> &side,
-                        bool tilt = true) {
+                        const Quat<T> &rotation, const Hit<T> &foot, const Hit<T> &toe, const Hit<T> &side) {
   const Vec3<T> contact = foot.point;
   Vec3<T> to_toe = toe.hit ? toe.point - contact : frame.forward * c.foot_length;
   to_toe = clamp_elevation(to_toe, frame.up, c.tan_rotation_limit);
-  if (!tilt) return Placement<T>{{contact + frame.up * c.foot_height, rotation, contact + to_toe}, contact, foot.normal};
   Vec3<T> to_side = side.hit ? side.point - contact : frame.right * c.foot_half_width;
   to_side = clamp_elevation(to_side, frame.up, c.tan_rotation_limit);
 

@@ -134,11 +134,16 @@ LimbOutput<T> finish_limb(const LimbConfig<T> &c, LimbState<T> *st, const LimbSc
     plant.awaiting_liftoff = true;
   }
   st->plant_blend_weight = move_toward(st->plant_blend_weight, st->plant_blend_target, st->plant_blend_speed * dt);
-  // Planted at full blend weight, the unplanted target is replaced outright: its tilt is skipped.
-  const bool unplanted_rotation_used = !(plant.planted && st->plant_blend_weight == T(1));
+  // Planted at full blend weight, the unplanted target is replaced outright: of that placement
+  // only the contact and its normal (the foot hit's) are used, as in the library.
+  const bool unplanted_target_used = !(plant.planted && st->plant_blend_weight == T(1));
   Placement<T> unplanted = {};
-  if (grounded)
-    unplanted = place_foot(c, s.frame, s.frame, s.fk_rotation, fk.foot, fk.toe, fk.side, unplanted_rotation_used);
+  if (grounded && unplanted_target_used) {
+    unplanted = place_foot(c, s.frame, s.frame, s.fk_rotation, fk.foot, fk.toe, fk.side);
+  } else if (grounded) {
+    unplanted.contact = fk.foot.point;
+    unplanted.normal = fk.foot.normal;
+  }
   if (plant.planted) {
     // The plant's yaw (plant heading times the FK one's inverse) and then the tilt from the plant
     // frame onto the ground under it: together the tilt from the FK frame, as the library does.
