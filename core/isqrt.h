@@ -58,17 +58,28 @@ inline uint64_t rsqrt_q30(uint64_t x) {
   return y;
 }
 
-// floor(sqrt(v)) for every 64-bit v.
-inline uint32_t isqrt_floor(uint64_t v) {
+// Where isqrt_floor and the normalisations (wide_normalize.h) both start, for v >= 1: the even
+// shift that brings v's top bit into the top two (so the root scales by a whole power of two), and
+// y = rsqrt_q30 of the top 32 bits of v << shift, 1 / sqrt(v 2^shift / 2^64) in Q30. A length and
+// a direction of the same vector share it.
+struct RsqrtEstimate {
+  int shift;
+  uint64_t y;
+};
+inline RsqrtEstimate rsqrt_estimate(uint64_t v) {
+  const int shift = __builtin_clzll(v) & ~1;
+  return RsqrtEstimate{shift, rsqrt_q30((v << shift) >> 32)};
+}
+
+// floor(sqrt(v)) for v >= 2, from rsqrt_estimate(v).
+inline uint32_t isqrt_floor(uint64_t v, RsqrtEstimate estimate) {
   // Multiplications only: 1/sqrt, sqrt = m / sqrt(m), one correction by the residual, then the
   // exact +-1 settled by integer squares. Exact for every input whatever the estimate (and 2.4x
   // faster than Newton's iteration with its divisions).
-  if (v < 2) return (uint32_t)v;
-  const int shift = __builtin_clzll(v) & ~1;  // even, so the root scales by a whole power of two
-  const uint64_t m = v << shift;              // [2^62, 2^64)
-  const uint64_t x = m >> 32;                 // m / 2^64 in Q32: [2^30, 2^32)
-  const uint64_t y = rsqrt_q30(x);            // 1/sqrt(m / 2^64) in Q30
-  uint64_t s = (x * y) >> 30;  // sqrt(m), within a few units
+  const uint64_t m = v << estimate.shift;  // [2^62, 2^64)
+  const uint64_t x = m >> 32;              // m / 2^64 in Q32: [2^30, 2^32)
+  const uint64_t y = estimate.y;           // 1/sqrt(m / 2^64) in Q30
+  uint64_t s = (x * y) >> 30;              // sqrt(m), within a few units
   if (s > 0xFFFFFFFFu) s = 0xFFFFFFFFu;
   // s + (m - s^2) / (2 s), with 1 / (2 s) = y / 2^63; |m - s^2| < 2^40.
   const int64_t e = (int64_t)(m - s * s);
@@ -77,16 +88,20 @@ inline uint32_t isqrt_floor(uint64_t v) {
   if (s > 0xFFFFFFFFu) s = 0xFFFFFFFFu;
   while (s * s > m) --s;
   while (s < 0xFFFFFFFFu && (s + 1) * (s + 1) <= m) ++s;
-  return (uint32_t)(s >> (shift / 2));
+  return (uint32_t)(s >> (estimate.shift / 2));
 }
 
-// sqrt(v) rounded to the nearest integer (exact halves cannot occur).
-// Returns a 33-bit value for v near 2^64, hence uint64_t.
-inline uint64_t isqrt_round(uint64_t v) {
-  const uint64_t r = isqrt_floor(v);
+// floor(sqrt(v)) for every 64-bit v.
+inline uint32_t isqrt_floor(uint64_t v) { return v < 2 ? (uint32_t)v : isqrt_floor(v, rsqrt_estimate(v)); }
+
+// sqrt(v) rounded to the nearest integer (exact halves cannot occur), from floor(sqrt(v)).
+inline uint64_t round_root(uint64_t v, uint64_t r) {
   // Round up when v >= (r + 1/2)^2 = r^2 + r + 1/4, i.e. v - r^2 > r
   // (integers). r^2 + r cannot overflow: r < 2^32.
   return (v - r * r > r) ? r + 1 : r;
 }
+
+// sqrt(v) rounded to the nearest integer. Returns a 33-bit value for v near 2^64, hence uint64_t.
+inline uint64_t isqrt_round(uint64_t v) { return round_root(v, isqrt_floor(v)); }
 
 }  // namespace mfp::core

@@ -117,13 +117,19 @@ quat bone_delta(vec3 old_bone, vec3 old_bend, vec3 new_bone, vec3 new_bend) {
 }  // namespace
 
 bool solve_two_bone(const TwoBoneInput &in, TwoBoneOutput *out) {
-  const fx thigh = distance(in.hip, in.knee), calf = distance(in.knee, in.ankle);
+  // Each bone's length and old direction, and the target's distance and direction, in one go.
+  fx thigh, calf;
+  vec3 t_old = {0, kOne, 0}, c_old = {0, kOne, 0};
+  distance_and_direction(in.hip, in.knee, &thigh, &t_old);
+  distance_and_direction(in.knee, in.ankle, &calf, &c_old);
   if (thigh == 0 || calf == 0) return false;
 
   const vec3 to_target = sub(in.target, in.hip);
   vec3 u = {0, kOne, 0};  // always replaced: a thigh of non-zero length has knee != hip
-  if (!normalize(to_target, &u) && !normalize(sub(in.ankle, in.hip), &u)) normalize(sub(in.knee, in.hip), &u);
-  const Reach solved_reach = solve_reach(length(to_target), thigh, calf, in.soften);
+  fx target_distance;
+  if (!length_and_direction(to_target, &target_distance, &u) && !normalize(sub(in.ankle, in.hip), &u))
+    normalize(sub(in.knee, in.hip), &u);
+  const Reach solved_reach = solve_reach(target_distance, thigh, calf, in.soften);
   const fx reach = solved_reach.reach;
 
   // Law of cosines: the knee projects onto the hip-target line at
@@ -143,10 +149,7 @@ bool solve_two_bone(const TwoBoneInput &in, TwoBoneOutput *out) {
   vec3 bend_new;
   if (!normalize(cross_raw(v, u), &bend_new)) bend_new = any_perpendicular(u);
   const vec3 thigh_old = sub(in.knee, in.hip), calf_old = sub(in.ankle, in.knee);
-  vec3 t_old, c_old, t_new, c_new;
-  normalize(thigh_old, &t_old);
-  normalize(calf_old, &c_old);
-  vec3 bend_old;
+  vec3 t_new, c_new, bend_old;
   if (!normalize(cross_raw(thigh_old, calf_old), &bend_old) &&  // straight: no old plane, so the new
       !normalize(reject(bend_new, t_old), &bend_old))           // one, made normal to the old bones
     bend_old = any_perpendicular(t_old);

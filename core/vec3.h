@@ -51,6 +51,11 @@ inline vec3 cross(vec3 a, vec3 b) {
 fx length(vec3 v);
 // |a - b| without intermediate saturation.
 fx distance(vec3 a, vec3 b);
+// length(v) and normalize(v, unit), bit for bit, sharing their sum of squares and reciprocal root
+// (for components below 2^30; two separate calls otherwise). False, and *unit untouched, for zero.
+bool length_and_direction(vec3 v, fx *length, vec3 *unit);
+// distance(a, b) and normalize(sub(b, a), unit), likewise.
+bool distance_and_direction(vec3 a, vec3 b, fx *distance, vec3 *unit);
 // distance(a, b) > limit and length(v) > limit / < limit, exactly (the same answer for every
 // input), but by comparing squares: no square root in the usual case. Inline: the hit check
 // calls the first for every ray.

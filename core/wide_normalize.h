@@ -12,12 +12,27 @@ namespace mfp::core {
 // component lies in [2^29, 2^30] (n = 3 or 4). False when every component is zero.
 bool scale_components(const int64_t *v, int n, int64_t *out);
 
+// The N (3 or 4) components s, each at most 2^30 in magnitude, times 65536 / sqrt(sum of their squares), each
+// rounded half away from zero, given rsqrt_estimate of that (non-zero) sum: no root and no
+// division. The estimate's relative error (2^-29) and the sum's dropped bits (2^-31) keep a
+// component within 2^-12 ulp of s / |s| before the rounding (measured: 2^-14).
+template <int N>
+inline void unit_components(const int64_t *s, RsqrtEstimate e, int32_t *out) {
+  // 65536 / sqrt(sum) = y 2^(shift / 2 - 46): each component is s y / 2^k.
+  const int k = 46 - e.shift / 2;  // >= 15
+  for (int i = 0; i < N; ++i) {
+    const uint64_t q = (magnitude(s[i]) * e.y + ((uint64_t)1 << (k - 1))) >> k;  // |s| y <= 2^61
+    out[i] = s[i] < 0 ? -(int32_t)q : (int32_t)q;
+  }
+}
+
 // The N (3 or 4) components of v as a unit vector in Q16.16. False, and out untouched, when every
 // component is zero. Inline: about ten run in every step.
 template <int N>
 inline bool normalize_components(const int64_t *v, int32_t *out) {
-  // Components below 2^30 need no scaling: scaling up by 2^k is exact and the shifts below absorb
-  // it, so the result is the same bit for bit. Only larger ones are scaled down (with rounding).
+  // Components below 2^30 need no scaling: scaling up by 2^k is exact and the shifts absorb it,
+  // so the result is the same bit for bit. Only larger ones are scaled down (with rounding), to
+  // [2^29, 2^30].
   uint64_t any = 0;
   for (int i = 0; i < N; ++i) any |= magnitude(v[i]);
   if (any == 0) return false;
@@ -27,20 +42,9 @@ inline bool normalize_components(const int64_t *v, int32_t *out) {
     scale_components(v, N, scaled);
     s = scaled;
   }
-
   uint64_t sum = 0;  // below 2^62 either way
   for (int i = 0; i < N; ++i) sum += (uint64_t)(s[i] * s[i]);
-  // 65536 / sqrt(sum) = y 2^(shift / 2 - 46) for y = rsqrt_q30 of the top 32 bits of sum << shift
-  // (shift even): each component s y / 2^k rounded half away from zero, no root and no
-  // division. y's relative error (2^-29) and the dropped bits (2^-31) keep a component within
-  // 2^-12 ulp of s / |s| before the rounding (measured: 2^-14).
-  const int shift = __builtin_clzll(sum) & ~1;
-  const uint64_t y = rsqrt_q30((sum << shift) >> 32);  // (2^30, 2^31]
-  const int k = 46 - shift / 2;                         // >= 15
-  for (int i = 0; i < N; ++i) {
-    const uint64_t q = (magnitude(s[i]) * y + ((uint64_t)1 << (k - 1))) >> k;  // |s| y < 2^61
-    out[i] = s[i] < 0 ? -(int32_t)q : (int32_t)q;
-  }
+  unit_components<N>(s, rsqrt_estimate(sum), out);
   return true;
 }
 

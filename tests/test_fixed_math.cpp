@@ -577,6 +577,39 @@ void test_vec3_length_comparisons(void **) {
   end();
 }
 
+// length_and_direction and distance_and_direction share one sum of squares and one reciprocal
+// root; they must give exactly what the separate length / distance and normalize calls give, on
+// the shared path (components below 2^30) and off it.
+void test_length_and_direction(void **) {
+  using namespace mfp::core;
+  begin();
+  long n = 0, shared = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const vec3 a = random_vec(i % 7), b = i % 3 ? random_vec((i / 7) % 7) : vec3{a.x + (fx)rng.range(-3, 3), a.y, a.z};
+    const vec3 v = sub(b, a);
+    ++n;
+    shared += ((int64_t)b.x - a.x < (1 << 30) && (int64_t)a.x - b.x < (1 << 30) && (int64_t)b.y - a.y < (1 << 30) &&
+               (int64_t)a.y - b.y < (1 << 30) && (int64_t)b.z - a.z < (1 << 30) && (int64_t)a.z - b.z < (1 << 30));
+    const vec3 untouched = {12345, -6789, 1};
+    vec3 unit = untouched, want_unit = untouched, unit2 = untouched, want_unit2 = untouched;
+    fx d = -1, l = -1;
+    const bool ok = distance_and_direction(a, b, &d, &unit), want_ok = normalize(sub(b, a), &want_unit);
+    if (ok != want_ok || d != distance(a, b) || !(unit == want_unit))
+      failf("distance_and_direction", "(%d, %d, %d) to (%d, %d, %d): %d (%d, %d, %d) vs %d (%d, %d, %d)", a.x, a.y, a.z,
+            b.x, b.y, b.z, d, unit.x, unit.y, unit.z, distance(a, b), want_unit.x, want_unit.y, want_unit.z);
+    const bool ok2 = length_and_direction(v, &l, &unit2), want_ok2 = normalize(v, &want_unit2);
+    if (ok2 != want_ok2 || l != length(v) || !(unit2 == want_unit2))
+      failf("length_and_direction", "(%d, %d, %d): %d vs %d", v.x, v.y, v.z, l, length(v));
+  }
+  fx l = -1;
+  vec3 unit = {7, 7, 7};
+  assert_false(length_and_direction(kZero3, &l, &unit));
+  assert_int_equal(l, 0);
+  assert_int_equal(unit.x, 7);
+  printf("  length/distance_and_direction: %ld cases (%ld on the shared path), as the separate calls\n", n, shared);
+  end();
+}
+
 // clamp_elevation limits v's elevation out of the plane normal to up to theta. Its shortcut (no
 // root while the rise is inside the limit of a lower bound of the length) must not change a bit,
 // so every answer is compared with the plain formula; and for moderate vectors the answer is
@@ -1057,6 +1090,7 @@ int main(void) {
       cmocka_unit_test(test_trig),
       cmocka_unit_test(test_vec3_length_distance),
       cmocka_unit_test(test_vec3_length_comparisons),
+      cmocka_unit_test(test_length_and_direction),
       cmocka_unit_test(test_clamp_elevation),
       cmocka_unit_test(test_vec3_normalize),
       cmocka_unit_test(test_vec3_cross_dot),
