@@ -86,6 +86,15 @@ inline fx lerp(fx a, fx b, fx t) {
   return saturate((int64_t)a + round_q32_wide(((int64_t)b - a) * t));
 }
 
+// n / d rounded half away from zero, d > 0.
+inline int64_t div_round(int64_t n, int64_t d) {
+  int64_t q = n / d;
+  int64_t r = n % d;
+  if (r < 0) r = -r;
+  if (2 * r >= d) q += n < 0 ? -1 : 1;
+  return q;
+}
+
 // |v| as unsigned: exact for INT64_MIN too.
 inline uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
 

@@ -79,7 +79,7 @@ bool normalize(vec3 v, vec3 *out) { return normalize(wide3{v.x, v.y, v.z}, out);
 bool scale_to_30_bits(wide3 v, wide3 *out) {
   const int64_t c[3] = {v.x, v.y, v.z};
   int64_t s[3];
-  if (!scale_components(c, 3, s)) return false;
+  if (!scale_components<3>(c, s)) return false;
   *out = wide3{s[0], s[1], s[2]};
   return true;
 }

@@ -8,9 +8,46 @@
 
 namespace mfp::core {
 
-// v times a power of two (rounded half away from zero when it is a division) so that its largest
-// component lies in [2^29, 2^30] (n = 3 or 4). False when every component is zero.
-bool scale_components(const int64_t *v, int n, int64_t *out);
+namespace normalize_detail {
+
+// The shifts that bring the largest magnitude into [2^29, 2^30]: left by *up or right by *down,
+// the least that does (what stepping one bit at a time would find).
+inline void scale_shifts(uint64_t largest, int *up, int *down) {
+  const int bits = 64 - __builtin_clzll(largest);  // largest in [2^(bits-1), 2^bits)
+  *up = largest < ((uint64_t)1 << 29) ? 30 - bits : 0;
+  *down = 0;
+  if (largest > ((uint64_t)1 << 30)) {
+    *down = bits - 31;  // leaves [2^30, 2^31): one more unless exactly 2^30
+    if ((largest >> *down) > ((uint64_t)1 << 30)) ++*down;
+  }
+}
+
+}  // namespace normalize_detail
+
+// The N (3 or 4) components of v times a power of two so that the largest lies in [2^29, 2^30]:
+// exact when that scales up; a division rounds half away from zero, so that scaling -v gives
+// exactly minus the scaled v. False, and out untouched, when every component is zero.
+template <int N>
+inline bool scale_components(const int64_t *v, int64_t *out) {
+  uint64_t m[N], largest = 0;
+  for (int i = 0; i < N; ++i) {
+    m[i] = magnitude(v[i]);
+    largest = m[i] > largest ? m[i] : largest;
+  }
+  if (largest == 0) return false;
+  int up, down;
+  normalize_detail::scale_shifts(largest, &up, &down);
+  if (down) {
+    const uint64_t half = (uint64_t)1 << (down - 1);
+    for (int i = 0; i < N; ++i) {
+      const int64_t r = (int64_t)((m[i] + half) >> down);
+      out[i] = v[i] < 0 ? -r : r;
+    }
+  } else {
+    for (int i = 0; i < N; ++i) out[i] = v[i] * ((int64_t)1 << up);
+  }
+  return true;
+}
 
 // The N (3 or 4) components s, each at most 2^30 in magnitude, times 65536 / sqrt(sum of their squares), each
 // rounded half away from zero, given rsqrt_estimate of that (non-zero) sum: no root and no
@@ -39,7 +76,7 @@ inline bool normalize_components(const int64_t *v, int32_t *out) {
   int64_t scaled[N];
   const int64_t *s = v;
   if (any >> 30) {
-    scale_components(v, N, scaled);
+    scale_components<N>(v, scaled);
     s = scaled;
   }
   uint64_t sum = 0;  // below 2^62 either way
@@ -47,8 +84,5 @@ inline bool normalize_components(const int64_t *v, int32_t *out) {
   unit_components<N>(s, rsqrt_estimate(sum), out);
   return true;
 }
-
-// n / d rounded half away from zero, d > 0.
-int64_t div_round(int64_t n, int64_t d);
 
 }  // namespace mfp::core
