@@ -126,7 +126,6 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
   const LimbPose &pose = in.limbs[id];
   const HeadingFrame &frame = s.frames[id];
   const quat fk_rotation = s.fk_rotation[id];
-  const fx step = transition_step(in.dt, c.settings.transition_time);
 
   const LimbHits fk = checked_hits(s, hits, s.first_ray[id], 0, ch, id);
   const LimbHits planted = checked_hits(s, hits, s.first_plant_ray[id], 1, ch, id);
@@ -157,6 +156,10 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
     plant.forward = frame.forward;
     plant.held = unplanted.target;
   }
+  // The weights' step is a division: worked out only when one of them moves.
+  const fx ik_target = grounded ? kOne : 0;
+  const bool weights_move = (!plant.planted && plant.plantedness != 0) || st.ik_weight != ik_target;
+  const fx step = weights_move ? transition_step(in.dt, c.settings.transition_time) : 0;
   plant.plantedness = plant.planted ? kOne : move_toward(plant.plantedness, 0, step);
   const fx plant_weight = mul(st.plant_blend_weight, plant.plantedness);
 
@@ -167,7 +170,7 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
     st.contact_point = unplanted.contact;
     normalize(unplanted.normal, &st.contact_normal);  // non-zero: hit_is_valid
   }
-  st.ik_weight = move_toward(st.ik_weight, grounded ? kOne : 0, step);
+  st.ik_weight = move_toward(st.ik_weight, ik_target, step);
 
   blended_output(c, st, frame, pose, fk_rotation, in, o);
   o->plant_weight = plant_weight;
