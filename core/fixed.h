@@ -12,6 +12,10 @@
 
 #include <libfixmath/fix16.h>
 
+// Fully unrolls the short loop that follows (over the 3 or 4 components of a vector): -O2
+// does not, and their loop overhead was a third of a normalisation.
+#define MFP_UNROLL _Pragma("GCC unroll 4")
+
 namespace mfp::core {
 
 using fx = fix16_t;

@@ -51,7 +51,7 @@ inline constexpr std::array<uint32_t, 256> kRsqrtQ30 = make_rsqrt_table();
 // only. (Measured: within 2^-29.6 of the truth at every table interval's ends and 10^8 random x.)
 inline uint64_t rsqrt_q30(uint64_t x) {
   uint64_t y = isqrt_detail::kRsqrtQ30[x >> 24];
-  for (int i = 0; i < 2; ++i) {
+  _Pragma("GCC unroll 2") for (int i = 0; i < 2; ++i) {
     const uint64_t t = (x * ((y * y) >> 30)) >> 32;
     y = (y * (((uint64_t)3 << 30) - t)) >> 31;
   }

@@ -30,7 +30,7 @@ inline void scale_shifts(uint64_t largest, int *up, int *down) {
 template <int N>
 inline bool scale_components(const int64_t *v, int64_t *out) {
   uint64_t m[N], largest = 0;
-  for (int i = 0; i < N; ++i) {
+  MFP_UNROLL for (int i = 0; i < N; ++i) {
     m[i] = magnitude(v[i]);
     largest = m[i] > largest ? m[i] : largest;
   }
@@ -39,12 +39,12 @@ inline bool scale_components(const int64_t *v, int64_t *out) {
   normalize_detail::scale_shifts(largest, &up, &down);
   if (down) {
     const uint64_t half = (uint64_t)1 << (down - 1);
-    for (int i = 0; i < N; ++i) {
+    MFP_UNROLL for (int i = 0; i < N; ++i) {
       const int64_t r = (int64_t)((m[i] + half) >> down);
       out[i] = v[i] < 0 ? -r : r;
     }
   } else {
-    for (int i = 0; i < N; ++i) out[i] = v[i] * ((int64_t)1 << up);
+    MFP_UNROLL for (int i = 0; i < N; ++i) out[i] = v[i] * ((int64_t)1 << up);
   }
   return true;
 }
@@ -57,7 +57,7 @@ template <int N>
 inline void unit_components(const int64_t *s, RsqrtEstimate e, int32_t *out) {
   // 65536 / sqrt(sum) = y 2^(shift / 2 - 46): each component is s y / 2^k.
   const int k = 46 - e.shift / 2;  // >= 15
-  for (int i = 0; i < N; ++i) {
+  MFP_UNROLL for (int i = 0; i < N; ++i) {
     const uint64_t q = (magnitude(s[i]) * e.y + ((uint64_t)1 << (k - 1))) >> k;  // |s| y <= 2^61
     out[i] = s[i] < 0 ? -(int32_t)q : (int32_t)q;
   }
@@ -71,16 +71,16 @@ inline bool normalize_components(const int64_t *v, int32_t *out) {
   // so the result is the same bit for bit. Only larger ones are scaled down (with rounding), to
   // [2^29, 2^30].
   uint64_t any = 0;
-  for (int i = 0; i < N; ++i) any |= magnitude(v[i]);
+  MFP_UNROLL for (int i = 0; i < N; ++i) any |= magnitude(v[i]);
   if (any == 0) return false;
-  int64_t scaled[N];
+  int64_t scaled[N] = {};  // (initialised only to quiet -Wmaybe-uninitialized)
   const int64_t *s = v;
   if (any >> 30) {
     scale_components<N>(v, scaled);
     s = scaled;
   }
   uint64_t sum = 0;  // below 2^62 either way
-  for (int i = 0; i < N; ++i) sum += (uint64_t)(s[i] * s[i]);
+  MFP_UNROLL for (int i = 0; i < N; ++i) sum += (uint64_t)(s[i] * s[i]);
   unit_components<N>(s, rsqrt_estimate(sum), out);
   return true;
 }
