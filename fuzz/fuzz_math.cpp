@@ -26,8 +26,10 @@ const double kUlp = 1.0 / 65536;
 int32_t round_saturate(double x) {
     if (x >= 2147483647.0) return INT32_MAX;
     if (x <= -2147483648.0) return INT32_MIN;
-    const double r = std::floor(std::fabs(x) + 0.5);  // exact: |x| < 2^31
-    return int32_t(x < 0 ? -r : r);
+    // std::round rounds half away from zero exactly. floor(|x| + 0.5), as this once read, does
+    // not: for the largest double below 0.5 the sum rounds up to 1 (regressions/math/
+    // just-below-half-an-ulp, where the library's 0 was right).
+    return int32_t(std::round(x));  // |x| < 2^31
 }
 
 void conversions(FuzzedDataProvider &d) {
