@@ -27,6 +27,7 @@ extern "C" {
 
 #include "fixed.h"
 #include "foot_placement.h"
+#include "ground/wide_math.h"
 #include "isqrt.h"
 #include "quat.h"
 #include "trig.h"
@@ -195,6 +196,34 @@ void test_mul(void **) {
   check_mul(INT32_MIN, 65537);
   check_mul(INT32_MIN, 65535);
   printf("  mul: %ld pairs bit-identical to fix16_mul and the exact rule\n", n);
+  end();
+}
+
+// The reference ground's div_q16: round(num 2^16 / den), halves up, or false past limit, checked
+// by the exact 128-bit identity (2t - 1) den <= num 2^17 < (2t + 1) den. Numerators on both sides
+// of 2^47, where it takes one division or two.
+void test_div_q16(void **) {
+  begin();
+  long n = 0, refused = 0;
+  for (int i = 0; i < 2000000; ++i) {
+    const int64_t num = (int64_t)(rng.next() >> (2 + rng.below(62)));
+    const int64_t den = 1 + (int64_t)(rng.next() >> (17 + rng.below(47)));
+    const int64_t limit = i % 3 ? ((int64_t)1 << 46) - 1 : (int64_t)(rng.next() >> (18 + rng.below(46)));
+    int64_t t = -7;
+    ++n;
+    const U128 twice = mul64((uint64_t)num, (uint64_t)1 << 17);
+    if (!mfp::core::div_q16(num, den, limit, &t)) {
+      ++refused;
+      // Refused: the rounded quotient must exceed limit, i.e. (2 limit + 1) den <= num 2^17.
+      if (t != -7 || twice < mul64(2 * (uint64_t)limit + 1, (uint64_t)den))
+        failf("div_q16", "%lld / %lld refused under limit %lld", (long long)num, (long long)den, (long long)limit);
+      continue;
+    }
+    const bool above = t > 0 && twice < mul64(2 * (uint64_t)t - 1, (uint64_t)den);
+    if (t < 0 || t > limit || above || !(twice < mul64(2 * (uint64_t)t + 1, (uint64_t)den)))
+      failf("div_q16", "%lld / %lld (limit %lld): %lld", (long long)num, (long long)den, (long long)limit, (long long)t);
+  }
+  printf("  div_q16: %ld quotients (%ld past their limit), correctly rounded\n", n, refused);
   end();
 }
 
@@ -1081,6 +1110,7 @@ void test_quat_nlerp_normalize(void **) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_mul),
+      cmocka_unit_test(test_div_q16),
       cmocka_unit_test(test_add_sub_sat),
       cmocka_unit_test(test_add_sat_zero_plus_min),
       cmocka_unit_test(test_round_q32),
