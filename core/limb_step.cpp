@@ -20,7 +20,8 @@ void cast_rays(const Character &ch, int id, const HeadingFrame &frame, vec3 base
                int32_t from_plant, int32_t character_index, StepScratch *s, Ray *rays) {
   Ray *out = &rays[s->ray_count];
   foot_rays(ch.config(id), frame, base, lengths, ch.layer_mask, character_index, from_plant, out);
-  MFP_UNROLL for (int k = 0; k < kRaysPerLimb; ++k) s->cast[s->ray_count + k] = CastRay{out[k].origin, out[k].max_distance};
+  MFP_UNROLL for (int k = 0; k < kRaysPerLimb; ++k)
+    s->cast[s->ray_count + k] = CastRay{out[k].origin, out[k].max_distance};
   s->ray_count += kRaysPerLimb;
 }
 

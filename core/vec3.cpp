@@ -20,50 +20,57 @@ fx length_of(int64_t x, int64_t y, int64_t z) {
   return r > (uint64_t)kMax ? kMax : (fx)r;
 }
 
-// For components below 2^30 (false otherwise), length_of(x, y, z) and, for a non-zero vector,
-// normalize's unit vector from one sum of squares and one reciprocal root: length_of takes no
-// shortcut there and normalize_components no scaling, so both start from exactly these. *unit
-// is written only when *nonzero.
-bool shared_length_and_direction(int64_t x, int64_t y, int64_t z, fx *length, vec3 *unit, bool *nonzero) {
-  if ((magnitude(x) | magnitude(y) | magnitude(z)) >> 30) return false;
-  const uint64_t sum = (uint64_t)(x * x + y * y + z * z);  // < 3 * 2^60
-  *nonzero = sum != 0;
-  if (sum == 0) {
-    *length = 0;
-    return true;
-  }
+// Components below 2^30: there length_of takes no shortcut and normalize_components no scaling,
+// so both start from the plain sum of squares and its rsqrt_estimate.
+bool shares_root(int64_t x, int64_t y, int64_t z) {
+  return ((magnitude(x) | magnitude(y) | magnitude(z)) >> 30) == 0;
+}
+
+// length_of(x, y, z) and normalize's unit vector for such components, not all zero, from one sum
+// of squares and one reciprocal root.
+void length_and_unit(int64_t x, int64_t y, int64_t z, fx *length, vec3 *unit) {
+  const uint64_t sum = (uint64_t)(x * x + y * y + z * z);  // in 1 .. 3 * 2^60
   const RsqrtEstimate e = rsqrt_estimate(sum);
   *length = sum < 2 ? (fx)sum : (fx)round_root(sum, isqrt_floor(sum, e));
   const int64_t c[3] = {x, y, z};
   int32_t r[3];
   unit_components<3>(c, e, r);
   *unit = {r[0], r[1], r[2]};
-  return true;
 }
 
 }  // namespace
 
 fx length(vec3 v) { return length_of(v.x, v.y, v.z); }
 
+fx distance(vec3 a, vec3 b) {
+  return length_of((int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z);
+}
+
 bool length_and_direction(vec3 v, fx *length_out, vec3 *unit) {
-  bool nonzero;
-  if (shared_length_and_direction(v.x, v.y, v.z, length_out, unit, &nonzero)) return nonzero;
-  *length_out = length(v);
-  return normalize(v, unit);
+  if (!shares_root(v.x, v.y, v.z)) {
+    *length_out = length(v);
+    return normalize(v, unit);
+  }
+  if (v == kZero3) {
+    *length_out = 0;
+    return false;
+  }
+  length_and_unit(v.x, v.y, v.z, length_out, unit);
+  return true;
 }
 
 bool distance_and_direction(vec3 a, vec3 b, fx *distance_out, vec3 *unit) {
-  // Below 2^30 the difference b - a is exact, as sub(b, a) gives it.
-  bool nonzero;
-  if (shared_length_and_direction((int64_t)b.x - a.x, (int64_t)b.y - a.y, (int64_t)b.z - a.z, distance_out, unit,
-                                  &nonzero))
-    return nonzero;
-  *distance_out = distance(a, b);
-  return normalize(sub(b, a), unit);
-}
-
-fx distance(vec3 a, vec3 b) {
-  return length_of((int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z);
+  const int64_t x = (int64_t)b.x - a.x, y = (int64_t)b.y - a.y, z = (int64_t)b.z - a.z;
+  if (!shares_root(x, y, z)) {
+    *distance_out = distance(a, b);
+    return normalize(sub(b, a), unit);
+  }
+  if (a == b) {
+    *distance_out = 0;
+    return false;
+  }
+  length_and_unit(x, y, z, distance_out, unit);  // below 2^30 the difference is exact, as sub gives it
+  return true;
 }
 
 bool normalize(wide3 v, vec3 *out) {
