@@ -8,11 +8,8 @@ namespace mfp::core {
 
 void begin_step(const Character &ch, const FrameInput &in, int32_t character_index, StepScratch *s, Ray *rays) {
   s->ray_count = 0;
-  for (int id = 0; id < kLimbCount; ++id) {
-    s->first_ray[id] = -1;
-    s->first_plant_ray[id] = -1;
-    if (ch.present(id)) begin_limb(ch, id, in, character_index, s, rays);
-  }
+  for (int id = 0; id < kLimbCount; ++id)
+    if (ch.present(id)) begin_limb(ch, id, in, character_index, s, rays);  // sets first_ray[id] and the rest
 }
 
 void finish_step(Character *ch, const FrameInput &in, const StepScratch &s, const Hit *hits, FrameOutput *out) {

@@ -14,7 +14,8 @@
 namespace mfp::core {
 
 // What the first half leaves for the second: the frames, which cost normalisations, and the
-// rays' geometry, small (the engine's copies are the C layer's).
+// rays' geometry, small (the engine's copies are the C layer's). Indexed by limb id; only
+// present limbs' entries are written and read.
 struct StepScratch {
   HeadingFrame frames[kLimbCount];        // the animated heading frames
   HeadingFrame plant_frames[kLimbCount];  // the plants' (planted limbs only)

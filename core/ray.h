@@ -23,7 +23,7 @@ struct Hit {
   int32_t hit;  // 0 or 1
   fx distance;
   vec3 point;
-  vec3 normal;  // unit, facing the ray origin
+  vec3 normal;  // facing the ray origin; any non-zero length (only the contact normal is normalised)
 };
 
 constexpr Hit kMiss = {0, 0, {0, 0, 0}, {0, 0, 0}};

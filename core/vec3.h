@@ -63,8 +63,8 @@ inline bool distance_exceeds(vec3 a, vec3 b, fx limit);
 inline bool length_exceeds(vec3 v, fx limit);
 inline bool length_below(vec3 v, fx limit);
 
-// Unit vector along v for any non-zero v however tiny or large (the
-// components are rescaled by a power of two first): each component within half
+// Unit vector along v for any non-zero v however tiny or large (components
+// past 2^30 are rescaled by a power of two first): each component within half
 // an ulp of v / |v|, plus at most 2^-12 ulp (test_fixed_math and fuzz_math
 // check it), by a reciprocal square root: no root, no division.
 // Returns false and leaves *out alone when v is zero.

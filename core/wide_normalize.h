@@ -49,9 +49,9 @@ inline bool scale_components(const int64_t *v, int64_t *out) {
   return true;
 }
 
-// The N (3 or 4) components s, each at most 2^30 in magnitude, times 65536 / sqrt(sum of their squares), each
-// rounded half away from zero, given rsqrt_estimate of that (non-zero) sum: no root and no
-// division. The estimate's relative error (2^-29) and the sum's dropped bits (2^-31) keep a
+// The N (3 or 4) components s, each at most 2^30 in magnitude, times 65536 / sqrt(sum of their
+// squares), each rounded half away from zero, given rsqrt_estimate of that (non-zero) sum: no
+// root and no division. The estimate's relative error (2^-29) and the sum's dropped bits (2^-31) keep a
 // component within 2^-12 ulp of s / |s| before the rounding (measured: 2^-14).
 template <int N>
 inline void unit_components(const int64_t *s, RsqrtEstimate e, int32_t *out) {

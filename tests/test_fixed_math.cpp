@@ -692,7 +692,8 @@ void test_clamp_elevation(void **) {
 }
 
 // vec3.h claims half an ulp plus 2^-12, and this holds it to that: the
-// components are scaled so the largest is >= 2^29 and multiplied by a
+// sum of squares is shifted so its top 32 bits feed the estimate (as if the
+// largest component were scaled to >= 2^29), and each component multiplied by a
 // reciprocal square root within a relative 2^-29 (isqrt.h), with the sum's
 // low 32 bits dropped (2^-31), so the error before the one rounding is about
 // 65536 * 2^-28.7 = 2^-12.7 ulp. The same bound serves every user of
