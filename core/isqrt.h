@@ -88,7 +88,7 @@ inline uint32_t isqrt_floor(uint64_t v, RsqrtEstimate estimate) {
   if (s > 0xFFFFFFFFu) s = 0xFFFFFFFFu;
   while (s * s > m) --s;
   while (s < 0xFFFFFFFFu && (s + 1) * (s + 1) <= m) ++s;
-  return (uint32_t)(s >> (estimate.shift / 2));
+  return (uint32_t)(s >> (estimate.shift >> 1));
 }
 
 // floor(sqrt(v)) for every 64-bit v.

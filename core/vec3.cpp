@@ -73,16 +73,6 @@ bool distance_and_direction(vec3 a, vec3 b, fx *distance_out, vec3 *unit) {
   return true;
 }
 
-bool normalize(wide3 v, vec3 *out) {
-  int64_t c[3] = {v.x, v.y, v.z};
-  int32_t r[3];
-  if (!normalize_components<3>(c, r)) return false;
-  *out = {r[0], r[1], r[2]};
-  return true;
-}
-
-bool normalize(vec3 v, vec3 *out) { return normalize(wide3{v.x, v.y, v.z}, out); }
-
 bool scale_to_30_bits(wide3 v, wide3 *out) {
   const int64_t c[3] = {v.x, v.y, v.z};
   int64_t s[3];

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "fixed.h"
+#include "wide_normalize.h"
 
 namespace mfp::core {
 
@@ -67,9 +68,15 @@ inline bool length_below(vec3 v, fx limit);
 // past 2^30 are rescaled by a power of two first): each component within half
 // an ulp of v / |v|, plus at most 2^-12 ulp (test_fixed_math and fuzz_math
 // check it), by a reciprocal square root: no root, no division.
-// Returns false and leaves *out alone when v is zero.
-bool normalize(vec3 v, vec3 *out);
-bool normalize(wide3 v, vec3 *out);
+// Returns false and leaves *out alone when v is zero. Inline: a step takes about ten.
+inline bool normalize(wide3 v, vec3 *out) {
+  const int64_t c[3] = {v.x, v.y, v.z};
+  int32_t r[3];
+  if (!normalize_components<3>(c, r)) return false;
+  *out = {r[0], r[1], r[2]};
+  return true;
+}
+inline bool normalize(vec3 v, vec3 *out) { return normalize(wide3{v.x, v.y, v.z}, out); }
 
 // A unit vector normal to the unit vector u (crossed with the world axis
 // least aligned with it): for frames that must exist when their input gives

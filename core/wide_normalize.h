@@ -56,7 +56,7 @@ inline bool scale_components(const int64_t *v, int64_t *out) {
 template <int N>
 inline void unit_components(const int64_t *s, RsqrtEstimate e, int32_t *out) {
   // 65536 / sqrt(sum) = y 2^(shift / 2 - 46): each component is s y / 2^k.
-  const int k = 46 - e.shift / 2;  // >= 15
+  const int k = 46 - (e.shift >> 1);  // >= 15 (shift is even and non-negative: no division)
   MFP_UNROLL for (int i = 0; i < N; ++i) {
     const uint64_t q = (magnitude(s[i]) * e.y + ((uint64_t)1 << (k - 1))) >> k;  // |s| y <= 2^61
     out[i] = s[i] < 0 ? -(int32_t)q : (int32_t)q;
