@@ -25,7 +25,7 @@ vec3 knee_side(const TwoBoneInput &in, vec3 u, fx thigh) {
 // The unit direction, normal to u, in which the knee bends.
 vec3 bend_direction(const TwoBoneInput &in, vec3 u, fx thigh) {
   const vec3 toward_hint = reject(sub(in.hint, in.hip), u);
-  vec3 v;
+  vec3 v = kZero3;  // always replaced (quiets -Wmaybe-uninitialized)
   if (!length_below(toward_hint, kHintBlendDistance)) {
     normalize(toward_hint, &v);  // at least 1 cm: never zero
   } else {

@@ -753,7 +753,7 @@ void test_vec3_normalize(void **) {
     const fx m = INT32_MIN;
     const mfp::core::vec3 vs[] = {{m, 0, 0}, {m, m, m}, {m, INT32_MAX, 1}, {0, m, -1}};
     for (const mfp::core::vec3 &v : vs) {
-      mfp::core::vec3 out;
+      mfp::core::vec3 out = {};
       assert_true(mfp::core::normalize(v, &out));
       int64_t vv[3] = {v.x, v.y, v.z};
       int32_t oo[3] = {out.x, out.y, out.z};
