@@ -16,6 +16,11 @@
 // does not, and their loop overhead was a third of a normalisation.
 #define MFP_UNROLL _Pragma("GCC unroll 4")
 
+// Inlines a helper the compiler would keep out of line at -O2, where the call's cost is on the
+// critical path: an argument passed through the stack, or a chain of calls handing arrays on.
+// gcc and clang (every compiler the Makefile builds with) take it.
+#define MFP_ALWAYS_INLINE __attribute__((always_inline)) inline
+
 namespace mfp::core {
 
 using fx = fix16_t;

@@ -64,7 +64,7 @@ namespace {
 // Shepperd's method, with every candidate scaled by 4 times its largest component: then no
 // square root is needed, only a normalise. q is that unnormalised quaternion (x, y, z, w), its
 // components within +-8 * one.
-void matrix_quaternion(const int64_t m[3][3], int64_t one, int64_t q[4]) {
+MFP_ALWAYS_INLINE void matrix_quaternion(const int64_t m[3][3], int64_t one, int64_t q[4]) {
   const int64_t m00 = m[0][0], m11 = m[1][1], m22 = m[2][2];
   const int64_t trace = m00 + m11 + m22;
   if (trace > 0) {
@@ -78,8 +78,8 @@ void matrix_quaternion(const int64_t m[3][3], int64_t one, int64_t q[4]) {
   }
 }
 
-// to * from^T in Q32.32.
-void frame_matrix(const Frame &from, const Frame &to, int64_t m[3][3]) {
+// to * from^T in Q32.32. (This and matrix_quaternion are inlined into each rotation_between.)
+MFP_ALWAYS_INLINE void frame_matrix(const Frame &from, const Frame &to, int64_t m[3][3]) {
   const fx f[3][3] = {{from.x.x, from.x.y, from.x.z}, {from.y.x, from.y.y, from.y.z}, {from.z.x, from.z.y, from.z.z}};
   const fx t[3][3] = {{to.x.x, to.x.y, to.x.z}, {to.y.x, to.y.y, to.y.z}, {to.z.x, to.z.y, to.z.z}};
   MFP_UNROLL for (int row = 0; row < 3; ++row)

@@ -68,8 +68,9 @@ inline bool length_below(vec3 v, fx limit);
 // past 2^30 are rescaled by a power of two first): each component within half
 // an ulp of v / |v|, plus at most 2^-12 ulp (test_fixed_math and fuzz_math
 // check it), by a reciprocal square root: no root, no division.
-// Returns false and leaves *out alone when v is zero. Inline: a step takes about ten.
-__attribute__((always_inline)) inline bool normalize(wide3 v, vec3 *out) {
+// Returns false and leaves *out alone when v is zero. Always inline: a step takes about ten, and
+// out of line the wide3 went through the stack.
+MFP_ALWAYS_INLINE bool normalize(wide3 v, vec3 *out) {
   const int64_t c[3] = {v.x, v.y, v.z};
   int32_t r[3];
   if (!normalize_components<3>(c, r)) return false;
