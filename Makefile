@@ -5,7 +5,8 @@
 #                   the C#, Rust and C++ bindings)
 #   make test-bindings  only the bindings' suites
 #   make demo       runs mfp-sim on its built-in course
-#   make bench      the benchmarks (figures, no pass/fail)
+#   make bench      the benchmarks (figures, no pass/fail); make bench-compilers: their
+#                   fixed/float ratios under gcc and clang, -O2 and -O3
 #   make install    PREFIX=/usr/local DESTDIR=
 #   make clean
 #

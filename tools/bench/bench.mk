@@ -13,3 +13,21 @@ $(B)/mfp-bench: $(BENCH_SRC) $(wildcard tools/bench/*.h tests/oracle/*.h) $(STAT
 .PHONY: bench
 bench: $(B)/mfp-bench
 	@$(RUN) $(B)/mfp-bench $(BENCH_ARGS)
+
+# make bench-compilers: the ratio benchmarks built with gcc and clang at -O2 and -O3, each in its
+# own build directory, pinned to one core where taskset exists, and each build's fixed/float
+# ratios printed. The float twin gains far more from clang or -O3 than the fixed-point library
+# does, so a ratio is only meaningful with the compiler it was measured with.
+BENCH_BUILDS  := gcc-O2:gcc:g++:-O2 gcc-O3:gcc:g++:-O3 clang-O2:clang:clang++:-O2 clang-O3:clang:clang++:-O3
+BENCH_RATIOS  := --benchmark_filter='step_(trivial_callback|reference_ground|leg_solve)|solve_two_bone'
+
+.PHONY: bench-compilers
+bench-compilers: | deps
+	@pin=$$(command -v taskset >/dev/null && echo "taskset -c 0"); \
+	for spec in $(BENCH_BUILDS); do \
+	  set -- $$(echo $$spec | tr : ' '); \
+	  $(MAKE) --no-print-directory -s CC=$$2 CXX=$$3 OPT="$$4" BUILD_DIR=$(B)/bench-$$1 \
+	    $(B)/bench-$$1/mfp-bench >/dev/null || exit 1; \
+	  echo "== $$1"; \
+	  $$pin $(B)/bench-$$1/mfp-bench $(BENCH_RATIOS) 2>&1 | grep ' = '; \
+	done
