@@ -16,7 +16,9 @@
 
 CROSS     ?=
 BUILD_DIR ?= build
-OPT       ?= -O2 -g
+# -O3: the step and the two-bone solve run 8-12% faster than at -O2 (make bench-compilers), and
+# the determinism matrix holds every golden at -O0, -O2 and -O3 alike.
+OPT       ?= -O3 -g
 PREFIX    ?= /usr/local
 DESTDIR   ?=
 
