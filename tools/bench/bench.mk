@@ -1,8 +1,11 @@
 # make bench: the benchmarks (Google Benchmark, libbenchmark-dev) in one program, $(B)/mfp-bench,
 # built with this build's CXX and OPT against libmfp.a, and run. Figures only: no pass or fail
-# (these machines are noisy; compare ratios within one run). BENCH_ARGS go to the program, e.g.
-# BENCH_ARGS=--benchmark_filter=step_many.
+# (these machines are noisy; compare ratios within one run). Five repetitions of each, in random
+# order, so that a slow spell of the shared machine falls on fixed and float alike; the ratios
+# take each benchmark's fastest. BENCH_ARGS go to the program after those, e.g.
+# BENCH_ARGS=--benchmark_filter=step_many (or --benchmark_repetitions=1 for a quick look).
 BENCH_SRC  := $(sort $(wildcard tools/bench/bench_*.cpp))
+BENCH_REPEAT := --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 BENCH_ARGS ?=
 
 $(B)/mfp-bench: $(BENCH_SRC) $(wildcard tools/bench/*.h tests/oracle/*.h) $(STATIC) | deps
@@ -12,7 +15,7 @@ $(B)/mfp-bench: $(BENCH_SRC) $(wildcard tools/bench/*.h tests/oracle/*.h) $(STAT
 
 .PHONY: bench
 bench: $(B)/mfp-bench
-	@$(RUN) $(B)/mfp-bench $(BENCH_ARGS)
+	@$(RUN) $(B)/mfp-bench $(BENCH_REPEAT) $(BENCH_ARGS)
 
 # make bench-compilers: the ratio benchmarks built with gcc and clang at -O2 and -O3, each in its
 # own build directory, pinned to one core where taskset exists, and each build's fixed/float
@@ -29,5 +32,5 @@ bench-compilers: | deps
 	  $(MAKE) --no-print-directory -s CC=$$2 CXX=$$3 OPT="$$4" BUILD_DIR=$(B)/bench-$$1 \
 	    $(B)/bench-$$1/mfp-bench >/dev/null || exit 1; \
 	  echo "== $$1"; \
-	  $$pin $(B)/bench-$$1/mfp-bench $(BENCH_RATIOS) 2>&1 | grep ' = '; \
+	  $$pin $(B)/bench-$$1/mfp-bench $(BENCH_RATIOS) $(BENCH_REPEAT) 2>&1 | grep ' = '; \
 	done
