@@ -34,3 +34,16 @@ bench-compilers: | deps
 	  echo "== $$1"; \
 	  $$pin $(B)/bench-$$1/mfp-bench $(BENCH_RATIOS) $(BENCH_REPEAT) 2>&1 | grep ' = '; \
 	done
+
+# make test builds the benchmarks and runs each once, briefly, so that they cannot rot unseen
+# (figures from such a run mean nothing). Host only: no cross libbenchmark.
+.PHONY: test-bench
+test-bench: $(B)/mfp-bench
+	@$(B)/mfp-bench --benchmark_min_time=0.001 --benchmark_repetitions=1 >$(B)/bench-smoke.log 2>&1 || \
+	  { cat $(B)/bench-smoke.log; exit 1; }
+	@! grep -q "ERROR OCCURRED" $(B)/bench-smoke.log || { grep "ERROR OCCURRED" $(B)/bench-smoke.log; exit 1; }
+	@echo "test-bench: $$(grep -c '^BM_' $(B)/bench-smoke.log) benchmarks built and ran once"
+
+ifeq ($(CROSS),)
+TEST_EXTRA += test-bench
+endif
