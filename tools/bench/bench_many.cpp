@@ -12,10 +12,14 @@ void BM_step_many(benchmark::State &state) {
     mfp_context *ctx = bench::create_context(bench::flat_callback, &calls);
     mfp_context_reserve(ctx, count);
     std::vector<mfp_character *> chars;
+    // A hundred walkers' gait cycles (each at its own place), shared by the crowd as an engine
+    // shares animation clips: 1.6 MB, where one cycle per character was 156 MB at 10,000 and
+    // timed the benchmark's own cache misses.
+    constexpr int kWalkers = 100;
     std::vector<std::vector<mfp_frame_input>> cycles;
     for (int i = 0; i < count; ++i) {
         chars.push_back(bench::create_biped(ctx, false));
-        cycles.push_back(bench::gait_cycle(0.5 * (i % 100)));
+        if (i < kWalkers) cycles.push_back(bench::gait_cycle(0.5 * i));
     }
     std::vector<mfp_frame_input> inputs(static_cast<size_t>(count));
     std::vector<mfp_frame_output> outputs(static_cast<size_t>(count), mfp_frame_output{});
@@ -24,7 +28,8 @@ void BM_step_many(benchmark::State &state) {
     long steps = 0;
     for (auto _ : state) {
         // The engine's side of a frame, filling the poses, is timed too: 244 bytes a character.
-        for (int i = 0; i < count; ++i) inputs[size_t(i)] = cycles[size_t(i)][size_t((frame + i) % bench::kCycle)];
+        for (int i = 0; i < count; ++i)
+            inputs[size_t(i)] = cycles[size_t(i % kWalkers)][size_t((frame + i) % bench::kCycle)];
         if (mfp_step_many(ctx, chars.data(), inputs.data(), outputs.data(), count) != MFP_OK)
             state.SkipWithError("step_many failed");
         benchmark::DoNotOptimize(outputs.data());
