@@ -35,7 +35,9 @@ VERSION := 1.0.0
 SOMAJOR := 1
 
 B := $(BUILD_DIR)
-WARN := -Wall -Wextra -Werror
+# -Wno-psabi: armhf's gcc otherwise notes, at -O3, that the std::map and std::vector code it
+# inlines into the tools passes iterators as it has since GCC 7.1 (not a warning; nothing to fix).
+WARN := -Wall -Wextra -Werror -Wno-psabi
 CPPFLAGS_ALL := -Icore -Icapi/include -Itools/trace -MMD -MP -D_FILE_OFFSET_BITS=64
 CXXFLAGS_ALL := -std=c++17 $(WARN) -fPIC -fno-exceptions -fno-rtti -fvisibility=hidden $(OPT)
 CFLAGS_ALL   := -std=c99 $(WARN) -fPIC $(OPT)
