@@ -38,10 +38,14 @@ vec3 bend_direction(const TwoBoneInput &in, vec3 u, fx thigh) {
   // dot(v, u) along u moves the knee's distance from the hip by about along * off * dot / thigh.
   // A v that came out nearly along u (knee and hint both within rounding of a long hip-target
   // line: fuzz_two_bone's 41 m thigh, off by 9 mm) leaves a short rejection whose direction is
-  // known to a few ulps only, so a second rejection settles it; below 4 ulps it is rounding.
+  // known to a few ulps only, so a second rejection settles it; below 4 ulps it is rounding. A v
+  // within rounding of u itself (the blend above cancelling: a hint half a centimetre from the
+  // line on the side away from the knee) leaves a rejection of an ulp or two along u again, which
+  // no number of passes turns aside, so that has no direction: any normal to u will do.
   for (int pass = 0; pass < 2 && abs(dot(v, u)) > 4; ++pass) {
+    const vec3 off_line = reject(v, u);
     vec3 w;
-    v = normalize(reject(v, u), &w) ? w : any_perpendicular(u);
+    v = length_exceeds(off_line, 4) && normalize(off_line, &w) ? w : any_perpendicular(u);
   }
   return v;
 }

@@ -169,6 +169,35 @@ static double largest_knee_step(double soften, double *largest_reach_drop) {
     return worst;
 }
 
+/* fuzz_two_bone found it: a straight leg along a diagonal, the knee within ulps of the hip-target
+   line, the target past reach in the soft zone, and the hint 5 mm across the line from the knee.
+   Blending the hint's side with the knee's cancelled, and the knee went onto the line: the thigh
+   5.6 mm long. The knee must instead stand off the line by the triangle's height. */
+static void a_hint_across_the_line_within_a_centimetre_keeps_the_bones(void **state) {
+    (void)state;
+    mfp_two_bone_input in;
+    memset(&in, 0, sizeof in);
+    in.hip = (mfp_vec3){-4369901, -5303533, -5303533};
+    in.knee = (mfp_vec3){-4365027, -5298659, -5298673};
+    in.ankle = (mfp_vec3){-4360153, -5359435, -5293799};
+    in.target = (mfp_vec3){-4299486, -5233118, -5233118};
+    in.hint = (mfp_vec3){-4430563, -5364195, -5363794};
+    in.soften = 6790;
+    mfp_two_bone_output o = solve(&in);
+    const d3 hip = D(in.hip), u = unit3(sub3(D(in.target), hip));
+    const double thigh = len3(sub3(D(in.knee), hip)), calf = len3(sub3(D(in.ankle), D(in.knee)));
+    assert_near(len3(sub3(D(o.knee), hip)), thigh, TENTH_MM);
+    assert_near(len3(sub3(D(o.ankle), D(o.knee))), calf, TENTH_MM);
+    /* The ankle on the hip-target line at the softened reach (two_bone.h: L - s^2 / (s + d - (L -
+       s)), s = soften L / 10); the knee off the line by the height of (thigh, calf, reach). */
+    const double full = thigh + calf, s = dbl(in.soften) * full / 10, d = len3(sub3(D(in.target), hip));
+    const double reach = full - s * s / (s + d - (full - s));
+    const d3 ankle = sub3(D(o.ankle), hip), knee = sub3(D(o.knee), hip);
+    assert_near(len3(sub3(ankle, mul3(u, reach))), 0, TENTH_MM);
+    const double along = (thigh * thigh - calf * calf + reach * reach) / (2 * reach);
+    assert_near(len3(sub3(knee, mul3(u, dot3(knee, u)))), sqrt(thigh * thigh - along * along), TENTH_MM);
+}
+
 static void soften_removes_the_knee_pop(void **state) {
     (void)state;
     double drop;
@@ -373,6 +402,7 @@ int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(reachable_targets_are_reached_with_the_bones_kept),
         cmocka_unit_test(unreachable_targets_get_the_leg_straight_or_folded),
+        cmocka_unit_test(a_hint_across_the_line_within_a_centimetre_keeps_the_bones),
         cmocka_unit_test(soften_removes_the_knee_pop),
         cmocka_unit_test(a_smooth_sweep_gives_a_smooth_knee_path),
         cmocka_unit_test(bad_input_gets_a_status),
