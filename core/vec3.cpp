@@ -46,19 +46,6 @@ fx distance(vec3 a, vec3 b) {
   return length_of((int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z);
 }
 
-bool length_and_direction(vec3 v, fx *length_out, vec3 *unit) {
-  if (!shares_root(v.x, v.y, v.z)) {
-    *length_out = length(v);
-    return normalize(v, unit);
-  }
-  if (v == kZero3) {
-    *length_out = 0;
-    return false;
-  }
-  length_and_unit(v.x, v.y, v.z, length_out, unit);
-  return true;
-}
-
 bool distance_and_direction(vec3 a, vec3 b, fx *distance_out, vec3 *unit) {
   const int64_t x = (int64_t)b.x - a.x, y = (int64_t)b.y - a.y, z = (int64_t)b.z - a.z;
   if (!shares_root(x, y, z)) {
@@ -71,6 +58,11 @@ bool distance_and_direction(vec3 a, vec3 b, fx *distance_out, vec3 *unit) {
   }
   length_and_unit(x, y, z, distance_out, unit);  // below 2^30 the difference is exact, as sub gives it
   return true;
+}
+
+// The distance from the origin: distance(0, v) is length(v), and sub(v, 0) is v.
+bool length_and_direction(vec3 v, fx *length_out, vec3 *unit) {
+  return distance_and_direction(kZero3, v, length_out, unit);
 }
 
 bool scale_to_30_bits(wide3 v, wide3 *out) {
