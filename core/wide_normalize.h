@@ -64,9 +64,10 @@ inline void unit_components(const int64_t *s, RsqrtEstimate e, int32_t *out) {
 }
 
 // The N (3 or 4) components of v as a unit vector in Q16.16. False, and out untouched, when every
-// component is zero. Inline: about ten run in every step.
+// component is zero. Always inline: about ten run in every step, and clang kept it out of line,
+// its components passed through memory (gcc inlines it anyway).
 template <int N>
-inline bool normalize_components(const int64_t *v, int32_t *out) {
+MFP_ALWAYS_INLINE bool normalize_components(const int64_t *v, int32_t *out) {
   // Components below 2^30 need no scaling: scaling up by 2^k is exact and the shifts absorb it,
   // so the result is the same bit for bit. Only larger ones are scaled down (with rounding), to
   // [2^29, 2^30].
