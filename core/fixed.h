@@ -1,8 +1,8 @@
 // Q16.16 scalar arithmetic on libfixmath's fix16_t.
 //
 // fix16_t is the number format. mul() is an inlined copy of fix16_mul's
-// rounding and overflow rule (tests prove it bit-identical); div() calls
-// fix16_div. add_sat/sub_sat are plain clamps of the exact sum: they equal
+// rounding and overflow rule (tests prove it bit-identical); fraction() is
+// fix16_div's result for 0 <= a < b, likewise proven. add_sat/sub_sat are plain clamps of the exact sum: they equal
 // fix16_sadd/ssub everywhere except fix16_sadd(0, INT32_MIN), which libfixmath
 // saturates to INT32_MAX. Nothing here keeps state: libfixmath's cached trig
 // is never used (DESIGN §4).
@@ -71,7 +71,6 @@ inline fx mul(fx a, fx b) {
 // range (ray lengths from hostile but accepted settings).
 inline fx mul_sat(fx a, fx b) { return round_q32((int64_t)a * b); }
 
-inline fx div(fx a, fx b) { return fix16_div(a, b); }
 // An overflowing sum or difference has the sign of a.
 inline fx add_sat(fx a, fx b) {
   fx r;
@@ -102,6 +101,15 @@ inline int64_t div_round(int64_t n, int64_t d) {
   if (r < 0) r = -r;
   if (2 * r >= d) q += n < 0 ? -1 : 1;
   return q;
+}
+
+// a / b for 0 <= a < b (a fraction of one), exactly as fix16_div gives it. Below 2^20 raw (16.0)
+// that is a 2^16 / b rounded half up, one 64-bit division here, where libfixmath (built at -O0)
+// does a long division: 5 against 14.5 ns, on the step's chain. From 2^20 on, fix16_div's first
+// estimate leaves it an ulp high at times, so it is called itself (test_fixed_math: test_fraction).
+inline fx fraction(fx a, fx b) {
+  if (b >= ((fx)1 << 20)) return fix16_div(a, b);
+  return (fx)div_round((int64_t)a << 16, b);
 }
 
 // |v| as unsigned: exact for INT64_MIN too.

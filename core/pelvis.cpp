@@ -71,7 +71,7 @@ vec3 pelvis_approach(const PelvisSettings &settings, vec3 current, vec3 target, 
   if (remaining == 0) return target;
   fx step = mul_sat(settings.adjust_speed, dt);
   if (settings.damp) {
-    const fx ease = dt >= kPelvisEaseTime ? kOne : div(dt, kPelvisEaseTime);
+    const fx ease = dt >= kPelvisEaseTime ? kOne : fraction(dt, kPelvisEaseTime);
     step = min(step, max(mul(remaining, ease), 1));
   }
   if (step >= remaining) return target;

@@ -10,7 +10,7 @@ namespace mfp::core {
 // shorter than dt) is instant.
 inline fx transition_step(fx dt, fx transition_time) {
   if (transition_time <= dt) return kOne;
-  return div(dt, transition_time);  // < 1: cannot overflow
+  return fraction(dt, transition_time);
 }
 
 }  // namespace mfp::core

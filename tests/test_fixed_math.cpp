@@ -227,6 +227,35 @@ void test_div_q16(void **) {
   end();
 }
 
+// fraction(a, b) for 0 <= a < b: fix16_div's result bit for bit. Every a for divisors at the
+// edges (the pelvis ease time, powers of two, 2^20 - 1 below the switch to fix16_div itself,
+// 2^20 past it) and random pairs of random magnitudes; fix16_div's own rounding is checked
+// against the exact rule where fraction relies on it (below 2^20).
+void check_fraction(fx a, fx b) {
+  const fx got = mfp::core::fraction(a, b), lib = fix16_div(a, b);
+  if (got != lib) failf("fraction", "%ld / %ld: mfp %ld fix16_div %ld", (long)a, (long)b, (long)got, (long)lib);
+  if (b < (1 << 20)) {
+    // (2q - 1) b <= a 2^17 < (2q + 1) b: a 2^16 / b rounded half up.
+    const int64_t twice = (int64_t)a << 17, q = lib;
+    if (!((2 * q - 1) * b <= twice && twice < (2 * q + 1) * b))
+      failf("fraction", "%ld / %ld: fix16_div %ld is not rounded half up", (long)a, (long)b, (long)lib);
+  }
+}
+
+void test_fraction(void **) {
+  begin();
+  long n = 0;
+  const fx divisors[] = {1, 2, 3, 9830, 13107, 65535, 65536, 65537, 1 << 19, (1 << 20) - 1, 1 << 20};
+  for (fx b : divisors)
+    for (fx a = 0; a < b; ++a, ++n) check_fraction(a, b);
+  for (int i = 0; i < 3000000; ++i, ++n) {
+    const fx b = (fx)(1 + rng.below((uint64_t)1 << (1 + rng.below(30))));
+    check_fraction((fx)rng.below((uint64_t)b), b);
+  }
+  printf("  fraction: %ld pairs bit-identical to fix16_div\n", n);
+  end();
+}
+
 void test_add_sub_sat(void **) {
   begin();
   long n = 0;
@@ -1112,6 +1141,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_mul),
       cmocka_unit_test(test_div_q16),
+      cmocka_unit_test(test_fraction),
       cmocka_unit_test(test_add_sub_sat),
       cmocka_unit_test(test_add_sat_zero_plus_min),
       cmocka_unit_test(test_round_q32),
