@@ -63,11 +63,18 @@ inline void unit_components(const int64_t *s, RsqrtEstimate e, int32_t *out) {
   }
 }
 
+// clang kept normalize_components out of line, its components passed through memory (two-bone
+// 7% slower at -O3); gcc inlines it where it pays, and forced it was 7% slower at -O2.
+#if defined(__clang__)
+#define MFP_NORMALIZE_INLINE MFP_ALWAYS_INLINE
+#else
+#define MFP_NORMALIZE_INLINE inline
+#endif
+
 // The N (3 or 4) components of v as a unit vector in Q16.16. False, and out untouched, when every
-// component is zero. Always inline: about ten run in every step, and clang kept it out of line,
-// its components passed through memory (gcc inlines it anyway).
+// component is zero. Inline: about ten run in every step.
 template <int N>
-MFP_ALWAYS_INLINE bool normalize_components(const int64_t *v, int32_t *out) {
+MFP_NORMALIZE_INLINE bool normalize_components(const int64_t *v, int32_t *out) {
   // Components below 2^30 need no scaling: scaling up by 2^k is exact and the shifts absorb it,
   // so the result is the same bit for bit. Only larger ones are scaled down (with rounding), to
   // [2^29, 2^30].
