@@ -109,7 +109,7 @@ inline int64_t div_round(int64_t n, int64_t d) {
 // estimate leaves it an ulp high at times, so it is called itself (test_fixed_math: test_fraction).
 inline fx fraction(fx a, fx b) {
   if (b >= ((fx)1 << 20)) return fix16_div(a, b);
-  return (fx)div_round((int64_t)a << 16, b);
+  return (fx)div_round((int64_t)a * 65536, b);
 }
 
 // |v| as unsigned: exact for INT64_MIN too.
