@@ -234,9 +234,9 @@ void test_div_q16(void **) {
 void check_fraction(fx a, fx b) {
   const fx got = mfp::core::fraction(a, b), lib = fix16_div(a, b);
   if (got != lib) failf("fraction", "%ld / %ld: mfp %ld fix16_div %ld", (long)a, (long)b, (long)got, (long)lib);
-  if (b < (1 << 20)) {
+  if (b < (1 << 20) && a >= 0) {
     // (2q - 1) b <= a 2^17 < (2q + 1) b: a 2^16 / b rounded half up.
-    const int64_t twice = (int64_t)a << 17, q = lib;
+    const int64_t twice = (int64_t)a * 131072, q = lib;
     if (!((2 * q - 1) * b <= twice && twice < (2 * q + 1) * b))
       failf("fraction", "%ld / %ld: fix16_div %ld is not rounded half up", (long)a, (long)b, (long)lib);
   }
@@ -250,7 +250,9 @@ void test_fraction(void **) {
     for (fx a = 0; a < b; ++a, ++n) check_fraction(a, b);
   for (int i = 0; i < 3000000; ++i, ++n) {
     const fx b = (fx)(1 + rng.below((uint64_t)1 << (1 + rng.below(30))));
-    check_fraction((fx)rng.below((uint64_t)b), b);
+    const fx a = (fx)rng.below((uint64_t)b);
+    check_fraction(a, b);
+    check_fraction(-a, b);  // no caller's, but fix16_div's answer too
   }
   printf("  fraction: %ld pairs bit-identical to fix16_div\n", n);
   end();
