@@ -2,10 +2,10 @@
 //
 // fix16_t is the number format. mul() is an inlined copy of fix16_mul's
 // rounding and overflow rule (tests prove it bit-identical); fraction() is
-// fix16_div's result for 0 <= a < b, likewise proven. add_sat/sub_sat are plain clamps of the exact sum: they equal
-// fix16_sadd/ssub everywhere except fix16_sadd(0, INT32_MIN), which libfixmath
-// saturates to INT32_MAX. Nothing here keeps state: libfixmath's cached trig
-// is never used (DESIGN §4).
+// fix16_div's result for 0 <= a < b, likewise proven. add_sat/sub_sat are
+// plain clamps of the exact sum: they equal fix16_sadd/ssub everywhere
+// except fix16_sadd(0, INT32_MIN), which libfixmath saturates to INT32_MAX.
+// Nothing here keeps state: libfixmath's cached trig is never used (DESIGN §4).
 #pragma once
 
 #include <stdint.h>
