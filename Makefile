@@ -16,8 +16,8 @@
 
 CROSS     ?=
 BUILD_DIR ?= build
-# -O3: the step and the two-bone solve run 8-12% faster than at -O2 (make bench-compilers), and
-# the determinism matrix holds every golden at -O0, -O2 and -O3 alike.
+# -O3: the library runs 3-7% faster than at -O2 (pinned, alternating runs; README: Performance),
+# and the determinism matrix holds every golden at -O0, -O2 and -O3 alike.
 OPT       ?= -O3 -g
 PREFIX    ?= /usr/local
 DESTDIR   ?=
