@@ -12,14 +12,7 @@
 
 #include <libfixmath/fix16.h>
 
-// Fully unrolls the short loop that follows (over the 3 or 4 components of a vector): -O2
-// does not, and their loop overhead was a third of a normalisation.
-#define MFP_UNROLL _Pragma("GCC unroll 4")
-
-// Inlines a helper the compiler would keep out of line at -O2, where the call's cost is on the
-// critical path: an argument passed through the stack, or a chain of calls handing arrays on.
-// gcc and clang (every compiler the Makefile builds with) take it.
-#define MFP_ALWAYS_INLINE __attribute__((always_inline)) inline
+#include "platform.h"
 
 namespace mfp::core {
 
@@ -37,7 +30,7 @@ constexpr fx from_int(int32_t v) { return (fx)(v * kOne); }
 // Saturates a 64-bit raw value to the fix16 range. Written as one unsigned range test that is
 // expected to pass: it runs for nearly every operation of a step, and almost never clamps.
 constexpr fx saturate(int64_t v) {
-  if (__builtin_expect((uint64_t)v + 0x80000000u <= 0xFFFFFFFFu, 1)) return (fx)v;
+  if (MFP_LIKELY((uint64_t)v + 0x80000000u <= 0xFFFFFFFFu)) return (fx)v;
   return v < 0 ? kMin : kMax;
 }
 
@@ -74,12 +67,12 @@ inline fx mul_sat(fx a, fx b) { return round_q32((int64_t)a * b); }
 // An overflowing sum or difference has the sign of a.
 inline fx add_sat(fx a, fx b) {
   fx r;
-  if (__builtin_expect(!__builtin_add_overflow(a, b, &r), 1)) return r;
+  if (MFP_LIKELY(!add_overflows(a, b, &r))) return r;
   return a < 0 ? kMin : kMax;
 }
 inline fx sub_sat(fx a, fx b) {
   fx r;
-  if (__builtin_expect(!__builtin_sub_overflow(a, b, &r), 1)) return r;
+  if (MFP_LIKELY(!sub_overflows(a, b, &r))) return r;
   return a < 0 ? kMin : kMax;
 }
 

@@ -13,6 +13,8 @@
 #include <array>
 #include <cstddef>
 
+#include "platform.h"
+
 namespace mfp::core {
 
 namespace isqrt_detail {
@@ -51,7 +53,7 @@ inline constexpr std::array<uint32_t, 256> kRsqrtQ30 = make_rsqrt_table();
 // only. (Measured: within 2^-29.6 of the truth at every table interval's ends and 10^8 random x.)
 inline uint64_t rsqrt_q30(uint64_t x) {
   uint64_t y = isqrt_detail::kRsqrtQ30[x >> 24];
-  _Pragma("GCC unroll 2") for (int i = 0; i < 2; ++i) {
+  MFP_UNROLL(2) for (int i = 0; i < 2; ++i) {
     const uint64_t t = (x * ((y * y) >> 30)) >> 32;
     y = (y * (((uint64_t)3 << 30) - t)) >> 31;
   }
@@ -67,7 +69,7 @@ struct RsqrtEstimate {
   uint64_t y;
 };
 inline RsqrtEstimate rsqrt_estimate(uint64_t v) {
-  const int shift = __builtin_clzll(v) & ~1;
+  const int shift = count_leading_zeros(v) & ~1;
   return RsqrtEstimate{shift, rsqrt_q30((v << shift) >> 32)};
 }
 

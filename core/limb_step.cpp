@@ -20,7 +20,7 @@ void cast_rays(const Character &ch, int id, const HeadingFrame &frame, vec3 base
                int32_t from_plant, int32_t character_index, StepScratch *s, Ray *rays) {
   Ray *out = &rays[s->ray_count];
   foot_rays(ch.config(id), frame, base, lengths, ch.layer_mask, character_index, from_plant, out);
-  MFP_UNROLL for (int k = 0; k < kRaysPerLimb; ++k)
+  MFP_UNROLL(4) for (int k = 0; k < kRaysPerLimb; ++k)
     s->cast[s->ray_count + k] = CastRay{out[k].origin, out[k].max_distance};
   s->ray_count += kRaysPerLimb;
 }
@@ -32,7 +32,7 @@ LimbHits checked_hits(const StepScratch &s, const Hit *hits, int32_t first, int3
   if (first >= 0) {
     const LimbConfig &c = ch->config(id);
     const vec3 down = neg(c.up);  // as foot_rays casts them
-    MFP_UNROLL for (int kind = 0; kind < kRaysPerLimb; ++kind) {
+    MFP_UNROLL(4) for (int kind = 0; kind < kRaysPerLimb; ++kind) {
       const CastRay &cast = s.cast[first + kind];
       const Hit &reported = hits[first + kind];
       if (hit_is_valid(cast, down, reported)) checked[kind] = &reported;

@@ -82,8 +82,8 @@ MFP_ALWAYS_INLINE void matrix_quaternion(const int64_t m[3][3], int64_t one, int
 MFP_ALWAYS_INLINE void frame_matrix(const Frame &from, const Frame &to, int64_t m[3][3]) {
   const fx f[3][3] = {{from.x.x, from.x.y, from.x.z}, {from.y.x, from.y.y, from.y.z}, {from.z.x, from.z.y, from.z.z}};
   const fx t[3][3] = {{to.x.x, to.x.y, to.x.z}, {to.y.x, to.y.y, to.y.z}, {to.z.x, to.z.y, to.z.z}};
-  MFP_UNROLL for (int row = 0; row < 3; ++row)
-    MFP_UNROLL for (int col = 0; col < 3; ++col)
+  MFP_UNROLL(4) for (int row = 0; row < 3; ++row)
+    MFP_UNROLL(4) for (int col = 0; col < 3; ++col)
       m[row][col] = (int64_t)t[0][row] * f[0][col] + (int64_t)t[1][row] * f[1][col] + (int64_t)t[2][row] * f[2][col];
 }
 

@@ -78,7 +78,7 @@ Reach solve_reach(fx d, fx thigh, fx calf, fx soften) {
 // sqrt(v) * 2^*extra, correctly rounded, with as many extra bits as keep the square below 2^62
 // (the root then below 2^31).
 uint64_t sqrt_with_extra_bits(uint64_t v, int *extra) {
-  const int bits = v == 0 ? 0 : 64 - __builtin_clzll(v);
+  const int bits = v == 0 ? 0 : 64 - count_leading_zeros(v);
   *extra = bits >= 62 ? 0 : (62 - bits) / 2;
   return isqrt_round(v << (2 * *extra));
 }

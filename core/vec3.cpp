@@ -15,7 +15,7 @@ fx length_of(int64_t x, int64_t y, int64_t z) {
          (m[2] >> down) > ((uint64_t)1 << 31))
     ++down;
   uint64_t sum = 0;
-  MFP_UNROLL for (uint64_t c : m) sum += (c >> down) * (c >> down);
+  MFP_UNROLL(4) for (uint64_t c : m) sum += (c >> down) * (c >> down);
   uint64_t r = isqrt_round(sum) << down;
   return r > (uint64_t)kMax ? kMax : (fx)r;
 }

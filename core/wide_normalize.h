@@ -13,7 +13,7 @@ namespace normalize_detail {
 // The shifts that bring the largest magnitude into [2^29, 2^30]: left by *up or right by *down,
 // the least that does (what stepping one bit at a time would find).
 inline void scale_shifts(uint64_t largest, int *up, int *down) {
-  const int bits = 64 - __builtin_clzll(largest);  // largest in [2^(bits-1), 2^bits)
+  const int bits = 64 - count_leading_zeros(largest);  // largest in [2^(bits-1), 2^bits)
   *up = largest < ((uint64_t)1 << 29) ? 30 - bits : 0;
   *down = 0;
   if (largest > ((uint64_t)1 << 30)) {
@@ -30,7 +30,7 @@ inline void scale_shifts(uint64_t largest, int *up, int *down) {
 template <int N>
 inline bool scale_components(const int64_t *v, int64_t *out) {
   uint64_t m[N], largest = 0;
-  MFP_UNROLL for (int i = 0; i < N; ++i) {
+  MFP_UNROLL(4) for (int i = 0; i < N; ++i) {
     m[i] = magnitude(v[i]);
     largest = m[i] > largest ? m[i] : largest;
   }
@@ -39,12 +39,12 @@ inline bool scale_components(const int64_t *v, int64_t *out) {
   normalize_detail::scale_shifts(largest, &up, &down);
   if (down) {
     const uint64_t half = (uint64_t)1 << (down - 1);
-    MFP_UNROLL for (int i = 0; i < N; ++i) {
+    MFP_UNROLL(4) for (int i = 0; i < N; ++i) {
       const int64_t r = (int64_t)((m[i] + half) >> down);
       out[i] = v[i] < 0 ? -r : r;
     }
   } else {
-    MFP_UNROLL for (int i = 0; i < N; ++i) out[i] = v[i] * ((int64_t)1 << up);
+    MFP_UNROLL(4) for (int i = 0; i < N; ++i) out[i] = v[i] * ((int64_t)1 << up);
   }
   return true;
 }
@@ -57,29 +57,21 @@ template <int N>
 inline void unit_components(const int64_t *s, RsqrtEstimate e, int32_t *out) {
   // 65536 / sqrt(sum) = y 2^(shift / 2 - 46): each component is s y / 2^k.
   const int k = 46 - (e.shift >> 1);  // >= 15 (shift is even and non-negative: no division)
-  MFP_UNROLL for (int i = 0; i < N; ++i) {
+  MFP_UNROLL(4) for (int i = 0; i < N; ++i) {
     const uint64_t q = (magnitude(s[i]) * e.y + ((uint64_t)1 << (k - 1))) >> k;  // |s| y <= 2^61
     out[i] = s[i] < 0 ? -(int32_t)q : (int32_t)q;
   }
 }
 
-// clang kept normalize_components out of line, its components passed through memory (two-bone
-// 7% slower at -O3); gcc inlines it where it pays, and forced it was 7% slower at -O2.
-#if defined(__clang__)
-#define MFP_NORMALIZE_INLINE MFP_ALWAYS_INLINE
-#else
-#define MFP_NORMALIZE_INLINE inline
-#endif
-
 // The N (3 or 4) components of v as a unit vector in Q16.16. False, and out untouched, when every
 // component is zero. Inline: about ten run in every step.
 template <int N>
-MFP_NORMALIZE_INLINE bool normalize_components(const int64_t *v, int32_t *out) {
+MFP_ALWAYS_INLINE_UNDER_CLANG bool normalize_components(const int64_t *v, int32_t *out) {
   // Components below 2^30 need no scaling: scaling up by 2^k is exact and the shifts absorb it,
   // so the result is the same bit for bit. Only larger ones are scaled down (with rounding), to
   // [2^29, 2^30].
   uint64_t any = 0;
-  MFP_UNROLL for (int i = 0; i < N; ++i) any |= magnitude(v[i]);
+  MFP_UNROLL(4) for (int i = 0; i < N; ++i) any |= magnitude(v[i]);
   if (any == 0) return false;
   int64_t scaled[N] = {};  // (initialised only to quiet -Wmaybe-uninitialized)
   const int64_t *s = v;
@@ -88,7 +80,7 @@ MFP_NORMALIZE_INLINE bool normalize_components(const int64_t *v, int32_t *out) {
     s = scaled;
   }
   uint64_t sum = 0;  // below 2^62 either way
-  MFP_UNROLL for (int i = 0; i < N; ++i) sum += (uint64_t)(s[i] * s[i]);
+  MFP_UNROLL(4) for (int i = 0; i < N; ++i) sum += (uint64_t)(s[i] * s[i]);
   unit_components<N>(s, rsqrt_estimate(sum), out);
   return true;
 }

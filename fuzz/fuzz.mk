@@ -26,7 +26,7 @@ fuzz_extra_obj = $(if $(filter scenario,$(1)),$(2)/$(FUZZ_SIM_OBJ))
 .PHONY: $(FUZZ_NAMES:%=fuzz-run-%)
 
 # The library, instrumented for coverage and the sanitizers, in its own build folder.
-fuzz-lib: | deps
+fuzz-lib:
 	@$(MAKE) --no-print-directory -s CC=clang CXX=clang++ BUILD_DIR=$(FUZZ_LIB_DIR) \
 	  OPT="-O1 -g $(FUZZ_SANITIZE) -fsanitize=fuzzer-no-link" $(FUZZ_LIB_DIR)/libmfp.a $(FUZZ_LIB_DIR)/$(FUZZ_SIM_OBJ)
 
@@ -39,7 +39,7 @@ $(FUZZ_DIR)/fuzz_%: fuzz/fuzz_%.cpp $(wildcard fuzz/*.h) $(FUZZ_LIB_SOURCES) | f
 
 # FuzzedDataProvider.h comes with clang; the $(CXX) build sees only that folder of clang's headers.
 FUZZ_PROVIDER := $(FUZZ_DIR)/include/fuzzer
-$(FUZZ_PROVIDER): | deps
+$(FUZZ_PROVIDER):
 	@mkdir -p $(dir $@)
 	@ln -sfn "$$(clang -print-resource-dir)/include/fuzzer" $@
 

@@ -16,15 +16,15 @@ DET_COMPILERS := gcc:g++ clang:clang++
 CROSS_TRIPLETS := i686-linux-gnu aarch64-linux-gnu arm-linux-gnueabihf powerpc64le-linux-gnu s390x-linux-gnu
 
 # This build's own check: the traces, then the simulator's hash.
-check-golden: $(B)/mfp-replay $(B)/mfp-sim | deps
+check-golden: $(REPLAY) $(SIM)
 	@$(MAKE) --no-print-directory -s test-traces
-	@RUN="$(RUN)" tests/check-sim-golden.sh $(B)/mfp-sim tests/golden/mfp-sim-course.hash $(B)/mfp-replay
+	@RUN="$(RUN)" tests/check-sim-golden.sh $(SIM) tests/golden/mfp-sim-course.hash $(REPLAY)
 
 # One matrix cell: $(1) C compiler, $(2) C++ compiler, $(3) name, $(4) flags (% for spaces).
 det_cell = $(MAKE) --no-print-directory -s CC=$(1) CXX=$(2) OPT="$(subst %, ,$(4))" \
   BUILD_DIR=$(B)/det/$(1)-$(3) check-golden
 
-test-determinism: | deps
+test-determinism:
 	+@$(foreach c,$(DET_COMPILERS),$(foreach o,$(DET_OPTS),\
 	  $(call det_cell,$(word 1,$(subst :, ,$(c))),$(word 2,$(subst :, ,$(c))),$(word 1,$(subst :, ,$(o))),$(word 2,$(subst :, ,$(o)))) &&)) true
 
@@ -34,7 +34,7 @@ deps-cross:
 test-cross: deps-cross
 	+@$(foreach t,$(CROSS_TRIPLETS),$(MAKE) --no-print-directory -s CROSS=$(t)- BUILD_DIR=$(B)/cross/$(t) check-golden &&) true
 
-determinism-subset: | deps
+determinism-subset:
 	+@$(call det_cell,gcc,g++,O0,-O0)
 	+@$(call det_cell,clang,clang++,O3fastmath,-O3%-ffast-math)
 	@tools/install-deps.sh s390x-linux-gnu-

@@ -3,7 +3,7 @@
 # writable symbols (an explicit allowlist in the script). DESIGN §4: no
 # global mutable state.
 .PHONY: check-no-globals
-check-no-globals: $(STATIC) $(SHARED) | deps
+check-no-globals: $(STATIC) $(SHARED)
 	@NM="$(NM)" CROSS="$(CROSS)" CC="$(CC)" tests/check-no-globals.sh $(STATIC) $(SHARED)
 
 TEST_EXTRA += check-no-globals

@@ -4,7 +4,7 @@
 SOAK_FRAMES      ?= 1000000
 SOAK_TEST_FRAMES ?= 20000
 
-$(B)/mfp-soak: tests/soak/soak.cpp tools/bench/bench_world.h tools/trace/trace_io.h $(STATIC) | deps
+$(B)/mfp-soak: tests/soak/soak.cpp tools/bench/bench_world.h tools/trace/trace_io.h $(STATIC)
 	@mkdir -p $(dir $@)
 	$(CXX) -std=c++17 $(WARN) $(OPT) -Icapi/include -o $@ $< $(STATIC) $(FIXMATH_LIB) -lm
 

@@ -19,12 +19,16 @@
 #include <stddef.h>
 #include <setjmp.h>
 #include <stdint.h>
+// Before cmocka.h, whose fail() macro breaks <filesystem>.
+#include <algorithm>
+#include <filesystem>
+#include <system_error>
+
 // This cmocka.h (1.1.x) has no extern "C" guard of its own.
 extern "C" {
 #include <cmocka.h>
 }
 
-#include <glob.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -140,10 +144,14 @@ void measure_step(const oracle::LockstepStep &s, Measured *m) {
 // Every golden trace but hostile, replayed once for all the tests below.
 int replay_all(void **state) {
   static Measured measured;  // lives as long as the group
-  glob_t g;
-  if (glob("tests/golden/traces/*.mfpt", 0, nullptr, &g) != 0) return -1;
-  for (size_t i = 0; i < g.gl_pathc; ++i) {
-    const std::string path = g.gl_pathv[i];
+  // Sorted, as glob() gave them, on every platform (mingw-w64 has no glob()).
+  std::vector<std::string> paths;
+  std::error_code error;
+  for (const auto &entry : std::filesystem::directory_iterator("tests/golden/traces", error))
+    if (entry.path().extension() == ".mfpt") paths.push_back(entry.path().generic_string());
+  if (error || paths.empty()) return -1;
+  std::sort(paths.begin(), paths.end());
+  for (const std::string &path : paths) {
     const std::string name = path.substr(path.rfind('/') + 1, path.size() - path.rfind('/') - 6);
     if (name == "hostile") continue;  // corrupt hits: see the top of this file
     std::vector<uint8_t> data = oracle::read_trace_file(path.c_str());
@@ -157,7 +165,6 @@ int replay_all(void **state) {
     if (!r->failure.empty() && measured.failure.empty()) measured.failure = r->failure;
     delete r;
   }
-  globfree(&g);
   *state = &measured;
   return 0;
 }

@@ -3,12 +3,13 @@
  * The library converts by bit manipulation. The oracle here is ordinary
  * double arithmetic, which is exact for everything it is used for: scaling by
  * 65536 or 1/65536 is exact (no double in play underflows or loses bits when
- * scaled up; a raw int32 over 65536 is exact), C99 round() is exact and
- * rounds halves away from zero, and (float) of an exact double rounds once,
+ * scaled up; a raw int32 over 65536 is exact), round_half_away (below:
+ * floor and an exact subtraction, not libm's round()) is exact and rounds
+ * halves away from zero, and (float) of an exact double rounds once,
  * to nearest even. (That needs IEEE double evaluation and round-to-nearest,
  * as on x86-64 SSE and the other targets; x87's wider intermediates change
  * none of these exact results. Do not build this test with -ffast-math: the
- * library does not care, but the oracle's isnan and round would.)
+ * library does not care, but the oracle's isnan and rounding would.)
  *
  * Mismatches are counted and the first few printed, then asserted to be
  * zero, so every sweep can fail. */
@@ -57,11 +58,22 @@ static float from_fbits(uint32_t b) {
     return f;
 }
 
-/* round(x) with halves away from zero, saturated to int32; NaN -> 0. */
+/* x rounded to an integer, halves away from zero, exactly. Not C99 round():
+ * mingw-w64's rounds 0.49999999999999994 (the largest double below one half)
+ * up to 1, as floor(x + 0.5) would. floor is exact, and so is |x| - floor(|x|):
+ * a double's fractional part is itself a double. */
+static double round_half_away(double x) {
+    const double a = fabs(x);
+    double r = floor(a);
+    if (a - r >= 0.5) r += 1.0;
+    return copysign(r, x);
+}
+
+/* round_half_away(x) saturated to int32; NaN -> 0. */
 static int32_t oracle_round_sat(double x) {
     double r;
     if (isnan(x)) return 0;
-    r = round(x);
+    r = round_half_away(x);
     if (r >= 2147483647.0) return INT32_MAX;
     if (r <= -2147483648.0) return INT32_MIN;
     return (int32_t)r;
@@ -72,7 +84,7 @@ static int32_t oracle_from_float(float v) { return oracle_round_sat((double)v * 
 static int oracle_out_of_range(double v) {
     double r;
     if (isnan(v) || isinf(v)) return 1;
-    r = round(v * 65536.0);
+    r = round_half_away(v * 65536.0);
     return r > 2147483647.0 || r < -2147483648.0;
 }
 static double oracle_to_double(int32_t v) { return (double)v / 65536.0; }

@@ -16,8 +16,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
+
+#include "temporary_folder.hpp"
 
 #include <stdarg.h>
 #include <stddef.h>
@@ -774,9 +778,10 @@ void test_arguments_and_files(void **state) {
   assert_true(error.find("cannot open: ") == 0);
 
   // A file's errors are the text's; a nameless scenario is named after the file.
-  char dir[] = "/tmp/mfp-scenario-XXXXXX";
-  assert_non_null(mkdtemp(dir));
-  const std::string good = std::string(dir) + "/hill walk.json", bad = std::string(dir) + "/bad.json";
+  const std::string folder = make_temporary_folder("mfp-scenario-");
+  assert_false(folder.empty());
+  const char *dir = folder.c_str();
+  const std::string good = folder + "/hill walk.json", bad = folder + "/bad.json";
   FILE *f = fopen(good.c_str(), "w");
   assert_non_null(f);
   fputs("{\"frames\": 10, \"characters\": [{}]}", f);
@@ -790,9 +795,8 @@ void test_arguments_and_files(void **state) {
   assert_false(sim::load_scenario_file(bad.c_str(), &s, &error));
   assert_string_equal(error.c_str(), "$.characters[0].gait.speed: must be >= 0 (got -2)");
   assert_false(sim::load_scenario_file(dir, &s, &error));  // a directory: a read error, not a crash
-  remove(good.c_str());
-  remove(bad.c_str());
-  rmdir(dir);
+  std::error_code ignored;
+  std::filesystem::remove_all(folder, ignored);
 }
 
 // Every examples/*.json loads (tests run from the repository root).

@@ -11,6 +11,9 @@
 #include <stddef.h>
 #include <setjmp.h>
 #include <stdint.h>
+
+#include "temporary_folder.hpp"
+
 // This cmocka.h (1.1.x) has no extern "C" guard of its own.
 extern "C" {
 #include <cmocka.h>
@@ -175,16 +178,28 @@ sim::RunRecord make_record(const sim::Scenario &s) {
   return r;
 }
 
-bool have_xmllint() { return system("command -v xmllint > /dev/null 2>&1") == 0; }
-
-// 0 when xmllint finds the file well-formed.
-int xmllint(const std::string &path) {
-  const std::string cmd = "xmllint --noout '" + path + "'";
-  return system(cmd.c_str());
-}
+// xmllint is a POSIX shell's command: Windows (wine) and WebAssembly (node) programs cannot run
+// it, so there the SVG's content is checked and its well-formedness is not (the native build
+// checks the same writer's output with xmllint).
+#if defined(_WIN32) || defined(__EMSCRIPTEN__)
+constexpr bool kCanRunXmllint = false;
+#else
+constexpr bool kCanRunXmllint = true;
+#endif
 
 void require_xmllint() {
-  if (!have_xmllint()) fail_msg("xmllint is not installed (Debian: apt-get install libxml2-utils)");
+  if (kCanRunXmllint && system("command -v xmllint > /dev/null 2>&1") != 0)
+    fail_msg("xmllint is not installed (Debian: apt-get install libxml2-utils)");
+}
+
+// xmllint finds the file well-formed (where it can run).
+void assert_well_formed_xml(const std::string &path) {
+  if (!kCanRunXmllint) {
+    print_message("xmllint cannot run on this platform: %s not checked for well-formedness\n", path.c_str());
+    return;
+  }
+  const std::string cmd = "xmllint --noout '" + path + "'";
+  assert_int_equal(system(cmd.c_str()), 0);
 }
 
 // ------------------------------------------------------------------- tests
@@ -197,7 +212,7 @@ void test_svg_is_well_formed_with_every_layer(void **) {
   std::string error;
   assert_true(sim::write_svg(s, r, path.c_str(), &error));
   assert_true(error.empty());
-  assert_int_equal(xmllint(path), 0);
+  assert_well_formed_xml(path);
 
   const std::string svg = read_all(path);
   const char *const layers[] = {"terrain", "fk-paths", "ik-paths", "contacts", "plants",
@@ -333,7 +348,7 @@ void test_crowd_names_and_empty_runs(void **) {
   const std::string path = temp_path("crowd.svg");
   std::string error;
   assert_true(sim::write_svg(s, r, path.c_str(), &error));
-  assert_int_equal(xmllint(path), 0);
+  assert_well_formed_xml(path);
   const std::string svg = read_all(path);
   assert_true(svg.find("showing the first 6 of 10 characters") != std::string::npos);
   assert_true(svg.find("crowd &lt;of&gt; &quot;ten&quot; &amp; &apos;more&apos; ? ?? caf\xc3\xa9") != std::string::npos);
@@ -346,7 +361,7 @@ void test_crowd_names_and_empty_runs(void **) {
   sim::RunRecord empty;
   const std::string epath = temp_path("empty.svg");
   assert_true(sim::write_svg(s, empty, epath.c_str(), &error));
-  assert_int_equal(xmllint(epath), 0);
+  assert_well_formed_xml(epath);
   assert_true(read_all(epath).find("<g id=\"legend\"") != std::string::npos);
   assert_true(sim::write_csv(s, empty, temp_path("empty.csv").c_str(), &error));
   assert_int_equal((int)split(read_all(temp_path("empty.csv")), '\n').size(), 2);  // header, then ""
@@ -367,18 +382,13 @@ void test_bad_ground_is_a_note(void **) {
   const std::string path = temp_path("bad-ground.svg");
   std::string error;
   assert_true(sim::write_svg(s, r, path.c_str(), &error));
-  assert_int_equal(xmllint(path), 0);
+  assert_well_formed_xml(path);
   assert_true(read_all(path).find("terrain not drawn: ground shape 2") != std::string::npos);
 }
 
 int make_temp_dir(void **) {
-  const char *tmp = getenv("TMPDIR");
-  std::string templ = std::string(tmp && *tmp ? tmp : "/tmp") + "/mfp-sim-output-XXXXXX";
-  std::vector<char> buf(templ.begin(), templ.end());
-  buf.push_back('\0');
-  if (!mkdtemp(buf.data())) return -1;
-  g_dir = buf.data();
-  return 0;
+  g_dir = make_temporary_folder("mfp-sim-output-");
+  return g_dir.empty() ? -1 : 0;
 }
 
 // MFP_KEEP_OUTPUT=1 keeps the files (to look at the picture).

@@ -44,10 +44,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#if !defined(_WIN32)
 #include <sys/types.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
+#endif
 
 #include "mfp.h"
 
@@ -498,6 +500,11 @@ static int threads_available(void) {
     /* Set by make test-valgrind: a child forked under valgrind cannot always create a thread, while
        the traced process itself can. */
     if (getenv("MFP_THREADS_WORK")) return known = 1;
+#if defined(_WIN32)
+    /* No fork, and no qemu-user either: winpthreads' threads are Windows threads. */
+    (void)probe_thread;
+    return known = 1;
+#else
     fflush(NULL);
     const pid_t pid = fork();
     if (pid == 0) {
@@ -515,6 +522,7 @@ static int threads_available(void) {
     kill(pid, SIGKILL);
     waitpid(pid, NULL, 0);
     return known = 0;
+#endif
 }
 
 static void require_threads(void) {

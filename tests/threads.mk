@@ -11,7 +11,7 @@ TSAN_OPT := -O1 -g -fsanitize=thread -fno-omit-frame-pointer
 TSAN_ENV := TSAN_OPTIONS="halt_on_error=1 exitcode=66 second_deadlock_stack=1"
 
 .PHONY: test-tsan
-test-tsan: | deps
+test-tsan:
 	@$(MAKE) --no-print-directory -s CC=clang CXX=clang++ OPT="$(TSAN_OPT)" BUILD_DIR=$(TSAN_DIR) \
 	  $(TSAN_DIR)/tests/test_threads
 	@$(TSAN_ENV) $(TSAN_DIR)/tests/test_threads > $(TSAN_DIR)/test_threads.log 2>&1 \

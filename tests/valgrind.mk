@@ -8,7 +8,7 @@ VALGRIND := valgrind --quiet --error-exitcode=99 --leak-check=full --show-leak-k
   --errors-for-leak-kinds=all --child-silent-after-fork=yes
 
 .PHONY: test-valgrind
-test-valgrind: $(TEST_BIN) $(B)/mfp-sim | deps
+test-valgrind: $(TEST_BIN) $(B)/mfp-sim
 	@mkdir -p $(B)/valgrind
 	@for t in $(TEST_BIN); do \
 	  MFP_THREADS_WORK=1 $(VALGRIND) $$t > $(B)/valgrind/$$(basename $$t).log 2>&1 \

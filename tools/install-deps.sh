@@ -1,13 +1,37 @@
 #!/bin/sh
 # Installs the Debian packages mfp needs, if any are missing. Idempotent and
-# silent when everything is already there. Usage: install-deps.sh [CROSS]
+# silent when everything is already there. The only script that installs:
+# make deps (and deps-cross, deps-windows, deps-wasm) call it, a build never.
+#
+#   install-deps.sh                the host's packages
+#   install-deps.sh CROSS          and a Linux cross toolchain (aarch64-linux-gnu-, ...)
+#   install-deps.sh windows        and mingw-w64 + wine (x86_64-w64-mingw32- works too)
+#   install-deps.sh wasm           and emscripten + node
+#
+# windows and wasm also add deb-src entries to apt's sources, so that
+# tools/fetch-debian-source.sh can fetch libfixmath's and cmocka's source
+# (neither has a package for those platforms). On a machine without dpkg
+# nothing is installed: the script says what mfp needs, and exits 0, so that
+# make still builds what it can.
 set -e
 
-packages="libfixmath-dev libcmocka-dev libglm-dev nlohmann-json3-dev clang libclang-rt-14-dev libxxhash-dev libxml2-utils pkg-config mono-mcs mono-runtime valgrind libbenchmark-dev"
+packages="libfixmath-dev libcmocka-dev libglm-dev nlohmann-json3-dev clang libclang-rt-14-dev libxxhash-dev libxml2-utils pkg-config mono-mcs mono-runtime valgrind libbenchmark-dev cmake"
 
 # A cross prefix (aarch64-linux-gnu-) needs its compiler and libfixmath for
 # that architecture.
 cross="${1:-}"
+sources=""
+case "$cross" in
+  windows|x86_64-w64-mingw32-)
+    # wine64 is headless by itself (tools/wine-run.sh unsets DISPLAY).
+    packages="$packages g++-mingw-w64-x86-64-posix wine64 xz-utils"
+    sources=yes
+    cross="" ;;
+  wasm)
+    packages="$packages emscripten nodejs xz-utils"
+    sources=yes
+    cross="" ;;
+esac
 if [ -n "$cross" ]; then
   triplet="${cross%-}"
   case "$triplet" in
@@ -25,6 +49,36 @@ if [ -n "$cross" ]; then
   [ "$arch" = s390x ] || packages="$packages libcmocka-dev:$arch"
 fi
 
+if ! command -v dpkg-query > /dev/null 2>&1; then
+  echo "install-deps: no dpkg here (not Debian): nothing installed. mfp needs:"
+  echo "  the library: a C++17 compiler and libfixmath (or FIXMATH_SRC=<its source>, see README)"
+  echo "  make test:   cmocka, GLM, nlohmann-json, xxhash, clang with libFuzzer, valgrind,"
+  echo "               Google Benchmark, mono, cargo, xmllint, pkg-config, cmake"
+  echo "  Debian's names: $packages"
+  exit 0
+fi
+
+# deb-src entries mirroring the deb ones (Debian's sources.list and deb822
+# .sources formats), for apt-get source.
+add_source_entries() {
+  list=/etc/apt/sources.list.d/mfp-deb-src.sources
+  if grep -rqsE '^(deb-src |Types:.*deb-src)' /etc/apt/sources.list /etc/apt/sources.list.d/; then
+    return 1
+  fi
+  echo "install-deps: adding deb-src entries ($list) for the sources of libfixmath and cmocka"
+  {
+    for f in /etc/apt/sources.list.d/*.sources; do
+      # Debian's archive only (a third-party repository may have no sources).
+      [ -f "$f" ] && [ "$f" != "$list" ] && grep -q '^URIs:.*/debian' "$f" &&
+        sed -e 's/^Types:.*/Types: deb-src/' "$f" && echo
+    done
+  } | $sudo tee "$list.new" > /dev/null
+  [ -f /etc/apt/sources.list ] && sed -n 's|^deb \(.*/debian.*\)$|deb-src \1|p' /etc/apt/sources.list | \
+    $sudo tee /etc/apt/sources.list.d/mfp-deb-src.list > /dev/null
+  $sudo mv "$list.new" "$list"
+  return 0
+}
+
 # A package counts as present when it is installed for the native
 # architecture (or is architecture-independent); "name:arch" asks for that
 # architecture. With foreign architectures added, dpkg lists one line each.
@@ -40,11 +94,17 @@ for p in $packages; do
     missing="$missing $p"
   fi
 done
-[ -z "$missing" ] && exit 0
-
-echo "install-deps: installing$missing"
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo=sudo
+update=""
+[ -n "$sources" ] && add_source_entries && update=yes
+[ -z "$missing" ] && [ -z "$update" ] && exit 0
+if [ -z "$missing" ]; then
+  $sudo apt-get update -qq
+  exit 0
+fi
+
+echo "install-deps: installing$missing"
 if [ -n "$cross" ] && ! dpkg --print-foreign-architectures | grep -qx "$arch"; then
   $sudo dpkg --add-architecture "$arch"
 fi

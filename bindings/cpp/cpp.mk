@@ -7,12 +7,12 @@ CPP_BINDING_DIR := $(B)/bindings/cpp
 CPP_BINDING_HDR := $(wildcard bindings/cpp/*.hpp bindings/cpp/mfp/*.hpp)
 CPP_BINDING_CXX := $(CXX) -std=c++17 $(WARN) $(OPT) -Ibindings/cpp -Icapi/include -Itools/trace
 
-$(CPP_BINDING_DIR)/%: bindings/cpp/tests/%.cpp $(CPP_BINDING_HDR) tools/trace/trace_io.h $(STATIC) | deps
+$(CPP_BINDING_DIR)/%: bindings/cpp/tests/%.cpp $(CPP_BINDING_HDR) tools/trace/trace_io.h $(STATIC)
 	@mkdir -p $(dir $@)
 	$(CPP_BINDING_CXX) -o $@ $< $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
 
 .PHONY: test-cpp
-$(CPP_BINDING_DIR)/sanitize/%: bindings/cpp/tests/%.cpp $(CPP_BINDING_HDR) tools/trace/trace_io.h $(STATIC) | deps
+$(CPP_BINDING_DIR)/sanitize/%: bindings/cpp/tests/%.cpp $(CPP_BINDING_HDR) tools/trace/trace_io.h $(STATIC)
 	@mkdir -p $(dir $@)
 	clang++ -std=c++17 $(WARN) $(SAN_OPT) -Ibindings/cpp -Icapi/include -Itools/trace -o $@ $< $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
 

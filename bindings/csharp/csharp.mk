@@ -7,28 +7,28 @@ CS_UNITY   := $(sort $(wildcard bindings/csharp/Runtime/Unity/*.cs))
 CS_TESTS   := $(sort $(wildcard bindings/csharp/tests/*.cs))
 CS_FLAGS   := -langversion:7.2 -unsafe -warnaserror+ -nologo
 
-$(CS_DIR)/Mfp.dll: $(CS_RUNTIME) | deps
+$(CS_DIR)/Mfp.dll: $(CS_RUNTIME)
 	@mkdir -p $(CS_DIR)
 	@mcs $(CS_FLAGS) -target:library -doc:$(CS_DIR)/Mfp.xml -out:$@ $(CS_RUNTIME) > $(CS_DIR)/build.log 2>&1 \
 	  || { cat $(CS_DIR)/build.log; exit 1; }
 
-$(CS_DIR)/MfpTests.exe: $(CS_DIR)/Mfp.dll $(CS_TESTS) $(CS_UNITY) | deps
+$(CS_DIR)/MfpTests.exe: $(CS_DIR)/Mfp.dll $(CS_TESTS) $(CS_UNITY)
 	@mcs $(CS_FLAGS) -target:exe -define:UNITY_5_3_OR_NEWER -r:$(CS_DIR)/Mfp.dll -out:$@ $(CS_TESTS) $(CS_UNITY) \
 	  > $(CS_DIR)/build-tests.log 2>&1 || { cat $(CS_DIR)/build-tests.log; exit 1; }
 
-$(CS_DIR)/libfixref.so: | deps
+$(CS_DIR)/libfixref.so:
 	@mkdir -p $(CS_DIR)
 	@$(CC) -shared -o $@ -Wl,--whole-archive $$($(CC) -print-file-name=liblibfixmath.a) -Wl,--no-whole-archive
 
 .PHONY: test-csharp
-test-csharp: $(SHARED) $(CS_DIR)/MfpTests.exe $(CS_DIR)/libfixref.so $(TRACES) | deps
+test-csharp: $(SHARED) $(CS_DIR)/MfpTests.exe $(CS_DIR)/libfixref.so $(TRACES)
 	@cd $(CS_DIR) && LD_LIBRARY_PATH=$(abspath $(CS_DIR)):$(abspath $(B)) mono MfpTests.exe $(abspath $(TRACES)) \
 	  > tests.log 2>&1 || { cat tests.log; exit 1; }
 	@tail -n 1 $(CS_DIR)/tests.log
 	@$(MAKE) --no-print-directory -s test-csharp-example
 
 # README's C# example (examples/Readme.cs, shown verbatim) must print what its C example prints.
-$(CS_DIR)/Readme.exe: bindings/csharp/examples/Readme.cs $(CS_DIR)/Mfp.dll | deps
+$(CS_DIR)/Readme.exe: bindings/csharp/examples/Readme.cs $(CS_DIR)/Mfp.dll
 	@mcs $(CS_FLAGS) -target:exe -r:$(CS_DIR)/Mfp.dll -out:$@ $< > $(CS_DIR)/build-example.log 2>&1 \
 	  || { cat $(CS_DIR)/build-example.log; exit 1; }
 

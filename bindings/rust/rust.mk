@@ -10,7 +10,7 @@ BINDING_TESTS += test-rust
 
 # The parent make's jobserver is not passed on (cargo runs its own and hands
 # it to build.rs); CC, CXX and OPT are.
-test-rust: | deps
+test-rust:
 	@mkdir -p $(RUST_OUT)
 	@cd bindings/rust && env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL CC="$(CC)" CXX="$(CXX)" OPT="$(OPT)" \
 	  CARGO_TARGET_DIR=$(RUST_OUT) $(CARGO) test --offline -- --nocapture > $(RUST_OUT)/test.log 2>&1 \

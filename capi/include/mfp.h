@@ -36,6 +36,28 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* MFP_API marks every function of the C ABI.
+ * - Windows: a program that links mfp.dll (through libmfp.dll.a or mfp.lib) defines MFP_DLL, so
+ *   that its calls go through the DLL's import table (dllimport). One that links the static
+ *   library defines nothing. Building the DLL defines both MFP_DLL and MFP_EXPORTS (dllexport:
+ *   the DLL exports exactly these functions).
+ * - Elsewhere: building mfp defines MFP_EXPORTS, which gives these functions default visibility
+ *   in a -fvisibility=hidden build; everything else stays inside the library.
+ * A program never needs MFP_EXPORTS. */
+#if defined(_WIN32) || defined(__CYGWIN__)
+#if defined(MFP_DLL) && defined(MFP_EXPORTS)
+#define MFP_API __declspec(dllexport)
+#elif defined(MFP_DLL)
+#define MFP_API __declspec(dllimport)
+#else
+#define MFP_API
+#endif
+#elif defined(MFP_EXPORTS) && defined(__GNUC__) && __GNUC__ >= 4
+#define MFP_API __attribute__((visibility("default")))
+#else
+#define MFP_API
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -82,10 +104,10 @@ typedef int32_t mfp_status;
 #define MFP_ERR_NO_LIMB -9          /* the character has no such limb */
 
 /* "MFP_OK", "MFP_ERR_NULL", ...; "MFP_ERR_UNKNOWN" for other values. Never NULL. */
-const char *mfp_status_name(mfp_status s);
+MFP_API const char *mfp_status_name(mfp_status s);
 
 /* MFP_VERSION_MAJOR << 16 | MINOR << 8 | PATCH of the library actually loaded. */
-uint32_t mfp_version(void);
+MFP_API uint32_t mfp_version(void);
 
 /* Type ids for mfp_abi_sizeof. */
 #define MFP_TYPE_VEC3 1
@@ -107,22 +129,22 @@ uint32_t mfp_version(void);
 
 /* sizeof the public struct with that id as the library was built, so that a
    binding can check its own layout; -1 for an unknown id. */
-int32_t mfp_abi_sizeof(int32_t type_id);
+MFP_API int32_t mfp_abi_sizeof(int32_t type_id);
 
 /* ------------------------------------------------------------- conversion */
 
 /* Round to nearest (halves away from zero), saturate to the mfp_fixed range,
    NaN -> 0. Exact and identical on every platform (bit manipulation, no FPU
    rounding modes, x87 included). */
-mfp_fixed mfp_fixed_from_float(float v);
-mfp_fixed mfp_fixed_from_double(double v);
+MFP_API mfp_fixed mfp_fixed_from_float(float v);
+MFP_API mfp_fixed mfp_fixed_from_double(double v);
 /* v / 65536: exact for double; for float, rounded to nearest even (what a
    float conversion does), also by bit manipulation. */
-float mfp_fixed_to_float(mfp_fixed v);
-double mfp_fixed_to_double(mfp_fixed v);
+MFP_API float mfp_fixed_to_float(mfp_fixed v);
+MFP_API double mfp_fixed_to_double(mfp_fixed v);
 /* Like mfp_fixed_from_double, but MFP_ERR_RANGE (and *out untouched) for NaN,
    infinities and values that would saturate. */
-mfp_status mfp_fixed_from_double_checked(double v, mfp_fixed *out);
+MFP_API mfp_status mfp_fixed_from_double_checked(double v, mfp_fixed *out);
 
 /* ------------------------------------------ limbs, rays, hits, the callback */
 
@@ -180,10 +202,10 @@ typedef struct mfp_context_def {
 typedef struct mfp_context mfp_context;
 typedef struct mfp_character mfp_character;
 
-void mfp_context_def_default(mfp_context_def *def);
-mfp_status mfp_context_create(const mfp_context_def *def, mfp_context **out);
+MFP_API void mfp_context_def_default(mfp_context_def *def);
+MFP_API mfp_status mfp_context_create(const mfp_context_def *def, mfp_context **out);
 /* Destroys the context and every character still in it. NULL is a no-op. */
-void mfp_context_destroy(mfp_context *ctx);
+MFP_API void mfp_context_destroy(mfp_context *ctx);
 /* Stepping never allocates: the context keeps scratch (rays, hits, per
    character working space) for as many characters, and as many rays as they
    can cast (6 per limb), as it has ever held at once, grown by
@@ -191,7 +213,7 @@ void mfp_context_destroy(mfp_context *ctx);
    reserve grows it up front for `characters` characters of up to four limbs
    (it never shrinks), e.g. before a crowd spawns. MFP_ERR_RANGE for a negative
    count, MFP_ERR_NO_MEMORY. */
-mfp_status mfp_context_reserve(mfp_context *ctx, int32_t characters);
+MFP_API mfp_status mfp_context_reserve(mfp_context *ctx, int32_t characters);
 
 /* -------------------------------------------------------------- characters */
 
@@ -221,7 +243,7 @@ typedef struct mfp_limb_def {
 } mfp_limb_def;
 
 /* Every field to its default; limb may be any value (validated on use). */
-void mfp_limb_def_default(mfp_limb_def *def, int32_t limb);
+MFP_API void mfp_limb_def_default(mfp_limb_def *def, int32_t limb);
 
 /* Pelvis adjustment (DESIGN §3.9). It considers the two feet (not the hands)
    whose IK weight is above 0, with hip = their FK hip_position and target =
@@ -245,7 +267,7 @@ typedef struct mfp_pelvis_def {
     mfp_fixed min_leg_length;        /* default 0.2; 0 <= min <= max */
     mfp_fixed adjust_speed;          /* m/s, default 1.0; 0..MFP_MAX_LENGTH */
 } mfp_pelvis_def;
-void mfp_pelvis_def_default(mfp_pelvis_def *def);
+MFP_API void mfp_pelvis_def_default(mfp_pelvis_def *def);
 
 typedef struct mfp_character_def {
     uint32_t struct_size;            /* sizeof(mfp_character_def) */
@@ -254,14 +276,14 @@ typedef struct mfp_character_def {
     int32_t limb_count;              /* 1..4, ids unique; default 0 (must be set) */
     const mfp_limb_def *limbs;       /* limb_count definitions, copied */
 } mfp_character_def;
-void mfp_character_def_default(mfp_character_def *def);
+MFP_API void mfp_character_def_default(mfp_character_def *def);
 
 /* Every limb starts active, at IK weight 0 (FK): on ground it fades in over
    transition_time. One allocation, sized to the limbs given (and debug-ray
    room only when one of them draws them), plus the context's scratch when it
    must grow. */
-mfp_status mfp_character_create(mfp_context *ctx, const mfp_character_def *def, mfp_character **out);
-void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
+MFP_API mfp_status mfp_character_create(mfp_context *ctx, const mfp_character_def *def, mfp_character **out);
+MFP_API void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
 
 /* Planting (DESIGN §3.8). A planted limb stays where it touched down, with
    the heading it had, while the animation slides on; it still follows the
@@ -287,29 +309,29 @@ void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
 /* An inactive limb casts no rays; its IK weight fades to 0 over
    transition_time with the last placed target held, after which its output is
    the FK pose exactly. Reactivating fades it back in. */
-mfp_status mfp_set_limb_active(mfp_character *ch, int32_t limb, int32_t active);
-mfp_status mfp_is_limb_active(const mfp_character *ch, int32_t limb, int32_t *out);
-mfp_status mfp_set_layer_mask(mfp_character *ch, uint32_t mask);
-mfp_status mfp_get_layer_mask(const mfp_character *ch, uint32_t *out);
+MFP_API mfp_status mfp_set_limb_active(mfp_character *ch, int32_t limb, int32_t active);
+MFP_API mfp_status mfp_is_limb_active(const mfp_character *ch, int32_t limb, int32_t *out);
+MFP_API mfp_status mfp_set_layer_mask(mfp_character *ch, uint32_t mask);
+MFP_API mfp_status mfp_get_layer_mask(const mfp_character *ch, uint32_t *out);
 /* The plant blend weight starts at 1 for a limb whose plant_foot is on, else 0.
    enable/disable move it toward 1 / 0 by blend_speed per second at each step
    (blend_speed >= 0, else MFP_ERR_RANGE; 0 leaves it where it is). set_plant_blend_weight sets it
    at once (0..1) and cancels a pending enable/disable. */
-mfp_status mfp_enable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
-mfp_status mfp_disable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
-mfp_status mfp_set_plant_blend_weight(mfp_character *ch, int32_t limb, mfp_fixed weight);
-mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_t limb, mfp_fixed *out);
+MFP_API mfp_status mfp_enable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
+MFP_API mfp_status mfp_disable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
+MFP_API mfp_status mfp_set_plant_blend_weight(mfp_character *ch, int32_t limb, mfp_fixed weight);
+MFP_API mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_t limb, mfp_fixed *out);
 /* Re-tune a limb at run time (up vector, extra ray, ...). def->limb picks the
    limb, which must exist. Keeps the limb's run-time state (weights, held
    target, activation). A character keeps room for debug rays only while a limb
    draws them, so the first limb to turn debug_rays on allocates it:
    MFP_ERR_NO_MEMORY, and nothing changed, when the allocator fails. */
-mfp_status mfp_set_limb_def(mfp_character *ch, const mfp_limb_def *def);
+MFP_API mfp_status mfp_set_limb_def(mfp_character *ch, const mfp_limb_def *def);
 /* The getters need out->struct_size set (e.g. by the *_default function), so
    that an older caller's smaller struct is never overrun. */
-mfp_status mfp_get_limb_def(const mfp_character *ch, int32_t limb, mfp_limb_def *out);
-mfp_status mfp_set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def);
-mfp_status mfp_get_pelvis_def(const mfp_character *ch, mfp_pelvis_def *out);
+MFP_API mfp_status mfp_get_limb_def(const mfp_character *ch, int32_t limb, mfp_limb_def *out);
+MFP_API mfp_status mfp_set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def);
+MFP_API mfp_status mfp_get_pelvis_def(const mfp_character *ch, mfp_pelvis_def *out);
 
 /* ---------------------------------------------------------------- stepping */
 
@@ -370,7 +392,7 @@ typedef struct mfp_frame_output {
    call, places each limb (then plants, the pelvis, and the leg solve for
    limbs with solve_leg) and writes out. On any error nothing changes,
    including out. Allocates nothing. */
-mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_output *out);
+MFP_API mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_output *out);
 
 /* Steps count distinct characters of ctx, chars[i] with inputs[i] into
    outputs[i], with ALL their rays in exactly one raycast call (mfp_ray.character
@@ -381,7 +403,7 @@ mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_outp
    each input and output as mfp_step does. On any error, a failing callback
    included, no character and no output changes. count 0 does nothing.
    Allocates nothing. */
-mfp_status mfp_step_many(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+MFP_API mfp_status mfp_step_many(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                          mfp_frame_output *outputs, int32_t count);
 
 #define MFP_DEBUG_RGBA_FOOT 0xFF0000FFu /* red */
@@ -402,7 +424,7 @@ typedef struct mfp_debug_ray {
    cast order. *count gets how many there are. out may be NULL with capacity 0
    to ask; a capacity below the count gives MFP_ERR_BUFFER_TOO_SMALL and
    writes none. */
-mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *out, int32_t capacity, int32_t *count);
+MFP_API mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *out, int32_t capacity, int32_t *count);
 
 /* --------------------------------------------- state (rollback, desync checks) */
 
@@ -418,7 +440,7 @@ mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *out, int32
 /* buffer NULL: *written = the size needed (at most MFP_STATE_MAX_SIZE).
    A capacity below it gives MFP_ERR_BUFFER_TOO_SMALL, with *written the size
    needed and nothing written. */
-mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size_t capacity, size_t *written);
+MFP_API mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size_t capacity, size_t *written);
 /* Replaces ch's state (definitions and limb set included) with a saved one.
    MFP_ERR_BAD_STATE, and ch unchanged, on anything malformed: bad magic,
    version or reserved bytes, truncated or extra bytes, a bad checksum, a flag
@@ -427,10 +449,10 @@ mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size_t capacity
    only the limbs it has, so a state with more limbs (or with debug rays where
    the character had none) allocates: MFP_ERR_NO_MEMORY, and ch unchanged,
    when the allocator fails. */
-mfp_status mfp_load_state(mfp_character *ch, const void *buffer, size_t size);
+MFP_API mfp_status mfp_load_state(mfp_character *ch, const void *buffer, size_t size);
 /* A 64-bit hash of the state (its checksum): equal states hash equal on every
    platform. Compare it across clients every frame to detect a desync. */
-mfp_status mfp_state_hash(const mfp_character *ch, uint64_t *out);
+MFP_API mfp_status mfp_state_hash(const mfp_character *ch, uint64_t *out);
 
 /* ----------------------------------------------------- two-bone IK on its own */
 
@@ -471,7 +493,7 @@ typedef struct mfp_two_bone_output {
 
 /* MFP_ERR_NULL, MFP_ERR_RANGE (a position or soften out of range),
    MFP_ERR_INVALID_ARG (a bone of zero length). */
-mfp_status mfp_solve_two_bone(const mfp_two_bone_input *in, mfp_two_bone_output *out);
+MFP_API mfp_status mfp_solve_two_bone(const mfp_two_bone_input *in, mfp_two_bone_output *out);
 
 /* -------------------------------------------------------- reference ground */
 
@@ -485,24 +507,24 @@ mfp_status mfp_solve_two_bone(const mfp_two_bone_input *in, mfp_two_bone_output 
    coordinate or size out of range MFP_ERR_RANGE. */
 typedef struct mfp_ground mfp_ground;
 
-mfp_status mfp_ground_create(const mfp_allocator *allocator, mfp_ground **out); /* allocator may be NULL */
-void mfp_ground_destroy(mfp_ground *g); /* NULL is a no-op */
+MFP_API mfp_status mfp_ground_create(const mfp_allocator *allocator, mfp_ground **out); /* allocator may be NULL */
+MFP_API void mfp_ground_destroy(mfp_ground *g); /* NULL is a no-op */
 /* normal: any non-zero direction. */
-mfp_status mfp_ground_add_plane(mfp_ground *g, mfp_vec3 point, mfp_vec3 normal, int32_t layer);
+MFP_API mfp_status mfp_ground_add_plane(mfp_ground *g, mfp_vec3 point, mfp_vec3 normal, int32_t layer);
 /* half_extents > 0 on each axis; rotation as mfp_limb_pose.foot_rotation. */
-mfp_status mfp_ground_add_box(mfp_ground *g, mfp_vec3 center, mfp_vec3 half_extents, mfp_quat rotation,
+MFP_API mfp_status mfp_ground_add_box(mfp_ground *g, mfp_vec3 center, mfp_vec3 half_extents, mfp_quat rotation,
                               int32_t layer);
 /* A grid of columns x rows heights (each >= 2), y up: vertex (c, r) is at
    origin + (c * cell_size, heights[r * columns + c], r * cell_size). Each cell
    is two triangles split along its (c, r)-(c+1, r+1) diagonal. Copied. */
-mfp_status mfp_ground_add_heightfield(mfp_ground *g, mfp_vec3 origin, mfp_fixed cell_size, int32_t columns,
+MFP_API mfp_status mfp_ground_add_heightfield(mfp_ground *g, mfp_vec3 origin, mfp_fixed cell_size, int32_t columns,
                                       int32_t rows, const mfp_fixed *heights, int32_t layer);
 /* index_count / 3 triangles over vertex_count vertices. Copied. */
-mfp_status mfp_ground_add_triangles(mfp_ground *g, const mfp_vec3 *vertices, int32_t vertex_count,
+MFP_API mfp_status mfp_ground_add_triangles(mfp_ground *g, const mfp_vec3 *vertices, int32_t vertex_count,
                                     const int32_t *indices, int32_t index_count, int32_t layer);
 /* An mfp_raycast_fn: pass it with the ground as user pointer. Returns non-zero
    only for NULL arguments or a negative count. */
-int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *ground);
+MFP_API int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *ground);
 
 #ifdef __cplusplus
 }

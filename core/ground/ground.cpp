@@ -67,7 +67,7 @@ Hit ground_raycast(const Ground &g, const Ray &ray) {
   int64_t t = q.shift ? (best.t + ((int64_t)1 << (q.shift - 1))) >> q.shift : best.t;
   const int64_t dir[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
   int64_t p[3];
-  MFP_UNROLL for (int i = 0; i < 3; ++i) {
+  MFP_UNROLL(4) for (int i = 0; i < 3; ++i) {
     p[i] = q.o[i] + scaled(dir[i], t);
     if (p[i] < kMin || p[i] > kMax) return kMiss;
   }

@@ -11,9 +11,9 @@ bool prepare_ray(const Ray &ray, RayQuery *q) {
   // unit direction) needs no shift, and a larger one the shift that brings it below.
   const uint64_t any = magnitude(d[0]) | magnitude(d[1]) | magnitude(d[2]);
   if (any == 0) return false;
-  const int bits = 64 - __builtin_clzll(any);
+  const int bits = 64 - count_leading_zeros(any);
   const int shift = bits > 17 ? bits - 17 : 0;
-  MFP_UNROLL for (int i = 0; i < 3; ++i) {
+  MFP_UNROLL(4) for (int i = 0; i < 3; ++i) {
     int64_t c = d[i];
     if (shift) {
       // Round half away from zero, symmetric in sign.
@@ -51,7 +51,7 @@ bool narrow_to_slab(const RayQuery &q, int axis, int64_t lo, int64_t hi, int64_t
 
 bool clip_to_bounds(const RayQuery &q, const Bounds &b, int64_t limit, int64_t *t0, int64_t *t1) {
   int64_t enter = 0, leave = limit;
-  MFP_UNROLL for (int i = 0; i < 3; ++i)
+  MFP_UNROLL(4) for (int i = 0; i < 3; ++i)
     if (!narrow_to_slab(q, i, b.lo[i], b.hi[i], &enter, &leave)) return false;
   *t0 = enter;
   *t1 = leave;
@@ -60,7 +60,7 @@ bool clip_to_bounds(const RayQuery &q, const Bounds &b, int64_t limit, int64_t *
 
 Bounds segment_bounds(const RayQuery &q, int64_t t0, int64_t t1) {
   Bounds r;
-  MFP_UNROLL for (int i = 0; i < 3; ++i) {
+  MFP_UNROLL(4) for (int i = 0; i < 3; ++i) {
     int64_t a = coordinate_at(q, i, t0), b = coordinate_at(q, i, t1);
     // coordinate_at floors: the true coordinate is below the floor + 1.
     r.lo[i] = a < b ? a : b;

@@ -5,6 +5,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(_WIN32)
+#include <malloc.h>
+#endif
 
 #define TEST_PI 3.14159265358979323846
 
@@ -106,7 +109,12 @@ static void *counting_alloc(size_t size, size_t align, void *user) {
     void *p = NULL;
     if (c->refuse) return NULL;
     if (align < sizeof(void *)) align = sizeof(void *);
+#if defined(_WIN32)
+    p = _aligned_malloc(size ? size : 1, align);
+    if (!p) return NULL;
+#else
     if (posix_memalign(&p, align, size ? size : 1) != 0) return NULL;
+#endif
     c->allocs++;
     c->live_bytes += (long)size;
     return p;
@@ -117,7 +125,11 @@ static void counting_free(void *ptr, size_t size, void *user) {
     if (!ptr) return;
     c->frees++;
     c->live_bytes -= (long)size;
+#if defined(_WIN32)
+    _aligned_free(ptr);
+#else
     free(ptr);
+#endif
 }
 
 mfp_allocator test_counting_allocator_make(test_counting_allocator *c) {

@@ -8,7 +8,7 @@ BENCH_SRC  := $(sort $(wildcard tools/bench/bench_*.cpp))
 BENCH_REPEAT := --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 BENCH_ARGS ?=
 
-$(B)/mfp-bench: $(BENCH_SRC) $(wildcard tools/bench/*.h tests/oracle/*.h) $(STATIC) | deps
+$(B)/mfp-bench: $(BENCH_SRC) $(wildcard tools/bench/*.h tests/oracle/*.h) $(STATIC)
 	@mkdir -p $(dir $@)
 	$(CXX) -std=c++17 $(WARN) $(OPT) -Icapi/include -Itests -o $@ $(BENCH_SRC) $(STATIC) $(FIXMATH_LIB) \
 	  -lbenchmark -pthread -lm
@@ -25,7 +25,7 @@ BENCH_BUILDS  := gcc-O2:gcc:g++:-O2 gcc-O3:gcc:g++:-O3 clang-O2:clang:clang++:-O
 BENCH_RATIOS  := --benchmark_filter='step_(trivial_callback|reference_ground|leg_solve)|solve_two_bone'
 
 .PHONY: bench-compilers
-bench-compilers: | deps
+bench-compilers:
 	@pin=$$(command -v taskset >/dev/null && echo "taskset -c 0"); \
 	for spec in $(BENCH_BUILDS); do \
 	  set -- $$(echo $$spec | tr : ' '); \

@@ -19,6 +19,8 @@ namespace svg_detail {
 
 // ------------------------------------------------------------------ layout
 
+// Not M_PI: that is POSIX, not standard C++ (mingw-w64 hides it under -std=c++17).
+constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
 constexpr double kWidth = 1200;
 constexpr double kLeft = 78;   // plot area's left edge
 constexpr double kRight = 24;  // and the margin after it
@@ -414,7 +416,7 @@ void draw_character(const Scenario &s, const RunRecord &r, int c, mfp_ground *gr
       view.hx = dx / len;
       view.hz = dz / len;
     } else {
-      const double a = d(spec.gait.heading) * M_PI / 180.0;
+      const double a = d(spec.gait.heading) * kRadiansPerDegree;
       view.hx = sin(a);
       view.hz = cos(a);
     }
@@ -806,7 +808,7 @@ void draw_character(const Scenario &s, const RunRecord &r, int c, mfp_ground *gr
         if (planted(lf) && (f == 0 || !planted(at(f - 1).limbs[l]))) {
           // A foot outline from just behind the ankle to the toe, turned as
           // the animation turns the foot (the root's yaw on the limb's forward).
-          const double yaw = yaw_at(f) * M_PI / 180.0;
+          const double yaw = yaw_at(f) * kRadiansPerDegree;
           const V3 fw0 = dv(forward);
           const V3 fw = climbing ? fw0 : V3{fw0.x * cos(yaw) + fw0.z * sin(yaw), fw0.y, -fw0.x * sin(yaw) + fw0.z * cos(yaw)};
           double au = dot(fw, view.eu), av = dot(fw, view.ev);

@@ -1,0 +1,17 @@
+#!/bin/sh
+# Says what the library's build is missing, before the first compiler error
+# would: libfixmath's header, from the system (Debian: libfixmath-dev, which
+# make deps installs) or from FIXMATH_SRC. Quiet when everything is there.
+# Environment: CXX, FIXMATH_SRC.
+cxx="${CXX:-c++}"
+if [ -n "${FIXMATH_SRC:-}" ]; then
+  [ -f "$FIXMATH_SRC/libfixmath/fix16.c" ] && exit 0
+  echo "mfp: FIXMATH_SRC=$FIXMATH_SRC holds no libfixmath/fix16.c." >&2
+  echo "     make deps-windows / make deps-wasm fetch it there; or point FIXMATH_SRC at libfixmath's source." >&2
+  exit 1
+fi
+echo '#include <libfixmath/fix16.h>' | $cxx -x c++ -E - > /dev/null 2>&1 && exit 0
+echo "mfp: $cxx finds no <libfixmath/fix16.h>. The library needs libfixmath:" >&2
+echo "     on Debian, make deps (package libfixmath-dev);" >&2
+echo "     elsewhere, FIXMATH_SRC=<libfixmath's source, the folder holding libfixmath/fix16.c> builds it in." >&2
+exit 1
