@@ -94,9 +94,11 @@ SHARED :=
 # The programs run under node: the host's files (traces, scenarios) directly,
 # the module compiled synchronously (emscripten 3.1.6's loader fails with node
 # 20's fetch), and exit() returning the program's status.
-LINK_EXTRA := -sNODERAWFS=1 -sWASM_ASYNC_COMPILATION=0 -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1 \
-  -sSTACK_SIZE=1048576
+LINK_EXTRA := -sNODERAWFS=1 -sWASM_ASYNC_COMPILATION=0 -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1
 RUN := $(CURDIR)/tools/node-run.sh
+# cmocka.h defines its own uintptr_t unless told that the C library has one
+# (it guesses from glibc's macros, and gets the type wrong for wasm32).
+PLATFORM_DEFINES := -D_UINTPTR_T_DEFINED
 FIXMATH_SRC ?= $(DEPS_DIR)/src/libfixmath
 CMOCKA_SRC ?= $(DEPS_DIR)/src/cmocka
 else
@@ -225,7 +227,7 @@ CMOCKA_DEFINES := -DHAVE_SIGNAL_H -DHAVE_INTTYPES_H -DHAVE_STDINT_H -DHAVE_STRUC
   -DHAVE_CLOCK_GETTIME -DHAVE_CLOCK_REALTIME $(if $(filter windows,$(PLATFORM)),-DHAVE_MALLOC_H)
 $(B)/obj/deps/cmocka/cmocka.o: $(CMOCKA_SRC)/src/cmocka.c
 	@mkdir -p $(dir $@)
-	$(CC) $(OPT) -std=gnu99 $(CMOCKA_DEFINES) -I$(CMOCKA_SRC)/include -c $< -o $@
+	$(CC) $(OPT) -std=gnu99 $(CMOCKA_DEFINES) $(PLATFORM_DEFINES) -I$(CMOCKA_SRC)/include -c $< -o $@
 
 $(STATIC): $(LIB_OBJ) $(FIXMATH_OBJ)
 	@rm -f $@
@@ -362,4 +364,4 @@ install: $(STATIC) $(SHARED)
 clean:
 	rm -rf $(B)
 
--include $(LIB_OBJ:.o=.d) $(SIM_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) $(RECORD_OBJ:.o=.d) $(REPLAY_OBJ:.o=.d) $(TEST_BIN:=.d)
+-include $(LIB_OBJ:.o=.d) $(DLL_OBJ:.o=.d) $(SIM_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) $(RECORD_OBJ:.o=.d) $(REPLAY_OBJ:.o=.d) $(TEST_BIN:=.d)

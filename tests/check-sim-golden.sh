@@ -8,7 +8,11 @@
 sim="$1"
 golden_file="$2"
 replay="${3:-}"
-out=$($RUN "$sim") || { echo "check-sim-golden: mfp-sim failed"; exit 1; }
+# stderr (progress, where the program takes it for a terminal: emscripten's isatty) is shown
+# only on failure.
+errors=$(mktemp)
+trap 'rm -f "$errors"' EXIT
+out=$($RUN "$sim" 2> "$errors") || { cat "$errors"; echo "check-sim-golden: mfp-sim failed"; exit 1; }
 # The lines that must match: every final state hash, and the output hash.
 got=$(echo "$out" | sed -n -e '/^final state hashes:/p' -e '/output hash/p')
 if [ "$got" != "$(cat "$golden_file")" ]; then

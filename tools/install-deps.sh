@@ -49,7 +49,10 @@ if [ -n "$cross" ]; then
   [ "$arch" = s390x ] || packages="$packages libcmocka-dev:$arch"
 fi
 
-if ! command -v dpkg-query > /dev/null 2>&1; then
+# MFP_DPKG_QUERY: the dpkg-query to use (tests/check-build-hygiene.sh names a
+# missing one, to see this machine as one without dpkg).
+dpkg_query="${MFP_DPKG_QUERY:-dpkg-query}"
+if ! command -v "$dpkg_query" > /dev/null 2>&1; then
   echo "install-deps: no dpkg here (not Debian): nothing installed. mfp needs:"
   echo "  the library: a C++17 compiler and libfixmath (or FIXMATH_SRC=<its source>, see README)"
   echo "  make test:   cmocka, GLM, nlohmann-json, xxhash, clang with libFuzzer, valgrind,"
@@ -89,7 +92,7 @@ for p in $packages; do
     *:*) want="${p#*:}" ;;
     *) want="$native" ;;
   esac
-  if ! dpkg-query -W -f='${db:Status-Status} ${Architecture}\n' "$p" 2>/dev/null |
+  if ! "$dpkg_query" -W -f='${db:Status-Status} ${Architecture}\n' "$p" 2>/dev/null |
        grep -qE "^installed ($want|all)\$"; then
     missing="$missing $p"
   fi

@@ -12,8 +12,8 @@ namespace Mfp
     public static partial class Native
     {
         /// <summary>The native library: "mfp" (mfp.dll, libmfp.so, libmfp.dylib), or "__Internal"
-        /// on iOS, where it is linked statically into the player.</summary>
-#if UNITY_IOS && !UNITY_EDITOR
+        /// on iOS and WebGL, where libmfp.a is linked statically into the player.</summary>
+#if (UNITY_IOS || UNITY_WEBGL) && !UNITY_EDITOR
         public const string Library = "__Internal";
 #else
         public const string Library = "mfp";
