@@ -6,6 +6,7 @@
 #                       (libfixmath's fix16.o inside) in $(B)/windows
 #   make test-windows   every cmocka test program, golden trace and the simulator's golden under
 #                       wine; mfp.dll's exports and imports; the traces replayed through mfp.dll;
+#                       the library compiled for mfp.dll by clang for mingw-w64 too (no -Wno-);
 #                       libfixmath from source against the system's; the CMake build with
 #                       mingw's toolchain (tests/check-cmake.sh --toolchain windows)
 #
@@ -35,15 +36,17 @@ test-windows: deps-windows $(B)/fixmath-digest
 	@tests/check-fixmath.sh $(B)/fixmath-digest $(WIN_DIR)/fixmath-digest.exe tools/wine-run.sh $(abspath $(WIN_DIR))/wineprefix
 	@MFP_LIBFIXMATH_SOURCE_DIR=$(abspath $(DEPS_DIR))/src/libfixmath tests/check-cmake.sh --toolchain windows
 
-# In the Windows build itself: the DLL's symbols, and every golden trace replayed by a program that
-# links mfp.dll (dllimport, through libmfp.dll.a) rather than the static library.
+# In the Windows build itself: the DLL's symbols, the library under clang for mingw-w64 (compiled
+# only), and every golden trace replayed by a program that links mfp.dll (dllimport, through
+# libmfp.dll.a) rather than the static library.
 ifeq ($(PLATFORM),windows)
 $(B)/mfp-replay-dll.exe: tools/trace/replay.c $(IMPLIB)
 	$(CC) -std=c99 $(WARN) $(OPT) -DMFP_DLL -Icapi/include -Itools/trace $(HOST_HEADER_INC) $(PLATFORM_DEFINES) \
 	  -o $@ $< $(IMPLIB) $(LINK_EXTRA)
 
-test-windows-dll: $(SHARED) $(B)/mfp-replay-dll.exe
+test-windows-dll: $(SHARED) $(B)/mfp-replay-dll.exe | check-prerequisites
 	@tests/check-dll.sh $(SHARED) $(CROSS)objdump
+	@tests/check-mingw-clang.sh $(FIXMATH_SRC) $(HOST_HEADERS)
 	@$(RUN) $(B)/mfp-replay-dll.exe $(TRACES) > $(B)/traces-dll.log 2>&1 || { cat $(B)/traces-dll.log; exit 1; }
 	@$(RUN) $(B)/mfp-replay-dll.exe --corrupt $(TRACES) >> $(B)/traces-dll.log 2>&1 || { cat $(B)/traces-dll.log; exit 1; }
 	@echo "test-windows: through mfp.dll, $$(grep 'traces match' $(B)/traces-dll.log), corruptions caught"

@@ -36,7 +36,8 @@ fi
 source="$1"
 binary="$2"
 dest="$3"
-version=$(dpkg-query -W -f='${source:Version}' "$binary" 2>/dev/null || true)
+# One line per installed architecture (cross builds add foreign ones): they are one version.
+version=$(dpkg-query -W -f='${source:Version}\n' "$binary" 2>/dev/null | head -n 1 || true)
 [ -n "$version" ] || version=$(apt-cache showsrc "$source" 2>/dev/null | sed -n 's/^Version: //p' | head -n 1)
 [ -n "$version" ] || { echo "fetch-debian-source: apt knows no source package $source (deb-src entries missing? make deps-windows adds them)" >&2; exit 1; }
 
