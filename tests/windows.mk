@@ -35,6 +35,7 @@ test-windows: deps-windows $(B)/fixmath-digest
 	+@$(win_make) all test-platform test-windows-dll $(WIN_DIR)/fixmath-digest.exe
 	@tests/check-fixmath.sh $(B)/fixmath-digest $(WIN_DIR)/fixmath-digest.exe tools/wine-run.sh $(abspath $(WIN_DIR))/wineprefix
 	@MFP_LIBFIXMATH_SOURCE_DIR=$(abspath $(DEPS_DIR))/src/libfixmath tests/check-cmake.sh --toolchain windows
+	@tools/wine-run.sh --stop $(abspath $(WIN_DIR))/wineprefix
 
 # In the Windows build itself: the DLL's symbols, the library under clang for mingw-w64 (compiled
 # only), and every golden trace replayed by a program that links mfp.dll (dllimport, through

@@ -4,6 +4,12 @@
 # 6 s), so nothing touches the user's own. Windows programs write text-mode
 # output (CR LF): the CRs are dropped from stdout and stderr, which stay
 # separate, and the program's exit status is wine-run's.
+# wine-run.sh --stop PREFIX stops that prefix's wineserver (it lingers a few
+# seconds after the last program), at the end of a test run.
+if [ "$1" = --stop ]; then
+  WINEPREFIX="$2" "$(command -v wineserver || echo /usr/lib/wine/wineserver)" -k 2> /dev/null || true
+  exit 0
+fi
 prefix="$1"
 shift
 wine=$(command -v wine64 || command -v wine || echo /usr/lib/wine/wine64)
