@@ -135,7 +135,7 @@ if(MFP_LIBFIXMATH_SOURCE_DIR)
                         "libfixmath/fix16.c and libfixmath/fix16.h (it is the root of libfixmath's source)")
   endif()
   # fix16.c only: the one libfixmath file mfp calls into, and it keeps no writable state
-  # (the cached trig and exp files are left out: DESIGN §4, no global mutable state).
+  # (the cached trig and exp files are left out: no global mutable state, tests/check-no-globals.sh).
   target_sources(mfp PRIVATE "${_fx_dir}/libfixmath/fix16.c")
   target_include_directories(mfp PRIVATE "$<BUILD_INTERFACE:${_fx_dir}>")
   set(_mfp_fixmath_mode source)

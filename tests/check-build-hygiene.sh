@@ -5,7 +5,9 @@
 #  2. install-deps.sh on a machine without dpkg installs nothing, says what mfp needs, exits 0;
 #  3. a missing libfixmath source is named before anything compiles;
 #  4. with FIXMATH_SRC, a native libmfp.a holds fix16.o itself: the replayer links without
-#     -llibfixmath and replays every golden trace.
+#     -llibfixmath and replays every golden trace;
+#  5. the fetched libfixmath tarball passes tools/fetch-debian-source.sh's check against its .dsc,
+#     and a copy with one byte changed fails it.
 # Usage: check-build-hygiene.sh MAKE FIXMATH_SRC
 set -e
 make_cmd="$1"
@@ -41,4 +43,14 @@ $make_cmd --no-print-directory -s BUILD_DIR="$tmp/source" FIXMATH_SRC="$fixmath_
 nm "$tmp/source/libmfp.a" | grep -q ' T fix16_div$' || fail "libmfp.a built with FIXMATH_SRC holds no fix16_div"
 "$tmp/source/mfp-replay" tests/golden/traces/*.mfpt > "$tmp/replay.log" 2>&1 ||
   { cat "$tmp/replay.log"; fail "the FIXMATH_SRC build's replayer disagrees with the golden traces"; }
-echo "check-build-hygiene: make plans no install (library, tests, simulator, Windows); without dpkg install-deps says what is needed; a missing libfixmath is named; FIXMATH_SRC gives a self-contained libmfp.a whose replayer links no -llibfixmath: $(grep 'traces match' "$tmp/replay.log")"
+download=$(ls -d "$(dirname "$fixmath_src")"/download/libfixmath-* | head -n 1)
+dsc=$(ls "$download"/*.dsc)
+orig=$(ls "$download"/*.orig.tar.* | grep -v '\.asc$')
+tools/fetch-debian-source.sh --verify "$dsc" "$orig" || fail "the fetched $(basename "$orig") fails its own check"
+cp "$orig" "$tmp/$(basename "$orig")"
+printf 'x' | dd of="$tmp/$(basename "$orig")" bs=1 seek=4096 conv=notrunc 2> /dev/null
+if tools/fetch-debian-source.sh --verify "$dsc" "$tmp/$(basename "$orig")" 2> "$tmp/verify.log"; then
+  fail "a tarball with a changed byte passes the check against $(basename "$dsc")"
+fi
+
+echo "check-build-hygiene: make plans no install (library, tests, simulator, Windows); without dpkg install-deps says what is needed; a missing libfixmath is named; FIXMATH_SRC gives a self-contained libmfp.a whose replayer links no -llibfixmath: $(grep 'traces match' "$tmp/replay.log"); a changed byte in libfixmath's tarball fails its .dsc check"
