@@ -36,6 +36,11 @@ fi
 source="$1"
 binary="$2"
 dest="$3"
+# One fetch into DEST at a time (deps-windows and deps-wasm may run at once under make -j).
+mkdir -p "$dest"
+if [ -z "${MFP_FETCH_LOCKED:-}" ] && command -v flock > /dev/null 2>&1; then
+  MFP_FETCH_LOCKED=1 exec flock "$dest/.fetch.lock" "$0" "$@"
+fi
 # One line per installed architecture (cross builds add foreign ones): they are one version.
 version=$(dpkg-query -W -f='${source:Version}\n' "$binary" 2>/dev/null | head -n 1 || true)
 [ -n "$version" ] || version=$(apt-cache showsrc "$source" 2>/dev/null | sed -n 's/^Version: //p' | head -n 1)

@@ -19,16 +19,23 @@ packages="libfixmath-dev libcmocka-dev libglm-dev nlohmann-json3-dev clang libcl
 
 # A cross prefix (aarch64-linux-gnu-) needs its compiler and libfixmath for
 # that architecture.
+# One run at a time: make test's platform targets (deps-cross, deps-windows,
+# deps-wasm) may start at once under -j, and apt and dpkg take one at a time.
+if [ -z "${MFP_DEPS_LOCKED:-}" ] && command -v flock > /dev/null 2>&1; then
+  MFP_DEPS_LOCKED=1 exec flock "${TMPDIR:-/tmp}/mfp-install-deps.lock" "$0" "$@"
+fi
+
 cross="${1:-}"
 sources=""
 case "$cross" in
   windows|x86_64-w64-mingw32-)
-    # wine64 is headless by itself (tools/wine-run.sh unsets DISPLAY).
-    packages="$packages g++-mingw-w64-x86-64-posix wine64 xz-utils"
+    # wine64 is headless by itself (tools/wine-run.sh unsets DISPLAY); dpkg-dev
+    # for apt-get source (tools/fetch-debian-source.sh).
+    packages="$packages g++-mingw-w64-x86-64-posix wine64 xz-utils dpkg-dev"
     sources=yes
     cross="" ;;
   wasm)
-    packages="$packages emscripten nodejs xz-utils"
+    packages="$packages emscripten nodejs xz-utils dpkg-dev"
     sources=yes
     cross="" ;;
 esac
