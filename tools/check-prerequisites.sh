@@ -1,9 +1,15 @@
 #!/bin/sh
 # Says what the library's build is missing, before the first compiler error
-# would: libfixmath's header, from the system (Debian: libfixmath-dev, which
-# make deps installs) or from FIXMATH_SRC. Quiet when everything is there.
+# would: the C++ compiler itself, and libfixmath's header, from the system
+# (Debian: libfixmath-dev, which make deps installs) or from FIXMATH_SRC.
+# Quiet when everything is there.
 # Environment: CXX, FIXMATH_SRC.
 cxx="${CXX:-c++}"
+compiler=${cxx%% *}
+if ! command -v "$compiler" > /dev/null 2>&1; then
+  echo "mfp: no C++ compiler '$compiler' here (on Debian, make deps installs g++; or set CXX)." >&2
+  exit 1
+fi
 if [ -n "${FIXMATH_SRC:-}" ]; then
   [ -f "$FIXMATH_SRC/libfixmath/fix16.c" ] && exit 0
   echo "mfp: FIXMATH_SRC=$FIXMATH_SRC holds no libfixmath/fix16.c." >&2

@@ -15,7 +15,7 @@
 # make still builds what it can.
 set -e
 
-packages="libfixmath-dev libcmocka-dev libglm-dev nlohmann-json3-dev clang libclang-rt-14-dev libxxhash-dev libxml2-utils pkg-config mono-mcs mono-runtime valgrind libbenchmark-dev cmake"
+packages="g++ make libfixmath-dev libcmocka-dev libglm-dev nlohmann-json3-dev clang libclang-rt-14-dev libxxhash-dev libxml2-utils pkg-config mono-mcs mono-runtime valgrind libbenchmark-dev cmake"
 
 # A cross prefix (aarch64-linux-gnu-) needs its compiler and libfixmath for
 # that architecture.
