@@ -245,7 +245,7 @@ typedef struct mfp_limb_def {
 /* Every field to its default; limb may be any value (validated on use). */
 MFP_API void mfp_limb_def_default(mfp_limb_def *def, int32_t limb);
 
-/* Pelvis adjustment (DESIGN §3.9). It considers the two feet (not the hands)
+/* Pelvis adjustment. It considers the two feet (not the hands)
    whose IK weight is above 0, with hip = their FK hip_position and target =
    their final ik_position, each along its own limb's up vector U:
    - lowering: the exact offset s along -U with |hip - s U - target| =
@@ -285,7 +285,7 @@ MFP_API void mfp_character_def_default(mfp_character_def *def);
 MFP_API mfp_status mfp_character_create(mfp_context *ctx, const mfp_character_def *def, mfp_character **out);
 MFP_API void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
 
-/* Planting (DESIGN §3.8). A planted limb stays where it touched down, with
+/* Planting. A planted limb stays where it touched down, with
    the heading it had, while the animation slides on; it still follows the
    ground height there, because its three rays are cast from the plant too
    (mfp_ray.from_plant = 1, six rays for the limb). Each step, after the rays:

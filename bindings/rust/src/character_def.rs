@@ -4,7 +4,7 @@ use crate::limb_def::{flag, LimbDef};
 use crate::sys;
 use crate::Fixed;
 
-/// The pelvis adjustment (mfp.h, DESIGN §3.9). `Default` is the library's
+/// The pelvis adjustment (mfp.h: `mfp_pelvis_def`, whose comment gives the rule). `Default` is the library's
 /// (`mfp_pelvis_def_default`): off, max 1.0, min 0.2, 1 m/s.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PelvisDef {
