@@ -85,8 +85,6 @@ PLATFORM_DEFINES := -D__USE_MINGW_ANSI_STDIO=1
 # C99's stdio above: the test programs alone skip that check.
 TEST_WARN := -Wno-format
 RUN := $(CURDIR)/tools/wine-run.sh $(abspath $(B))/wineprefix
-FIXMATH_SRC ?= $(DEPS_DIR)/src/libfixmath
-CMOCKA_SRC ?= $(DEPS_DIR)/src/cmocka
 else ifeq ($(PLATFORM),wasm)
 EXE := .js
 PIC :=
@@ -99,8 +97,6 @@ RUN := $(CURDIR)/tools/node-run.sh
 # cmocka.h defines its own uintptr_t unless told that the C library has one
 # (it guesses from glibc's macros, and gets the type wrong for wasm32).
 PLATFORM_DEFINES := -D_UINTPTR_T_DEFINED
-FIXMATH_SRC ?= $(DEPS_DIR)/src/libfixmath
-CMOCKA_SRC ?= $(DEPS_DIR)/src/cmocka
 else
 SHARED := $(B)/libmfp.so.$(VERSION)
 # Under CROSS, test binaries run through qemu-user (tools/qemu-run.sh).
@@ -113,7 +109,13 @@ endif
 
 # libfixmath: the system's (-llibfixmath), or fix16.c from FIXMATH_SRC built
 # into libmfp.a itself. fix16.c is the only file mfp calls into, and it holds
-# no writable data (tests/check-no-globals.sh).
+# no writable data (tests/check-no-globals.sh). Windows and WebAssembly have
+# no package of libfixmath or cmocka: there both come from the sources that
+# make deps-windows / deps-wasm fetch.
+ifneq ($(PLATFORM),elf)
+FIXMATH_SRC ?= $(DEPS_DIR)/src/libfixmath
+CMOCKA_SRC ?= $(DEPS_DIR)/src/cmocka
+endif
 FIXMATH_SRC ?=
 ifneq ($(FIXMATH_SRC),)
 FIXMATH_INC := -I$(FIXMATH_SRC)
@@ -149,7 +151,9 @@ CPPFLAGS_ALL := -Icore -Icapi/include -Itools/trace $(FIXMATH_INC) $(CMOCKA_INC)
 CXXFLAGS_ALL := -std=c++17 $(WARN) $(PIC) -fno-exceptions -fno-rtti -fvisibility=hidden $(OPT)
 CFLAGS_ALL   := -std=c99 $(WARN) $(PIC) $(OPT)
 
-# The library's sources: one list, which CMakeLists.txt reads too.
+# The library's sources: one list, which CMakeLists.txt reads too. Its comment
+# lines start with #; they are dropped as lines not starting with a path's
+# lower-case letter, since before GNU make 4.3 a # in $(shell ...) ends the line.
 LIB_SRC  := $(shell sed -e '/^[[:space:]]*$$/d' -e '/^[^a-z]/d' capi/library-sources.txt)
 CORE_SRC := $(filter core/%,$(LIB_SRC))
 CAPI_SRC := $(filter capi/%,$(LIB_SRC))
@@ -282,11 +286,13 @@ $(B)/mfp-trace-record$(EXE): $(RECORD_OBJ) $(STATIC)
 $(REPLAY): $(REPLAY_OBJ) $(STATIC)
 	$(CXX) $(OPT) -o $@ $(REPLAY_OBJ) $(STATIC) $(FIXMATH_LIB) -lm $(LINK_EXTRA)
 
-# Every golden trace replayed by this build (CC, CXX, OPT, CROSS as given).
+# Every golden trace replayed by this build (CC, CXX, OPT, CROSS as given), and
+# corrupted copies caught. REPLAY=<another replayer> replays through that one
+# (tests/windows.mk: through mfp.dll); each replayer keeps its own log.
 test-traces: $(REPLAY)
-	@$(RUN) $(REPLAY) $(TRACES) > $(B)/traces.log 2>&1 || { cat $(B)/traces.log; exit 1; }
-	@$(RUN) $(REPLAY) --corrupt $(TRACES) >> $(B)/traces.log 2>&1 || { cat $(B)/traces.log; exit 1; }
-	@echo "test-traces: $$(grep 'traces match' $(B)/traces.log), corruptions caught [$(CXX) $(OPT)$(if $(CROSS), $(CROSS))]"
+	@$(RUN) $(REPLAY) $(TRACES) > $(REPLAY).log 2>&1 || { cat $(REPLAY).log; exit 1; }
+	@$(RUN) $(REPLAY) --corrupt $(TRACES) >> $(REPLAY).log 2>&1 || { cat $(REPLAY).log; exit 1; }
+	@echo "test-traces: $$(grep 'traces match' $(REPLAY).log), corruptions caught [$(CXX) $(OPT)$(if $(CROSS), $(CROSS))$(if $(filter-out mfp-replay$(EXE),$(notdir $(REPLAY))), through $(notdir $(REPLAY)))]"
 
 # Re-records the golden traces: only for a deliberate, documented change.
 golden-traces: $(B)/mfp-trace-record $(SIM)

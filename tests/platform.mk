@@ -16,9 +16,15 @@ $(B)/fixmath-digest$(EXE): tests/fixmath_digest.c $(FIXMATH_OBJ) | check-prerequ
 	$(CC) -std=c99 $(WARN) $(OPT) $(FIXMATH_INC) $(HOST_HEADER_INC) $(PLATFORM_DEFINES) -o $@ $< \
 	  $(FIXMATH_OBJ) $(FIXMATH_LIB) $(LINK_EXTRA)
 
-# The upstream sources that Windows and WebAssembly build libfixmath and cmocka from (neither has
-# a package there), fetched after install-deps.sh has added deb-src entries.
-define fetch_deps_sources
+# deps-windows, deps-wasm: the platform's Debian packages (install-deps.sh, which also adds deb-src
+# entries), then the upstream sources its libfixmath and cmocka are built from (neither has a
+# package there). make deps under that platform's compilers does the same.
+.PHONY: deps-windows deps-wasm
+deps-windows deps-wasm: deps-%:
+	@tools/install-deps.sh $*
 	@tools/fetch-debian-source.sh libfixmath libfixmath-dev $(DEPS_DIR)/src
 	@tools/fetch-debian-source.sh cmocka libcmocka-dev $(DEPS_DIR)/src
-endef
+
+ifneq ($(PLATFORM),elf)
+deps: deps-$(PLATFORM)
+endif

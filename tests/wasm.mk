@@ -21,15 +21,7 @@ ifeq ($(PLATFORM),wasm)
 export NODE_PATH := /usr/share/nodejs
 endif
 
-.PHONY: deps-wasm wasm test-wasm
-deps-wasm:
-	@tools/install-deps.sh wasm
-	$(fetch_deps_sources)
-
-ifeq ($(PLATFORM),wasm)
-deps: deps-wasm
-endif
-
+.PHONY: wasm test-wasm
 wasm: deps-wasm
 	+@$(wasm_make) all
 	@echo "wasm: $(WASM_DIR)/libmfp.a"

@@ -18,15 +18,7 @@ WIN_DIR := $(B)/windows
 win_make = $(MAKE) --no-print-directory -s CROSS=$(WIN_CROSS) CC=$(WIN_CROSS)gcc CXX=$(WIN_CROSS)g++ \
   BUILD_DIR=$(WIN_DIR) DEPS_DIR=$(abspath $(DEPS_DIR))
 
-.PHONY: deps-windows windows test-windows test-windows-dll
-deps-windows:
-	@tools/install-deps.sh windows
-	$(fetch_deps_sources)
-
-ifeq ($(PLATFORM),windows)
-deps: deps-windows
-endif
-
+.PHONY: windows test-windows test-windows-dll
 windows: deps-windows
 	+@$(win_make) all
 	@echo "windows: $(WIN_DIR)/mfp.dll, $(WIN_DIR)/libmfp.dll.a, $(WIN_DIR)/libmfp.a"
@@ -48,9 +40,7 @@ $(B)/mfp-replay-dll.exe: tools/trace/replay.c $(IMPLIB)
 test-windows-dll: $(SHARED) $(B)/mfp-replay-dll.exe | check-prerequisites
 	@tests/check-dll.sh $(SHARED) $(CROSS)objdump
 	@tests/check-mingw-clang.sh $(FIXMATH_SRC) $(HOST_HEADERS)
-	@$(RUN) $(B)/mfp-replay-dll.exe $(TRACES) > $(B)/traces-dll.log 2>&1 || { cat $(B)/traces-dll.log; exit 1; }
-	@$(RUN) $(B)/mfp-replay-dll.exe --corrupt $(TRACES) >> $(B)/traces-dll.log 2>&1 || { cat $(B)/traces-dll.log; exit 1; }
-	@echo "test-windows: through mfp.dll, $$(grep 'traces match' $(B)/traces-dll.log), corruptions caught"
+	@$(MAKE) --no-print-directory -s test-traces REPLAY=$(B)/mfp-replay-dll.exe
 endif
 
 ifeq ($(CROSS)$(PLATFORM),elf)
