@@ -5,7 +5,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "quat.h"
+#include "math/quat.h"
 
 namespace mfp::core {
 

@@ -16,11 +16,11 @@
 #include "limb_config.h"
 #include "limb_state.h"
 #include "pelvis_config.h"
+#include "ray.h"
 
 namespace mfp::core {
 
-// Three rays per limb, three more from the plant while planted (DESIGN §3.3).
-constexpr int kMaxRaysPerLimb = 6;
+// Every ray a character's step can cast (kMaxRaysPerLimb: ray.h).
 constexpr int kMaxRaysPerCharacter = kLimbCount * kMaxRaysPerLimb;
 
 struct Limb {

@@ -9,8 +9,6 @@
 
 namespace mfp::core {
 
-constexpr int kRaysPerLimb = 3;
-
 // e: the fixed setting, or with auto_extra_ray_distance, max when the foot is
 // within foot_ground_threshold of the root along U and min otherwise.
 fx extra_ray_distance(const LimbConfig &config, vec3 foot, vec3 root);

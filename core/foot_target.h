@@ -2,7 +2,7 @@
 // planted one, and their blend all take this form.
 #pragma once
 
-#include "quat.h"
+#include "math/quat.h"
 
 namespace mfp::core {
 

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "limb_config.h"
-#include "quat.h"
+#include "math/quat.h"
 
 namespace mfp::core {
 

@@ -1,7 +1,7 @@
 // DESIGN §3 step 1: the limb's heading frame from the animation.
 #pragma once
 
-#include "quat.h"
+#include "math/quat.h"
 
 namespace mfp::core {
 

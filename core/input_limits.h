@@ -2,7 +2,7 @@
 // internal product overflows). The C header publishes the same numbers.
 #pragma once
 
-#include "quat.h"
+#include "math/quat.h"
 
 namespace mfp::core {
 

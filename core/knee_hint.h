@@ -2,7 +2,7 @@
 // leg's plane: toe contact + calf vector (K - F) + Q * hint_offset.
 #pragma once
 
-#include "quat.h"
+#include "math/quat.h"
 
 namespace mfp::core {
 

@@ -1,6 +1,6 @@
 #include "limb_config.h"
 
-#include "trig.h"
+#include "math/trig.h"
 
 namespace mfp::core {
 

@@ -3,7 +3,7 @@
 // definition is set, rather than per step.
 #pragma once
 
-#include "vec3.h"
+#include "math/vec3.h"
 
 namespace mfp::core {
 

@@ -46,20 +46,6 @@ LimbHits checked_hits(const StepScratch &s, const Hit *hits, int32_t first, int3
   return LimbHits{checked[0], checked[1], checked[2]};
 }
 
-// Applies the release and lift-off rules of plant.h.
-void end_plant_if_due(const LimbConfig &c, LimbState *st, const HeadingFrame &frame, const HeadingFrame &plant_frame,
-                      vec3 fk_foot, bool grounded, const LimbHits &from_plant) {
-  PlantState &p = st->plant;
-  if (!grounded) {  // lift-off (inactive limbs cast nothing, so they lift too)
-    p.planted = false;
-    p.awaiting_liftoff = false;
-  } else if (p.planted &&
-             (!c.settings.plant_foot || !from_plant.foot->hit || plant_slipped(c, p, frame, plant_frame, fk_foot))) {
-    p.planted = false;  // released on the ground: no new plant until lift-off
-    p.awaiting_liftoff = true;
-  }
-}
-
 // Every field of *o but plant_weight and flags.
 void blended_output(const LimbConfig &c, const LimbState &st, const HeadingFrame &frame, const LimbPose &pose,
                     quat fk_rotation, const FrameInput &in, LimbOutput *o) {
@@ -133,7 +119,7 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
   const bool grounded = fk.foot->hit != 0;
 
   // Plant: end it if due, start one at touch-down, place it while it lasts.
-  end_plant_if_due(c, &st, frame, s.plant_frames[id], pose.foot, grounded, planted);
+  end_plant_if_due(c, frame, s.plant_frames[id], pose.foot, grounded, planted.foot->hit != 0, &plant);
   st.plant_blend_weight =
       move_toward(st.plant_blend_weight, st.plant_blend_target, mul_sat(st.plant_blend_speed, in.dt));
   // A plant that goes on at full blend weight replaces the unplanted target outright (blend at
@@ -151,17 +137,14 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
     // plant's) and tilted onto the ground under the plant: in one, the tilt from the FK frame.
     plant.held =
         place_foot(c, s.plant_frames[id], frame, fk_rotation, *planted.foot, *planted.toe, *planted.side).target;
-  } else if (grounded && st.active && c.settings.plant_foot && !plant.awaiting_liftoff) {
-    plant.planted = true;  // touch-down: the plant is this very placement
-    plant.point = unplanted.target.position;
-    plant.forward = frame.forward;
-    plant.held = unplanted.target;
+  } else {
+    touch_down_if_due(c, st.active, grounded, frame, unplanted.target, &plant);
   }
   // The weights' step is a division: worked out only when one of them moves.
   const fx ik_target = grounded ? kOne : 0;
   const bool weights_move = (!plant.planted && plant.plantedness != 0) || st.ik_weight != ik_target;
   const fx step = weights_move ? transition_step(in.dt, c.settings.transition_time) : 0;
-  plant.plantedness = plant.planted ? kOne : move_toward(plant.plantedness, 0, step);
+  fade_plantedness(step, &plant);
   const fx plant_weight = mul(st.plant_blend_weight, plant.plantedness);
 
   // The target: unplanted and planted blended, held while the weight fades.

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "pelvis_config.h"
-#include "vec3.h"
+#include "math/vec3.h"
 
 namespace mfp::core {
 

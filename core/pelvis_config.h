@@ -2,7 +2,7 @@
 // now; the adjustment itself arrives with planting.
 #pragma once
 
-#include "fixed.h"
+#include "math/fixed.h"
 
 namespace mfp::core {
 

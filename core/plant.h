@@ -17,7 +17,6 @@
 //   plant_blend_weight * plantedness.
 #pragma once
 
-#include "foot_rays.h"
 #include "heading.h"
 #include "limb_config.h"
 #include "limb_state.h"
@@ -32,9 +31,16 @@ HeadingFrame plant_frame(const PlantState &plant, vec3 up);
 // from, like the FK foot's.
 vec3 plant_ray_base(const PlantState &plant, vec3 up, vec3 fk_foot);
 
-// Whether a plant ends this step by distance or angle (the first two release
-// rules; the callers check the others). planted is plant_frame(plant, U).
-bool plant_slipped(const LimbConfig &config, const PlantState &plant, const HeadingFrame &fk_frame,
-                   const HeadingFrame &planted, vec3 fk_foot);
+// Release and lift-off, first thing once the hits are in. grounded: the FK foot ray hit;
+// plant_foot_hit: the foot ray cast from the plant hit; planted: plant_frame(*plant, U).
+void end_plant_if_due(const LimbConfig &config, const HeadingFrame &fk_frame, const HeadingFrame &planted,
+                      vec3 fk_foot, bool grounded, bool plant_foot_hit, PlantState *plant);
+
+// Touch-down, for a limb that is not planted: the plant is this step's unplanted placement.
+void touch_down_if_due(const LimbConfig &config, bool active, bool grounded, const HeadingFrame &fk_frame,
+                       const FootTarget &placed, PlantState *plant);
+
+// plantedness: 1 while planted, else toward 0 by step (the IK transition's step).
+void fade_plantedness(fx step, PlantState *plant);
 
 }  // namespace mfp::core

@@ -2,11 +2,16 @@
 // these to and from mfp_ray / mfp_hit field by field.
 #pragma once
 
-#include "vec3.h"
+#include "math/vec3.h"
 
 namespace mfp::core {
 
 enum RayKind : int32_t { kRayFoot = 0, kRayToe = 1, kRaySide = 2 };
+
+// How many rays a limb casts in a step: one set of three (a RayKind each) from the FK foot and,
+// while planted, a second set from the plant, so that a planted foot follows the ground there.
+constexpr int kRaysPerLimb = 3;
+constexpr int kMaxRaysPerLimb = 2 * kRaysPerLimb;
 
 struct Ray {
   vec3 origin;

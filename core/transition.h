@@ -2,7 +2,7 @@
 // 1 / transition_time per second.
 #pragma once
 
-#include "fixed.h"
+#include "math/fixed.h"
 
 namespace mfp::core {
 

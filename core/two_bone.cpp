@@ -1,7 +1,7 @@
 #include "two_bone.h"
 
-#include "isqrt.h"
-#include "wide_normalize.h"
+#include "math/isqrt.h"
+#include "math/wide_normalize.h"
 
 namespace mfp::core {
 namespace {

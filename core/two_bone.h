@@ -3,7 +3,7 @@
 // from the hip-target line and quaternions built from bone frames.
 #pragma once
 
-#include "quat.h"
+#include "math/quat.h"
 
 namespace mfp::core {
 

@@ -10,12 +10,12 @@
 
 #include <fuzzer/FuzzedDataProvider.h>
 
-#include "fixed.h"
-#include "isqrt.h"
+#include "math/fixed.h"
+#include "math/isqrt.h"
 #include "mfp.h"
 #include "output_checks.h"
-#include "trig.h"
-#include "vec3.h"
+#include "math/trig.h"
+#include "math/vec3.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The core's integer math (core/fixed.h, isqrt, trig, vec3, quat,
+// The core's integer math (core/math/fixed.h, isqrt, trig, vec3, quat,
 // wide_normalize) against libfixmath, exact integer identities and double.
 //
 // Expectations never come from the code under test: scalar rounding is
@@ -25,14 +25,14 @@ extern "C" {
 
 #include <libfixmath/fix16.h>
 
-#include "fixed.h"
+#include "math/fixed.h"
 #include "foot_placement.h"
 #include "ground/wide_math.h"
-#include "isqrt.h"
-#include "quat.h"
-#include "trig.h"
-#include "vec3.h"
-#include "wide_normalize.h"
+#include "math/isqrt.h"
+#include "math/quat.h"
+#include "math/trig.h"
+#include "math/vec3.h"
+#include "math/wide_normalize.h"
 
 using mfp::core::fx;
 

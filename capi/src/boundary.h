@@ -6,9 +6,9 @@
 
 #include "allocator.h"
 #include "input_limits.h"
-#include "quat.h"
+#include "math/quat.h"
 #include "ray.h"
-#include "vec3.h"
+#include "math/vec3.h"
 
 namespace mfp::core {
 

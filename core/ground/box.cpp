@@ -2,7 +2,7 @@
 
 #include "int128.h"
 #include "wide_math.h"
-#include "wide_normalize.h"
+#include "math/wide_normalize.h"
 
 namespace mfp::core {
 namespace {

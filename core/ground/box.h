@@ -3,9 +3,9 @@
 #pragma once
 
 #include "nearest.h"
-#include "quat.h"
+#include "math/quat.h"
 #include "ray_query.h"
-#include "vec3.h"
+#include "math/vec3.h"
 
 namespace mfp::core {
 

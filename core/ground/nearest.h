@@ -4,7 +4,7 @@
 #include <stdint.h>
 
 #include "ray_query.h"
-#include "vec3.h"
+#include "math/vec3.h"
 
 namespace mfp::core {
 

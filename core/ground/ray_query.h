@@ -12,7 +12,7 @@
 #include <stdint.h>
 
 #include "ray.h"
-#include "vec3.h"
+#include "math/vec3.h"
 
 namespace mfp::core {
 

@@ -3,7 +3,7 @@
 
 #include "nearest.h"
 #include "ray_query.h"
-#include "vec3.h"
+#include "math/vec3.h"
 
 namespace mfp::core {
 

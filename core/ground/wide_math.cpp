@@ -1,6 +1,6 @@
 #include "wide_math.h"
 
-#include "wide_normalize.h"
+#include "math/wide_normalize.h"
 
 namespace mfp::core {
 

@@ -5,7 +5,7 @@
 #include <stdint.h>
 
 #include "int128.h"
-#include "vec3.h"
+#include "math/vec3.h"
 
 namespace mfp::core {
 

@@ -1,5 +1,5 @@
 // Vector and quaternion helpers of the oracle: the floating-point meaning of
-// the library's core/vec3.h and core/quat.h operations, with the same
+// the library's core/math/vec3.h and core/math/quat.h operations, with the same
 // fallbacks where a direction does not exist.
 #pragma once
 
@@ -37,7 +37,7 @@ Vec3<T> any_perpendicular(const Vec3<T> &u) {
 }
 
 /// The rotation taking the frame with columns (fx, fy, fz) onto (tx, ty, tz): the matrix
-/// T F^T as one quaternion (core/quat.h rotation_between).
+/// T F^T as one quaternion (core/math/quat.h rotation_between).
 template <class T>
 Quat<T> rotation_between(const Vec3<T> &fx, const Vec3<T> &fy, const Vec3<T> &fz, const Vec3<T> &tx,
                          const Vec3<T> &ty, const Vec3<T> &tz) {

@@ -1,4 +1,4 @@
-#include "trig.h"
+#include "math/trig.h"
 
 namespace mfp::core {
 namespace {

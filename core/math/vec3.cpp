@@ -1,7 +1,7 @@
-#include "vec3.h"
+#include "math/vec3.h"
 
-#include "isqrt.h"
-#include "wide_normalize.h"
+#include "math/isqrt.h"
+#include "math/wide_normalize.h"
 
 namespace mfp::core {
 namespace {

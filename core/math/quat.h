@@ -2,7 +2,7 @@
 // rotates v; a * b applies b first.
 #pragma once
 
-#include "vec3.h"
+#include "math/vec3.h"
 
 namespace mfp::core {
 

@@ -5,7 +5,7 @@
 // (rotation limit, release angle), never per ray.
 #pragma once
 
-#include "fixed.h"
+#include "math/fixed.h"
 
 namespace mfp::core {
 

@@ -5,8 +5,8 @@
 // precision below 0.005).
 #pragma once
 
-#include "fixed.h"
-#include "wide_normalize.h"
+#include "math/fixed.h"
+#include "math/wide_normalize.h"
 
 namespace mfp::core {
 

@@ -3,8 +3,8 @@
 // the sum of squares (isqrt.h rsqrt_q30), rounded once.
 #pragma once
 
-#include "fixed.h"
-#include "isqrt.h"
+#include "math/fixed.h"
+#include "math/isqrt.h"
 
 namespace mfp::core {
 

@@ -1,6 +1,6 @@
-#include "quat.h"
+#include "math/quat.h"
 
-#include "wide_normalize.h"
+#include "math/wide_normalize.h"
 
 namespace mfp::core {
 namespace {
