@@ -307,6 +307,7 @@ test: deps
 test-suite: $(TEST_BIN) $(STATIC) $(SHARED) $(SIM) $(REPLAY)
 	@RUN="$(RUN)" tests/run-tests.sh $(TEST_BIN)
 	@RUN="$(RUN)" tests/check-contract-table.sh $(B)/tests/test_contract
+	@RUN="$(RUN)" tests/check-contract-table.sh --self-test $(B)/tests/test_contract
 	@$(MAKE) --no-print-directory -s test-traces
 	@RUN="$(RUN)" tests/check-sim-golden.sh $(SIM) tests/golden/mfp-sim-course.hash $(REPLAY)
 	@RUN="$(RUN)" tests/check-sim.sh $(SIM) $(B)/sim-check

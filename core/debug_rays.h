@@ -1,4 +1,4 @@
-// DESIGN §3 step 11: every ray a limb cast, kept for the engine to draw.
+// docs/DESIGN.md, "Debug rays": every ray a limb cast, kept for the engine to draw.
 #pragma once
 
 #include "ray.h"

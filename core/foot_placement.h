@@ -1,4 +1,4 @@
-// DESIGN §3 steps 4 and 5: where the foot goes on the ground and how it tilts.
+// docs/DESIGN.md, "Contact" and "Pitch and roll": where the foot goes on the ground and how it tilts.
 #pragma once
 
 #include "foot_target.h"

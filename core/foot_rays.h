@@ -1,4 +1,4 @@
-// DESIGN §3 steps 2 and 3: the extra ray distance and the limb's three rays.
+// docs/DESIGN.md, "Extra ray distance" and "Rays": the extra ray distance and the limb's three rays.
 // They depend only on the FK pose, so every ray of a step goes out in one
 // batch.
 #pragma once

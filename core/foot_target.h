@@ -9,7 +9,7 @@ namespace mfp::core {
 struct FootTarget {
   vec3 position;   // the ankle
   quat rotation;   // the foot, world space
-  vec3 toe_point;  // where the knee hint starts (DESIGN §3.7)
+  vec3 toe_point;  // where the knee hint starts (docs/DESIGN.md, "Knee hint")
 };
 
 // a at t = 0, b at t = 1 (both exactly).

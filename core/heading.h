@@ -1,4 +1,4 @@
-// DESIGN §3 step 1: the limb's heading frame from the animation.
+// docs/DESIGN.md, "Heading": the limb's heading frame from the animation.
 #pragma once
 
 #include "math/quat.h"

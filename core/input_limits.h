@@ -1,4 +1,4 @@
-// The ranges mfp accepts (DESIGN §4: inputs are range-checked so that no
+// The ranges mfp accepts (docs/DESIGN.md, "Input ranges": inputs are range-checked so that no
 // internal product overflows). The C header publishes the same numbers.
 #pragma once
 

@@ -1,4 +1,4 @@
-// DESIGN §3 step 7: the knee (or elbow) hint, in front of the knee in the
+// docs/DESIGN.md, "Knee hint": the knee (or elbow) hint, in front of the knee in the
 // leg's plane: toe contact + calf vector (K - F) + Q * hint_offset.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The leg solve inside a step (DESIGN §3 step 10, limb setting solve_leg):
+// The leg solve inside a step (docs/DESIGN.md, "Leg solve"; limb setting solve_leg):
 // the two-bone IK of the FK leg onto the step's final ankle.
 #pragma once
 

@@ -36,7 +36,7 @@ struct LimbSettings {
 struct LimbConfig {
   LimbSettings settings;
   vec3 forward;            // unit
-  vec3 up;                 // unit: U in DESIGN §3
+  vec3 up;                 // unit: U in docs/DESIGN.md, "Names"
   fx tan_rotation_limit;   // tan(theta)
   fx cos_release_angle;    // cos(disable_plant_angle)
 };

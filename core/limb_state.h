@@ -5,7 +5,7 @@
 
 namespace mfp::core {
 
-// DESIGN §3.8. A plant starts at touch-down and ends at release or lift-off;
+// docs/DESIGN.md, "Planting". A plant starts at touch-down and ends at release or lift-off;
 // see plant.h for the exact rules.
 struct PlantState {
   bool planted;

@@ -1,4 +1,4 @@
-// DESIGN §3.9: the pelvis offset that keeps the legs between their minimum
+// docs/DESIGN.md, "Pelvis": the pelvis offset that keeps the legs between their minimum
 // and maximum lengths, and its approach over time.
 #pragma once
 

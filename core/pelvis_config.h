@@ -1,5 +1,5 @@
-// The pelvis adjustment's definition (DESIGN §3.9). Stored and read back
-// now; the adjustment itself arrives with planting.
+// The pelvis adjustment's settings, as mfp_pelvis_def gives them (docs/DESIGN.md, "Pelvis"):
+// what pelvis.cpp's target and approach read, and what the state saves.
 #pragma once
 
 #include "math/fixed.h"

@@ -1,4 +1,4 @@
-// DESIGN §3.8: foot planting. A planted limb stays where it touched down,
+// docs/DESIGN.md, "Planting": foot planting. A planted limb stays where it touched down,
 // with the yaw it had, while the animation slides on; it still follows the
 // ground height under the plant, because its rays are cast from there too.
 //

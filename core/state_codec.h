@@ -1,4 +1,4 @@
-// A character's state as bytes (DESIGN §4, rollback netcode): everything
+// A character's state as bytes (docs/DESIGN.md, "Saved state": rollback netcode): everything
 // that affects future steps, i.e. the definitions, the switches and every
 // limb's and the pelvis's run-time values, but not the last step's debug
 // rays. The format is described in capi/STATE_FORMAT.md: versioned,

@@ -1,4 +1,4 @@
-// DESIGN §3 step 6: the IK weight moves linearly toward its target at
+// docs/DESIGN.md, "IK/FK transitions": the IK weight moves linearly toward its target at
 // 1 / transition_time per second.
 #pragma once
 

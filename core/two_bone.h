@@ -1,4 +1,4 @@
-// DESIGN §3 step 10: closed-form two-bone IK (hip -> knee -> ankle) by the
+// docs/DESIGN.md, "Leg solve": closed-form two-bone IK (hip -> knee -> ankle) by the
 // law of cosines, with no trigonometry: a square root for the knee's offset
 // from the hip-target line and quaternions built from bone frames.
 #pragma once

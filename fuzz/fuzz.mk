@@ -1,4 +1,4 @@
-# Fuzzing (DESIGN §5): libFuzzer targets in fuzz/fuzz_<name>.cpp, built by clang with ASan + UBSan
+# Fuzzing (docs/DESIGN.md, "Bad input"): libFuzzer targets in fuzz/fuzz_<name>.cpp, built by clang with ASan + UBSan
 # against a library built the same way, and the same targets built by $(CXX) with a replay main
 # (fuzz/replay_main.cpp) that runs the checked-in corpora in any build.
 #

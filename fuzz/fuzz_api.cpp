@@ -1,5 +1,5 @@
 // Fuzz target: sequences of C API calls on a context with a hostile raycast callback.
-// Invariants (DESIGN §5): every status is documented; successful steps give in-range outputs with
+// Invariants (docs/DESIGN.md, "Bad input"): every status is documented; successful steps give in-range outputs with
 // unit rotations; a failed call leaves the state hash of every character it names unchanged; and
 // the same sequence run again on a second context gives identical statuses and hashes.
 #include <vector>

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The shared library exports mfp_* and nothing else (API.md).
+# The shared library exports mfp_* and nothing else (mfp.h: MFP_API).
 set -e
 lib="$1"
 nm="${NM:-nm}"

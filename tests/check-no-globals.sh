@@ -1,5 +1,5 @@
 #!/bin/sh
-# No global mutable state (DESIGN §4: separate contexts may run on separate
+# No global mutable state (docs/DESIGN.md, "No global state": separate contexts may run on separate
 # threads at once), checked on the BUILT library:
 #
 #  1. libmfp.a, our own objects: no writable data at all. No symbol of nm
@@ -155,7 +155,7 @@ calls=$(echo "$undefined" | awk -F'|' -v fns="$(echo $stateful_fns)" '
   BEGIN { n = split(fns, f, " "); for (i = 1; i <= n; ++i) s[f[i]] = 1 }
   ($1 in s) { print $1 " (called from " $2 ")" }' | sort -u)
 if [ -n "$calls" ]; then
-  bad "$static calls libfixmath functions that keep global caches (DESIGN §4):"
+  bad "$static calls libfixmath functions that keep global caches (docs/DESIGN.md, 'What libfixmath provides'):"
   echo "$calls" | sed 's/^/  /'
 fi
 fixmath_used=$(echo "$undefined" | awk -F'|' '$1 ~ /^fix16_|^fract32_|^uint32_log2$/ { print $1 }' | sort -u)
@@ -206,7 +206,7 @@ if [ "$total" -gt "$budget" ]; then
 fi
 
 if [ "$fail" -ne 0 ]; then
-  say "FAILED: mfp must keep no global mutable state (DESIGN §4); see above"
+  say "FAILED: mfp must keep no global mutable state (docs/DESIGN.md, 'No global state'); see above"
   exit 1
 fi
 say "$static: $objects objects, no writable variables; libfixmath used: $(echo $fixmath_used), none of its cached functions"

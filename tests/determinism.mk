@@ -1,4 +1,4 @@
-# The determinism matrix (DESIGN §4): every golden trace and the simulator's
+# The determinism matrix (docs/DESIGN.md, "Platforms and compilers"): every golden trace and the simulator's
 # golden hash must come out the same on every compiler, flag set and CPU.
 #
 #   make test-determinism   gcc and clang, each at -O0, -O2, -O3 -march=native, -O2 -ffast-math

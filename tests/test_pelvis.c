@@ -1,4 +1,4 @@
-/* Pelvis adjustment over many frames (DESIGN §3.9; mfp.h above
+/* Pelvis adjustment over many frames (docs/DESIGN.md, "Pelvis"; mfp.h above
    mfp_pelvis_def). Two feet on an analytic ground; the hips are given; the
    expected offsets are the closed forms computed here in double. */
 #include <stdarg.h>

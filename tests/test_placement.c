@@ -1,4 +1,5 @@
-/* Scenario tests of single-step placement (DESIGN §3 steps 1-7 and 11),
+/* Scenario tests of single-step placement (docs/DESIGN.md, "The algorithm",
+   from "Heading" to "Knee hint", and "Debug rays"),
    through the C ABI, on an analytic ground computed in double. Every
    expectation comes from the geometry of the scene. */
 #include <stdarg.h>
@@ -144,7 +145,7 @@ static void compound_slope_foot_up_follows_the_normal(void **state) {
     }
 }
 
-/* The ground's tilt is applied on top of the animation (DESIGN §3.5): an
+/* The ground's tilt is applied on top of the animation (docs/DESIGN.md, "Pitch and roll"): an
    animated heel-off pitch survives relative to the slope. */
 static void animated_pitch_survives_relative_to_the_slope(void **state) {
     (void)state;

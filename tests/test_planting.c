@@ -1,4 +1,4 @@
-/* Foot planting over many frames (DESIGN §3.8; the rules are in mfp.h under
+/* Foot planting over many frames (docs/DESIGN.md, "Planting"; the rules are in mfp.h under
    "Planting"). The ground is analytic (double precision), so every
    expectation comes from the scene's geometry and the documented rules. */
 #include <stdarg.h>

@@ -1,4 +1,4 @@
-/* No global mutable state (DESIGN §4): separate contexts on separate threads
+/* No global mutable state (docs/DESIGN.md, "No global state"): separate contexts on separate threads
  * at once give exactly what they give one after another.
  *
  * A "course run" builds its own reference ground (a plane, a slope box, a

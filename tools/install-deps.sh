@@ -51,7 +51,7 @@ if [ -n "$cross" ]; then
   esac
   # xxhash is used header-only (XXH_INLINE_ALL), so the host's header serves.
   packages="$packages g++-$triplet libfixmath-dev:$arch qemu-user"
-  # cmocka for s390x has a version skew on the Debian mirror (DESIGN §4):
+  # cmocka for s390x has a version skew on the Debian mirror:
   # there only the library, mfp-sim and the demo build, not the tests.
   [ "$arch" = s390x ] || packages="$packages libcmocka-dev:$arch"
 fi

@@ -11,8 +11,11 @@
  * - Every function that can fail returns mfp_status (0 ok, negative error);
  *   results come back through out-parameters. Nothing asserts or aborts, and
  *   a call that fails changes nothing.
- * - Structs that may grow start with struct_size; fill them with their
- *   *_default() function, which sets every field to its documented default.
+ * - A struct with a struct_size field is checked against this header's sizeof:
+ *   any other value gives MFP_ERR_STRUCT_SIZE, and nothing is read or written
+ *   past it. In 1.x no struct has grown, so every caller passes sizeof of its
+ *   own struct. Fill one with its *_default() function, which sets struct_size
+ *   and every field to its documented default.
  * - Units: metres, seconds, degrees for user-facing angles.
  * - Coordinates: any right- or left-handed frame. mfp never assumes which way
  *   is up: each limb has its own up vector. The "side" ray goes along
@@ -27,8 +30,9 @@
  * - dt within 0 < dt <= 1 s; angles, weights, speeds and soften as each
  *   field documents.
  * Within these, every product that could leave Q16.16 is taken in 64 bits
- * and the rest saturates, so nothing wraps. README's "Bad input" table lists
- * the status of every function for every kind of bad input.
+ * and the rest saturates, so nothing wraps. Each function's comment ends with
+ * the statuses it can return; README's "Bad input" table gives, for every
+ * function, the status of each kind of bad input.
  */
 #ifndef MFP_H
 #define MFP_H
@@ -143,7 +147,8 @@ MFP_API mfp_fixed mfp_fixed_from_double(double v);
 MFP_API float mfp_fixed_to_float(mfp_fixed v);
 MFP_API double mfp_fixed_to_double(mfp_fixed v);
 /* Like mfp_fixed_from_double, but MFP_ERR_RANGE (and *out untouched) for NaN,
-   infinities and values that would saturate. */
+   infinities and values that would saturate.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_RANGE. */
 MFP_API mfp_status mfp_fixed_from_double_checked(double v, mfp_fixed *out);
 
 /* ------------------------------------------ limbs, rays, hits, the callback */
@@ -203,6 +208,7 @@ typedef struct mfp_context mfp_context;
 typedef struct mfp_character mfp_character;
 
 MFP_API void mfp_context_def_default(mfp_context_def *def);
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_context_create(const mfp_context_def *def, mfp_context **out);
 /* Destroys the context and every character still in it. NULL is a no-op. */
 MFP_API void mfp_context_destroy(mfp_context *ctx);
@@ -212,7 +218,8 @@ MFP_API void mfp_context_destroy(mfp_context *ctx);
    mfp_character_create and by mfp_load_state of a state with more limbs.
    reserve grows it up front for `characters` characters of up to four limbs
    (it never shrinks), e.g. before a crowd spawns. MFP_ERR_RANGE for a negative
-   count, MFP_ERR_NO_MEMORY. */
+   count, MFP_ERR_NO_MEMORY.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_RANGE, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_context_reserve(mfp_context *ctx, int32_t characters);
 
 /* -------------------------------------------------------------- characters */
@@ -281,7 +288,9 @@ MFP_API void mfp_character_def_default(mfp_character_def *def);
 /* Every limb starts active, at IK weight 0 (FK): on ground it fades in over
    transition_time. One allocation, sized to the limbs given (and debug-ray
    room only when one of them draws them), plus the context's scratch when it
-   must grow. */
+   must grow.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE,
+   MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_character_create(mfp_context *ctx, const mfp_character_def *def, mfp_character **out);
 MFP_API void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
 
@@ -308,29 +317,43 @@ MFP_API void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
 
 /* An inactive limb casts no rays; its IK weight fades to 0 over
    transition_time with the last placed target held, after which its output is
-   the FK pose exactly. Reactivating fades it back in. */
+   the FK pose exactly. Reactivating fades it back in.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB. */
 MFP_API mfp_status mfp_set_limb_active(mfp_character *ch, int32_t limb, int32_t active);
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB. */
 MFP_API mfp_status mfp_is_limb_active(const mfp_character *ch, int32_t limb, int32_t *out);
+/* Returns: MFP_OK, MFP_ERR_NULL. */
 MFP_API mfp_status mfp_set_layer_mask(mfp_character *ch, uint32_t mask);
+/* Returns: MFP_OK, MFP_ERR_NULL. */
 MFP_API mfp_status mfp_get_layer_mask(const mfp_character *ch, uint32_t *out);
 /* The plant blend weight starts at 1 for a limb whose plant_foot is on, else 0.
    enable/disable move it toward 1 / 0 by blend_speed per second at each step
    (blend_speed >= 0, else MFP_ERR_RANGE; 0 leaves it where it is). set_plant_blend_weight sets it
-   at once (0..1) and cancels a pending enable/disable. */
+   at once (0..1) and cancels a pending enable/disable.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB, MFP_ERR_RANGE. */
 MFP_API mfp_status mfp_enable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB, MFP_ERR_RANGE. */
 MFP_API mfp_status mfp_disable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB, MFP_ERR_RANGE. */
 MFP_API mfp_status mfp_set_plant_blend_weight(mfp_character *ch, int32_t limb, mfp_fixed weight);
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB. */
 MFP_API mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_t limb, mfp_fixed *out);
 /* Re-tune a limb at run time (up vector, extra ray, ...). def->limb picks the
    limb, which must exist. Keeps the limb's run-time state (weights, held
    target, activation). A character keeps room for debug rays only while a limb
    draws them, so the first limb to turn debug_rays on allocates it:
-   MFP_ERR_NO_MEMORY, and nothing changed, when the allocator fails. */
+   MFP_ERR_NO_MEMORY, and nothing changed, when the allocator fails.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB,
+   MFP_ERR_RANGE, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_set_limb_def(mfp_character *ch, const mfp_limb_def *def);
-/* The getters need out->struct_size set (e.g. by the *_default function), so
-   that an older caller's smaller struct is never overrun. */
+/* The getters need out->struct_size set (e.g. by the *_default function): a
+   caller built against another layout gets MFP_ERR_STRUCT_SIZE, never an
+   overrun.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB. */
 MFP_API mfp_status mfp_get_limb_def(const mfp_character *ch, int32_t limb, mfp_limb_def *out);
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE. */
 MFP_API mfp_status mfp_set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def);
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE. */
 MFP_API mfp_status mfp_get_pelvis_def(const mfp_character *ch, mfp_pelvis_def *out);
 
 /* ---------------------------------------------------------------- stepping */
@@ -347,7 +370,7 @@ typedef struct mfp_frame_input {
     mfp_fixed dt;                /* s, 0 < dt <= 1 */
     mfp_vec3 root_position;      /* the character's root, world space */
     mfp_quat root_rotation;      /* as foot_rotation */
-    mfp_limb_pose limbs[4];      /* indexed by limb id; entries for absent limbs are ignored */
+    mfp_limb_pose limbs[MFP_LIMB_COUNT]; /* indexed by limb id; entries for absent limbs are ignored */
 } mfp_frame_input;
 
 #define MFP_FLAG_ACTIVE 1    /* the limb is active */
@@ -385,13 +408,14 @@ typedef struct mfp_limb_output {
 typedef struct mfp_frame_output {
     uint32_t struct_size;        /* sizeof(mfp_frame_output) */
     mfp_vec3 pelvis_offset;      /* add to the hips: along a foot's up vector (see mfp_pelvis_def) */
-    mfp_limb_output limbs[4];    /* indexed by limb id; absent limbs are zeroed */
+    mfp_limb_output limbs[MFP_LIMB_COUNT]; /* indexed by limb id; absent limbs are zeroed */
 } mfp_frame_output;
 
 /* One step of dt seconds: casts every ray of the character in one raycast
    call, places each limb (then plants, the pelvis, and the leg solve for
    limbs with solve_leg) and writes out. On any error nothing changes,
-   including out. Allocates nothing. */
+   including out. Allocates nothing.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE, MFP_ERR_CALLBACK. */
 MFP_API mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_output *out);
 
 /* Steps count distinct characters of ctx, chars[i] with inputs[i] into
@@ -402,7 +426,8 @@ MFP_API mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_fr
    character of another context or one listed twice (MFP_ERR_INVALID_ARG), and
    each input and output as mfp_step does. On any error, a failing callback
    included, no character and no output changes. count 0 does nothing.
-   Allocates nothing. */
+   Allocates nothing.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE, MFP_ERR_CALLBACK. */
 MFP_API mfp_status mfp_step_many(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                          mfp_frame_output *outputs, int32_t count);
 
@@ -423,7 +448,8 @@ typedef struct mfp_debug_ray {
 /* The rays of the last successful step of every limb with debug_rays on, in
    cast order. *count gets how many there are. out may be NULL with capacity 0
    to ask; a capacity below the count gives MFP_ERR_BUFFER_TOO_SMALL and
-   writes none. */
+   writes none.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_RANGE, MFP_ERR_BUFFER_TOO_SMALL. */
 MFP_API mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *out, int32_t capacity, int32_t *count);
 
 /* --------------------------------------------- state (rollback, desync checks) */
@@ -439,7 +465,8 @@ MFP_API mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *ou
 
 /* buffer NULL: *written = the size needed (at most MFP_STATE_MAX_SIZE).
    A capacity below it gives MFP_ERR_BUFFER_TOO_SMALL, with *written the size
-   needed and nothing written. */
+   needed and nothing written.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_BUFFER_TOO_SMALL. */
 MFP_API mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size_t capacity, size_t *written);
 /* Replaces ch's state (definitions and limb set included) with a saved one.
    MFP_ERR_BAD_STATE, and ch unchanged, on anything malformed: bad magic,
@@ -448,10 +475,12 @@ MFP_API mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size_t 
    loaded character has no debug rays until its next step. A character holds
    only the limbs it has, so a state with more limbs (or with debug rays where
    the character had none) allocates: MFP_ERR_NO_MEMORY, and ch unchanged,
-   when the allocator fails. */
+   when the allocator fails.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_BAD_STATE, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_load_state(mfp_character *ch, const void *buffer, size_t size);
 /* A 64-bit hash of the state (its checksum): equal states hash equal on every
-   platform. Compare it across clients every frame to detect a desync. */
+   platform. Compare it across clients every frame to detect a desync.
+   Returns: MFP_OK, MFP_ERR_NULL. */
 MFP_API mfp_status mfp_state_hash(const mfp_character *ch, uint64_t *out);
 
 /* ----------------------------------------------------- two-bone IK on its own */
@@ -491,8 +520,9 @@ typedef struct mfp_two_bone_output {
     int32_t reached;            /* 1: the ankle is within 1/1024 m of the target */
 } mfp_two_bone_output;
 
-/* MFP_ERR_NULL, MFP_ERR_RANGE (a position or soften out of range),
-   MFP_ERR_INVALID_ARG (a bone of zero length). */
+/* MFP_ERR_RANGE for a position or soften out of range, MFP_ERR_INVALID_ARG
+   for a bone of zero length.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE. */
 MFP_API mfp_status mfp_solve_two_bone(const mfp_two_bone_input *in, mfp_two_bone_output *out);
 
 /* -------------------------------------------------------- reference ground */
@@ -507,19 +537,24 @@ MFP_API mfp_status mfp_solve_two_bone(const mfp_two_bone_input *in, mfp_two_bone
    coordinate or size out of range MFP_ERR_RANGE. */
 typedef struct mfp_ground mfp_ground;
 
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_ground_create(const mfp_allocator *allocator, mfp_ground **out); /* allocator may be NULL */
 MFP_API void mfp_ground_destroy(mfp_ground *g); /* NULL is a no-op */
-/* normal: any non-zero direction. */
+/* normal: any non-zero direction.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_ground_add_plane(mfp_ground *g, mfp_vec3 point, mfp_vec3 normal, int32_t layer);
-/* half_extents > 0 on each axis; rotation as mfp_limb_pose.foot_rotation. */
+/* half_extents > 0 on each axis; rotation as mfp_limb_pose.foot_rotation.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_ground_add_box(mfp_ground *g, mfp_vec3 center, mfp_vec3 half_extents, mfp_quat rotation,
                               int32_t layer);
 /* A grid of columns x rows heights (each >= 2), y up: vertex (c, r) is at
    origin + (c * cell_size, heights[r * columns + c], r * cell_size). Each cell
-   is two triangles split along its (c, r)-(c+1, r+1) diagonal. Copied. */
+   is two triangles split along its (c, r)-(c+1, r+1) diagonal. Copied.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_ground_add_heightfield(mfp_ground *g, mfp_vec3 origin, mfp_fixed cell_size, int32_t columns,
                                       int32_t rows, const mfp_fixed *heights, int32_t layer);
-/* index_count / 3 triangles over vertex_count vertices. Copied. */
+/* index_count / 3 triangles over vertex_count vertices. Copied.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_ground_add_triangles(mfp_ground *g, const mfp_vec3 *vertices, int32_t vertex_count,
                                     const int32_t *indices, int32_t index_count, int32_t layer);
 /* An mfp_raycast_fn: pass it with the ground as user pointer. Returns non-zero

@@ -1,6 +1,6 @@
 // float/double <-> Q16.16 conversion for the C API (mfp.h "conversion").
 //
-// DESIGN §4: these are the only floating-point values in the library, and
+// docs/DESIGN.md, "Integer arithmetic only": these are the only floating-point values in the library, and
 // they are converted by bit manipulation of the IEEE-754 binary32/binary64
 // representation. No floating-point arithmetic, comparison or conversion is
 // performed here (a float/double is only ever copied to or from an integer

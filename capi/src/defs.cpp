@@ -9,7 +9,7 @@
 namespace mfp::core {
 namespace {
 
-// round(x * 65536) of the defaults in DESIGN §3.
+// round(x * 65536) of the defaults in docs/DESIGN.md, "Defaults".
 constexpr fx kFixed0_05 = 3277;
 constexpr fx kFixed0_1 = 6554;
 constexpr fx kFixed0_2 = 13107;

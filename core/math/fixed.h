@@ -5,7 +5,8 @@
 // fix16_div's result for 0 <= a < b, likewise proven. add_sat/sub_sat are
 // plain clamps of the exact sum: they equal fix16_sadd/ssub everywhere
 // except fix16_sadd(0, INT32_MIN), which libfixmath saturates to INT32_MAX.
-// Nothing here keeps state: libfixmath's cached trig is never used (DESIGN §4).
+// Nothing here keeps state: libfixmath's cached trig is never used
+// (docs/DESIGN.md, "What libfixmath provides").
 #pragma once
 
 #include <stdint.h>

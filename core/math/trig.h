@@ -1,7 +1,7 @@
 // Sine, cosine and tangent of angles in degrees, in integer arithmetic.
 //
-// libfixmath's fix16_sin/cos keep global caches and err near ±pi (DESIGN §4),
-// so the core uses these instead. They run only when a definition is set
+// libfixmath's fix16_sin/cos keep global caches and err near ±pi (docs/DESIGN.md,
+// "What libfixmath provides"), so the core uses these instead. They run only when a definition is set
 // (rotation limit, release angle), never per ray.
 #pragma once
 

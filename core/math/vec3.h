@@ -1,7 +1,7 @@
 // Fixed-point 3-vectors. Products and sums of squares accumulate in 64 bits,
 // so dot products and lengths are exact up to one final rounding, and
 // normalisation within 2^-12 ulp of that, wherever the inputs are in range
-// (DESIGN §4: GLM's generic versions overflow above |v| ~ 181 and lose
+// (docs/DESIGN.md, "What mfp adds": GLM's generic versions overflow above |v| ~ 181 and lose
 // precision below 0.005).
 #pragma once
 

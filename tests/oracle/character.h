@@ -1,4 +1,4 @@
-// oracle::Character: mfp's algorithm (DESIGN §3), step for step as the
+// oracle::Character: mfp's algorithm (docs/DESIGN.md, "The algorithm"), step for step as the
 // fixed-point library runs it, in floating point. Character<double> is the
 // accuracy reference; Character<float> is what a user's float code would be.
 // A value type: copying it saves its whole state (rollback).

@@ -1,4 +1,4 @@
-// DESIGN §3 steps 4 and 5: where the foot goes on the ground and how it
+// docs/DESIGN.md, "Contact" and "Pitch and roll": where the foot goes on the ground and how it
 // tilts (core/foot_placement.cpp), and the target form every placement and
 // blend takes (core/foot_target.h).
 #pragma once

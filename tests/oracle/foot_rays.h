@@ -1,4 +1,4 @@
-// DESIGN §3 steps 2 and 3, and the hit check: the extra ray distance, a
+// docs/DESIGN.md, "Extra ray distance" and "Rays", and the hit check: the extra ray distance, a
 // limb's three rays, and which reported hits count (core/foot_rays.cpp,
 // core/hit_check.h).
 #pragma once

@@ -1,4 +1,4 @@
-// DESIGN §3.9: the pelvis offset's closed form and its approach over time
+// docs/DESIGN.md, "Pelvis": the pelvis offset's closed form and its approach over time
 // (core/pelvis.cpp; mfp.h's mfp_pelvis_def documents the rules).
 #pragma once
 

@@ -1,4 +1,4 @@
-// DESIGN §3.8: the geometry of a plant (core/plant.cpp). The rules of when a
+// docs/DESIGN.md, "Planting": the geometry of a plant (core/plant.cpp). The rules of when a
 // plant starts and ends are in limb_step.h, with the rest of the limb's step.
 #pragma once
 

@@ -1,4 +1,4 @@
-// DESIGN §3 step 10: closed-form two-bone IK by the law of cosines, with
+// docs/DESIGN.md, "Leg solve": closed-form two-bone IK by the law of cosines, with
 // soft reach and hint blending near the hip-target line (core/two_bone.cpp;
 // mfp.h's mfp_solve_two_bone documents the rules).
 #pragma once

@@ -31,7 +31,7 @@ struct Recorder {
     return (uint32_t)(rng >> 33);
   }
 
-  // One of the ways a callback can be wrong (DESIGN §5).
+  // One of the ways a callback can be wrong (docs/DESIGN.md, "Bad input").
   void corrupt(const mfp_ray &ray, mfp_hit *h) {
     switch (next() % 8) {
       case 0: h->hit = 7; break;
