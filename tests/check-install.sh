@@ -2,7 +2,8 @@
 # Installs into a staging directory and builds README's C example against
 # the installed header, pkg-config file and libraries (shared and static),
 # then runs both; then README's C++ example against the installed C++
-# binding headers. Usage: check-install.sh MAKE BUILD_DIR
+# binding headers. The installed mfp.pc carries mfp.h's version
+# (tests/check-version.sh). Usage: check-install.sh MAKE BUILD_DIR
 set -e
 make_cmd="$1"
 build="$2"
@@ -12,7 +13,11 @@ prefix=/opt/mfp-check
 
 $make_cmd --no-print-directory -s install BUILD_DIR="$build" PREFIX="$prefix" DESTDIR="$stage" >/dev/null
 root="$stage$prefix"
-for f in include/mfp.h include/mfp.hpp include/mfp/context.hpp include/mfp/glm.hpp lib/libmfp.a lib/libmfp.so.1.0.0 lib/libmfp.so.1 lib/libmfp.so lib/pkgconfig/mfp.pc; do
+[ -e "$root/lib/pkgconfig/mfp.pc" ] || { echo "check-install: lib/pkgconfig/mfp.pc was not installed"; exit 1; }
+tests/check-version.sh "$root/lib/pkgconfig/mfp.pc"
+version=$(sed -n 's/^Version: //p' "$root/lib/pkgconfig/mfp.pc")
+for f in include/mfp.h include/mfp.hpp include/mfp/context.hpp include/mfp/glm.hpp lib/libmfp.a \
+  "lib/libmfp.so.$version" "lib/libmfp.so.${version%%.*}" lib/libmfp.so; do
   [ -e "$root/$f" ] || { echo "check-install: $f was not installed"; exit 1; }
 done
 
