@@ -5,6 +5,8 @@
 #                   target that installs; make demo and make test call it first)
 #   make test       the whole suite (cmocka tests, ABI and install checks,
 #                   the C#, Rust and C++ bindings, Windows, WebAssembly, CMake)
+#   make check      the edit-build-test loop, in under two minutes: the cmocka
+#                   suite, the golden traces and the simulator with this build
 #   make test-bindings  only the bindings' suites
 #   make demo       runs mfp-sim on its built-in course
 #   make windows    mfp.dll, libmfp.dll.a and libmfp.a for Windows x86-64 in
@@ -189,7 +191,7 @@ STATIC := $(B)/libmfp.a
 SIM := $(B)/mfp-sim$(EXE)
 REPLAY := $(B)/mfp-replay$(EXE)
 
-.PHONY: all deps test test-suite test-sanitize test-traces golden-traces demo install clean check-prerequisites
+.PHONY: all deps test test-suite check test-sanitize test-traces golden-traces demo install clean check-prerequisites
 # Keep intermediate objects (test support) between runs.
 .SECONDARY:
 .DEFAULT_GOAL := all
@@ -304,13 +306,17 @@ golden-traces: $(B)/mfp-trace-record $(SIM)
 test: deps
 	+@$(MAKE) --no-print-directory test-suite
 
-test-suite: $(TEST_BIN) $(STATIC) $(SHARED) $(SIM) $(REPLAY)
-	@RUN="$(RUN)" tests/run-tests.sh $(TEST_BIN)
+# The quick loop: what make test runs first, with this build only. It installs nothing.
+check: $(TEST_BIN) $(SIM) $(REPLAY)
+	@RUN="$(RUN)" tests/run-tests.sh $(TEST_BIN) > $(B)/tests.log 2>&1 || { cat $(B)/tests.log; exit 1; }
+	@echo "check: $$(tail -n 1 $(B)/tests.log), $$(sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' $(B)/tests.log | awk '{ n += $$1 } END { print n }') tests passed"
 	@RUN="$(RUN)" tests/check-contract-table.sh $(B)/tests/test_contract
-	@RUN="$(RUN)" tests/check-contract-table.sh --self-test $(B)/tests/test_contract
 	@$(MAKE) --no-print-directory -s test-traces
 	@RUN="$(RUN)" tests/check-sim-golden.sh $(SIM) tests/golden/mfp-sim-course.hash $(REPLAY)
 	@RUN="$(RUN)" tests/check-sim.sh $(SIM) $(B)/sim-check
+
+test-suite: check $(STATIC) $(SHARED)
+	@RUN="$(RUN)" tests/check-contract-table.sh --self-test $(B)/tests/test_contract
 	@NM="$(NM)" tests/check-exports.sh $(SHARED)
 	@tests/check-no-float.sh core
 	@CC="$(CC)" CXX="$(CXX)" RUN="$(RUN)" tests/check-install.sh "$(MAKE)" "$(B)"
