@@ -20,26 +20,20 @@ int64_t to_radians(int64_t degrees_q16) {
   return (degrees_q16 * kRadPerDegQ44 + ((int64_t)1 << 29)) >> 30;
 }
 
-// Taylor series on [0, pi/4]; the first omitted term is below 2^-40 there.
-int64_t sin_series(int64_t x) {
-  int64_t x2 = mulq(x, x);
-  int64_t term = x, sum = x;
-  for (int n = 2; n <= 12; n += 2) {
+// Taylor series on [0, pi/4], seven terms from the first (x^p / p!): each term is the last
+// times -x^2 / ((n)(n + 1)). The first omitted term is below 2^-40 there.
+int64_t taylor_series(int64_t x, int64_t first_term, int first_power) {
+  const int64_t x2 = mulq(x, x);
+  int64_t term = first_term, sum = first_term;
+  for (int n = first_power + 1; n <= first_power + 11; n += 2) {
     term = -mulq(term, x2) / (n * (n + 1));
     sum += term;
   }
   return sum;
 }
 
-int64_t cos_series(int64_t x) {
-  int64_t x2 = mulq(x, x);
-  int64_t term = kQOne, sum = kQOne;
-  for (int n = 1; n <= 11; n += 2) {
-    term = -mulq(term, x2) / (n * (n + 1));
-    sum += term;
-  }
-  return sum;
-}
+int64_t sin_series(int64_t x) { return taylor_series(x, x, 1); }
+int64_t cos_series(int64_t x) { return taylor_series(x, kQOne, 0); }
 
 struct SinCos {
   int64_t s, c;  // Q30
