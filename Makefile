@@ -178,8 +178,10 @@ THREADS := -pthread
 endif
 TEST_BIN := $(patsubst tests/%.c,$(B)/tests/%$(EXE),$(TEST_C_SRC)) $(patsubst tests/%.cpp,$(B)/tests/%$(EXE),$(TEST_CXX_SRC))
 
-SIM_SRC := $(sort $(wildcard tools/mfp-sim/*.cpp))
+SIM_SRC := $(sort $(wildcard tools/mfp-sim/*.cpp tools/mfp-sim/svg/*.cpp))
 SIM_OBJ := $(patsubst %.cpp,$(B)/obj/%.o,$(SIM_SRC))
+# The simulator without its main(): test_sim_output links its writers.
+SIM_LIB_OBJ := $(filter-out $(B)/obj/tools/mfp-sim/main.o,$(SIM_OBJ))
 
 # Golden traces: the recorder (C++, runs the scenarios) and the replayer (C,
 # the C ABI only: what every build and platform checks itself with).
@@ -278,6 +280,9 @@ $(B)/tests/%$(EXE): tests/%.c $(STATIC) $(TEST_SUPPORT_OBJ) $(filter %.o,$(CMOCK
 $(B)/tests/%$(EXE): tests/%.cpp $(STATIC) $(TEST_SUPPORT_OBJ) $(filter %.o,$(CMOCKA_LIB)) | check-prerequisites
 	@mkdir -p $(dir $@)
 	$(CXX) $(CPPFLAGS_ALL) -Itests/support -std=c++17 $(WARN) $(TEST_WARN) $(OPT) -o $@ $< $(TEST_LIBS)
+
+$(B)/tests/test_sim_output$(EXE): $(SIM_LIB_OBJ)
+$(B)/tests/test_sim_output$(EXE): TEST_LIBS := $(SIM_LIB_OBJ) $(TEST_LIBS)
 
 $(SIM): $(SIM_OBJ) $(STATIC)
 	$(CXX) $(OPT) -o $@ $(SIM_OBJ) $(STATIC) $(FIXMATH_LIB) -lm $(LINK_EXTRA)

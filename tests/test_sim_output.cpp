@@ -28,10 +28,11 @@ extern "C" {
 #include <string>
 #include <vector>
 
-// The writers are part of the mfp-sim program, not of the library: compile
-// them into this test.
-#include "../tools/mfp-sim/csv.cpp"
-#include "../tools/mfp-sim/svg.cpp"
+// The writers are part of the mfp-sim program, not of the library: this test
+// links the program's objects but main.o (the Makefile's SIM_LIB_OBJ).
+#include "../tools/mfp-sim/csv.h"
+#include "../tools/mfp-sim/scenario.h"
+#include "../tools/mfp-sim/svg/svg.h"
 
 namespace {
 

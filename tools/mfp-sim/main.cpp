@@ -1,5 +1,5 @@
 // mfp-sim: runs a scenario end to end on the reference ground through the
-// public C API and reports what mfp did (DESIGN §6).
+// public C API and reports what mfp did (docs/DESIGN.md, "The simulator").
 //
 //   mfp-sim [SCENARIO.json] [--svg FILE] [--csv FILE] [--record FILE]
 //           [--frames N] [--quiet] [--check]
@@ -18,7 +18,7 @@
 #include "run.h"
 #include "scenario_json.h"
 #include "summary.h"
-#include "svg.h"
+#include "svg/svg.h"
 
 namespace {
 

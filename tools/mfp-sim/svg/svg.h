@@ -19,8 +19,8 @@
 
 #include <string>
 
-#include "run.h"
-#include "scenario.h"
+#include "../run.h"
+#include "../scenario.h"
 
 namespace sim {
 
