@@ -1,0 +1,95 @@
+#!/bin/sh
+# Proves that tests/check-bindings-abi.pl can fail. Each case copies mfp.h, or the bindings, into
+# a temporary folder, makes one change there and requires the checker to fail with lines that name
+# the changed item and the file (for a header change, in both bindings). The unchanged copies must
+# pass, so that every failure below comes from its change alone.
+set -e
+header=capi/include/mfp.h
+rust=bindings/rust/src/sys
+cs=bindings/csharp/Runtime
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failed=0
+cases=0
+
+# run CASE: the checker on $tmp/CASE's mfp.h, rust and cs; its output in $tmp/CASE/out.
+run() {
+  perl tests/check-bindings-abi.pl "$tmp/$1/mfp.h" "$tmp/$1/rust" "$tmp/$1/cs" > "$tmp/$1/out" 2>&1
+}
+
+# copy CASE [FILE SED]: fresh copies of the header and bindings, FILE among them edited by SED.
+copy() {
+  mkdir -p "$tmp/$1"
+  cp "$header" "$tmp/$1/mfp.h"
+  cp -R "$rust" "$tmp/$1/rust"
+  cp -R "$cs" "$tmp/$1/cs"
+  [ $# -eq 3 ] || return 0
+  sed "$3" "$tmp/$1/$2" > "$tmp/$1/edited"
+  if cmp -s "$tmp/$1/$2" "$tmp/$1/edited"; then
+    echo "check-bindings-abi self-test $1: the edit of $2 changed nothing"
+    failed=$((failed + 1))
+  fi
+  mv "$tmp/$1/edited" "$tmp/$1/$2"
+}
+
+# expect CASE FILE SED PATTERN...: with FILE edited, the checker fails and prints every PATTERN.
+expect() {
+  name=$1 file=$2 edit=$3
+  shift 3
+  cases=$((cases + 1))
+  copy "$name" "$file" "$edit"
+  if run "$name"; then
+    echo "check-bindings-abi self-test $name: the checker passed after editing $file"
+    failed=$((failed + 1))
+    return
+  fi
+  for pattern in "$@"; do
+    grep -q -e "$pattern" "$tmp/$name/out" && continue
+    echo "check-bindings-abi self-test $name: no line matches '$pattern'; the checker said:"
+    cat "$tmp/$name/out"
+    failed=$((failed + 1))
+  done
+}
+
+copy unchanged
+run unchanged || { echo "check-bindings-abi self-test: the unchanged copies fail:"; cat "$tmp/unchanged/out"; exit 1; }
+
+# The header's four kinds of change, each alone.
+expect constant mfp.h 's/^#define MFP_ERR_RANGE -4 /#define MFP_ERR_RANGE -40 /' \
+  'Rust .*rust/constants\.rs: MFP_ERR_RANGE is -4, mfp\.h says -40' \
+  'C# .*cs/NativeConstants\.cs: MFP_ERR_RANGE is -4, mfp\.h says -40'
+expect renamed-field mfp.h 's/^\( *uint32_t \)layer_mask;\( *\/\* the character.s mask\)/\1layer_bits;\2/' \
+  'Rust .*rust/types\.rs: mfp_ray: field layer_bits is missing' \
+  'Rust .*rust/types\.rs: mfp_ray: field layer_mask is not in mfp\.h' \
+  'C# .*cs/RayTypes\.cs: mfp_ray (Ray): field layer_bits (LayerBits) is missing' \
+  'C# .*cs/RayTypes\.cs: mfp_ray (Ray): field LayerMask is not in mfp\.h'
+expect reordered-field mfp.h '/^ *mfp_vec3 point;/{h;d;}; /^ *mfp_vec3 normal;/G' \
+  'Rust .*rust/types\.rs: mfp_hit: fields out of order: field 3 is point, mfp\.h has normal there' \
+  'C# .*cs/RayTypes\.cs: mfp_hit (Hit): fields out of order: field 3 is Point, mfp\.h has Normal there'
+expect parameter-type mfp.h 's/mfp_set_layer_mask(mfp_character \*ch, uint32_t mask)/mfp_set_layer_mask(mfp_character *ch, int32_t mask)/' \
+  'Rust .*rust/functions\.rs: mfp_set_layer_mask parameter 2 is u32, mfp\.h.s i32 wants i32' \
+  'C# .*cs/Native\.cs: mfp_set_layer_mask parameter 2 is uint, mfp\.h.s i32 wants int'
+
+# The bindings' side: a wrong type, an extra item, a wrong pointer form, a changed callback.
+expect field-type cs/Definitions.cs 's/public int PlantFoot;/public uint PlantFoot;/' \
+  'C# .*cs/Definitions\.cs: mfp_limb_def (LimbDef): field plant_foot (PlantFoot) is uint'
+expect extra-constant cs/NativeConstants.cs 's/public const int MFP_OK = 0;/&\n        public const int MFP_EXTRA = 1;/' \
+  'C# .*cs/NativeConstants\.cs: MFP_EXTRA is not in mfp\.h'
+expect extra-function rust/functions.rs 's/^extern "C" {$/&\n    pub fn mfp_extra() -> i32;/' \
+  'Rust .*rust/functions\.rs: function mfp_extra is not in mfp\.h'
+expect out-for-const cs/Native.cs 's/mfp_set_limb_def(CharacterHandle ch, ref LimbDef def)/mfp_set_limb_def(CharacterHandle ch, out LimbDef def)/' \
+  'C# .*cs/Native\.cs: mfp_set_limb_def parameter 2 is out LimbDef'
+expect callback cs/RaycastTrampoline.cs 's/delegate int RaycastFn(Ray\* rays, Hit\* hits, int count/delegate int RaycastFn(Ray* rays, Hit* hits, uint count/' \
+  'C# .*cs/RaycastTrampoline\.cs: delegate RaycastFn (mfp_raycast_fn) parameter 3 is uint'
+expect typedef rust/types.rs 's/^pub type mfp_fixed = i32;/pub type mfp_fixed = u32;/' \
+  'Rust .*rust/types\.rs: type mfp_fixed is u32, mfp\.h says i32'
+expect enum-member cs/Enums.cs '/Reached = Native.MFP_FLAG_REACHED,/d' \
+  'C# .*cs/Enums\.cs: enum LimbFlags lacks MFP_FLAG_REACHED'
+expect function-pointer cs/RaycastTrampoline.cs 's/unmanaged\[Cdecl\]<Ray\*, Hit\*, int,/unmanaged[Cdecl]<Ray*, Hit*, uint,/' \
+  'C# .*cs/RaycastTrampoline\.cs: delegate\* unmanaged<Ray\*, Hit\*, uint, IntPtr, int> is none of mfp\.h.s function-pointer typedefs'
+
+if [ "$failed" -ne 0 ]; then
+  echo "check-bindings-abi self-test: $failed failure(s)"
+  exit 1
+fi
+echo "check-bindings-abi self-test: the checker fails, naming the item and the file, for each of $cases changes"
