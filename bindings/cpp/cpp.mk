@@ -24,3 +24,16 @@ test-cpp: $(CPP_BINDING_DIR)/test_binding $(CPP_BINDING_DIR)/replay $(CPP_BINDIN
 	@echo "test-cpp: $$(grep 'traces match' $(CPP_BINDING_DIR)/replay.log), $$(grep 'corrupted' $(CPP_BINDING_DIR)/replay.log); $$(grep -o '[0-9]* test(s)' $(CPP_BINDING_DIR)/test.log | tail -n 1) passed (also under ASan + UBSan)"
 
 BINDING_TESTS += test-cpp
+
+# docs/INTEGRATION.md's C++ example (examples/engine_frame.cpp, an engine frame on the reference
+# ground with GLM maths): built as user code is, run, and its output held to its scene's geometry
+# (tests/check-engine-frame.sh). Part of test-cpp.
+$(CPP_BINDING_DIR)/examples/engine_frame: bindings/cpp/examples/engine_frame.cpp $(CPP_BINDING_HDR) $(STATIC)
+	@mkdir -p $(dir $@)
+	$(CPP_BINDING_CXX) -o $@ $< $(STATIC) $(FIXMATH_LIB) -lm
+
+.PHONY: test-cpp-example
+test-cpp-example: $(CPP_BINDING_DIR)/examples/engine_frame
+	@tests/check-engine-frame.sh "C++" $(CPP_BINDING_DIR)/examples/engine_frame
+
+test-cpp: test-cpp-example

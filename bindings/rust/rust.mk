@@ -1,7 +1,9 @@
 # The Rust binding: cargo test (offline, no dependencies) with its target
 # folder in $(B)/rust; build.rs builds its own libmfp.a there through this
 # Makefile. Included by the top-level Makefile. cargo test also builds
-# examples/readme.rs, README's Rust example, which must print what the C one does.
+# examples/readme.rs, README's Rust example, which must print what the C one does, and
+# examples/engine_frame.rs, docs/INTEGRATION.md's, whose output must fit its scene's geometry
+# (tests/check-engine-frame.sh).
 RUST_OUT := $(abspath $(B))/rust
 CARGO ?= $(or $(shell command -v cargo 2>/dev/null),$(wildcard $(HOME)/.cargo/bin/cargo),cargo)
 
@@ -18,5 +20,6 @@ test-rust:
 	@tests/check-readme-example.sh rust bindings/rust/examples/readme.rs
 	@out=$$($(RUST_OUT)/debug/examples/readme) && [ "$$out" = "placed ankle y = 0.1000, ik weight 1.00" ] \
 	  || { echo "test-rust: README's example printed '$$out'"; exit 1; }
+	@tests/check-engine-frame.sh "Rust" $(RUST_OUT)/debug/examples/engine_frame
 	@echo "test-rust: $$(sed -n 's/ golden traces match/ golden traces match/p' $(RUST_OUT)/test.log), \
 	$$(awk '/^test result: ok/ { n += $$4 } END { print n }' $(RUST_OUT)/test.log) tests passed"

@@ -185,8 +185,9 @@ typedef struct mfp_hit {
    (MFP_ERR_CALLBACK, nothing changes). A hit that contradicts its ray is
    treated as a miss: hit not 0 or 1, distance outside 0..max_distance, point
    farther than 1/256 m from origin + direction * distance, zero normal, or a
-   normal facing away from the ray. mfp calls it exactly once per step, with
-   every ray of the step; it is not called when there are no rays. */
+   normal facing away from the ray. Every hit arrives cleared to a miss (all
+   zero), so a hit left unwritten is a miss. mfp calls it exactly once per
+   step, with every ray of the step; it is not called when there are no rays. */
 typedef int32_t (*mfp_raycast_fn)(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *user);
 
 /* -------------------------------------------------- context and allocator */
@@ -558,7 +559,9 @@ MFP_API mfp_status mfp_ground_add_heightfield(mfp_ground *g, mfp_vec3 origin, mf
 MFP_API mfp_status mfp_ground_add_triangles(mfp_ground *g, const mfp_vec3 *vertices, int32_t vertex_count,
                                     const int32_t *indices, int32_t index_count, int32_t layer);
 /* An mfp_raycast_fn: pass it with the ground as user pointer. Returns non-zero
-   only for NULL arguments or a negative count. */
+   only for NULL arguments or a negative count. It only reads the ground:
+   contexts on several threads may cast into one ground at once, as long as no
+   shape is being added to it. */
 MFP_API int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *ground);
 
 #ifdef __cplusplus

@@ -84,8 +84,11 @@ namespace Mfp.Unity
             {
                 LimbOutput limb = output[Limbs[i]];
                 float weight = limb.IkWeight.ToFloat();
-                animator.SetIKPositionWeight(Goals[i], weight);
-                animator.SetIKRotationWeight(Goals[i], weight);
+                // IkPosition and IkRotation are already blended FK <-> placed by IkWeight: weighting
+                // the goals by it again would fade the feet in by its square.
+                float goalWeight = weight > 0f ? 1f : 0f;
+                animator.SetIKPositionWeight(Goals[i], goalWeight);
+                animator.SetIKRotationWeight(Goals[i], goalWeight);
                 animator.SetIKPosition(Goals[i], ToUnity(limb.IkPosition));
                 animator.SetIKRotation(Goals[i], ToUnity(limb.IkRotation));
                 animator.SetIKHintPositionWeight(Hints[i], weight);

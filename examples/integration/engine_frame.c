@@ -1,0 +1,298 @@
+/*
+ * An engine frame with mfp, in C: the worked example of docs/INTEGRATION.md.
+ *
+ * A toy engine holds its skeleton as world-space joints (root, pelvis, and per leg the hip,
+ * knee, ankle and toe) and answers ray queries with its own physics: the tops of a floor, of a
+ * 10 cm step and of a crate lid on a layer the feet must ignore. The character stands at the
+ * step's edge, left foot on the step, right foot over the floor, in an idle pose authored for
+ * flat ground at the step's height. Each frame: sample the animation, hand mfp the pose, step,
+ * then apply the outputs (the pelvis first, then each leg from the thigh down). After a second
+ * it prints where the feet went (tests/check-engine-frame.sh holds that to the geometry), then
+ * rolls back half a second and replays it, as a rollback client would.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include <mfp.h>
+
+/* ------------------------------------------------------------ the engine's own maths */
+
+typedef struct {
+    float x, y, z;
+} vec3f;
+
+typedef struct { /* q * v * conj(q) rotates v, as mfp_quat */
+    float x, y, z, w;
+} quatf;
+
+static vec3f vec(float x, float y, float z) {
+    vec3f v = {x, y, z};
+    return v;
+}
+static vec3f add(vec3f a, vec3f b) { return vec(a.x + b.x, a.y + b.y, a.z + b.z); }
+static vec3f sub(vec3f a, vec3f b) { return vec(a.x - b.x, a.y - b.y, a.z - b.z); }
+static vec3f scale(vec3f a, float s) { return vec(a.x * s, a.y * s, a.z * s); }
+static vec3f cross(vec3f a, vec3f b) {
+    return vec(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+
+static quatf quat_mul(quatf a, quatf b) {
+    quatf r = {a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+               a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
+    return r;
+}
+static quatf quat_inverse(quatf q) { /* of a unit quaternion */
+    quatf r = {-q.x, -q.y, -q.z, q.w};
+    return r;
+}
+static vec3f rotate(quatf q, vec3f v) {
+    const vec3f u = vec(q.x, q.y, q.z), t = scale(cross(u, v), 2.0f);
+    return add(add(v, scale(t, q.w)), cross(u, t));
+}
+
+/* Engine floats to mfp's Q16.16 and back: exact, bit for bit, on every platform. */
+static mfp_vec3 to_mfp(vec3f v) {
+    mfp_vec3 r = {mfp_fixed_from_float(v.x), mfp_fixed_from_float(v.y), mfp_fixed_from_float(v.z)};
+    return r;
+}
+static mfp_quat to_mfp_quat(quatf q) {
+    mfp_quat r = {mfp_fixed_from_float(q.x), mfp_fixed_from_float(q.y), mfp_fixed_from_float(q.z),
+                  mfp_fixed_from_float(q.w)};
+    return r;
+}
+static vec3f from_mfp(mfp_vec3 v) {
+    return vec(mfp_fixed_to_float(v.x), mfp_fixed_to_float(v.y), mfp_fixed_to_float(v.z));
+}
+static quatf from_mfp_quat(mfp_quat q) {
+    quatf r = {mfp_fixed_to_float(q.x), mfp_fixed_to_float(q.y), mfp_fixed_to_float(q.z), mfp_fixed_to_float(q.w)};
+    return r;
+}
+
+/* ------------------------------------------------------------ the engine's physics */
+
+#define LAYER_GROUND 0
+#define LAYER_DEBRIS 3 /* loose props: feet must not stand on them */
+
+typedef struct { /* a horizontal surface: the top of something */
+    float min_x, max_x, min_z, max_z, y;
+    int layer;
+} surface;
+
+static const surface world[] = {
+    {0.0f, 2.0f, -2.0f, 2.0f, 0.0f, LAYER_GROUND},   /* the floor, right of the step's edge at x = 0 */
+    {-2.0f, 0.0f, -2.0f, 2.0f, 0.1f, LAYER_GROUND},  /* the step, 10 cm up */
+    {0.05f, 0.3f, -0.3f, 0.4f, 0.05f, LAYER_DEBRIS}, /* a crate lid under the right foot */
+};
+
+/* The engine's ray query: the nearest surface within max_distance on a layer in layer_mask, its
+   normal facing the ray's origin. */
+static int physics_raycast(vec3f origin, vec3f direction, float max_distance, uint32_t layer_mask, float *distance,
+                           vec3f *point, vec3f *normal) {
+    int found = 0;
+    for (size_t i = 0; i < sizeof world / sizeof world[0]; ++i) {
+        const surface *s = &world[i];
+        if (!(layer_mask & (1u << s->layer)) || direction.y == 0.0f) continue;
+        const float t = (s->y - origin.y) / direction.y;
+        const vec3f p = add(origin, scale(direction, t));
+        if (t < 0.0f || t > max_distance || (found && t >= *distance)) continue;
+        if (p.x < s->min_x || p.x > s->max_x || p.z < s->min_z || p.z > s->max_z) continue;
+        found = 1;
+        *distance = t;
+        *point = p;
+        *normal = vec(0.0f, direction.y < 0.0f ? 1.0f : -1.0f, 0.0f);
+    }
+    return found;
+}
+
+/* excerpt: raycast */
+/* mfp's raycast callback: every ray of the step in one call. Each ray goes to the engine's own
+   query with the character's layer mask; hits[i] must be written for every ray, a miss included. */
+static int32_t raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *user) {
+    (void)user; /* the physics world, in a real engine */
+    for (int32_t i = 0; i < count; ++i) {
+        float distance = 0.0f;
+        vec3f point, normal;
+        memset(&hits[i], 0, sizeof hits[i]); /* hit = 0: a miss */
+        if (!physics_raycast(from_mfp(rays[i].origin), from_mfp(rays[i].direction),
+                             mfp_fixed_to_float(rays[i].max_distance), rays[i].layer_mask, &distance, &point, &normal))
+            continue;
+        hits[i].hit = 1;
+        hits[i].distance = mfp_fixed_from_float(distance);
+        hits[i].point = to_mfp(point);
+        hits[i].normal = to_mfp(normal); /* facing the ray's origin; any length */
+    }
+    return 0; /* non-zero fails the step (MFP_ERR_CALLBACK) and changes nothing */
+}
+/* excerpt end */
+
+/* ------------------------------------------------------------ the engine's skeleton */
+
+typedef struct {
+    vec3f hip, knee, ankle, toe; /* world space */
+    quatf foot_rotation;         /* the foot bone's world rotation */
+} leg_pose;
+
+typedef struct {
+    vec3f root;
+    quatf root_rotation;
+    vec3f pelvis;
+    leg_pose legs[2]; /* left (-x), right (+x) */
+} skeleton;
+
+static const int32_t limb_of_leg[2] = {MFP_LIMB_LEFT_FOOT, MFP_LIMB_RIGHT_FOOT};
+
+/* The animation: an idle pose authored on flat ground at the root's height (the step's top):
+   hips 0.95 m above it, ankles 0.1 m, knees bent a little forward (+z), toes 15 cm ahead. */
+static void sample_animation(skeleton *s) {
+    const quatf identity = {0.0f, 0.0f, 0.0f, 1.0f};
+    s->root = vec(0.0f, 0.1f, 0.0f);
+    s->root_rotation = identity;
+    s->pelvis = vec(0.0f, 1.05f, 0.0f);
+    for (int i = 0; i < 2; ++i) {
+        const float x = i == 0 ? -0.1f : 0.1f;
+        s->legs[i].hip = vec(x, 1.05f, 0.0f);
+        s->legs[i].knee = vec(x, 0.62f, 0.06f);
+        s->legs[i].ankle = vec(x, 0.2f, 0.0f);
+        s->legs[i].toe = vec(x, 0.12f, 0.15f);
+        s->legs[i].foot_rotation = identity;
+    }
+}
+
+/* excerpt: pose */
+/* The FK pose as animated this frame, world space: never the last frame's placed pose. */
+static void fill_input(const skeleton *s, mfp_fixed dt, mfp_frame_input *in) {
+    memset(in, 0, sizeof *in);
+    in->struct_size = sizeof *in;
+    in->dt = dt;
+    in->root_position = to_mfp(s->root);
+    in->root_rotation = to_mfp_quat(s->root_rotation);
+    for (int i = 0; i < 2; ++i) {
+        mfp_limb_pose *pose = &in->limbs[limb_of_leg[i]];
+        pose->foot_position = to_mfp(s->legs[i].ankle); /* the ankle joint is "the foot" */
+        pose->foot_rotation = to_mfp_quat(s->legs[i].foot_rotation);
+        pose->knee_position = to_mfp(s->legs[i].knee);
+        pose->hip_position = to_mfp(s->legs[i].hip); /* the hip joint: the thigh bone's origin */
+    }
+}
+/* excerpt end */
+
+/* excerpt: apply */
+static void apply_outputs(const mfp_frame_output *out, skeleton *s) {
+    /* 1. The pelvis: it carries the hips, and with them everything below. */
+    const vec3f offset = from_mfp(out->pelvis_offset);
+    s->pelvis = add(s->pelvis, offset);
+    for (int i = 0; i < 2; ++i) {
+        leg_pose *leg = &s->legs[i];
+        leg->hip = add(leg->hip, offset);
+        leg->knee = add(leg->knee, offset);
+        leg->ankle = add(leg->ankle, offset);
+        leg->toe = add(leg->toe, offset);
+    }
+    /* 2. Each leg from the top down. thigh_rotation and calf_rotation are world-space deltas,
+       left-multiplied onto the FK bones' world rotations; ik_rotation is the foot's new world
+       rotation, so its delta from the FK rotation turns the toe. */
+    for (int i = 0; i < 2; ++i) {
+        leg_pose *leg = &s->legs[i];
+        const mfp_limb_output *o = &out->limbs[limb_of_leg[i]];
+        const vec3f knee = add(leg->hip, rotate(from_mfp_quat(o->thigh_rotation), sub(leg->knee, leg->hip)));
+        const vec3f ankle = add(knee, rotate(from_mfp_quat(o->calf_rotation), sub(leg->ankle, leg->knee)));
+        const quatf foot = from_mfp_quat(o->ik_rotation);
+        const quatf foot_delta = quat_mul(foot, quat_inverse(leg->foot_rotation));
+        const vec3f toe = add(ankle, rotate(foot_delta, sub(leg->toe, leg->ankle)));
+        leg->knee = knee;
+        leg->ankle = ankle;
+        leg->toe = toe;
+        leg->foot_rotation = foot;
+    }
+}
+/* excerpt end */
+
+/* excerpt: frame */
+/* One engine frame: animation, mfp, outputs. */
+static mfp_status frame(mfp_character *ch, mfp_fixed dt, skeleton *s, mfp_frame_output *out) {
+    mfp_frame_input in;
+    sample_animation(s);
+    fill_input(s, dt, &in);
+    const mfp_status status = mfp_step(ch, &in, out);
+    if (status == MFP_OK) apply_outputs(out, s); /* on failure nothing changed: show the animated pose */
+    return status;
+}
+/* excerpt end */
+
+static int fail(const char *what, mfp_status status) {
+    fprintf(stderr, "engine_frame: %s: %s\n", what, mfp_status_name(status));
+    return 1;
+}
+
+int main(void) {
+    /* excerpt: create */
+    mfp_context_def cdef;
+    mfp_context_def_default(&cdef);
+    cdef.raycast = raycast;
+    cdef.raycast_user = NULL; /* handed back to every call of raycast */
+    mfp_context *ctx = NULL;
+    mfp_status status = mfp_context_create(&cdef, &ctx);
+    if (status != MFP_OK) return fail("mfp_context_create", status);
+
+    mfp_limb_def legs[2];
+    for (int i = 0; i < 2; ++i) {
+        mfp_limb_def_default(&legs[i], limb_of_leg[i]);
+        legs[i].forward = to_mfp(vec(0.0f, 0.0f, 1.0f)); /* foot_rotation * forward: ankle toward the toes */
+        legs[i].up = to_mfp(vec(0.0f, 1.0f, 0.0f));      /* world up for this limb: rays go along -up */
+        legs[i].foot_height = mfp_fixed_from_float(0.1f); /* ankle above the sole, along up */
+        legs[i].foot_length = mfp_fixed_from_float(0.15f); /* ankle to the toe ray, along the heading */
+        legs[i].foot_half_width = mfp_fixed_from_float(0.05f);
+        legs[i].extra_ray_distance = mfp_fixed_from_float(0.25f); /* find ground up to 25 cm below the sole */
+        legs[i].solve_leg = 1;                                    /* thigh and calf rotations in the output */
+    }
+    mfp_pelvis_def pelvis;
+    mfp_pelvis_def_default(&pelvis);
+    pelvis.adjust_vertically = 1;
+    pelvis.max_leg_length = mfp_fixed_from_float(0.85f); /* hip to ankle as animated: no leg stretches more */
+    mfp_character_def chdef;
+    mfp_character_def_default(&chdef);
+    chdef.layer_mask = 1u << LAYER_GROUND; /* carried on every ray */
+    chdef.pelvis = &pelvis;
+    chdef.limb_count = 2;
+    chdef.limbs = legs;
+    mfp_character *ch = NULL;
+    status = mfp_character_create(ctx, &chdef, &ch);
+    if (status != MFP_OK) return fail("mfp_character_create", status);
+    /* excerpt end */
+
+    /* excerpt: loop */
+    const mfp_fixed dt = MFP_FIXED_ONE / 60; /* the simulation's tick, the same on every client */
+    skeleton s;
+    mfp_frame_output out;
+    memset(&out, 0, sizeof out);
+    out.struct_size = sizeof out;
+    unsigned char snapshot[MFP_STATE_MAX_SIZE]; /* a rollback client keeps one per frame it may return to */
+    size_t snapshot_size = 0;
+    for (int f = 0; f < 60; ++f) {
+        if (f == 30 && (status = mfp_save_state(ch, snapshot, sizeof snapshot, &snapshot_size)) != MFP_OK)
+            return fail("mfp_save_state", status);
+        if ((status = frame(ch, dt, &s, &out)) != MFP_OK) return fail("mfp_step", status);
+    }
+    /* excerpt end */
+
+    printf("placed: pelvis_offset_y=%.4f left_ankle_y=%.4f right_ankle_y=%.4f\n",
+           mfp_fixed_to_double(out.pelvis_offset.y), mfp_fixed_to_double(out.limbs[MFP_LIMB_LEFT_FOOT].ik_position.y),
+           mfp_fixed_to_double(out.limbs[MFP_LIMB_RIGHT_FOOT].ik_position.y));
+    printf("skeleton: pelvis_y=%.4f left_ankle_y=%.4f right_ankle_y=%.4f left_toe_y=%.4f right_toe_y=%.4f\n",
+           s.pelvis.y, s.legs[0].ankle.y, s.legs[1].ankle.y, s.legs[0].toe.y, s.legs[1].toe.y);
+
+    /* excerpt: rollback */
+    /* Say a late input for frame 30 arrives: back to that frame's snapshot, and simulate 30..59 again.
+       Clients that agree have equal state hashes; compare them to detect a desync. */
+    uint64_t hash = 0, replayed_hash = 0;
+    if ((status = mfp_state_hash(ch, &hash)) != MFP_OK) return fail("mfp_state_hash", status);
+    if ((status = mfp_load_state(ch, snapshot, snapshot_size)) != MFP_OK) return fail("mfp_load_state", status);
+    for (int f = 30; f < 60; ++f)
+        if ((status = frame(ch, dt, &s, &out)) != MFP_OK) return fail("mfp_step", status);
+    if ((status = mfp_state_hash(ch, &replayed_hash)) != MFP_OK) return fail("mfp_state_hash", status);
+    /* excerpt end */
+    printf("rollback: state_hash_equal=%d\n", hash == replayed_hash);
+
+    mfp_context_destroy(ctx); /* and its character */
+    return 0;
+}
