@@ -290,7 +290,7 @@ $(SIM): $(SIM_OBJ) $(STATIC)
 $(B)/mfp-trace-record$(EXE): $(RECORD_OBJ) $(STATIC)
 	$(CXX) $(OPT) -o $@ $(RECORD_OBJ) $(STATIC) $(FIXMATH_LIB) -lm $(LINK_EXTRA)
 
-$(REPLAY): $(REPLAY_OBJ) $(STATIC)
+$(B)/mfp-replay$(EXE): $(REPLAY_OBJ) $(STATIC)
 	$(CXX) $(OPT) -o $@ $(REPLAY_OBJ) $(STATIC) $(FIXMATH_LIB) -lm $(LINK_EXTRA)
 
 # Every golden trace replayed by this build (CC, CXX, OPT, CROSS as given), and

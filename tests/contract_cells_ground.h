@@ -1,5 +1,6 @@
-/* Contract cells, continued: the two-bone solver, the reference ground and
-   the checked conversion. Included by contract_cells_step.h. */
+/* Contract cells, continued: the two-bone solver, the reference ground (its
+   own bad input is tested further in tests/test_ground_bad_input.c), the
+   checked conversion and the ABI sizes. Included by contract_cells_step.h. */
 #ifndef MFP_CONTRACT_CELLS_GROUND_H
 #define MFP_CONTRACT_CELLS_GROUND_H
 
@@ -19,7 +20,7 @@ static mfp_status solve(fixture *f, mfp_two_bone_input in) {
     const mfp_status s = mfp_solve_two_bone(&in, &out);
     const unsigned char *bytes = (const unsigned char *)&out;
     for (size_t i = 0; i < sizeof out; ++i)
-        if (s != MFP_OK && bytes[i] != 0x5A) f->output_written = 1;
+        if (s != MFP_OK && bytes[i] != 0x5A) f->argument_written = 1;
     return s;
 }
 CELL(solve_null) {
@@ -117,12 +118,25 @@ CELL(raycast_invalid) {
     return CELL_DONE;
 }
 
-CELL(checked_null) { SUB(0, mfp_fixed_from_double_checked(1.0, NULL)) return CELL_DONE; }
-/* The value it would write lands in the fixture's sentinel, which must survive. */
+CELL(checked_null) {
+    SUB(0, mfp_fixed_from_double_checked(1.0, NULL)) SUB(1, mfp_fixed_from_double_checked(NAN, NULL))
+    return CELL_DONE;
+}
+/* The value it would write lands in the fixture's sentinel, which must survive: NaN, infinities,
+   and values that would saturate (the least ones past either end included). */
 CELL(checked_range) {
-    const double values[4] = {1e10, -1e10, INFINITY, NAN};
-    if (k > 3) return CELL_DONE;
+    static const double values[] = {1e10, -1e10, INFINITY, NAN, -NAN, -INFINITY, 32768.0,
+                                    32767.99999999 /* rounds to 2^31 */, -32768.0 - 1.0 / 65536.0,
+                                    -1e300, 1.7976931348623157e308 /* DBL_MAX */};
+    if (k >= COUNT(values)) return CELL_DONE;
     return mfp_fixed_from_double_checked(values[k], &f->converted);
+}
+
+/* mfp_abi_sizeof answers -1 for an id that names no type (here read as MFP_ERR_INVALID_ARG). */
+CELL(abi_sizeof_invalid) {
+    static const int32_t ids[] = {0, -1, MFP_TYPE_TWO_BONE_OUTPUT + 1, 1000, INT32_MIN, INT32_MAX};
+    if (k >= COUNT(ids)) return CELL_DONE;
+    return mfp_abi_sizeof(ids[k]) == -1 ? MFP_ERR_INVALID_ARG : MFP_OK;
 }
 
 #endif

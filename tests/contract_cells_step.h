@@ -1,7 +1,40 @@
 /* Contract cells, continued: stepping, debug rays and state. Included by
-   contract_cells.h. */
+   contract_cells_runtime.h. */
 #ifndef MFP_CONTRACT_CELLS_STEP_H
 #define MFP_CONTRACT_CELLS_STEP_H
+
+#define REACH ((mfp_fixed)MFP_MAX_LIMB_REACH * ONE)
+#define MAX_COORDINATE ((mfp_fixed)MFP_MAX_COORDINATE * ONE)
+
+/* Moves the root and every joint. */
+static void shift_input(mfp_frame_input *in, mfp_fixed dx, mfp_fixed dy, mfp_fixed dz) {
+    in->root_position.x += dx, in->root_position.y += dy, in->root_position.z += dz;
+    for (int l = 0; l < MFP_LIMB_COUNT; ++l) {
+        mfp_vec3 *joints[3] = {&in->limbs[l].foot_position, &in->limbs[l].knee_position, &in->limbs[l].hip_position};
+        for (int j = 0; j < 3; ++j) joints[j]->x += dx, joints[j]->y += dy, joints[j]->z += dz;
+    }
+}
+/* Joint `which` (foot, knee, hip) of limb out of range by defect d: beyond reach of the root by
+   1 raw (+x, -y, +z), beyond +-MFP_MAX_COORDINATE while within reach (x, z), or y INT32_MIN. */
+static void break_joint(mfp_frame_input *in, int32_t limb, int which, int d) {
+    mfp_limb_pose *p = &in->limbs[limb];
+    mfp_vec3 *j = which == 0 ? &p->foot_position : which == 1 ? &p->knee_position : &p->hip_position;
+    switch (d) {
+        case 0: j->x = in->root_position.x + REACH + 1; break;
+        case 1: j->y = in->root_position.y - REACH - 1; break;
+        case 2: j->z = in->root_position.z + REACH + 1; break;
+        case 3: shift_input(in, MAX_COORDINATE - 10 * ONE, 0, 0), j->x = MAX_COORDINATE + 1; break;
+        case 4: shift_input(in, 0, 0, -(MAX_COORDINATE - 10 * ONE)), j->z = -MAX_COORDINATE - 1; break;
+        default: j->y = INT32_MIN; break;
+    }
+}
+#define JOINT_DEFECTS 6
+/* Not within 10% of unit length. */
+static const mfp_quat kBadRotations[] = {
+    {0, 0, 0, 0},         {0, 0, 0, 2 * ONE},       {0, 0, ONE / 2, 0},
+    {ONE * 575 / 1000, ONE * 575 / 1000, ONE * 575 / 1000, ONE * 575 / 1000}, /* length 1.15 */
+    {0, ONE * 85 / 100, 0, 0}, {0, 0, 0, 1},        {INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN},
+};
 
 static mfp_status step_with(fixture *f, mfp_frame_input in) { return mfp_step(f->ch, &in, &f->out); }
 CELL(step_null) {
@@ -9,59 +42,149 @@ CELL(step_null) {
     return CELL_DONE;
 }
 CELL(step_size) {
+    const uint32_t in_sizes[4] = {sizeof(mfp_frame_input) - 1, 0, sizeof(mfp_frame_input) - 4, sizeof(mfp_frame_input) + 4};
+    const uint32_t out_sizes[4] = {sizeof(mfp_frame_output) + 4, 0, sizeof(mfp_frame_output) - 4, 0xA5A5A5A5u};
+    if (k > 7) return CELL_DONE;
     mfp_frame_input in = f->in;
-    if (k == 0) in.struct_size--;
-    if (k == 1) f->out.struct_size += 4;
-    if (k > 1) return CELL_DONE;
+    if (k < 4) in.struct_size = in_sizes[k];
+    else f->out.struct_size = out_sizes[k - 4];
     const mfp_status s = step_with(f, in);
-    if (k == 1) f->out.struct_size -= 4;  /* the snapshot compares the rest */
+    if (k >= 4) { /* the snapshot compares the rest */
+        if (f->out.struct_size != out_sizes[k - 4]) f->argument_written = 1;
+        f->out.struct_size = sizeof f->out;
+    }
     return s;
 }
 CELL(step_length) {
+    const mfp_fixed dts[5] = {0, -MFP_FIXED_ONE / 60, -1, -MFP_FIXED_ONE, INT32_MIN};
+    if (k > 4) return CELL_DONE;
     mfp_frame_input in = f->in;
-    in.dt = k == 0 ? 0 : -MFP_FIXED_ONE / 60;
-    if (k > 1) return CELL_DONE;
+    in.dt = dts[k];
     return step_with(f, in);
 }
+/* The root rotation, then each limb's foot rotation, each of kBadRotations. */
 CELL(step_vector) {
+    const int n = COUNT(kBadRotations);
+    if (k >= n * (1 + FIXTURE_LIMBS)) return CELL_DONE;
     mfp_frame_input in = f->in;
-    if (k == 0) in.root_rotation = kZeroQuat;
-    if (k == 1) in.limbs[0].foot_rotation = kZeroQuat;
-    if (k == 2) in.limbs[1].foot_rotation.w = MFP_FIXED_ONE * 2;  /* not within 10% of unit */
-    if (k > 2) return CELL_DONE;
+    *(k < n ? &in.root_rotation : &in.limbs[kFixtureLimbs[k / n - 1]].foot_rotation) = kBadRotations[k % n];
     return step_with(f, in);
 }
+/* Whole-input defects, then every joint of every limb (the switched-off right foot too: it is
+   still validated) by each joint defect. */
 CELL(step_range) {
+    enum { OWN = 9, JOINTS = FIXTURE_LIMBS * 3 * JOINT_DEFECTS };
+    if (k >= OWN + JOINTS) return CELL_DONE;
     mfp_frame_input in = f->in;
     if (k == 0) in.dt = MFP_FIXED_ONE + 1;
     if (k == 1) in.root_position = kFar;
-    if (k == 2) in.limbs[0].knee_position.y = 70 * MFP_FIXED_ONE;  /* beyond the limb reach */
+    if (k == 2) in.limbs[0].knee_position.y = 70 * MFP_FIXED_ONE; /* beyond the limb reach */
     if (k == 3) in.limbs[1].foot_position.z = INT32_MIN;
-    if (k > 3) return CELL_DONE;
+    if (k == 4) in.dt = INT32_MAX;
+    /* the root past +-MFP_MAX_COORDINATE by 1 raw, its limbs moved with it */
+    if (k == 5) shift_input(&in, MAX_COORDINATE + 1 - in.root_position.x, 0, 0);
+    if (k == 6) shift_input(&in, 0, -MAX_COORDINATE - 1 - in.root_position.y, 0);
+    if (k == 7) in.root_position.z = INT32_MAX;
+    if (k == 8) in.root_position.x = INT32_MIN;
+    if (k >= OWN) {
+        const int j = k - OWN;
+        break_joint(&in, kFixtureLimbs[j / (3 * JOINT_DEFECTS)], j / JOINT_DEFECTS % 3, j % JOINT_DEFECTS);
+    }
     return step_with(f, in);
 }
-/* Contradicting hits act as misses: `run` on f with hostile hits must end exactly as on a twin
-   whose rays all miss (both characters' states, every output). */
-static mfp_status same_as_misses(fixture *f, mfp_status (*run)(fixture *)) {
+
+/* Calls that must succeed: `run` on f, and on a fresh twin told that it is the twin, must end
+   alike (the same status, the characters' states and getters, every output) and step on alike. */
+typedef mfp_status (*twin_run)(fixture *f, int k, int is_twin);
+static mfp_status same_as_twin(fixture *f, int k, twin_run run) {
     fixture twin;
     fixture_open(&twin);
-    f->rays = RAYS_HOSTILE, twin.rays = RAYS_MISS;
-    const mfp_status a = run(f), b = run(&twin);
+    const mfp_status a = run(f, k, 0), b = run(&twin, k, 1);
     snapshot x, y;
     take_snapshot(f, &x), take_snapshot(&twin, &y);
-    fixture_close(&twin);
-    return a == b && snapshot_difference(&x, &y) == NULL ? a : CELL_DIFFERS;
+    const int alike = a == b && snapshot_difference(&x, &y) == NULL && fixtures_step_alike(f, &twin) == NULL;
+    if (twin.what && !f->what) f->what = twin.what;
+    const char *problem = fixture_close(&twin);
+    if (a == CELL_WRONG || b == CELL_WRONG) return CELL_WRONG;
+    return alike && !problem ? a : CELL_DIFFERS;
+}
+static int limb_present(const fixture *f, const mfp_character *ch, int32_t limb) {
+    return limb == MFP_LIMB_LEFT_FOOT || (ch == f->ch && limb != FIXTURE_ABSENT_LIMB);
+}
+/* Every absent limb's output zeroed, as mfp_frame_output documents. */
+static int absent_limbs_zeroed(const fixture *f, const mfp_character *ch, const mfp_frame_output *out) {
+    mfp_limb_output zero;
+    memset(&zero, 0, sizeof zero);
+    for (int32_t l = 0; l < MFP_LIMB_COUNT; ++l)
+        if (!limb_present(f, ch, l) && memcmp(&out->limbs[l], &zero, sizeof zero)) return 0;
+    return 1;
+}
+
+/* Garbage in an absent limb's pose is ignored: steps with it end as a twin's with a clean pose. */
+static void garbage(mfp_limb_pose *p, int kind) {
+    if (kind < 3) memset(p, kind == 0 ? 0xA5 : kind == 1 ? 0 : 0xFF, sizeof *p); /* 0 is a zero quaternion */
+    else {
+        const mfp_vec3 huge = {INT32_MAX, INT32_MAX, INT32_MAX};
+        const mfp_quat wild = {INT32_MAX, INT32_MAX, INT32_MAX, INT32_MAX};
+        p->foot_position = p->knee_position = p->hip_position = huge, p->foot_rotation = wild;
+    }
+}
+#define GARBAGE_KINDS 4
+static mfp_status absent_garbage_frames(fixture *f, int k, int is_twin) {
+    for (int frame = 1; frame <= 3; ++frame) {
+        mfp_frame_input in;
+        fixture_pose_moved(&in, frame);
+        if (!is_twin) garbage(&in.limbs[FIXTURE_ABSENT_LIMB], k);
+        const mfp_status s = mfp_step(f->ch, &in, &f->out);
+        if (s != MFP_OK) return s;
+        if (!absent_limbs_zeroed(f, f->ch, &f->out)) return f->what = "an absent limb's output is not zeroed", CELL_WRONG;
+    }
+    return MFP_OK;
+}
+CELL(step_absent) { return k < GARBAGE_KINDS ? same_as_twin(f, k, absent_garbage_frames) : CELL_DONE; }
+
+/* Hostile hits act as misses (the twin's rays all miss). k = 0: each ray its own defect, one step;
+   k > 0: defect k - 1 on every ray for four steps, of the fixture's biped and of a fresh one (the
+   fixture's extra, compared too), whose outputs must show no hit and no IK weight. */
+static mfp_status hostile_frames(fixture *f, int k, int is_twin, int batch) {
+    f->rays = is_twin ? RAYS_MISS : RAYS_HOSTILE;
+    f->hostile = k == 0 ? HIT_DEFECTS_MIXED : k - 1;
+    mfp_character *both[2] = {f->ch, f->other};
+    if (k == 0) return batch ? mfp_step_many(f->ctx, both, f->inputs, f->outputs, 2) : mfp_step(f->ch, &f->in, &f->out);
+    f->extra = fixture_new_character(f->ctx, FIXTURE_LIMBS);
+    for (int frame = 1; frame <= 4; ++frame) {
+        mfp_frame_input in[2];
+        fixture_pose_moved(&in[0], frame), in[1] = in[0];
+        const mfp_status s = batch ? mfp_step_many(f->ctx, both, in, f->outputs, 2) : mfp_step(f->ch, in, &f->out);
+        if (s != MFP_OK) return s;
+        const mfp_status fresh_status = mfp_step(f->extra, in, &f->extra_out);
+        if (fresh_status != MFP_OK) return fresh_status;
+        for (int i = 0; i < FIXTURE_LIMBS; ++i) {
+            const mfp_limb_output *o = &f->extra_out.limbs[kFixtureLimbs[i]];
+            if ((o->flags & (MFP_FLAG_GROUNDED | MFP_FLAG_TOE_HIT | MFP_FLAG_SIDE_HIT)) || o->ik_weight != 0)
+                return f->what = "a contradicting hit was taken for a hit", CELL_WRONG;
+        }
+    }
+    return MFP_OK;
+}
+static mfp_status hostile_steps(fixture *f, int k, int is_twin) { return hostile_frames(f, k, is_twin, 0); }
+static mfp_status hostile_batches(fixture *f, int k, int is_twin) { return hostile_frames(f, k, is_twin, 1); }
+CELL(step_hostile) { return k <= HIT_DEFECT_COUNT ? same_as_twin(f, k, hostile_steps) : CELL_DONE; }
+
+/* A callback that fails, with each of these codes, after scribbling on the hits: it must have
+   been called exactly once. */
+static mfp_status with_failing_callback(fixture *f, int k, mfp_status (*call)(fixture *f)) {
+    static const int32_t codes[5] = {1, -1, 42, INT32_MIN, INT32_MAX};
+    if (k > 4) return CELL_DONE;
+    f->rays = RAYS_FAIL, f->fail_code = codes[k];
+    const int calls = f->ray_calls;
+    const mfp_status s = call(f);
+    if (f->ray_calls != calls + 1) return f->what = "the callback was not called exactly once", CELL_WRONG;
+    f->ray_calls = calls; /* the snapshot compares the rest */
+    return s;
 }
 static mfp_status step_once(fixture *f) { return mfp_step(f->ch, &f->in, &f->out); }
-CELL(step_hostile) {
-    SUB(0, same_as_misses(f, step_once))
-    return CELL_DONE;
-}
-CELL(step_callback) {
-    f->rays = RAYS_FAIL;
-    SUB(0, mfp_step(f->ch, &f->in, &f->out))
-    return CELL_DONE;
-}
+CELL(step_callback) { return with_failing_callback(f, k, step_once); }
 
 static mfp_status step_many(fixture *f, mfp_context *ctx, mfp_character *a, mfp_character *b) {
     mfp_character *chars[2] = {a, b};
@@ -88,8 +211,8 @@ CELL(many_invalid) {
         mfp_state_hash(stranger.ch, &before);
         const mfp_status s = step_many(f, f->ctx, f->ch, stranger.ch);
         mfp_state_hash(stranger.ch, &after);
-        fixture_close(&stranger);
-        return before == after ? s : CELL_DIFFERS;
+        const char *problem = fixture_close(&stranger);
+        return before == after && !problem ? s : CELL_DIFFERS;
     }
     return CELL_DONE;
 }
@@ -110,26 +233,59 @@ CELL(many_range) {
     SUB(1, step_many(f, f->ctx, f->ch, f->other))
     return CELL_DONE;
 }
+/* Garbage in every absent limb's pose of both characters (the other has only the left foot). */
+static mfp_status absent_garbage_batches(fixture *f, int k, int is_twin) {
+    mfp_character *both[2] = {f->ch, f->other};
+    for (int frame = 1; frame <= 3; ++frame) {
+        mfp_frame_input in[2];
+        fixture_pose_moved(&in[0], frame), in[1] = in[0];
+        for (int32_t l = 0; l < MFP_LIMB_COUNT && !is_twin; ++l)
+            for (int i = 0; i < 2; ++i)
+                if (!limb_present(f, both[i], l)) garbage(&in[i].limbs[l], k);
+        const mfp_status s = mfp_step_many(f->ctx, both, in, f->outputs, 2);
+        if (s != MFP_OK) return s;
+        if (!absent_limbs_zeroed(f, f->ch, &f->outputs[0]) || !absent_limbs_zeroed(f, f->other, &f->outputs[1]))
+            return f->what = "an absent limb's output is not zeroed", CELL_WRONG;
+    }
+    return MFP_OK;
+}
+CELL(many_absent) { return k < GARBAGE_KINDS ? same_as_twin(f, k, absent_garbage_batches) : CELL_DONE; }
+CELL(many_hostile) { return k <= HIT_DEFECT_COUNT ? same_as_twin(f, k, hostile_batches) : CELL_DONE; }
 static mfp_status step_both(fixture *f) { return step_many(f, f->ctx, f->ch, f->other); }
-CELL(many_hostile) {
-    SUB(0, same_as_misses(f, step_both))
-    return CELL_DONE;
-}
-CELL(many_callback) {
-    f->rays = RAYS_FAIL;
-    SUB(0, step_many(f, f->ctx, f->ch, f->other))
-    return CELL_DONE;
-}
+CELL(many_callback) { return with_failing_callback(f, k, step_both); }
 
+/* mfp_get_debug_rays into 0xA5 rays and count: a failure writes no ray, and *count only when
+   the buffer is too small (then the number of rays there are). */
+static int32_t rays_held(const fixture *f) {
+    int32_t n = 0;
+    mfp_get_debug_rays(f->ch, NULL, 0, &n);
+    return n;
+}
+static mfp_status debug_rays(fixture *f, const mfp_character *ch, int with_out, int32_t capacity, int with_count) {
+    mfp_debug_ray rays[64], blank[64];
+    memset(rays, 0xA5, sizeof rays), memcpy(blank, rays, sizeof rays);
+    int32_t count = (int32_t)A5;
+    const int32_t held = rays_held(f);
+    const mfp_status s = mfp_get_debug_rays(ch, with_out ? rays : NULL, capacity, with_count ? &count : NULL);
+    const int32_t want_count = s == MFP_ERR_BUFFER_TOO_SMALL ? held : (int32_t)A5;
+    if (s != MFP_OK && (memcmp(rays, blank, sizeof rays) || count != want_count)) f->argument_written = 1;
+    return s;
+}
 CELL(debug_rays_null) {
-    mfp_debug_ray rays[8];
-    int32_t n;
-    SUB(0, mfp_get_debug_rays(NULL, rays, 8, &n)) SUB(1, mfp_get_debug_rays(f->ch, rays, 8, NULL))
-    SUB(2, mfp_get_debug_rays(f->ch, NULL, 8, &n))
+    SUB(0, debug_rays(f, NULL, 1, 8, 1)) SUB(1, debug_rays(f, f->ch, 1, 8, 0)) SUB(2, debug_rays(f, f->ch, 0, 8, 1))
+    SUB(3, debug_rays(f, f->ch, 1, 64, 0)) SUB(4, debug_rays(f, f->ch, 0, 0, 0)) SUB(5, debug_rays(f, f->ch, 0, 1, 1))
+    SUB(6, debug_rays(f, f->ch, 0, 64, 1))
     return CELL_DONE;
 }
-CELL(debug_rays_range) { mfp_debug_ray rays[8]; int32_t n; SUB(0, mfp_get_debug_rays(f->ch, rays, -1, &n)) return CELL_DONE; }
-CELL(debug_rays_buffer) { mfp_debug_ray rays[8]; int32_t n; SUB(0, mfp_get_debug_rays(f->ch, rays, 1, &n)) return CELL_DONE; }
+CELL(debug_rays_range) {
+    SUB(0, debug_rays(f, f->ch, 1, -1, 1)) SUB(1, debug_rays(f, f->ch, 1, INT32_MIN, 1)) SUB(2, debug_rays(f, f->ch, 0, -1, 1))
+    return CELL_DONE;
+}
+CELL(debug_rays_buffer) {
+    SUB(0, debug_rays(f, f->ch, 1, 1, 1)) SUB(1, debug_rays(f, f->ch, 1, rays_held(f) - 1, 1))
+    SUB(2, debug_rays(f, f->ch, 1, 0, 1))
+    return CELL_DONE;
+}
 
 CELL(save_null) {
     uint8_t buffer[MFP_STATE_MAX_SIZE];

@@ -1,10 +1,17 @@
-/* The bad-input contract (DESIGN §5), as a table: every public function that
-   can fail, against every kind of bad input, with the status it must return.
-   Each cell's sub-cases run on a fresh fixture; the status must be the cell's,
-   and a failed call must leave everything as it was (the characters' states
-   and saved bytes, their debug rays, the ground, the outputs, and a create's
-   out-parameter). Contradicting hits are the exception: the step succeeds, as
-   if every ray had missed.
+/* The bad-input contract (docs/DESIGN.md, "Bad input"), as a table: every
+   public function that can fail, against every kind of bad input, with the
+   status it must return. Each cell's sub-cases run on a fresh fixture; the
+   status must be the cell's, and a failed call must leave everything as it
+   was (the characters' states, what their getters read, their debug rays,
+   the ground, the outputs, every out-parameter, the raycast callback uncalled
+   and the allocator's blocks), leak nothing, and the character must step on
+   exactly like a twin that never saw the call. Two kinds of bad input are
+   the exception and succeed: contradicting hits, as if every ray had missed,
+   and garbage in an absent limb's pose, which is ignored.
+
+   The other tests here hold the fixture and the boundary to the calls that
+   must succeed (so that a cell's status is the bad input's doing): the same
+   calls without bad input, and the edges of every range.
 
    test_contract --table prints the table as Markdown; README.md shows it
    (tests/check-contract-table.sh keeps the two equal). */
@@ -41,6 +48,7 @@ typedef struct row {
 #define SIZE(fn) [C_SIZE] = {fn, MFP_ERR_STRUCT_SIZE}
 #define INVALID(fn) [C_INVALID] = {fn, MFP_ERR_INVALID_ARG}
 #define ABSENT(fn) [C_ABSENT] = {fn, MFP_ERR_NO_LIMB}
+#define IGNORED(fn) [C_ABSENT] = {fn, MFP_OK} /* an absent limb's pose */
 #define LENGTH(fn, want) [C_LENGTH] = {fn, want}
 #define VECTOR(fn) [C_VECTOR] = {fn, MFP_ERR_INVALID_ARG}
 #define RANGE(fn) [C_RANGE] = {fn, MFP_ERR_RANGE}
@@ -73,10 +81,10 @@ static const row kContract[] = {
       LENGTH(set_pelvis_length, MFP_ERR_RANGE), RANGE(set_pelvis_range)}},
     {"mfp_get_pelvis_def", {NUL(get_pelvis_null), SIZE(get_pelvis_size)}},
     {"mfp_step",
-     {NUL(step_null), SIZE(step_size), LENGTH(step_length, MFP_ERR_RANGE), VECTOR(step_vector), RANGE(step_range),
-      HOSTILE(step_hostile), CALLBACK(step_callback)}},
+     {NUL(step_null), SIZE(step_size), IGNORED(step_absent), LENGTH(step_length, MFP_ERR_RANGE), VECTOR(step_vector),
+      RANGE(step_range), HOSTILE(step_hostile), CALLBACK(step_callback)}},
     {"mfp_step_many",
-     {NUL(many_null), SIZE(many_size), INVALID(many_invalid), LENGTH(many_length, MFP_ERR_RANGE),
+     {NUL(many_null), SIZE(many_size), INVALID(many_invalid), IGNORED(many_absent), LENGTH(many_length, MFP_ERR_RANGE),
       VECTOR(many_vector), RANGE(many_range), HOSTILE(many_hostile), CALLBACK(many_callback)}},
     {"mfp_get_debug_rays", {NUL(debug_rays_null), RANGE(debug_rays_range), BUFFER(debug_rays_buffer)}},
     {"mfp_save_state", {NUL(save_null), BUFFER(save_buffer)}},
@@ -92,10 +100,17 @@ static const row kContract[] = {
     {"mfp_ground_add_triangles", {NUL(mesh_null), INVALID(mesh_invalid), RANGE(mesh_range)}},
     {"mfp_ground_raycast (returns non-zero)", {NUL(raycast_null), INVALID(raycast_invalid)}},
     {"mfp_fixed_from_double_checked", {NUL(checked_null), RANGE(checked_range)}},
+    {"mfp_abi_sizeof (returns -1)", {INVALID(abi_sizeof_invalid)}},
 };
 #define ROW_COUNT (sizeof kContract / sizeof kContract[0])
 
 static int g_subcases;
+
+static const char *status_text(mfp_status s, const char *what) {
+    if (s == CELL_DIFFERS) return "not as its twin";
+    if (s == CELL_WRONG) return what ? what : "wrong";
+    return mfp_status_name(s);
+}
 
 /* Every sub-case of one cell, each on its own fixture. */
 static void check_cell(const row *r, int column) {
@@ -112,13 +127,20 @@ static void check_cell(const row *r, int column) {
             return;
         }
         take_snapshot(&f, &after);
-        fixture_close(&f);
+        const int failed = c->want != MFP_OK;
+        const char *changed = failed ? snapshot_difference(&before, &after) : NULL;
+        const char *diverged = failed && !changed ? fixture_steps_like_a_twin(&f) : NULL;
+        const int setup_failures = f.setup_failures;
+        const char *memory = fixture_close(&f);
         ++g_subcases;
-        if (got != c->want)
-            fail_msg("%s / %s, case %d: %s, want %s", r->function, kColumnNames[column], k,
-                     got == CELL_DIFFERS ? "not the same as all misses" : mfp_status_name(got), mfp_status_name(c->want));
-        const char *changed = c->want == MFP_OK ? NULL : snapshot_difference(&before, &after);
-        if (changed) fail_msg("%s / %s, case %d: failed, but changed %s", r->function, kColumnNames[column], k, changed);
+        assert_int_equal(setup_failures, 0);
+        char where[256];
+        snprintf(where, sizeof where, "%s / %s, case %d%s%s%s", r->function, kColumnNames[column], k,
+                 f.what ? " (" : "", f.what ? f.what : "", f.what ? ")" : "");
+        if (got != c->want) fail_msg("%s: %s, want %s", where, status_text(got, f.what), mfp_status_name(c->want));
+        if (changed) fail_msg("%s: failed, but changed %s", where, changed);
+        if (diverged) fail_msg("%s: failed, then stepped unlike a twin: %s", where, diverged);
+        if (memory) fail_msg("%s: %s", where, memory);
     }
 }
 
@@ -137,15 +159,169 @@ static void the_fixture_steps_and_places(void **state) {
     (void)state;
     fixture f;
     fixture_open(&f);
+    assert_int_equal(f.setup_failures, 0);
+    /* Its history, unlike every default. */
+    int32_t active = -1;
+    mfp_fixed weight = -1;
+    uint32_t mask = 0;
+    assert_int_equal(mfp_is_limb_active(f.ch, RF, &active), MFP_OK);
+    assert_int_equal(active, 0);
+    assert_int_equal(mfp_get_plant_blend_weight(f.ch, LF, &weight), MFP_OK);
+    assert_int_equal(weight, MFP_FIXED_ONE / 2);
+    assert_int_equal(mfp_get_plant_blend_weight(f.ch, RH, &weight), MFP_OK);
+    assert_int_equal(weight, MFP_FIXED_ONE / 4);
+    assert_int_equal(mfp_get_layer_mask(f.ch, &mask), MFP_OK);
+    assert_int_equal(mask, 0x00FF00F3u);
     assert_int_equal(mfp_step(f.ch, &f.in, &f.out), MFP_OK);
     assert_true(f.out.limbs[MFP_LIMB_LEFT_FOOT].flags & MFP_FLAG_GROUNDED);
+    assert_true(f.out.limbs[MFP_LIMB_LEFT_FOOT].flags & MFP_FLAG_PLANTED);
+    assert_true(f.out.limbs[MFP_LIMB_RIGHT_HAND].flags & MFP_FLAG_PLANTED);
     mfp_character *chars[2] = {f.ch, f.other};
     assert_int_equal(mfp_step_many(f.ctx, chars, f.inputs, f.outputs, 2), MFP_OK);
-    int32_t n = 0;
+    /* The debug rays: the left foot and the right hand are planted and draw them, 3 rays from
+       the FK foot and 3 from the plant each. */
+    int32_t n = 0, count = 0;
+    mfp_debug_ray rays[12];
     assert_int_equal(mfp_get_debug_rays(f.ch, NULL, 0, &n), MFP_OK);
-    assert_true(n >= 3);
+    assert_int_equal(n, 12);
+    assert_int_equal(mfp_get_debug_rays(f.ch, rays, n, &count), MFP_OK);
+    assert_int_equal(count, n);
     assert_int_equal(mfp_load_state(f.ch, f.state, f.state_size), MFP_OK);
-    fixture_close(&f);
+    assert_null(fixture_close(&f));
+}
+
+/* Sound hits (half way along each ray, normals of length 3) ground every limb of a fresh
+   character and fade its IK in: the hostile hits differ from them by their one defect. */
+static void sound_hits_ground_every_limb(void **state) {
+    (void)state;
+    fixture f;
+    fixture_open(&f);
+    f.rays = RAYS_SOUND;
+    mfp_character *fresh = fixture_new_character(f.ctx, FIXTURE_LIMBS);
+    assert_non_null(fresh);
+    for (int frame = 1; frame <= 4; ++frame) {
+        mfp_frame_input in;
+        fixture_pose_moved(&in, frame);
+        assert_int_equal(mfp_step(fresh, &in, &f.out), MFP_OK);
+        for (int i = 0; i < FIXTURE_LIMBS; ++i) {
+            assert_true(f.out.limbs[kFixtureLimbs[i]].flags & MFP_FLAG_GROUNDED);
+            assert_true(f.out.limbs[kFixtureLimbs[i]].ik_weight > 0);
+        }
+    }
+    assert_null(fixture_close(&f));
+}
+
+/* Each call on a fresh fixture must succeed. */
+typedef mfp_status (*edge_fn)(fixture *f, int k);
+static void each_accepted(edge_fn run, const char *what) {
+    for (int k = 0;; ++k) {
+        fixture f;
+        fixture_open(&f);
+        const mfp_status s = run(&f, k);
+        const char *memory = fixture_close(&f);
+        if (s == CELL_DONE) return;
+        if (s != MFP_OK) fail_msg("%s, case %d (%s): %s", what, k, f.what ? f.what : "", status_text(s, f.what));
+        if (memory) fail_msg("%s, case %d: %s", what, k, memory);
+    }
+}
+/* Set, then read back as set. */
+static mfp_status limb_edge(fixture *f, int k) {
+    if (k >= COUNT(kLimbEdges)) return CELL_DONE;
+    mfp_limb_def d = retuned_limb_def(LF), back = limb_def(LF);
+    apply_defect(f, &kLimbEdges[k], &d);
+    const mfp_status s = mfp_set_limb_def(f->ch, &d);
+    if (s != MFP_OK) return s;
+    mfp_get_limb_def(f->ch, LF, &back);
+    return memcmp(&back, &d, sizeof d) ? (f->what = "does not read back as set", CELL_WRONG) : MFP_OK;
+}
+static mfp_status pelvis_edge(fixture *f, int k) {
+    if (k >= COUNT(kPelvisEdges)) return CELL_DONE;
+    mfp_pelvis_def d = retuned_pelvis_def(), back = pelvis_def();
+    apply_defect(f, &kPelvisEdges[k], &d);
+    const mfp_status s = mfp_set_pelvis_def(f->ch, &d);
+    if (s != MFP_OK) return s;
+    mfp_get_pelvis_def(f->ch, &back);
+    return memcmp(&back, &d, sizeof d) ? (f->what = "does not read back as set", CELL_WRONG) : MFP_OK;
+}
+/* One limb; four, in reverse id order; the run-time functions at their edges. */
+static mfp_status runtime_edge(fixture *f, int k) {
+    creation c;
+    creation_init(&c);
+    if (k == 0) c.def.limb_count = 1;
+    if (k == 1) {
+        for (int i = 0; i < 4; ++i) c.limbs[i] = limb_def(3 - i);
+        c.def.limb_count = 4;
+    }
+    if (k < 2) return mfp_character_create(f->ctx, &c.def, (mfp_character **)&f->created);
+    SUB(2, mfp_enable_plant(f->ch, LF, 0))                    /* blend_speed >= 0 ... */
+    SUB(3, mfp_enable_plant(f->ch, LF, 100 * MFP_FIXED_ONE))
+    SUB(4, mfp_disable_plant(f->ch, RH, INT32_MAX))          /* ... with no upper bound */
+    SUB(5, mfp_set_plant_blend_weight(f->ch, LF, 0))          /* weights 0..1, both ends */
+    SUB(6, mfp_set_plant_blend_weight(f->ch, LF, MFP_FIXED_ONE))
+    SUB(7, mfp_set_limb_active(f->ch, RF, 1))
+    return CELL_DONE;
+}
+static mfp_status step_edge(fixture *f, int k) {
+    mfp_frame_input in = f->in;
+    if (k == 0) in.dt = MFP_FIXED_ONE;
+    if (k == 1) in.dt = 1;
+    if (k == 2) { /* a joint exactly MFP_MAX_LIMB_REACH from the root on every axis */
+        in.limbs[LF].knee_position.x = in.root_position.x + REACH;
+        in.limbs[LF].knee_position.y = in.root_position.y - REACH;
+        in.limbs[LF].knee_position.z = in.root_position.z + REACH;
+    }
+    if (k == 3) shift_input(&in, MAX_COORDINATE - MFP_FIXED_ONE, 0, 0), in.limbs[RF].hip_position.x = MAX_COORDINATE;
+    if (k == 4) in.limbs[LF].foot_rotation.w = MFP_FIXED_ONE * 109 / 100;  /* length 1.09 */
+    if (k == 5) in.root_rotation.w = 0, in.root_rotation.y = MFP_FIXED_ONE * 91 / 100; /* length 0.91 */
+    if (k > 5) return CELL_DONE;
+    return step_with(f, in);
+}
+static void the_edges_of_each_range_are_accepted(void **state) {
+    (void)state;
+    each_accepted(limb_edge, "mfp_set_limb_def");
+    each_accepted(pelvis_edge, "mfp_set_pelvis_def");
+    each_accepted(runtime_edge, "creation and the run-time functions");
+    each_accepted(step_edge, "mfp_step");
+}
+
+/* Functions that cannot fail take bad input too: NULL, an unknown status. */
+static void what_cannot_fail_takes_bad_input(void **state) {
+    (void)state;
+    mfp_context_destroy(NULL);
+    mfp_character_destroy(NULL);
+    mfp_ground_destroy(NULL);
+    mfp_limb_def_default(NULL, 0);
+    mfp_pelvis_def_default(NULL);
+    mfp_character_def_default(NULL);
+    mfp_context_def_default(NULL);
+    static const struct {
+        mfp_status status;
+        const char *name;
+    } kNames[] = {
+        {MFP_OK, "MFP_OK"}, {MFP_ERR_NULL, "MFP_ERR_NULL"}, {MFP_ERR_STRUCT_SIZE, "MFP_ERR_STRUCT_SIZE"},
+        {MFP_ERR_INVALID_ARG, "MFP_ERR_INVALID_ARG"}, {MFP_ERR_RANGE, "MFP_ERR_RANGE"},
+        {MFP_ERR_NO_MEMORY, "MFP_ERR_NO_MEMORY"}, {MFP_ERR_CALLBACK, "MFP_ERR_CALLBACK"},
+        {MFP_ERR_BAD_STATE, "MFP_ERR_BAD_STATE"}, {MFP_ERR_BUFFER_TOO_SMALL, "MFP_ERR_BUFFER_TOO_SMALL"},
+        {MFP_ERR_NO_LIMB, "MFP_ERR_NO_LIMB"}, {1, "MFP_ERR_UNKNOWN"}, {-10, "MFP_ERR_UNKNOWN"},
+        {-100, "MFP_ERR_UNKNOWN"}, {INT32_MIN, "MFP_ERR_UNKNOWN"}, {INT32_MAX, "MFP_ERR_UNKNOWN"},
+    };
+    for (int i = 0; i < COUNT(kNames); ++i) assert_string_equal(mfp_status_name(kNames[i].status), kNames[i].name);
+}
+
+/* The sizes a binding checks its layout against, for every type id mfp.h names. */
+static void every_type_id_gives_its_size(void **state) {
+    (void)state;
+    static const int32_t kSizes[] = {
+        0, /* ids start at 1 */
+        sizeof(mfp_vec3), sizeof(mfp_quat), sizeof(mfp_ray), sizeof(mfp_hit), sizeof(mfp_allocator),
+        sizeof(mfp_context_def), sizeof(mfp_limb_def), sizeof(mfp_pelvis_def), sizeof(mfp_character_def),
+        sizeof(mfp_limb_pose), sizeof(mfp_frame_input), sizeof(mfp_limb_output), sizeof(mfp_frame_output),
+        sizeof(mfp_debug_ray), sizeof(mfp_two_bone_input), sizeof(mfp_two_bone_output),
+    };
+    assert_int_equal(COUNT(kSizes) - 1, MFP_TYPE_TWO_BONE_OUTPUT);
+    assert_int_equal(MFP_TYPE_VEC3, 1);
+    assert_int_equal(MFP_TYPE_LIMB_DEF, 7);
+    for (int32_t id = MFP_TYPE_VEC3; id <= MFP_TYPE_TWO_BONE_OUTPUT; ++id) assert_int_equal(mfp_abi_sizeof(id), kSizes[id]);
 }
 
 static void print_table(void) {
@@ -170,6 +346,10 @@ int main(int argc, char **argv) {
     if (argc == 2 && strcmp(argv[1], "--table") == 0) return print_table(), 0;
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(the_fixture_steps_and_places),
+        cmocka_unit_test(sound_hits_ground_every_limb),
+        cmocka_unit_test(the_edges_of_each_range_are_accepted),
+        cmocka_unit_test(what_cannot_fail_takes_bad_input),
+        cmocka_unit_test(every_type_id_gives_its_size),
         cmocka_unit_test(every_cell_returns_its_status_and_changes_nothing),
     };
     return cmocka_run_group_tests_name("contract", tests, NULL, NULL);

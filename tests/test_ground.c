@@ -1,4 +1,5 @@
-/* The reference ground (mfp_ground_*), through the public C API only.
+/* The reference ground's geometry (mfp_ground_*), through the public C API
+ * only; its bad input and memory are tests/test_ground_bad_input.c's.
  *
  * Every expected value comes from the geometry of the case, worked out by
  * hand in the comments (or, for oblique rays, by the textbook ray-plane
@@ -15,7 +16,6 @@
 #include <cmocka.h>
 
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "mfp.h"
@@ -840,215 +840,6 @@ static void test_world_extremes(void **state) {
     mfp_ground_destroy(g);
 }
 
-/* --------------------------------------------------------------- bad input */
-
-/* A fan of probe rays; "unchanged" means every hit is byte-identical. */
-static void probe(mfp_ground *g, mfp_hit out[12]) {
-    mfp_ray rays[12];
-    for (int i = 0; i < 12; ++i) rays[i] = make_ray(v3(i % 4 - 1.5, 5, i / 4 - 1), DOWN, 10);
-    memset(out, 0, 12 * sizeof out[0]);
-    assert_int_equal(mfp_ground_raycast(rays, out, 12, g), 0);
-}
-
-static void test_bad_input(void **state) {
-    (void)state;
-    mfp_ground *g = new_ground();
-    static const mfp_fixed hf[4] = {0, 0, 0, 0};
-    static const mfp_vec3 tv[3] = {{-ONE, ONE, -ONE}, {ONE, ONE, -ONE}, {0, ONE, ONE}};
-    static const int32_t ti[3] = {0, 1, 2};
-    assert_int_equal(mfp_ground_add_plane(g, v3(0, -1, 0), v3(0, 1, 0), 0), MFP_OK);
-    mfp_hit before[12], after[12];
-    probe(g, before);
-    const mfp_vec3 o = v3(0, 0, 0), up = v3(0, 1, 0), half = v3(1, 1, 1);
-    const mfp_vec3 outside = v3r(MAXC + 1, 0, 0);
-
-    /* create / destroy */
-    assert_int_equal(mfp_ground_create(NULL, NULL), MFP_ERR_NULL);
-    mfp_allocator incomplete = {NULL, NULL, NULL};
-    mfp_ground *out = (mfp_ground *)&incomplete;
-    assert_int_equal(mfp_ground_create(&incomplete, &out), MFP_ERR_NULL);
-    assert_ptr_equal(out, (mfp_ground *)&incomplete);
-    mfp_ground_destroy(NULL);
-
-    /* plane */
-    assert_int_equal(mfp_ground_add_plane(NULL, o, up, 0), MFP_ERR_NULL);
-    assert_int_equal(mfp_ground_add_plane(g, o, up, -1), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_plane(g, o, up, 32), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_plane(g, o, v3(0, 0, 0), 0), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_plane(g, outside, up, 0), MFP_ERR_RANGE);
-    assert_int_equal(mfp_ground_add_plane(g, v3r(0, 0, -MAXC - 1), up, 0), MFP_ERR_RANGE);
-
-    /* box */
-    assert_int_equal(mfp_ground_add_box(NULL, o, half, kIdentity, 0), MFP_ERR_NULL);
-    assert_int_equal(mfp_ground_add_box(g, o, half, kIdentity, 32), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_box(g, outside, half, kIdentity, 0), MFP_ERR_RANGE);
-    assert_int_equal(mfp_ground_add_box(g, o, v3(0, 1, 1), kIdentity, 0), MFP_ERR_RANGE);
-    assert_int_equal(mfp_ground_add_box(g, o, v3r(ONE, -1, ONE), kIdentity, 0), MFP_ERR_RANGE);
-    assert_int_equal(mfp_ground_add_box(g, o, v3r(ONE, ONE, MAXC + 1), kIdentity, 0), MFP_ERR_RANGE);
-    const mfp_quat zero = {0, 0, 0, 0}, longq = {0, 0, 0, 2 * ONE}, shortq = {0, 0, 0, ONE / 2};
-    assert_int_equal(mfp_ground_add_box(g, o, half, zero, 0), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_box(g, o, half, longq, 0), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_box(g, o, half, shortq, 0), MFP_ERR_INVALID_ARG);
-
-    /* heightfield */
-    assert_int_equal(mfp_ground_add_heightfield(NULL, o, ONE, 2, 2, hf, 0), MFP_ERR_NULL);
-    assert_int_equal(mfp_ground_add_heightfield(g, o, ONE, 2, 2, NULL, 0), MFP_ERR_NULL);
-    assert_int_equal(mfp_ground_add_heightfield(g, o, ONE, 2, 2, hf, -1), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_heightfield(g, o, ONE, 1, 2, hf, 0), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_heightfield(g, o, ONE, 2, 0, hf, 0), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_heightfield(g, o, ONE, INT32_MIN, 2, hf, 0), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_heightfield(g, o, 0, 2, 2, hf, 0), MFP_ERR_RANGE);
-    assert_int_equal(mfp_ground_add_heightfield(g, o, -ONE, 2, 2, hf, 0), MFP_ERR_RANGE);
-    assert_int_equal(mfp_ground_add_heightfield(g, outside, ONE, 2, 2, hf, 0), MFP_ERR_RANGE);
-    /* The far edge past the world: from 16383 m, one 1.5 m cell. */
-    assert_int_equal(mfp_ground_add_heightfield(g, v3(16383, 0, 0), 3 * ONE / 2, 2, 2, hf, 0), MFP_ERR_RANGE);
-    assert_int_equal(mfp_ground_add_heightfield(g, v3(0, 0, 16383), 3 * ONE / 2, 2, 2, hf, 0), MFP_ERR_RANGE);
-    /* A height past the world: origin y 16000 m plus 400 m. */
-    const mfp_fixed tall[4] = {0, 0, 400 * ONE, 0};
-    assert_int_equal(mfp_ground_add_heightfield(g, v3(0, 16000, 0), ONE, 2, 2, tall, 0), MFP_ERR_RANGE);
-
-    /* triangles */
-    assert_int_equal(mfp_ground_add_triangles(NULL, tv, 3, ti, 3, 0), MFP_ERR_NULL);
-    assert_int_equal(mfp_ground_add_triangles(g, NULL, 3, ti, 3, 0), MFP_ERR_NULL);
-    assert_int_equal(mfp_ground_add_triangles(g, tv, 3, NULL, 3, 0), MFP_ERR_NULL);
-    assert_int_equal(mfp_ground_add_triangles(g, tv, 3, ti, 3, 33), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_triangles(g, tv, 0, ti, 3, 0), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_triangles(g, tv, -1, ti, 3, 0), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_triangles(g, tv, 3, ti, 0, 0), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_triangles(g, tv, 3, ti, 2, 0), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_triangles(g, tv, 3, ti, -3, 0), MFP_ERR_INVALID_ARG);
-    const int32_t bad_hi[3] = {0, 1, 3}, bad_lo[3] = {0, -1, 2};
-    assert_int_equal(mfp_ground_add_triangles(g, tv, 3, bad_hi, 3, 0), MFP_ERR_INVALID_ARG);
-    assert_int_equal(mfp_ground_add_triangles(g, tv, 3, bad_lo, 3, 0), MFP_ERR_INVALID_ARG);
-    const mfp_vec3 tv_far[3] = {{0, 0, 0}, {ONE, 0, 0}, {0, MAXC + 1, 0}};
-    assert_int_equal(mfp_ground_add_triangles(g, tv_far, 3, ti, 3, 0), MFP_ERR_RANGE);
-
-    /* raycast */
-    mfp_ray r = make_ray(v3(0, 5, 0), DOWN, 10);
-    mfp_hit h;
-    memset(&h, 0xA5, sizeof h);
-    const mfp_hit untouched = h;
-    assert_true(mfp_ground_raycast(NULL, &h, 1, g) != 0);
-    assert_true(mfp_ground_raycast(&r, NULL, 1, g) != 0);
-    assert_true(mfp_ground_raycast(&r, &h, 1, NULL) != 0);
-    assert_true(mfp_ground_raycast(&r, &h, -1, g) != 0);
-    assert_true(mfp_ground_raycast(&r, &h, INT32_MIN, g) != 0);
-    assert_memory_equal(&h, &untouched, sizeof h);
-
-    /* None of it changed the ground; valid calls still work afterwards. */
-    probe(g, after);
-    assert_memory_equal(before, after, sizeof before);
-    assert_int_equal(mfp_ground_add_box(g, o, half, kIdentity, 0), MFP_OK);
-    assert_int_equal(mfp_ground_add_heightfield(g, o, ONE, 2, 2, hf, 0), MFP_OK);
-    assert_int_equal(mfp_ground_add_triangles(g, tv, 3, ti, 3, 0), MFP_OK);
-    mfp_ground_destroy(g);
-}
-
-/* ------------------------------------------------------------ allocation */
-
-/* Records every block with its size, checks each free's size, and can be
-   told to fail after a number of allocations. */
-enum { MAX_BLOCKS = 256 };
-typedef struct counting {
-    void *ptr[MAX_BLOCKS];
-    size_t size[MAX_BLOCKS];
-    int live;
-    int allocations;
-    int fail_after; /* -1: never */
-    int bad_frees;
-} counting;
-
-static void *c_alloc(size_t size, size_t align, void *user) {
-    counting *c = (counting *)user;
-    if (c->fail_after >= 0 && c->allocations >= c->fail_after) return NULL;
-    if (align > 16 || size == 0 || c->live >= MAX_BLOCKS) return NULL;
-    void *p = malloc(size);
-    if (!p) return NULL;
-    c->ptr[c->live] = p;
-    c->size[c->live] = size;
-    ++c->live;
-    ++c->allocations;
-    return p;
-}
-
-static void c_free(void *ptr, size_t size, void *user) {
-    counting *c = (counting *)user;
-    for (int i = 0; i < c->live; ++i)
-        if (c->ptr[i] == ptr) {
-            if (c->size[i] != size) ++c->bad_frees;
-            c->ptr[i] = c->ptr[c->live - 1];
-            c->size[i] = c->size[c->live - 1];
-            --c->live;
-            free(ptr);
-            return;
-        }
-    ++c->bad_frees; /* not ours */
-}
-
-/* Adds a shape of one kind at height y (all seen by the probe rays). */
-typedef mfp_status (*adder)(mfp_ground *g, double y);
-static mfp_status add_plane_at(mfp_ground *g, double y) {
-    return mfp_ground_add_plane(g, v3(0, y, 0), v3(0, 1, 0), 0);
-}
-static mfp_status add_box_at(mfp_ground *g, double y) {
-    return mfp_ground_add_box(g, v3(0, y, 0), v3(0.5, 0.5, 0.5), kIdentity, 0);
-}
-static mfp_status add_heightfield_at(mfp_ground *g, double y) {
-    static const mfp_fixed hf[6] = {0, ONE / 4, 0, ONE / 4, 0, ONE / 4};
-    return mfp_ground_add_heightfield(g, v3(-1, y, -1), ONE, 3, 2, hf, 0);
-}
-static mfp_status add_triangles_at(mfp_ground *g, double y) {
-    const mfp_vec3 tv[3] = {{-ONE, fx(y), -ONE}, {ONE, fx(y), -ONE}, {0, fx(y), ONE}};
-    static const int32_t ti[3] = {0, 1, 2};
-    return mfp_ground_add_triangles(g, tv, 3, ti, 3, 0);
-}
-
-static void test_allocator(void **state) {
-    (void)state;
-    counting c;
-    memset(&c, 0, sizeof c);
-    c.fail_after = -1;
-    mfp_allocator a = {c_alloc, c_free, &c};
-
-    /* create fails cleanly when the first allocation fails. */
-    c.fail_after = 0;
-    mfp_ground *g = NULL;
-    assert_int_equal(mfp_ground_create(&a, &g), MFP_ERR_NO_MEMORY);
-    assert_null(g);
-    c.fail_after = -1;
-    assert_int_equal(mfp_ground_create(&a, &g), MFP_OK);
-
-    /* Many shapes of every kind: the arrays grow; then, for each kind, the
-       allocator fails k allocations from now for k = 0, 1, ...: each call
-       either succeeds or fails with MFP_ERR_NO_MEMORY leaving the ground as
-       it was and nothing allocated. */
-    const adder adders[4] = {add_plane_at, add_box_at, add_heightfield_at, add_triangles_at};
-    for (int i = 0; i < 40; ++i) assert_int_equal(adders[i % 4](g, -1 - i % 8), MFP_OK);
-    for (int kind = 0; kind < 4; ++kind) {
-        int succeeded = 0;
-        for (int k = 0; k < 8 && !succeeded; ++k) {
-            mfp_hit before[12], after[12];
-            probe(g, before);
-            const int live = c.live;
-            c.fail_after = c.allocations + k;
-            mfp_status s = adders[kind](g, 2 - 0.25 * kind); /* above the others: the probe sees it */
-            c.fail_after = -1;
-            if (s == MFP_OK) {
-                succeeded = 1;
-            } else {
-                assert_int_equal(s, MFP_ERR_NO_MEMORY);
-                assert_int_equal(c.live, live);
-                probe(g, after);
-                assert_memory_equal(before, after, sizeof before);
-            }
-        }
-        assert_true(succeeded);
-    }
-    mfp_ground_destroy(g);
-    assert_int_equal(c.live, 0);
-    assert_int_equal(c.bad_frees, 0);
-}
-
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_plane_tilted),
@@ -1074,8 +865,6 @@ int main(void) {
         cmocka_unit_test(test_batch),
         cmocka_unit_test(test_direction_scale),
         cmocka_unit_test(test_world_extremes),
-        cmocka_unit_test(test_bad_input),
-        cmocka_unit_test(test_allocator),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -2,7 +2,8 @@
    only when a limb draws them), the context's step scratch grows with the
    rays its characters can cast, and every way a character can need more room
    (a definition that turns debug rays on, a state with more limbs) asks the
-   allocator, and on refusal returns MFP_ERR_NO_MEMORY and changes nothing. */
+   allocator, and on refusal returns MFP_ERR_NO_MEMORY and changes nothing;
+   so does creating a context or a character the allocator refuses. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -12,6 +13,7 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "counting_allocator.h"
 #include "mfp.h"
 #include "test_world.h"
 
@@ -24,7 +26,7 @@ static void with_debug_rays(mfp_limb_def *d) { d->debug_rays = 1; }
 
 typedef struct rig {
     test_world world;
-    test_counting_allocator counts;
+    counting_allocator counts;
     mfp_allocator allocator;
     mfp_context *ctx;
 } rig;
@@ -32,7 +34,7 @@ typedef struct rig {
 static void rig_open(rig *r) {
     test_world_init(&r->world);
     test_world_add_plane(&r->world, 0, 0, 0, 0, 1, 0, 0);
-    r->allocator = test_counting_allocator_make(&r->counts);
+    r->allocator = counting_allocator_make(&r->counts);
     r->ctx = test_context_with(&r->world, &r->allocator);
     assert_non_null(r->ctx);
 }
@@ -41,6 +43,7 @@ static void rig_close(rig *r) {
     mfp_context_destroy(r->ctx);
     assert_int_equal(r->counts.allocs, r->counts.frees);
     assert_int_equal(r->counts.live_bytes, 0);
+    assert_allocator_clean(&r->counts);
 }
 
 /* The bytes a new character takes once the scratch has room for it already. */
@@ -211,12 +214,77 @@ static void a_state_with_more_limbs_asks_for_room(void **state) {
     rig_close(&r);
 }
 
+/* Refusing the allocation after k granted ones, for k = 0, 1, ... until the
+   context is created: each refusal is MFP_ERR_NO_MEMORY with *out untouched
+   and nothing left allocated. */
+static mfp_status create_context(const mfp_allocator *a, void *world, void **out) {
+    mfp_context_def def;
+    mfp_context_def_default(&def);
+    def.raycast = test_world_raycast;
+    def.raycast_user = world;
+    def.allocator = a;
+    mfp_context *ctx = (mfp_context *)*out;
+    const mfp_status s = mfp_context_create(&def, &ctx);
+    *out = ctx;
+    return s;
+}
+static void destroy_context(void *ctx) { mfp_context_destroy((mfp_context *)ctx); }
+static void a_context_the_allocator_refuses_is_not_created(void **state) {
+    (void)state;
+    test_world world;
+    test_world_init(&world);
+    assert_created_despite_refusals(create_context, destroy_context, &world);
+}
+
+/* Likewise for a character (two limbs drawing debug rays, one not) in a
+   context that holds one like it: the refusals leave nothing allocated, and
+   the context and its other character step on. */
+static void tune_some_debug_rays(mfp_limb_def *d) { d->debug_rays = d->limb != MFP_LIMB_RIGHT_FOOT; }
+
+static void a_character_the_allocator_refuses_is_not_created(void **state) {
+    (void)state;
+    static const int32_t kThree[3] = {MFP_LIMB_LEFT_FOOT, MFP_LIMB_RIGHT_FOOT, MFP_LIMB_RIGHT_HAND};
+    int created = 0;
+    for (long k = 0; k < 16 && !created; ++k) {
+        rig r;
+        rig_open(&r);
+        mfp_character *other = test_character(r.ctx, kThree, 3, tune_some_debug_rays);
+        assert_non_null(other);
+        const int live = r.counts.live_blocks;
+        mfp_limb_def limbs[3];
+        for (int i = 0; i < 3; ++i) mfp_limb_def_default(&limbs[i], kThree[i]), tune_some_debug_rays(&limbs[i]);
+        mfp_character_def def;
+        mfp_character_def_default(&def);
+        def.limbs = limbs;
+        def.limb_count = 3;
+        mfp_character *const untouched = (mfp_character *)&r;
+        mfp_character *ch = untouched;
+        r.counts.fail_after = k;
+        const mfp_status s = mfp_character_create(r.ctx, &def, &ch);
+        r.counts.fail_after = -1;
+        if (s == MFP_OK) {
+            assert_true(k > 0);
+            created = 1;
+        } else {
+            assert_int_equal(s, MFP_ERR_NO_MEMORY);
+            assert_ptr_equal(ch, untouched);
+            assert_int_equal(r.counts.live_blocks, live);
+        }
+        mfp_frame_output out;
+        step_ok(other, &out);
+        rig_close(&r);
+    }
+    assert_true(created);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(a_character_holds_only_its_limbs),
         cmocka_unit_test(scratch_grows_with_the_rays_characters_can_cast),
         cmocka_unit_test(debug_rays_turned_on_later_get_room),
         cmocka_unit_test(a_state_with_more_limbs_asks_for_room),
+        cmocka_unit_test(a_context_the_allocator_refuses_is_not_created),
+        cmocka_unit_test(a_character_the_allocator_refuses_is_not_created),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "counting_allocator.h"
 #include "mfp.h"
 #include "test_scene.h"
 
@@ -297,8 +298,8 @@ static void stepping_never_allocates(void **state) {
     test_world w;
     test_world_init(&w);
     test_world_add_plane(&w, 0, 0, 0, 0, 1, 0, 0);
-    test_counting_allocator counts;
-    mfp_allocator a = test_counting_allocator_make(&counts);
+    counting_allocator counts;
+    mfp_allocator a = counting_allocator_make(&counts);
     mfp_context *ctx = test_context_with(&w, &a);
     assert_non_null(ctx);
     const int32_t all[4] = {0, 1, 2, 3};
@@ -322,6 +323,7 @@ static void stepping_never_allocates(void **state) {
     mfp_context_destroy(ctx);
     assert_int_equal(counts.allocs, counts.frees);
     assert_int_equal(counts.live_bytes, 0);
+    assert_allocator_clean(&counts);
 }
 
 int main(void) {

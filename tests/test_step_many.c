@@ -10,6 +10,7 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "counting_allocator.h"
 #include "mfp.h"
 #include "test_scene.h"
 
@@ -192,8 +193,8 @@ static void step_many_checks_its_arguments(void **state) {
 static void stepping_a_crowd_never_allocates(void **state) {
     (void)state;
     static crowd c;
-    test_counting_allocator counts;
-    mfp_allocator a = test_counting_allocator_make(&counts);
+    counting_allocator counts;
+    mfp_allocator a = counting_allocator_make(&counts);
     build_world(&c.world);
     c.ctx = test_context_with(&c.world, &a);
     assert_int_equal(mfp_context_reserve(c.ctx, 64), MFP_OK);
@@ -220,6 +221,7 @@ static void stepping_a_crowd_never_allocates(void **state) {
     mfp_context_destroy(c.ctx);
     assert_int_equal(counts.allocs, counts.frees);
     assert_int_equal(counts.live_bytes, 0);
+    assert_allocator_clean(&counts);
 }
 
 int main(void) {

@@ -1,13 +1,7 @@
-#define _POSIX_C_SOURCE 200112L /* posix_memalign */
-
 #include "test_world.h"
 
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
-#if defined(_WIN32)
-#include <malloc.h>
-#endif
 
 #define TEST_PI 3.14159265358979323846
 
@@ -102,40 +96,6 @@ double angle_between_deg(const double a[3], const double b[3]) {
     if (c > 1) c = 1;
     if (c < -1) c = -1;
     return acos(c) * 180.0 / TEST_PI;
-}
-
-static void *counting_alloc(size_t size, size_t align, void *user) {
-    test_counting_allocator *c = (test_counting_allocator *)user;
-    void *p = NULL;
-    if (c->refuse) return NULL;
-    if (align < sizeof(void *)) align = sizeof(void *);
-#if defined(_WIN32)
-    p = _aligned_malloc(size ? size : 1, align);
-    if (!p) return NULL;
-#else
-    if (posix_memalign(&p, align, size ? size : 1) != 0) return NULL;
-#endif
-    c->allocs++;
-    c->live_bytes += (long)size;
-    return p;
-}
-
-static void counting_free(void *ptr, size_t size, void *user) {
-    test_counting_allocator *c = (test_counting_allocator *)user;
-    if (!ptr) return;
-    c->frees++;
-    c->live_bytes -= (long)size;
-#if defined(_WIN32)
-    _aligned_free(ptr);
-#else
-    free(ptr);
-#endif
-}
-
-mfp_allocator test_counting_allocator_make(test_counting_allocator *c) {
-    memset(c, 0, sizeof *c);
-    mfp_allocator a = {counting_alloc, counting_free, c};
-    return a;
 }
 
 mfp_context *test_context(test_world *w) { return test_context_with(w, NULL); }

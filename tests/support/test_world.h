@@ -46,14 +46,8 @@ mfp_quat quat_axis_angle(double ax, double ay, double az, double degrees);
 void rotate_d(mfp_quat q, const double v[3], double out[3]);
 double angle_between_deg(const double a[3], const double b[3]);
 
-/* An allocator that counts, for the no-allocation-per-step rule, and refuses
-   every request while `refuse` is set (allocs counts only what it granted). */
-typedef struct test_counting_allocator {
-    long allocs, frees;
-    long live_bytes;
-    int refuse;
-} test_counting_allocator;
-mfp_allocator test_counting_allocator_make(test_counting_allocator *c);
+/* A context on w with allocator a (NULL: malloc/free; tests count with
+   counting_allocator.h). */
 mfp_context *test_context_with(test_world *w, const mfp_allocator *a);
 
 /* A context on w and a character with limbs[0..count) (ids given), every
