@@ -16,3 +16,11 @@ check-source-list:
 ifeq ($(CROSS)$(PLATFORM),elf)
 TEST_EXTRA += check-source-list
 endif
+
+.PHONY: check-doc-citations
+check-doc-citations:
+	@tests/check-doc-citations.sh
+
+ifeq ($(CROSS)$(PLATFORM),elf)
+TEST_EXTRA += check-doc-citations
+endif
