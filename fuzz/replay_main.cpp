@@ -1,6 +1,7 @@
 // A main for fuzz targets built without libFuzzer (gcc, or any compiler): runs the target once
-// on every file named, and on every file in every folder named, so that the checked-in corpora
-// and regression inputs run in every build. Exit 0 when all ran (a violated invariant aborts).
+// on every file named, and on every file below every folder named (sub-folders included, as
+// libFuzzer reads a corpus), so that the checked-in corpora and regression inputs run in every
+// build. Exit 0 when all ran (a violated invariant aborts).
 //
 //   fuzz_api-replay fuzz/corpus/api fuzz/regressions/api
 #include <dirent.h>
@@ -37,7 +38,7 @@ int run_path(const std::string &path) {
     closedir(dir);
     int count = 0;
     for (const std::string &name : names) {
-        const int n = run_file(path + "/" + name);
+        const int n = run_path(path + "/" + name);
         if (n < 0) return -1;
         count += n;
     }
