@@ -1,6 +1,6 @@
 # mfp: one Makefile for the library, tests, demo and install.
 #
-#   make            libmfp.a and libmfp.so.1.0.0 in $(BUILD_DIR); installs nothing
+#   make            libmfp.a and libmfp.so.<version> in $(BUILD_DIR); installs nothing
 #   make deps       installs the Debian packages that make test needs (the only
 #                   target that installs; make demo and make test call it first)
 #   make test       the whole suite (cmocka tests, ABI and install checks,
@@ -293,13 +293,16 @@ $(B)/mfp-trace-record$(EXE): $(RECORD_OBJ) $(STATIC)
 $(B)/mfp-replay$(EXE): $(REPLAY_OBJ) $(STATIC)
 	$(CXX) $(OPT) -o $@ $(REPLAY_OBJ) $(STATIC) $(FIXMATH_LIB) -lm $(LINK_EXTRA)
 
-# Every golden trace replayed by this build (CC, CXX, OPT, CROSS as given), and
+# Every golden trace replayed by this build (CC, CXX, OPT, CROSS as given), through
+# the callback and again in two phases (mfp_step_begin / mfp_step_end), and
 # corrupted copies caught. REPLAY=<another replayer> replays through that one
 # (tests/windows.mk: through mfp.dll); each replayer keeps its own log.
 test-traces: $(REPLAY)
 	@$(RUN) $(REPLAY) $(TRACES) > $(REPLAY).log 2>&1 || { cat $(REPLAY).log; exit 1; }
+	@$(RUN) $(REPLAY) --two-phase $(TRACES) >> $(REPLAY).log 2>&1 || { cat $(REPLAY).log; exit 1; }
 	@$(RUN) $(REPLAY) --corrupt $(TRACES) >> $(REPLAY).log 2>&1 || { cat $(REPLAY).log; exit 1; }
-	@echo "test-traces: $$(grep 'traces match' $(REPLAY).log), corruptions caught [$(CXX) $(OPT)$(if $(CROSS), $(CROSS))$(if $(filter-out mfp-replay$(EXE),$(notdir $(REPLAY))), through $(notdir $(REPLAY)))]"
+	@$(RUN) $(REPLAY) --two-phase --corrupt $(TRACES) >> $(REPLAY).log 2>&1 || { cat $(REPLAY).log; exit 1; }
+	@echo "test-traces: $$(grep 'traces match' $(REPLAY).log | head -n 1) through the callback and in two phases, corruptions caught [$(CXX) $(OPT)$(if $(CROSS), $(CROSS))$(if $(filter-out mfp-replay$(EXE),$(notdir $(REPLAY))), through $(notdir $(REPLAY)))]"
 
 # Re-records the golden traces: only for a deliberate, documented change.
 golden-traces: $(B)/mfp-trace-record $(SIM)

@@ -1,7 +1,11 @@
-// Fuzz target: sequences of C API calls on a context with a hostile raycast callback.
-// Invariants (docs/DESIGN.md, "Bad input"): every status is documented; successful steps give in-range outputs with
-// unit rotations; a failed call leaves the state hash of every character it names unchanged; and
-// the same sequence run again on a second context gives identical statuses and hashes.
+// Fuzz target: sequences of C API calls on a context with a hostile raycast callback, and
+// two-phase steps (begin, fuzzed hits, end or cancel) with other calls interleaved while open.
+// Invariants (docs/DESIGN.md, "Bad input"): every status is documented; successful steps give
+// in-range outputs with unit rotations; a failed call leaves the state hash of every character it
+// names unchanged; while a step is open, every call that would change, save, load or step one of
+// its characters, or grow or step the context, gives MFP_ERR_IN_STEP; a cancelled step changes
+// nothing; and the same sequence run again on a second context gives identical statuses and
+// hashes.
 #include <vector>
 
 #include "fuzzed_inputs.h"
@@ -33,7 +37,7 @@ public:
     ~Session() { mfp_context_destroy(context_); }
 
     std::vector<uint64_t> run() {
-        for (int op = 0; op < 64 && data_.remaining_bytes() > 0; ++op) call(data_.ConsumeIntegralInRange<int>(0, 13));
+        for (int op = 0; op < 64 && data_.remaining_bytes() > 0; ++op) call(data_.ConsumeIntegralInRange<int>(0, 14));
         return log_;
     }
 
@@ -94,31 +98,109 @@ private:
         log_.push_back(trace_output_hash(&out));
     }
 
-    void step_many() {
+    // A batch for step_many or a two-phase step: some of the characters (now and then one twice),
+    // their inputs and blank outputs, and every slot's hash before.
+    struct Batch {
         mfp_character *chars[kMaxCharacters + 1];
         mfp_frame_input inputs[kMaxCharacters + 1];
         mfp_frame_output outputs[kMaxCharacters + 1];
         int slot_of[kMaxCharacters + 1];
         int32_t count = 0;
-        for (int s = 0; s < kMaxCharacters; ++s)
-            if (slots_[s].character && data_.ConsumeBool()) slot_of[count] = s, chars[count++] = slots_[s].character;
-        if (count > 0 && data_.ConsumeIntegralInRange<int>(0, 7) == 0) slot_of[count] = slot_of[0], chars[count++] = chars[0];
         uint64_t before[kMaxCharacters];
-        for (int s = 0; s < kMaxCharacters; ++s) before[s] = hash(s);
-        for (int32_t i = 0; i < count; ++i) {
-            fuzz::frame_input(data_, &inputs[i]);
-            std::memset(&outputs[i], 0, sizeof outputs[i]);
-            outputs[i].struct_size = sizeof outputs[i];
+    };
+    void pick_batch(Batch *b) {
+        for (int s = 0; s < kMaxCharacters; ++s)
+            if (slots_[s].character && data_.ConsumeBool()) b->slot_of[b->count] = s, b->chars[b->count++] = slots_[s].character;
+        if (b->count > 0 && data_.ConsumeIntegralInRange<int>(0, 7) == 0)
+            b->slot_of[b->count] = b->slot_of[0], b->chars[b->count] = b->chars[0], b->count++;
+        for (int s = 0; s < kMaxCharacters; ++s) b->before[s] = hash(s);
+        for (int32_t i = 0; i < b->count; ++i) {
+            fuzz::frame_input(data_, &b->inputs[i]);
+            std::memset(&b->outputs[i], 0, sizeof b->outputs[i]);
+            b->outputs[i].struct_size = sizeof b->outputs[i];
         }
-        const mfp_status status = mfp_step_many(context_, chars, inputs, outputs, count);
+    }
+
+    void step_many() {
+        Batch b;
+        pick_batch(&b);
+        const mfp_status status = mfp_step_many(context_, b.chars, b.inputs, b.outputs, b.count);
         fuzz::check_status(status);
         log_.push_back(uint64_t(int64_t(status)));
         for (int s = 0; s < kMaxCharacters; ++s) {
-            if (status != MFP_OK && hash(s) != before[s]) fuzz::violation("a failed step_many changed a state", status);
+            if (status != MFP_OK && hash(s) != b.before[s]) fuzz::violation("a failed step_many changed a state", status);
             log_.push_back(hash(s));
         }
         if (status == MFP_OK)
-            for (int32_t i = 0; i < count; ++i) fuzz::check_output(outputs[i], slots_[slot_of[i]].limbs);
+            for (int32_t i = 0; i < b.count; ++i) fuzz::check_output(b.outputs[i], slots_[b.slot_of[i]].limbs);
+    }
+
+    // Whether slot s's character is in the open two-phase step.
+    bool in_step(int s) const { return open_ && slots_[s].character && in_step_[s]; }
+
+    // A call made while a step is open: the refusals of mfp.h (mfp_step_begin) must hold.
+    void call_while_open(int op) {
+        const int s = pick();
+        const size_t logged = log_.size();
+        // On an empty slot every op is a create. Refused for every character: create, the steps
+        // (9, 13, 14) and reserve (12); for the step's: the changes (2..8) and save or load (10).
+        const bool creates = op == 0 || !slots_[s].character;
+        const bool refused_for_all = creates || op == 9 || op == 12 || op == 13 || op == 14;
+        const bool refused_for_step = refused_for_all || (op >= 2 && op <= 8) || op == 10;
+        const bool must_refuse = refused_for_all || (in_step(s) && refused_for_step);
+        call(op, s);
+        if (!must_refuse || log_.size() == logged) return;
+        const mfp_status status = mfp_status(int64_t(log_[logged]));
+        if (status != MFP_ERR_IN_STEP) fuzz::violation("a call that an open step forbids was not refused", status);
+    }
+
+    void step_in_two_phases() {
+        Batch b;
+        pick_batch(&b);
+        static const int32_t kRays = 6 * MFP_LIMB_COUNT * (kMaxCharacters + 1);
+        mfp_ray rays[kRays];
+        mfp_hit hits[kRays];
+        const int32_t capacity = data_.ConsumeIntegralInRange<int>(0, 7) == 0 ? data_.ConsumeIntegralInRange<int32_t>(-1, 12) : kRays;
+        int32_t ray_count = -1;
+        mfp_status status = mfp_step_begin(context_, b.chars, b.inputs, b.count, rays, capacity, &ray_count);
+        fuzz::check_status(status);
+        log_.push_back(uint64_t(int64_t(status)));
+        if (status != MFP_OK) {
+            for (int s = 0; s < kMaxCharacters; ++s)
+                if (hash(s) != b.before[s]) fuzz::violation("a failed step_begin changed a state", status);
+            return;
+        }
+        open_ = true;
+        for (int s = 0; s < kMaxCharacters; ++s) in_step_[s] = false;
+        for (int32_t i = 0; i < b.count; ++i) in_step_[b.slot_of[i]] = true;
+        // Other calls while the step is open.
+        const int interleaved = data_.ConsumeIntegralInRange<int>(0, 4);
+        for (int k = 0; k < interleaved && data_.remaining_bytes() > 0; ++k) call_while_open(data_.ConsumeIntegralInRange<int>(0, 14));
+        for (int s = 0; s < kMaxCharacters; ++s)
+            if (in_step(s) && hash(s) != b.before[s]) fuzz::violation("a character changed while its step was open", 0);
+        // The engine's answer: fuzzed hits, sometimes the wrong number of them (the step stays open).
+        fuzz::hostile_raycast(rays, hits, ray_count, &raycast_);
+        if (data_.ConsumeIntegralInRange<int>(0, 7) == 0) {
+            status = mfp_step_end(context_, hits, ray_count + data_.ConsumeIntegralInRange<int32_t>(1, 3), b.outputs);
+            if (status != MFP_ERR_INVALID_ARG) fuzz::violation("a wrong hit b.count was not refused", status);
+            if (mfp_context_reserve(context_, 1) != MFP_ERR_IN_STEP) fuzz::violation("the step closed on a wrong hit b.count", 0);
+        }
+        if (data_.ConsumeBool()) {
+            mfp_step_cancel(context_);
+            open_ = false;
+            log_.push_back(2);
+            for (int s = 0; s < kMaxCharacters; ++s)
+                if (in_step(s) && hash(s) != b.before[s]) fuzz::violation("a cancelled step changed a state", 0);
+            return;
+        }
+        status = mfp_step_end(context_, hits, ray_count, b.outputs);
+        open_ = false;
+        fuzz::check_status(status);
+        log_.push_back(uint64_t(int64_t(status)));
+        if (status != MFP_OK) fuzz::violation("step_end of a sound open step failed", status);
+        for (int s = 0; s < kMaxCharacters; ++s) log_.push_back(hash(s));
+        for (int32_t i = 0; i < b.count; ++i)
+            if (slots_[b.slot_of[i]].character == b.chars[i]) fuzz::check_output(b.outputs[i], slots_[b.slot_of[i]].limbs);
     }
 
     void save_or_load(int s) {
@@ -139,12 +221,14 @@ private:
             bytes[data_.ConsumeIntegralInRange<size_t>(0, bytes.size() - 1)] ^= data_.ConsumeIntegralInRange<uint8_t>(1, 255);
         const mfp_status status = mfp_load_state(slot.character, bytes.data(), bytes.size());
         after(status, s, h);
+        if (in_step(s)) return;  // refused: call_while_open checks the status
         if (corrupt && status != MFP_ERR_BAD_STATE) fuzz::violation("a corrupted state loaded", status);
         if (!corrupt && (status != MFP_OK || hash(s) != slot.saved_hash)) fuzz::violation("a saved state did not round-trip", status);
     }
 
-    void call(int op) {
-        const int s = pick();
+    void call(int op) { call(op, pick()); }
+
+    void call(int op, int s) {
         Slot &slot = slots_[s];
         if (op == 0 || !slot.character) return create(s);
         const uint64_t h = hash(s);
@@ -175,7 +259,14 @@ private:
                 return after(mfp_get_debug_rays(ch, capacity > 0 ? rays : nullptr, capacity, &count), s, h);
             }
             case 12: return after(mfp_context_reserve(context_, data_.ConsumeIntegralInRange<int32_t>(-2, 8)), s, h);
-            default: return step(s);
+            case 13: return step(s);
+            default: {
+                if (!open_) return step_in_two_phases();
+                mfp_frame_input in;
+                fuzz::frame_input(data_, &in);
+                int32_t ray_count = 0;
+                return after(mfp_step_begin(context_, &ch, &in, 1, nullptr, 0, &ray_count), s, h);
+            }
         }
     }
 
@@ -183,6 +274,8 @@ private:
     fuzz::HostileRaycast raycast_;
     mfp_context *context_ = nullptr;
     Slot slots_[kMaxCharacters];
+    bool open_ = false;                   // a two-phase step is open
+    bool in_step_[kMaxCharacters] = {};   // which slots' characters it holds
     std::vector<uint64_t> log_;
 };
 

@@ -17,7 +17,7 @@ namespace fuzz {
 
 // Every status a function may return: MFP_OK and the documented errors.
 inline void check_status(mfp_status s) {
-    if (s > 0 || s < MFP_ERR_NO_LIMB) violation("undocumented status", s);
+    if (s > 0 || s < MFP_ERR_IN_STEP) violation("undocumented status", s);
 }
 
 // |q|^2 within 1% of 1 (the library normalises in Q16.16: a few ulps off, never more).

@@ -13,7 +13,7 @@ set -e
 if [ "$1" = "--self-test" ]; then
   dir=$(mktemp -d)
   trap 'rm -rf "$dir"' EXIT
-  sed 's/Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_BUFFER_TOO_SMALL\./Returns: MFP_OK, MFP_ERR_NULL./' capi/include/mfp.h > "$dir/dropped.h"
+  sed 's/Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_BUFFER_TOO_SMALL,/Returns: MFP_OK, MFP_ERR_NULL,/' capi/include/mfp.h > "$dir/dropped.h"
   sed 's/Returns: MFP_OK, MFP_ERR_NULL\. \*\/$/Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_RANGE. *\//' capi/include/mfp.h > "$dir/added.h"
   sed '/Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_NO_MEMORY\./d' capi/include/mfp.h > "$dir/missing.h"
   for broken in dropped added missing; do

@@ -1,15 +1,34 @@
 #!/bin/sh
-# The shared library exports mfp_* and nothing else (mfp.h: MFP_API).
+# The shared library exports exactly mfp.h's MFP_API functions and nothing else, each with the
+# symbol version capi/mfp.map gives it: MFP_1.1 for the names listed under MFP_1.1, MFP_1 for
+# the rest. Its SONAME is libmfp.so.<MFP_VERSION_MAJOR>. Usage: check-exports.sh LIBRARY
 set -e
 lib="$1"
 nm="${NM:-nm}"
-bad=$($nm -D --defined-only "$lib" | awk '{print $NF}' | grep -v '^mfp_' | grep -v '^MFP_1$' || true)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+$nm -D --defined-only --with-symbol-versions "$lib" | awk '{print $NF}' > "$tmp/exported"
+bad=$(grep -v '^mfp_[a-z0-9_]*@@MFP_[0-9.]*$' "$tmp/exported" | grep -v '^MFP_[0-9.]*$' || true)
 if [ -n "$bad" ]; then
-  echo "check-exports: $lib exports symbols outside mfp_*:"
+  echo "check-exports: $lib exports symbols outside mfp_*, or without a version:"
   echo "$bad"
   exit 1
 fi
+
+sed -n 's/^MFP_API [^(]*[ *]\(mfp_[a-z0-9_]*\)(.*/\1/p' capi/include/mfp.h | sort > "$tmp/declared"
+sed -n '/^MFP_1\.1 {/,/}/s/^ *\(mfp_[a-z0-9_]*\);$/\1/p' capi/mfp.map | sort > "$tmp/in_1_1"
+while read -r name; do
+  if grep -q -x "$name" "$tmp/in_1_1"; then echo "$name@@MFP_1.1"; else echo "$name@@MFP_1"; fi
+done < "$tmp/declared" | sort > "$tmp/expected"
+grep '^mfp_' "$tmp/exported" | sort > "$tmp/actual"
+if ! cmp -s "$tmp/expected" "$tmp/actual"; then
+  echo "check-exports: $lib's exports differ from mfp.h's MFP_API functions and mfp.map's versions (< expected, > exported):"
+  diff "$tmp/expected" "$tmp/actual" || true
+  exit 1
+fi
+
+major=$(sed -n 's/^#define MFP_VERSION_MAJOR \([0-9]*\)$/\1/p' capi/include/mfp.h)
 soname=$(${CROSS}readelf -d "$lib" | sed -n 's/.*SONAME.*\[\(.*\)\]/\1/p')
-[ "$soname" = libmfp.so.1 ] || { echo "check-exports: SONAME is '$soname', not libmfp.so.1"; exit 1; }
-count=$($nm -D --defined-only "$lib" | grep -c ' T mfp_')
-echo "check-exports: $count mfp_* functions, nothing else exported, SONAME $soname"
+[ "$soname" = "libmfp.so.$major" ] || { echo "check-exports: SONAME is '$soname', not libmfp.so.$major"; exit 1; }
+echo "check-exports: exactly mfp.h's $(wc -l < "$tmp/expected") functions exported ($(grep -c 'MFP_1\.1$' "$tmp/expected") at MFP_1.1, the rest at MFP_1), nothing else, SONAME $soname"

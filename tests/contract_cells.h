@@ -52,6 +52,7 @@ static mfp_context_def context_def(fixture *f) {
     d.allocator = &f->allocator;
     return d;
 }
+/* (A NULL raycast is no error since 1.1: such a context steps in two phases only.) */
 CELL(context_create_null) {
     mfp_context_def no_callback = context_def(f), sound = context_def(f);
     no_callback.raycast = NULL;
@@ -61,9 +62,8 @@ CELL(context_create_null) {
     with[0].allocator = &no_alloc, with[1].allocator = &no_free, with[2].allocator = &neither;
     SUB(0, mfp_context_create(NULL, (mfp_context **)&f->created))
     SUB(1, mfp_context_create(&no_callback, NULL))
-    SUB(2, context_create_with(f, no_callback))
-    SUB(3, mfp_context_create(&sound, NULL))
-    if (k >= 4 && k < 7) return context_create_with(f, with[k - 4]); /* an allocator without alloc, free, or both */
+    SUB(2, mfp_context_create(&sound, NULL))
+    if (k >= 3 && k < 6) return context_create_with(f, with[k - 3]); /* an allocator without alloc, free, or both */
     return CELL_DONE;
 }
 CELL(context_create_size) {

@@ -310,6 +310,7 @@ CELL(load_corrupt) {
 }
 CELL(hash_null) { uint64_t h; SUB(0, mfp_state_hash(NULL, &h)) SUB(1, mfp_state_hash(f->ch, NULL)) return CELL_DONE; }
 
+#include "contract_cells_two_phase.h"
 #include "contract_cells_ground.h"
 
 #endif

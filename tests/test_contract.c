@@ -27,12 +27,12 @@
 
 enum column {
     C_NULL, C_SIZE, C_INVALID, C_ABSENT, C_LENGTH, C_VECTOR, C_RANGE, C_BUFFER, C_HOSTILE, C_CALLBACK, C_STATE,
-    C_COUNT
+    C_OPEN, C_COUNT
 };
 static const char *const kColumnNames[C_COUNT] = {
     "NULL pointer", "wrong struct_size", "not a limb id, flag, layer, count or index", "absent limb",
     "zero or negative length or time", "zero vector or non-rotation", "number out of range", "buffer too small",
-    "hostile hits", "failing callback", "corrupt state"};
+    "hostile hits", "failing callback", "corrupt state", "a step is open"};
 
 typedef mfp_status (*cell_fn)(fixture *f, int k);
 typedef struct cell {
@@ -56,40 +56,54 @@ typedef struct row {
 #define HOSTILE(fn) [C_HOSTILE] = {fn, MFP_OK}
 #define CALLBACK(fn) [C_CALLBACK] = {fn, MFP_ERR_CALLBACK}
 #define STATE(fn) [C_STATE] = {fn, MFP_ERR_BAD_STATE}
+#define OPEN(fn) [C_OPEN] = {fn, MFP_ERR_IN_STEP}
+#define ANSWERS(fn) [C_OPEN] = {fn, MFP_OK} /* a getter, while a step is open */
 
 static const row kContract[] = {
     {"mfp_context_create", {NUL(context_create_null), SIZE(context_create_size)}},
-    {"mfp_context_reserve", {NUL(context_reserve_null), RANGE(context_reserve_range)}},
+    {"mfp_context_reserve", {NUL(context_reserve_null), RANGE(context_reserve_range), OPEN(context_reserve_open)}},
     {"mfp_character_create",
      {NUL(character_create_null), SIZE(character_create_size), INVALID(character_create_invalid),
-      LENGTH(character_create_length, MFP_ERR_RANGE), VECTOR(character_create_vector), RANGE(character_create_range)}},
-    {"mfp_set_limb_active", {NUL(set_active_null), INVALID(set_active_invalid), ABSENT(set_active_absent)}},
-    {"mfp_is_limb_active", {NUL(is_active_null), INVALID(is_active_invalid), ABSENT(is_active_absent)}},
-    {"mfp_set_layer_mask", {NUL(set_mask_null)}},
-    {"mfp_get_layer_mask", {NUL(get_mask_null)}},
+      LENGTH(character_create_length, MFP_ERR_RANGE), VECTOR(character_create_vector), RANGE(character_create_range),
+      OPEN(character_create_open)}},
+    {"mfp_set_limb_active",
+     {NUL(set_active_null), INVALID(set_active_invalid), ABSENT(set_active_absent), OPEN(set_active_open)}},
+    {"mfp_is_limb_active",
+     {NUL(is_active_null), INVALID(is_active_invalid), ABSENT(is_active_absent), ANSWERS(getters_open)}},
+    {"mfp_set_layer_mask", {NUL(set_mask_null), OPEN(set_mask_open)}},
+    {"mfp_get_layer_mask", {NUL(get_mask_null), ANSWERS(getters_open)}},
     {"mfp_enable_plant, mfp_disable_plant",
-     {NUL(ramp_null), INVALID(ramp_invalid), ABSENT(ramp_absent), RANGE(ramp_range)}},
+     {NUL(ramp_null), INVALID(ramp_invalid), ABSENT(ramp_absent), RANGE(ramp_range), OPEN(ramp_open)}},
     {"mfp_set_plant_blend_weight",
-     {NUL(set_weight_null), INVALID(set_weight_invalid), ABSENT(set_weight_absent), RANGE(set_weight_range)}},
-    {"mfp_get_plant_blend_weight", {NUL(get_weight_null), INVALID(get_weight_invalid), ABSENT(get_weight_absent)}},
+     {NUL(set_weight_null), INVALID(set_weight_invalid), ABSENT(set_weight_absent), RANGE(set_weight_range),
+      OPEN(set_weight_open)}},
+    {"mfp_get_plant_blend_weight",
+     {NUL(get_weight_null), INVALID(get_weight_invalid), ABSENT(get_weight_absent), ANSWERS(getters_open)}},
     {"mfp_set_limb_def",
      {NUL(set_limb_null), SIZE(set_limb_size), INVALID(set_limb_invalid), ABSENT(set_limb_absent),
-      LENGTH(set_limb_length, MFP_ERR_RANGE), VECTOR(set_limb_vector), RANGE(set_limb_range)}},
-    {"mfp_get_limb_def", {NUL(get_limb_null), SIZE(get_limb_size), INVALID(get_limb_invalid), ABSENT(get_limb_absent)}},
+      LENGTH(set_limb_length, MFP_ERR_RANGE), VECTOR(set_limb_vector), RANGE(set_limb_range), OPEN(set_limb_open)}},
+    {"mfp_get_limb_def",
+     {NUL(get_limb_null), SIZE(get_limb_size), INVALID(get_limb_invalid), ABSENT(get_limb_absent),
+      ANSWERS(getters_open)}},
     {"mfp_set_pelvis_def",
      {NUL(set_pelvis_null), SIZE(set_pelvis_size), INVALID(set_pelvis_invalid),
-      LENGTH(set_pelvis_length, MFP_ERR_RANGE), RANGE(set_pelvis_range)}},
-    {"mfp_get_pelvis_def", {NUL(get_pelvis_null), SIZE(get_pelvis_size)}},
+      LENGTH(set_pelvis_length, MFP_ERR_RANGE), RANGE(set_pelvis_range), OPEN(set_pelvis_open)}},
+    {"mfp_get_pelvis_def", {NUL(get_pelvis_null), SIZE(get_pelvis_size), ANSWERS(getters_open)}},
     {"mfp_step",
      {NUL(step_null), SIZE(step_size), IGNORED(step_absent), LENGTH(step_length, MFP_ERR_RANGE), VECTOR(step_vector),
-      RANGE(step_range), HOSTILE(step_hostile), CALLBACK(step_callback)}},
+      RANGE(step_range), HOSTILE(step_hostile), CALLBACK(step_callback), OPEN(step_open)}},
     {"mfp_step_many",
      {NUL(many_null), SIZE(many_size), INVALID(many_invalid), IGNORED(many_absent), LENGTH(many_length, MFP_ERR_RANGE),
-      VECTOR(many_vector), RANGE(many_range), HOSTILE(many_hostile), CALLBACK(many_callback)}},
-    {"mfp_get_debug_rays", {NUL(debug_rays_null), RANGE(debug_rays_range), BUFFER(debug_rays_buffer)}},
-    {"mfp_save_state", {NUL(save_null), BUFFER(save_buffer)}},
-    {"mfp_load_state", {NUL(load_null), STATE(load_corrupt)}},
-    {"mfp_state_hash", {NUL(hash_null)}},
+      VECTOR(many_vector), RANGE(many_range), HOSTILE(many_hostile), CALLBACK(many_callback), OPEN(many_open)}},
+    {"mfp_step_begin",
+     {NUL(begin_null), SIZE(begin_size), INVALID(begin_invalid), LENGTH(begin_length, MFP_ERR_RANGE),
+      VECTOR(begin_vector), RANGE(begin_range), BUFFER(begin_buffer), OPEN(begin_open)}},
+    {"mfp_step_end", {NUL(end_null), SIZE(end_size), INVALID(end_invalid)}},
+    {"mfp_get_debug_rays",
+     {NUL(debug_rays_null), RANGE(debug_rays_range), BUFFER(debug_rays_buffer), ANSWERS(getters_open)}},
+    {"mfp_save_state", {NUL(save_null), BUFFER(save_buffer), OPEN(save_open)}},
+    {"mfp_load_state", {NUL(load_null), STATE(load_corrupt), OPEN(load_open)}},
+    {"mfp_state_hash", {NUL(hash_null), ANSWERS(getters_open)}},
     {"mfp_solve_two_bone", {NUL(solve_null), LENGTH(solve_length, MFP_ERR_INVALID_ARG), RANGE(solve_range)}},
     {"mfp_ground_create", {NUL(ground_create_null)}},
     {"mfp_ground_add_plane", {NUL(plane_null), INVALID(plane_invalid), VECTOR(plane_vector), RANGE(plane_range)}},
@@ -302,7 +316,8 @@ static void what_cannot_fail_takes_bad_input(void **state) {
         {MFP_ERR_INVALID_ARG, "MFP_ERR_INVALID_ARG"}, {MFP_ERR_RANGE, "MFP_ERR_RANGE"},
         {MFP_ERR_NO_MEMORY, "MFP_ERR_NO_MEMORY"}, {MFP_ERR_CALLBACK, "MFP_ERR_CALLBACK"},
         {MFP_ERR_BAD_STATE, "MFP_ERR_BAD_STATE"}, {MFP_ERR_BUFFER_TOO_SMALL, "MFP_ERR_BUFFER_TOO_SMALL"},
-        {MFP_ERR_NO_LIMB, "MFP_ERR_NO_LIMB"}, {1, "MFP_ERR_UNKNOWN"}, {-10, "MFP_ERR_UNKNOWN"},
+        {MFP_ERR_NO_LIMB, "MFP_ERR_NO_LIMB"}, {MFP_ERR_IN_STEP, "MFP_ERR_IN_STEP"}, {1, "MFP_ERR_UNKNOWN"},
+        {-11, "MFP_ERR_UNKNOWN"},
         {-100, "MFP_ERR_UNKNOWN"}, {INT32_MIN, "MFP_ERR_UNKNOWN"}, {INT32_MAX, "MFP_ERR_UNKNOWN"},
     };
     for (int i = 0; i < COUNT(kNames); ++i) assert_string_equal(mfp_status_name(kNames[i].status), kNames[i].name);

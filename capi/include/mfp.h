@@ -67,7 +67,7 @@ extern "C" {
 #endif
 
 #define MFP_VERSION_MAJOR 1
-#define MFP_VERSION_MINOR 0
+#define MFP_VERSION_MINOR 1
 #define MFP_VERSION_PATCH 0
 
 /* ------------------------------------------------------------------ values */
@@ -106,6 +106,7 @@ typedef int32_t mfp_status;
 #define MFP_ERR_BAD_STATE -7        /* a malformed state buffer */
 #define MFP_ERR_BUFFER_TOO_SMALL -8 /* the output buffer cannot hold the result */
 #define MFP_ERR_NO_LIMB -9          /* the character has no such limb */
+#define MFP_ERR_IN_STEP -10         /* a two-phase step is open on this context (1.1; mfp_step_begin) */
 
 /* "MFP_OK", "MFP_ERR_NULL", ...; "MFP_ERR_UNKNOWN" for other values. Never NULL. */
 MFP_API const char *mfp_status_name(mfp_status s);
@@ -200,7 +201,7 @@ typedef struct mfp_allocator {
 
 typedef struct mfp_context_def {
     uint32_t struct_size;            /* sizeof(mfp_context_def) */
-    mfp_raycast_fn raycast;          /* required */
+    mfp_raycast_fn raycast;          /* NULL (1.1): the context steps in two phases only (mfp_step_begin) */
     void *raycast_user;              /* the callback's last argument */
     const mfp_allocator *allocator;  /* NULL: malloc/free; copied, need not outlive the call */
 } mfp_context_def;
@@ -220,7 +221,7 @@ MFP_API void mfp_context_destroy(mfp_context *ctx);
    reserve grows it up front for `characters` characters of up to four limbs
    (it never shrinks), e.g. before a crowd spawns. MFP_ERR_RANGE for a negative
    count, MFP_ERR_NO_MEMORY.
-   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_RANGE, MFP_ERR_NO_MEMORY. */
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_RANGE, MFP_ERR_NO_MEMORY, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_context_reserve(mfp_context *ctx, int32_t characters);
 
 /* -------------------------------------------------------------- characters */
@@ -291,7 +292,7 @@ MFP_API void mfp_character_def_default(mfp_character_def *def);
    room only when one of them draws them), plus the context's scratch when it
    must grow.
    Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE,
-   MFP_ERR_NO_MEMORY. */
+   MFP_ERR_NO_MEMORY, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_character_create(mfp_context *ctx, const mfp_character_def *def, mfp_character **out);
 MFP_API void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
 
@@ -319,11 +320,11 @@ MFP_API void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
 /* An inactive limb casts no rays; its IK weight fades to 0 over
    transition_time with the last placed target held, after which its output is
    the FK pose exactly. Reactivating fades it back in.
-   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB. */
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_set_limb_active(mfp_character *ch, int32_t limb, int32_t active);
 /* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB. */
 MFP_API mfp_status mfp_is_limb_active(const mfp_character *ch, int32_t limb, int32_t *out);
-/* Returns: MFP_OK, MFP_ERR_NULL. */
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_set_layer_mask(mfp_character *ch, uint32_t mask);
 /* Returns: MFP_OK, MFP_ERR_NULL. */
 MFP_API mfp_status mfp_get_layer_mask(const mfp_character *ch, uint32_t *out);
@@ -331,11 +332,11 @@ MFP_API mfp_status mfp_get_layer_mask(const mfp_character *ch, uint32_t *out);
    enable/disable move it toward 1 / 0 by blend_speed per second at each step
    (blend_speed >= 0, else MFP_ERR_RANGE; 0 leaves it where it is). set_plant_blend_weight sets it
    at once (0..1) and cancels a pending enable/disable.
-   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB, MFP_ERR_RANGE. */
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB, MFP_ERR_RANGE, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_enable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
-/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB, MFP_ERR_RANGE. */
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB, MFP_ERR_RANGE, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_disable_plant(mfp_character *ch, int32_t limb, mfp_fixed blend_speed);
-/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB, MFP_ERR_RANGE. */
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB, MFP_ERR_RANGE, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_set_plant_blend_weight(mfp_character *ch, int32_t limb, mfp_fixed weight);
 /* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB. */
 MFP_API mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_t limb, mfp_fixed *out);
@@ -345,14 +346,15 @@ MFP_API mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_t l
    draws them, so the first limb to turn debug_rays on allocates it:
    MFP_ERR_NO_MEMORY, and nothing changed, when the allocator fails.
    Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB,
-   MFP_ERR_RANGE, MFP_ERR_NO_MEMORY. */
+   MFP_ERR_RANGE, MFP_ERR_NO_MEMORY, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_set_limb_def(mfp_character *ch, const mfp_limb_def *def);
 /* The getters need out->struct_size set (e.g. by the *_default function): a
    caller built against another layout gets MFP_ERR_STRUCT_SIZE, never an
    overrun.
    Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_NO_LIMB. */
 MFP_API mfp_status mfp_get_limb_def(const mfp_character *ch, int32_t limb, mfp_limb_def *out);
-/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE. */
+/* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE,
+   MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def);
 /* Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE. */
 MFP_API mfp_status mfp_get_pelvis_def(const mfp_character *ch, mfp_pelvis_def *out);
@@ -416,7 +418,8 @@ typedef struct mfp_frame_output {
    call, places each limb (then plants, the pelvis, and the leg solve for
    limbs with solve_leg) and writes out. On any error nothing changes,
    including out. Allocates nothing.
-   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE, MFP_ERR_CALLBACK. */
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE,
+   MFP_ERR_CALLBACK, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_output *out);
 
 /* Steps count distinct characters of ctx, chars[i] with inputs[i] into
@@ -428,9 +431,50 @@ MFP_API mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_fr
    each input and output as mfp_step does. On any error, a failing callback
    included, no character and no output changes. count 0 does nothing.
    Allocates nothing.
-   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE, MFP_ERR_CALLBACK. */
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE,
+   MFP_ERR_CALLBACK, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_step_many(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                          mfp_frame_output *outputs, int32_t count);
+
+/* Stepping in two phases (1.1), for engines that batch their own ray casts (Unity's
+   RaycastCommand, a spatial query in an ECS system, a batched scene query): mfp_step_begin
+   hands out the rays, the engine casts them its own way, and mfp_step_end takes the hits.
+   mfp_step and mfp_step_many are these two with the context's callback in between, so the two
+   paths give the same outputs and state hashes, bit for bit.
+
+   Phase one of a step of count characters, checked exactly as mfp_step_many checks them.
+   Writes the rays the step needs into rays[0..capacity) and their number into *ray_count. A
+   capacity below that number gives MFP_ERR_BUFFER_TOO_SMALL, with *ray_count the number
+   needed and nothing changed (rays NULL with capacity 0 asks). Reads chars and inputs only
+   during this call. On success the step stays open until mfp_step_end or mfp_step_cancel.
+   While it is open, these give MFP_ERR_IN_STEP and change nothing:
+   - any call that would change, save or load one of its characters (mfp_set_limb_active,
+     mfp_set_layer_mask, mfp_enable_plant, mfp_disable_plant, mfp_set_plant_blend_weight,
+     mfp_set_limb_def, mfp_set_pelvis_def, mfp_save_state, mfp_load_state);
+   - stepping any character of the context (mfp_step, mfp_step_many, another mfp_step_begin:
+     the context's scratch is in use);
+   - mfp_character_create and mfp_context_reserve on the context.
+   mfp_character_destroy of one of its characters and mfp_context_destroy of the context
+   return void: they do nothing, and the objects stay valid. Getters, mfp_state_hash and
+   mfp_get_debug_rays still answer, from the state before the step. Characters of the context
+   that are not in the open step may still be changed, saved, loaded and destroyed.
+   Allocates nothing.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE,
+   MFP_ERR_BUFFER_TOO_SMALL, MFP_ERR_IN_STEP. */
+MFP_API mfp_status mfp_step_begin(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                                  int32_t count, mfp_ray *rays, int32_t capacity, int32_t *ray_count);
+
+/* Phase two: hits[i] answers rays[i] of the open step. A hit_count other than its ray count
+   gives MFP_ERR_INVALID_ARG, and the step stays open (as it does for a NULL or a wrong
+   struct_size among the outputs). Otherwise finishes the step exactly as mfp_step_many would
+   have with a callback that returned those hits: the same outputs and state hashes, bit for
+   bit; hits that contradict their ray are misses, as for the callback. outputs[i] is for
+   chars[i] of mfp_step_begin. No open step: MFP_ERR_INVALID_ARG. Allocates nothing.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG. */
+MFP_API mfp_status mfp_step_end(mfp_context *ctx, const mfp_hit *hits, int32_t hit_count, mfp_frame_output *outputs);
+
+/* Closes the open step; nothing changes. A no-op when none is open, and for NULL. */
+MFP_API void mfp_step_cancel(mfp_context *ctx);
 
 #define MFP_DEBUG_RGBA_FOOT 0xFF0000FFu /* red */
 #define MFP_DEBUG_RGBA_SIDE 0x00FF00FFu /* green */
@@ -467,7 +511,7 @@ MFP_API mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *ou
 /* buffer NULL: *written = the size needed (at most MFP_STATE_MAX_SIZE).
    A capacity below it gives MFP_ERR_BUFFER_TOO_SMALL, with *written the size
    needed and nothing written.
-   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_BUFFER_TOO_SMALL. */
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_BUFFER_TOO_SMALL, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size_t capacity, size_t *written);
 /* Replaces ch's state (definitions and limb set included) with a saved one.
    MFP_ERR_BAD_STATE, and ch unchanged, on anything malformed: bad magic,
@@ -477,7 +521,7 @@ MFP_API mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size_t 
    only the limbs it has, so a state with more limbs (or with debug rays where
    the character had none) allocates: MFP_ERR_NO_MEMORY, and ch unchanged,
    when the allocator fails.
-   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_BAD_STATE, MFP_ERR_NO_MEMORY. */
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_BAD_STATE, MFP_ERR_NO_MEMORY, MFP_ERR_IN_STEP. */
 MFP_API mfp_status mfp_load_state(mfp_character *ch, const void *buffer, size_t size);
 /* A 64-bit hash of the state (its checksum): equal states hash equal on every
    platform. Compare it across clients every frame to detect a desync.

@@ -1,5 +1,7 @@
 #include "batch.h"
 
+#include <string.h>
+
 #include "frame_convert.h"
 
 namespace mfp::core {
@@ -32,12 +34,14 @@ bool allocate_ray_buffers(const Allocator &a, size_t count, RayBuffers *out) {
 
 }  // namespace
 
-// Scratch holds nothing between steps, so growing it need not copy.
+// Scratch holds nothing between steps, so growing it need not copy, except what an open
+// two-phase step keeps there (a character outside it may load a state with more limbs).
 bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays) {
   const Allocator &a = ctx->allocator;
   if (characters > ctx->batch_capacity) {
     mfp_batch_slot *slots = a.allocate_array<mfp_batch_slot>((size_t)characters);
     if (!slots) return false;
+    if (step_is_open(ctx)) memcpy(slots, ctx->slots, sizeof *slots * (size_t)ctx->open_character_count);
     a.free_array(ctx->slots, (size_t)ctx->batch_capacity);
     ctx->slots = slots;
     ctx->batch_capacity = characters;
@@ -45,6 +49,7 @@ bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays) {
   if (rays > ctx->ray_capacity) {
     RayBuffers grown;
     if (!allocate_ray_buffers(a, (size_t)rays, &grown)) return false;
+    if (step_is_open(ctx)) memcpy(grown.cast, ctx->cast, sizeof *grown.cast * (size_t)ctx->open_ray_count);
     free_ray_buffers(a, RayBuffers{ctx->rays, ctx->hits, ctx->cast}, (size_t)ctx->ray_capacity);
     ctx->rays = grown.rays;
     ctx->hits = grown.hits;
@@ -66,12 +71,12 @@ void release_batch(mfp_context *ctx) {
   ctx->ray_capacity = 0;
 }
 
-mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
-                      mfp_frame_output *outputs, int32_t count) {
+int32_t begin_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs, int32_t count) {
   // Every character's rays, in one array for one call.
   int32_t total = 0;
   for (int32_t i = 0; i < count; ++i) {
     mfp_batch_slot &slot = ctx->slots[i];
+    slot.character = chars[i];
     to_core(chars[i]->core, inputs[i], &slot.input);
     Ray rays[kMaxRaysPerCharacter];
     slot.scratch.cast = ctx->cast + total;  // within ray_capacity: the batch's characters are distinct
@@ -79,25 +84,22 @@ mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_f
     to_c(rays, slot.scratch.ray_count, ctx->rays + total);
     total += slot.scratch.ray_count;
   }
-  if (total > 0) {
-    // Misses by default, so a callback that leaves a hit unwritten cannot
-    // feed garbage in.
-    for (int32_t r = 0; r < total; ++r) ctx->hits[r] = mfp_hit{};
-    if (ctx->raycast(ctx->rays, ctx->hits, total, ctx->raycast_user) != 0) return MFP_ERR_CALLBACK;
-  }
+  return total;
+}
 
-  // Nothing has changed so far; from here the step cannot fail.
+void finish_batch(mfp_context *ctx, const mfp_hit *hits, mfp_frame_output *outputs, int32_t count) {
   int32_t first = 0;
   for (int32_t i = 0; i < count; ++i) {
     mfp_batch_slot &slot = ctx->slots[i];
-    Hit hits[kMaxRaysPerCharacter];
-    to_core(ctx->hits + first, slot.scratch.ray_count, hits);
+    // Pointed again: the scratch may have moved since phase one (reserve_batch).
+    slot.scratch.cast = ctx->cast + first;
+    Hit checked[kMaxRaysPerCharacter];
+    to_core(hits + first, slot.scratch.ray_count, checked);
     first += slot.scratch.ray_count;
     FrameOutput output;
-    finish_step(&chars[i]->core, slot.input, slot.scratch, hits, &output);
+    finish_step(&slot.character->core, slot.input, slot.scratch, checked, &output);
     to_c(output, &outputs[i]);
   }
-  return MFP_OK;
 }
 
 }  // namespace mfp::core

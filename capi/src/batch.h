@@ -11,6 +11,7 @@
 #include "handles.h"
 
 struct mfp_batch_slot {
+  mfp_character *character;
   mfp::core::FrameInput input;
   mfp::core::StepScratch scratch;
 };
@@ -22,10 +23,16 @@ namespace mfp::core {
 bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays);
 void release_batch(mfp_context *ctx);
 
-// chars[0..count) are distinct characters of ctx (so count is within its capacity and their
-// rays within its ray capacity), and inputs and outputs are checked. On a callback error
-// nothing changes.
-mfp_status step_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
-                      mfp_frame_output *outputs, int32_t count);
+// Every step goes through these two, around the engine's ray casts: mfp_step and
+// mfp_step_many with the callback in between, mfp_step_begin and mfp_step_end with the caller's.
+
+// Phase one. chars[0..count) are distinct characters of ctx (so count is within its capacity
+// and their rays within its ray capacity) and inputs are checked. Fills the slots and ctx->rays
+// with the step's rays and returns how many; changes no character.
+int32_t begin_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs, int32_t count);
+
+// Phase two: hits[r] answers ctx->rays[r] of the batch begin_batch filled (hits that contradict
+// their ray count as misses); outputs[i] are checked. Steps every character; cannot fail.
+void finish_batch(mfp_context *ctx, const mfp_hit *hits, mfp_frame_output *outputs, int32_t count);
 
 }  // namespace mfp::core

@@ -42,6 +42,7 @@ mfp_status check_character_def(const mfp_character_def *def) {
 
 MFP_EXPORT mfp_status mfp_character_create(mfp_context *ctx, const mfp_character_def *def, mfp_character **out) {
   if (!ctx || !def || !out) return MFP_ERR_NULL;
+  if (step_is_open(ctx)) return MFP_ERR_IN_STEP;
   mfp_status s = check_character_def(def);
   if (s != MFP_OK) return s;
 
@@ -72,7 +73,7 @@ MFP_EXPORT mfp_status mfp_character_create(mfp_context *ctx, const mfp_character
 }
 
 MFP_EXPORT void mfp_character_destroy(mfp_character *ch) {
-  if (!ch) return;
+  if (!ch || in_open_step(ch)) return;  // an open step holds it: it stays valid
   mfp_context *ctx = ch->context;
   if (ch->prev) ch->prev->next = ch->next;
   else ctx->characters = ch->next;

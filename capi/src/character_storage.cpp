@@ -20,7 +20,7 @@ mfp_character *new_character(mfp_context *ctx, const CharacterImage &image) {
   const size_t bytes = storage_bytes(image), block = kInlineOffset + bytes;
   void *memory = a.alloc(block, alignof(mfp_character), a.user);
   if (!memory) return nullptr;
-  mfp_character *ch = new (memory) mfp_character{ctx, nullptr, nullptr, 0, {}, block, nullptr, bytes};
+  mfp_character *ch = new (memory) mfp_character{ctx, nullptr, nullptr, 0, 0, {}, block, nullptr, bytes};
   ch->storage = inline_storage(ch);
   place_character(image, ch->storage, &ch->core);
   return ch;

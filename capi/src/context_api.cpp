@@ -19,17 +19,17 @@ MFP_EXPORT void mfp_context_def_default(mfp_context_def *def) {
 MFP_EXPORT mfp_status mfp_context_create(const mfp_context_def *def, mfp_context **out) {
   if (!def || !out) return MFP_ERR_NULL;
   if (def->struct_size != sizeof(mfp_context_def)) return MFP_ERR_STRUCT_SIZE;
-  if (!def->raycast) return MFP_ERR_NULL;
   Allocator allocator;
   if (!to_core(def->allocator, &allocator)) return MFP_ERR_NULL;
   void *memory = allocator.alloc(sizeof(mfp_context), alignof(mfp_context), allocator.user);
   if (!memory) return MFP_ERR_NO_MEMORY;
-  *out = new (memory) mfp_context{allocator, def->raycast, def->raycast_user, nullptr, 0, 0, 0, 0, nullptr, nullptr, nullptr, nullptr};
+  *out = new (memory) mfp_context{allocator, def->raycast, def->raycast_user, nullptr, 0, 0, 0, 0, nullptr, nullptr, nullptr, nullptr, 0, 0, 0};
   return MFP_OK;
 }
 
 MFP_EXPORT mfp_status mfp_context_reserve(mfp_context *ctx, int32_t characters) {
   if (!ctx) return MFP_ERR_NULL;
+  if (step_is_open(ctx)) return MFP_ERR_IN_STEP;
   if (characters < 0) return MFP_ERR_RANGE;
   // Characters of any size: four limbs each.
   const int64_t rays = (int64_t)characters * kMaxRaysPerCharacter;
@@ -38,7 +38,7 @@ MFP_EXPORT mfp_status mfp_context_reserve(mfp_context *ctx, int32_t characters) 
 }
 
 MFP_EXPORT void mfp_context_destroy(mfp_context *ctx) {
-  if (!ctx) return;
+  if (!ctx || step_is_open(ctx)) return;  // an open step holds it: it stays valid
   Allocator allocator = ctx->allocator;
   for (mfp_character *ch = ctx->characters; ch;) {
     mfp_character *next = ch->next;

@@ -10,7 +10,7 @@ using namespace mfp::core;
 
 namespace {
 
-// MFP_OK and the limb's index when ch has limb.
+// MFP_OK when ch has limb.
 mfp_status find_limb(const mfp_character *ch, int32_t limb) {
   if (!ch) return MFP_ERR_NULL;
   if (!is_limb_id(limb)) return MFP_ERR_INVALID_ARG;
@@ -18,8 +18,14 @@ mfp_status find_limb(const mfp_character *ch, int32_t limb) {
   return MFP_OK;
 }
 
+// MFP_OK when ch has limb and may change (no open step holds it).
+mfp_status find_limb_to_change(const mfp_character *ch, int32_t limb) {
+  mfp_status s = check_changeable(ch);
+  return s != MFP_OK ? s : find_limb(ch, limb);
+}
+
 mfp_status start_plant_ramp(mfp_character *ch, int32_t limb, fx target, fx blend_speed) {
-  mfp_status s = find_limb(ch, limb);
+  mfp_status s = find_limb_to_change(ch, limb);
   if (s != MFP_OK) return s;
   if (blend_speed < 0) return MFP_ERR_RANGE;
   LimbState &st = ch->core.state(limb);
@@ -31,7 +37,7 @@ mfp_status start_plant_ramp(mfp_character *ch, int32_t limb, fx target, fx blend
 }  // namespace
 
 MFP_EXPORT mfp_status mfp_set_limb_active(mfp_character *ch, int32_t limb, int32_t active) {
-  mfp_status s = find_limb(ch, limb);
+  mfp_status s = find_limb_to_change(ch, limb);
   if (s != MFP_OK) return s;
   if (!is_flag(active)) return MFP_ERR_INVALID_ARG;
   ch->core.state(limb).active = active != 0;
@@ -47,7 +53,8 @@ MFP_EXPORT mfp_status mfp_is_limb_active(const mfp_character *ch, int32_t limb, 
 }
 
 MFP_EXPORT mfp_status mfp_set_layer_mask(mfp_character *ch, uint32_t mask) {
-  if (!ch) return MFP_ERR_NULL;
+  mfp_status s = check_changeable(ch);
+  if (s != MFP_OK) return s;
   ch->core.layer_mask = mask;
   return MFP_OK;
 }
@@ -67,7 +74,7 @@ MFP_EXPORT mfp_status mfp_disable_plant(mfp_character *ch, int32_t limb, mfp_fix
 }
 
 MFP_EXPORT mfp_status mfp_set_plant_blend_weight(mfp_character *ch, int32_t limb, mfp_fixed weight) {
-  mfp_status s = find_limb(ch, limb);
+  mfp_status s = find_limb_to_change(ch, limb);
   if (s != MFP_OK) return s;
   if (!in_range(weight, 0, kOne)) return MFP_ERR_RANGE;
   LimbState &st = ch->core.state(limb);
@@ -86,8 +93,9 @@ MFP_EXPORT mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_
 }
 
 MFP_EXPORT mfp_status mfp_set_limb_def(mfp_character *ch, const mfp_limb_def *def) {
-  if (!ch) return MFP_ERR_NULL;
-  mfp_status s = check_limb_def(def);
+  mfp_status s = check_changeable(ch);
+  if (s != MFP_OK) return s;
+  s = check_limb_def(def);
   if (s != MFP_OK) return s;
   s = find_limb(ch, def->limb);
   if (s != MFP_OK) return s;
@@ -113,8 +121,9 @@ MFP_EXPORT mfp_status mfp_get_limb_def(const mfp_character *ch, int32_t limb, mf
 }
 
 MFP_EXPORT mfp_status mfp_set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def) {
-  if (!ch) return MFP_ERR_NULL;
-  mfp_status s = check_pelvis_def(def);
+  mfp_status s = check_changeable(ch);
+  if (s != MFP_OK) return s;
+  s = check_pelvis_def(def);
   if (s != MFP_OK) return s;
   ch->core.pelvis = to_core(*def);
   return MFP_OK;

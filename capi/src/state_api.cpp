@@ -10,6 +10,7 @@ static_assert(kMaxStateSize == MFP_STATE_MAX_SIZE, "mfp.h and core/state_codec.h
 
 MFP_EXPORT mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size_t capacity, size_t *written) {
   if (!ch || !written) return MFP_ERR_NULL;
+  if (in_open_step(ch)) return MFP_ERR_IN_STEP;
   const size_t size = state_size(ch->core);
   *written = size;
   if (!buffer) return MFP_OK;
@@ -20,6 +21,7 @@ MFP_EXPORT mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size
 
 MFP_EXPORT mfp_status mfp_load_state(mfp_character *ch, const void *buffer, size_t size) {
   if (!ch || !buffer) return MFP_ERR_NULL;
+  if (in_open_step(ch)) return MFP_ERR_IN_STEP;
   CharacterImage loaded;
   if (!read_state((const uint8_t *)buffer, size, &loaded)) return MFP_ERR_BAD_STATE;
   // A state may bring more limbs (or debug rays) than the character had room for.

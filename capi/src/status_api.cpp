@@ -14,6 +14,7 @@ MFP_EXPORT const char *mfp_status_name(mfp_status s) {
     case MFP_ERR_BAD_STATE: return "MFP_ERR_BAD_STATE";
     case MFP_ERR_BUFFER_TOO_SMALL: return "MFP_ERR_BUFFER_TOO_SMALL";
     case MFP_ERR_NO_LIMB: return "MFP_ERR_NO_LIMB";
+    case MFP_ERR_IN_STEP: return "MFP_ERR_IN_STEP";
     default: return "MFP_ERR_UNKNOWN";
   }
 }

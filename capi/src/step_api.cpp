@@ -1,4 +1,6 @@
-// mfp_step, mfp_step_many and the debug rays of the last step.
+// Stepping: mfp_step and mfp_step_many (the callback casts), mfp_step_begin / mfp_step_end /
+// mfp_step_cancel (the caller casts), all through batch.h's two phases; and the debug rays of
+// the last step.
 #include "batch.h"
 #include "boundary.h"
 #include "export.h"
@@ -8,10 +10,8 @@ using namespace mfp::core;
 
 namespace {
 
-mfp_status check_step(const mfp_character *ch, const mfp_frame_input *in, const mfp_frame_output *out) {
-  if (!ch || !in || !out) return MFP_ERR_NULL;
-  if (out->struct_size != sizeof(mfp_frame_output)) return MFP_ERR_STRUCT_SIZE;
-  return check_frame_input(ch->core, in);
+mfp_status check_output(const mfp_frame_output *out) {
+  return out->struct_size == sizeof(mfp_frame_output) ? MFP_OK : MFP_ERR_STRUCT_SIZE;
 }
 
 // MFP_ERR_INVALID_ARG when a character is not ctx's or appears twice.
@@ -30,27 +30,105 @@ mfp_status check_membership(const mfp_context *ctx, mfp_character *const *chars,
   return s;
 }
 
+// What mfp_step_many and mfp_step_begin check, in this order: ctx, the count, the arrays, each
+// input, then that the characters are distinct characters of ctx.
+mfp_status check_batch(const mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                       int32_t count) {
+  if (!ctx) return MFP_ERR_NULL;
+  if (count < 0) return MFP_ERR_RANGE;
+  if (count > 0 && (!chars || !inputs)) return MFP_ERR_NULL;
+  if (step_is_open(ctx)) return MFP_ERR_IN_STEP;
+  for (int32_t i = 0; i < count; ++i) {
+    if (!chars[i]) return MFP_ERR_NULL;
+    mfp_status s = check_frame_input(chars[i]->core, &inputs[i]);
+    if (s != MFP_OK) return s;
+  }
+  return check_membership(ctx, chars, count);
+}
+
+mfp_status check_outputs(const mfp_frame_output *outputs, int32_t count) {
+  if (count > 0 && !outputs) return MFP_ERR_NULL;
+  for (int32_t i = 0; i < count; ++i) {
+    mfp_status s = check_output(&outputs[i]);
+    if (s != MFP_OK) return s;
+  }
+  return MFP_OK;
+}
+
+// Both phases with the context's callback between them. Nothing changes when it fails.
+mfp_status step_with_callback(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                              mfp_frame_output *outputs, int32_t count) {
+  const int32_t total = begin_batch(ctx, chars, inputs, count);
+  if (total > 0) {
+    // Misses by default, so a callback that leaves a hit unwritten cannot feed garbage in.
+    for (int32_t r = 0; r < total; ++r) ctx->hits[r] = mfp_hit{};
+    if (ctx->raycast(ctx->rays, ctx->hits, total, ctx->raycast_user) != 0) return MFP_ERR_CALLBACK;
+  }
+  finish_batch(ctx, ctx->hits, outputs, count);
+  return MFP_OK;
+}
+
+void close_step(mfp_context *ctx) {
+  for (int32_t i = 0; i < ctx->open_character_count; ++i) ctx->slots[i].character->in_open_step = 0;
+  ctx->step_open = 0;
+  ctx->open_character_count = 0;
+  ctx->open_ray_count = 0;
+}
+
 }  // namespace
 
 MFP_EXPORT mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_output *out) {
-  mfp_status s = check_step(ch, in, out);
+  if (!ch || !in || !out) return MFP_ERR_NULL;
+  mfp_status s = check_batch(ch->context, &ch, in, 1);
+  if (s == MFP_OK) s = check_output(out);
+  if (s == MFP_OK && !ch->context->raycast) s = MFP_ERR_NULL;  // a two-phase-only context
   if (s != MFP_OK) return s;
-  return step_batch(ch->context, &ch, in, out, 1);
+  return step_with_callback(ch->context, &ch, in, out, 1);
 }
 
 MFP_EXPORT mfp_status mfp_step_many(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                                     mfp_frame_output *outputs, int32_t count) {
-  if (!ctx) return MFP_ERR_NULL;
-  if (count < 0) return MFP_ERR_RANGE;
-  if (count == 0) return MFP_OK;
-  if (!chars || !inputs || !outputs) return MFP_ERR_NULL;
-  for (int32_t i = 0; i < count; ++i) {
-    mfp_status s = check_step(chars[i], &inputs[i], &outputs[i]);
-    if (s != MFP_OK) return s;
-  }
-  mfp_status s = check_membership(ctx, chars, count);
+  mfp_status s = check_batch(ctx, chars, inputs, count);
+  if (s == MFP_OK) s = check_outputs(outputs, count);
+  if (s == MFP_OK && count > 0 && !ctx->raycast) s = MFP_ERR_NULL;
+  if (s != MFP_OK || count == 0) return s;
+  return step_with_callback(ctx, chars, inputs, outputs, count);
+}
+
+MFP_EXPORT mfp_status mfp_step_begin(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                                     int32_t count, mfp_ray *rays, int32_t capacity, int32_t *ray_count) {
+  if (!ray_count) return MFP_ERR_NULL;
+  mfp_status s = check_batch(ctx, chars, inputs, count);
   if (s != MFP_OK) return s;
-  return step_batch(ctx, chars, inputs, outputs, count);
+  if (capacity < 0) return MFP_ERR_RANGE;
+  if (!rays && capacity > 0) return MFP_ERR_NULL;
+  // Phase one changes no character, so a buffer found too small leaves nothing to undo.
+  const int32_t total = begin_batch(ctx, chars, inputs, count);
+  *ray_count = total;
+  if (capacity < total) return MFP_ERR_BUFFER_TOO_SMALL;
+  if (total > 0) memcpy(rays, ctx->rays, sizeof *rays * (size_t)total);
+  ctx->step_open = 1;
+  ctx->open_character_count = count;
+  ctx->open_ray_count = total;
+  for (int32_t i = 0; i < count; ++i) chars[i]->in_open_step = 1;
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_step_end(mfp_context *ctx, const mfp_hit *hits, int32_t hit_count,
+                                   mfp_frame_output *outputs) {
+  if (!ctx) return MFP_ERR_NULL;
+  if (!step_is_open(ctx)) return MFP_ERR_INVALID_ARG;
+  if (hit_count != ctx->open_ray_count) return MFP_ERR_INVALID_ARG;
+  if (hit_count > 0 && !hits) return MFP_ERR_NULL;
+  mfp_status s = check_outputs(outputs, ctx->open_character_count);
+  if (s != MFP_OK) return s;  // the step stays open
+  finish_batch(ctx, hits, outputs, ctx->open_character_count);
+  close_step(ctx);
+  return MFP_OK;
+}
+
+MFP_EXPORT void mfp_step_cancel(mfp_context *ctx) {
+  if (ctx && step_is_open(ctx)) close_step(ctx);
 }
 
 MFP_EXPORT mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *out, int32_t capacity,

@@ -1,15 +1,21 @@
 /* mfp-replay: checks this build of the library against golden traces
    (tools/trace/TRACE_FORMAT.md). It uses only the C ABI: the recorded hits
    come back through the raycast callback, and every frame's output and state
-   hashes must equal the recorded ones.
+   hashes must equal the recorded ones. With --two-phase every step goes
+   through mfp_step_begin / mfp_step_end instead (on a context without a
+   callback), and must give the same: a recorded callback failure becomes
+   mfp_step_cancel, which must leave the same state as the failing step did.
 
-     mfp-replay TRACE...            exit 0 when every trace matches
-     mfp-replay --corrupt TRACE...  exit 0 when every corrupted copy is caught */
+     mfp-replay [--two-phase] TRACE...            exit 0 when every trace matches
+     mfp-replay [--two-phase] --corrupt TRACE...  exit 0 when every corrupted copy is caught */
 #include <stdio.h>
 
 #include "trace_io.h"
 
 #define MAX_CHARACTERS 64
+#define MAX_RAYS (MAX_CHARACTERS * MFP_LIMB_COUNT * 6)
+
+static int g_two_phase; /* --two-phase */
 
 typedef struct replay {
     const char *name;
@@ -48,6 +54,37 @@ static void read_record(replay *r) {
     r->called = 0;
 }
 
+/* A step of chars[0..count) through the two-phase API: the recorded hits as the engine's answer,
+   and a recorded callback failure as the engine giving up (mfp_step_cancel). */
+static mfp_status step_in_two_phases(replay *r, mfp_context *ctx, mfp_character **chars,
+                                     const mfp_frame_input *inputs, mfp_frame_output *outputs, int32_t count) {
+    static mfp_ray rays[MAX_RAYS];
+    static mfp_hit hits[MAX_RAYS];
+    int32_t ray_count = 0;
+    mfp_status s = mfp_step_begin(ctx, chars, inputs, count, rays, MAX_RAYS, &ray_count);
+    if (s != MFP_OK) return s;
+    if (ray_count > 0) {
+        memset(hits, 0, sizeof *hits * (size_t)ray_count);
+        if (replay_callback(rays, hits, ray_count, r) != 0) {
+            mfp_step_cancel(ctx);
+            return MFP_ERR_CALLBACK;
+        }
+    }
+    return mfp_step_end(ctx, hits, ray_count, outputs);
+}
+
+static mfp_status step_many(replay *r, mfp_context *ctx, mfp_character **chars, const mfp_frame_input *inputs,
+                            mfp_frame_output *outputs, int32_t count) {
+    if (g_two_phase) return step_in_two_phases(r, ctx, chars, inputs, outputs, count);
+    return mfp_step_many(ctx, chars, inputs, outputs, count);
+}
+
+static mfp_status step_one(replay *r, mfp_context *ctx, mfp_character *ch, const mfp_frame_input *in,
+                           mfp_frame_output *out) {
+    if (g_two_phase) return step_in_two_phases(r, ctx, &ch, in, out, 1);
+    return mfp_step(ch, in, out);
+}
+
 static int check_step(replay *r, mfp_status got, int character) {
     mfp_status want = trace_get_i32(&r->in);
     if (r->failed) return 0;
@@ -84,7 +121,8 @@ static int run(replay *r, uint32_t *frames_out) {
 
     mfp_context_def cdef;
     mfp_context_def_default(&cdef);
-    cdef.raycast = replay_callback;
+    /* Two phases: a context with no callback, which can step no other way. */
+    cdef.raycast = g_two_phase ? NULL : replay_callback;
     cdef.raycast_user = r;
     mfp_context *ctx = NULL;
     if (mfp_context_create(&cdef, &ctx) != MFP_OK) return fail(r, "context_create failed", -1);
@@ -112,11 +150,11 @@ static int run(replay *r, uint32_t *frames_out) {
         }
         if (mode == TRACE_STEP_MANY) {
             read_record(r);
-            check_step(r, mfp_step_many(ctx, chars, inputs, outputs, (int32_t)count), -1);
+            check_step(r, step_many(r, ctx, chars, inputs, outputs, (int32_t)count), -1);
         } else {
             for (uint32_t i = 0; i < count && !r->failed; ++i) {
                 read_record(r);
-                check_step(r, mfp_step(chars[i], &inputs[i], &outputs[i]), (int)i);
+                check_step(r, step_one(r, ctx, chars[i], &inputs[i], &outputs[i]), (int)i);
             }
         }
         for (uint32_t i = 0; i < count && !r->failed; ++i) {
@@ -197,13 +235,17 @@ static int corrupt_file(const char *path) {
 }
 
 int main(int argc, char **argv) {
+    if (argc >= 2 && strcmp(argv[1], "--two-phase") == 0) {
+        g_two_phase = 1;
+        argv++, argc--;
+    }
     if (argc >= 3 && strcmp(argv[1], "--corrupt") == 0) {
         int ok = 1;
         for (int i = 2; i < argc; ++i) ok &= corrupt_file(argv[i]);
         return ok ? 0 : 1;
     }
     if (argc < 2) {
-        fprintf(stderr, "usage: mfp-replay TRACE...  |  mfp-replay --corrupt TRACE...\n");
+        fprintf(stderr, "usage: mfp-replay [--two-phase] TRACE...  |  mfp-replay [--two-phase] --corrupt TRACE...\n");
         return 2;
     }
     int failed = 0;
@@ -213,6 +255,7 @@ int main(int argc, char **argv) {
         if (!replay_file(argv[i], &frames)) failed++;
         total += frames;
     }
-    printf("%d of %d traces match (%lu frames)\n", argc - 1 - failed, argc - 1, total);
+    printf("%d of %d traces match (%lu frames)%s\n", argc - 1 - failed, argc - 1, total,
+           g_two_phase ? " in two phases" : "");
     return failed ? 1 : 0;
 }

@@ -25,6 +25,8 @@ namespace Mfp
         BufferTooSmall = Native.MFP_ERR_BUFFER_TOO_SMALL,
         /// <summary>MFP_ERR_NO_LIMB: the character has no such limb.</summary>
         NoLimb = Native.MFP_ERR_NO_LIMB,
+        /// <summary>MFP_ERR_IN_STEP: a two-phase step is open on this context (1.1).</summary>
+        InStep = Native.MFP_ERR_IN_STEP,
     }
 
     /// <summary>Limb ids (MFP_LIMB_*), also the index into the frame input and output.</summary>

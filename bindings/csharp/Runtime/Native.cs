@@ -87,6 +87,12 @@ namespace Mfp
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mfp_step(CharacterHandle ch, ref FrameInput input, ref FrameOutput output);
         /// <summary>Steps count characters of the context with all their rays in one callback.</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_many(ContextHandle context, IntPtr* characters, FrameInput* inputs, FrameOutput* outputs, int count);
+        /// <summary>Phase one of a two-phase step (1.1): the step's rays into rays[0..capacity).</summary>
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_begin(ContextHandle context, IntPtr* characters, FrameInput* inputs, int count, Ray* rays, int capacity, out int rayCount);
+        /// <summary>Phase two (1.1): hits[i] answers rays[i] of the open step.</summary>
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_end(ContextHandle context, Hit* hits, int hitCount, FrameOutput* outputs);
+        /// <summary>Closes the open step; nothing changes (1.1).</summary>
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern void mfp_step_cancel(ContextHandle context);
         /// <summary>The last step's debug rays; out may be NULL with capacity 0 to ask the count.</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_get_debug_rays(CharacterHandle ch, DebugRay* rays, int capacity, out int count);
 

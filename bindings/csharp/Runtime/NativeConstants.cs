@@ -6,7 +6,7 @@ namespace Mfp
         /// <summary>MFP_VERSION_MAJOR the binding was written for; checked against mfp_version().</summary>
         public const int MFP_VERSION_MAJOR = 1;
         /// <summary>MFP_VERSION_MINOR the binding was written for.</summary>
-        public const int MFP_VERSION_MINOR = 0;
+        public const int MFP_VERSION_MINOR = 1;
         /// <summary>MFP_VERSION_PATCH the binding was written for.</summary>
         public const int MFP_VERSION_PATCH = 0;
 
@@ -39,6 +39,8 @@ namespace Mfp
         public const int MFP_ERR_BUFFER_TOO_SMALL = -8;
         /// <summary>The character has no such limb.</summary>
         public const int MFP_ERR_NO_LIMB = -9;
+        /// <summary>A two-phase step is open on this context (1.1).</summary>
+        public const int MFP_ERR_IN_STEP = -10;
 
         /// <summary>mfp_abi_sizeof id of mfp_vec3.</summary>
         public const int MFP_TYPE_VEC3 = 1;

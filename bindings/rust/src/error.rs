@@ -26,6 +26,8 @@ pub enum Error {
     BufferTooSmall,
     /// MFP_ERR_NO_LIMB: the character has no such limb.
     NoLimb,
+    /// MFP_ERR_IN_STEP: a two-phase step is open on this context (1.1).
+    InStep,
     /// A status this binding does not know (a newer library).
     Unknown(i32),
 }
@@ -47,6 +49,7 @@ impl Error {
             sys::MFP_ERR_BAD_STATE => Error::BadState,
             sys::MFP_ERR_BUFFER_TOO_SMALL => Error::BufferTooSmall,
             sys::MFP_ERR_NO_LIMB => Error::NoLimb,
+            sys::MFP_ERR_IN_STEP => Error::InStep,
             other => Error::Unknown(other),
         })
     }
@@ -63,6 +66,7 @@ impl Error {
             Error::BadState => sys::MFP_ERR_BAD_STATE,
             Error::BufferTooSmall => sys::MFP_ERR_BUFFER_TOO_SMALL,
             Error::NoLimb => sys::MFP_ERR_NO_LIMB,
+            Error::InStep => sys::MFP_ERR_IN_STEP,
             Error::Unknown(code) => code,
         }
     }

@@ -4,7 +4,7 @@ use super::{mfp_fixed, mfp_status};
 /// Major version of the header this binding was written against.
 pub const MFP_VERSION_MAJOR: u32 = 1;
 /// Minor version of the header.
-pub const MFP_VERSION_MINOR: u32 = 0;
+pub const MFP_VERSION_MINOR: u32 = 1;
 /// Patch version of the header.
 pub const MFP_VERSION_PATCH: u32 = 0;
 
@@ -37,6 +37,8 @@ pub const MFP_ERR_BAD_STATE: mfp_status = -7;
 pub const MFP_ERR_BUFFER_TOO_SMALL: mfp_status = -8;
 /// The character has no such limb.
 pub const MFP_ERR_NO_LIMB: mfp_status = -9;
+/// A two-phase step is open on this context (1.1).
+pub const MFP_ERR_IN_STEP: mfp_status = -10;
 
 /// Type id of `mfp_vec3` for `mfp_abi_sizeof`.
 pub const MFP_TYPE_VEC3: i32 = 1;

@@ -82,6 +82,25 @@ extern "C" {
         outputs: *mut mfp_frame_output,
         count: i32,
     ) -> mfp_status;
+    /// Phase one of a two-phase step (1.1): the step's rays into rays[0..capacity).
+    pub fn mfp_step_begin(
+        ctx: *mut mfp_context,
+        chars: *const *mut mfp_character,
+        inputs: *const mfp_frame_input,
+        count: i32,
+        rays: *mut mfp_ray,
+        capacity: i32,
+        ray_count: *mut i32,
+    ) -> mfp_status;
+    /// Phase two (1.1): hits[i] answers rays[i] of the open step.
+    pub fn mfp_step_end(
+        ctx: *mut mfp_context,
+        hits: *const mfp_hit,
+        hit_count: i32,
+        outputs: *mut mfp_frame_output,
+    ) -> mfp_status;
+    /// Closes the open step; nothing changes (1.1).
+    pub fn mfp_step_cancel(ctx: *mut mfp_context);
     /// The rays of the last successful step of limbs with debug_rays on.
     pub fn mfp_get_debug_rays(
         ch: *const mfp_character,
