@@ -13,7 +13,8 @@
 # its pelvis lowered by the offset, its solved ankles on the placed ones (mfp's leg solve and the
 # two-bone solve reach within 1/1024 m), its toes carried along.
 # Usage: check-engine-frame.sh NAME [--rollback] COMMAND [ARGUMENT...]
-#   --rollback: the example also replays frames from a saved state and must find the same hash.
+#   --rollback: the example also replays frames from a saved state and must find the same hash,
+#   and steps a twin in two phases (mfp_step_begin / mfp_step_end) to the same hash.
 set -e
 name="$1"
 shift
@@ -41,7 +42,10 @@ printf '%s\n' "$out" | awk -v name="$name" -v rollback="$rollback" '
     want["skeleton:right_ankle_y"] = right;          tol["skeleton:right_ankle_y"] = 0.001
     want["skeleton:left_toe_y"] = left - toe_drop;   tol["skeleton:left_toe_y"] = 0.001
     want["skeleton:right_toe_y"] = right - toe_drop; tol["skeleton:right_toe_y"] = 0.001
-    if (rollback) { want["rollback:state_hash_equal"] = 1; tol["rollback:state_hash_equal"] = 0 }
+    if (rollback) {
+      want["rollback:state_hash_equal"] = 1; tol["rollback:state_hash_equal"] = 0
+      want["two_phases:state_hash_equal"] = 1; tol["two_phases:state_hash_equal"] = 0
+    }
   }
   {
     for (i = 2; i <= NF; ++i) {
@@ -61,4 +65,4 @@ printf '%s\n' "$out" | awk -v name="$name" -v rollback="$rollback" '
     }
     exit bad
   }' || { printf '%s\n' "$out"; exit 1; }
-echo "check-engine-frame: $name: feet foot_height above the step and the floor, pelvis down to max_leg_length, skeleton on them$([ "$rollback" = 1 ] && echo ', rollback replays to the same hash')"
+echo "check-engine-frame: $name: feet foot_height above the step and the floor, pelvis down to max_leg_length, skeleton on them$([ "$rollback" = 1 ] && echo ', rollback replays to the same hash, two phases reach it too')"

@@ -219,6 +219,28 @@ static mfp_status frame(mfp_character *ch, mfp_fixed dt, skeleton *s, mfp_frame_
 }
 /* excerpt end */
 
+/* excerpt: two_phases */
+/* The same frame for an engine that batches its own queries (a job system, an ECS system): mfp
+   hands out the rays, the engine casts them its own way, mfp takes the hits. The context needs no
+   callback, and the results are those of mfp_step, bit for bit. */
+#define MAX_RAYS (6 * MFP_LIMB_COUNT)
+static mfp_status frame_in_two_phases(mfp_context *ctx, mfp_character *ch, mfp_fixed dt, skeleton *s,
+                                      mfp_frame_output *out) {
+    mfp_frame_input in;
+    mfp_ray rays[MAX_RAYS];
+    mfp_hit hits[MAX_RAYS];
+    int32_t ray_count = 0;
+    sample_animation(s);
+    fill_input(s, dt, &in);
+    mfp_status status = mfp_step_begin(ctx, &ch, &in, 1, rays, MAX_RAYS, &ray_count);
+    if (status != MFP_OK) return status;
+    raycast(rays, hits, ray_count, NULL); /* here: the engine's batched query, on any thread */
+    status = mfp_step_end(ctx, hits, ray_count, out);
+    if (status == MFP_OK) apply_outputs(out, s);
+    return status;
+}
+/* excerpt end */
+
 static int fail(const char *what, mfp_status status) {
     fprintf(stderr, "engine_frame: %s: %s\n", what, mfp_status_name(status));
     return 1;
@@ -293,6 +315,19 @@ int main(void) {
     /* excerpt end */
     printf("rollback: state_hash_equal=%d\n", hash == replayed_hash);
 
+    /* The same 60 frames in two phases, on a context without a callback: the same state. */
+    cdef.raycast = NULL;
+    mfp_context *batched = NULL;
+    mfp_character *twin = NULL;
+    if ((status = mfp_context_create(&cdef, &batched)) != MFP_OK) return fail("mfp_context_create", status);
+    if ((status = mfp_character_create(batched, &chdef, &twin)) != MFP_OK) return fail("mfp_character_create", status);
+    uint64_t twin_hash = 0;
+    for (int f = 0; f < 60; ++f)
+        if ((status = frame_in_two_phases(batched, twin, dt, &s, &out)) != MFP_OK) return fail("two phases", status);
+    if ((status = mfp_state_hash(twin, &twin_hash)) != MFP_OK) return fail("mfp_state_hash", status);
+    printf("two_phases: state_hash_equal=%d\n", twin_hash == hash);
+
+    mfp_context_destroy(batched);
     mfp_context_destroy(ctx); /* and its character */
     return 0;
 }
