@@ -49,8 +49,8 @@ namespace Mfp
             CheckVersion(mfp_version());
             CheckSize(MFP_TYPE_VEC3, "FixedVector3", Marshal.SizeOf(typeof(FixedVector3)), sizeof(FixedVector3));
             CheckSize(MFP_TYPE_QUAT, "FixedQuaternion", Marshal.SizeOf(typeof(FixedQuaternion)), sizeof(FixedQuaternion));
-            CheckSize(MFP_TYPE_RAY, "Ray", Marshal.SizeOf(typeof(Ray)), sizeof(Ray));
-            CheckSize(MFP_TYPE_HIT, "Hit", Marshal.SizeOf(typeof(Hit)), sizeof(Hit));
+            CheckSize(MFP_TYPE_RAY, "GroundRay", Marshal.SizeOf(typeof(GroundRay)), sizeof(GroundRay));
+            CheckSize(MFP_TYPE_HIT, "GroundHit", Marshal.SizeOf(typeof(GroundHit)), sizeof(GroundHit));
             CheckSize(MFP_TYPE_ALLOCATOR, "NativeAllocator", Marshal.SizeOf(typeof(NativeAllocator)), sizeof(NativeAllocator));
             CheckSize(MFP_TYPE_CONTEXT_DEF, "ContextDef", Marshal.SizeOf(typeof(ContextDef)), sizeof(ContextDef));
             CheckSize(MFP_TYPE_LIMB_DEF, "LimbDef", Marshal.SizeOf(typeof(LimbDef)), sizeof(LimbDef));

@@ -10,7 +10,7 @@ namespace Mfp
     public sealed class Character : IDisposable
     {
         private readonly CharacterHandle handle;
-        private readonly RaycastBridge bridge;
+        private readonly RaycastBridge bridge; // null: the context has no ray caster
 
         internal Character(CharacterHandle handle, RaycastBridge bridge)
         {
@@ -119,7 +119,9 @@ namespace Mfp
         /// <summary>
         /// One step of input.Dt seconds (mfp_step): casts every ray in one raycast call and writes
         /// output. The binding sets the StructSize fields. On any error nothing changes, output
-        /// included: MfpException, or the very exception the ray caster threw.
+        /// included: MfpException, or the very exception the ray caster threw; MFP_ERR_NULL when
+        /// the context has no ray caster (step it with Context.StepBegin), MFP_ERR_IN_STEP while a
+        /// two-phase step is open on the context.
         /// </summary>
         public unsafe void Step(ref FrameInput input, ref FrameOutput output)
         {
@@ -127,7 +129,7 @@ namespace Mfp
             input.StructSize = (uint)sizeof(FrameInput);
             output.StructSize = (uint)sizeof(FrameOutput);
             int status = Native.mfp_step(h, ref input, ref output);
-            bridge.RethrowPending();
+            if (bridge != null) bridge.RethrowPending();
             Check(status, "mfp_step");
         }
 

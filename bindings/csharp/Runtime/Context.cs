@@ -5,47 +5,71 @@ using System.Runtime.InteropServices;
 namespace Mfp
 {
     /// <summary>
-    /// An mfp context: the ray caster its characters use, and the step scratch they share. One
-    /// thread at a time may use a context and its characters. Dispose destroys the context and
-    /// every character still in it (their objects then throw ObjectDisposedException); a context
-    /// that is only dropped is destroyed by the finalizer after its last character.
+    /// An mfp context: the ray caster its characters use (if any), and the step scratch they share.
+    /// One thread at a time may use a context and its characters. Dispose cancels a two-phase step
+    /// still open, then destroys the context and every character still in it (their objects then
+    /// throw ObjectDisposedException); a context that is only dropped is destroyed by the finalizer
+    /// after its last character. Stepping in two phases is in ContextTwoPhase.cs.
     /// </summary>
-    public sealed class Context : IDisposable
+    public sealed partial class Context : IDisposable
     {
         private readonly ContextHandle handle;
-        private readonly RaycastBridge bridge;
+        private readonly RaycastBridge bridge; // null: no ray caster, two-phase steps only
         // Weak, so that a dropped Character can still be finalized while its context lives.
         private readonly List<WeakReference> characters = new List<WeakReference>();
-        private IntPtr[] stepPointers = new IntPtr[0];
-        private bool[] stepRefs = new bool[0];
+        private StepCharacters stepScratch = new StepCharacters(); // held for one call
 
         /// <summary>A context whose characters cast their rays with raycaster; malloc/free inside.</summary>
         public Context(IRaycaster raycaster) : this(raycaster, null) { }
 
         /// <summary>A context whose characters cast their rays with raycaster, allocating with
         /// allocator (null: malloc/free). The allocator's functions must outlive the context.</summary>
-        public unsafe Context(IRaycaster raycaster, NativeAllocator? allocator)
+        public Context(IRaycaster raycaster, NativeAllocator? allocator) : this(BridgeTo(raycaster), allocator) { }
+
+        /// <summary>A context without a ray caster (mfp_context_def.raycast NULL, ABI 1.1): its
+        /// characters step only in two phases (<see cref="StepBegin"/>), so native code never calls
+        /// back into managed code, which is what IL2CPP wants. Step and StepMany throw MfpException
+        /// MFP_ERR_NULL. malloc/free inside.</summary>
+        public Context() : this((RaycastBridge)null, null) { }
+
+        /// <summary>A context without a ray caster (see <see cref="Context()"/>) allocating with
+        /// allocator, whose functions must outlive the context.</summary>
+        public Context(NativeAllocator allocator) : this((RaycastBridge)null, allocator) { }
+
+        private unsafe Context(RaycastBridge bridge, NativeAllocator? allocator)
         {
-            if (raycaster == null) throw new ArgumentNullException("raycaster");
             Native.EnsureAbi();
-            bridge = new RaycastBridge(raycaster);
+            this.bridge = bridge;
             ContextDef def;
             Native.mfp_context_def_default(out def);
             NativeAllocator copy = allocator.GetValueOrDefault(); // mfp copies it during create
-            def.Raycast = RaycastTrampoline.FunctionPointer;
             def.Allocator = allocator.HasValue ? (IntPtr)(&copy) : IntPtr.Zero;
-            GCHandle callback = GCHandle.Alloc(bridge);
-            MfpDiagnostics.GCHandles(1);
-            def.RaycastUser = GCHandle.ToIntPtr(callback);
+            GCHandle callback = default(GCHandle);
+            if (bridge != null)
+            {
+                callback = GCHandle.Alloc(bridge);
+                MfpDiagnostics.GCHandles(1);
+                def.Raycast = RaycastTrampoline.FunctionPointer;
+                def.RaycastUser = GCHandle.ToIntPtr(callback);
+            }
             IntPtr ptr;
             int status = Native.mfp_context_create(ref def, out ptr);
             if (status != Native.MFP_OK)
             {
-                callback.Free();
-                MfpDiagnostics.GCHandles(-1);
+                if (callback.IsAllocated)
+                {
+                    callback.Free();
+                    MfpDiagnostics.GCHandles(-1);
+                }
                 throw new MfpException(status, "mfp_context_create");
             }
             handle = new ContextHandle(ptr, callback);
+        }
+
+        private static RaycastBridge BridgeTo(IRaycaster raycaster)
+        {
+            if (raycaster == null) throw new ArgumentNullException("raycaster");
+            return new RaycastBridge(raycaster);
         }
 
         /// <summary>The native handle, for the raw layer (<see cref="Native"/>).</summary>
@@ -105,32 +129,14 @@ namespace Mfp
         /// </summary>
         public unsafe void StepMany(Character[] characters, FrameInput[] inputs, FrameOutput[] outputs, int count)
         {
-            if (characters == null) throw new ArgumentNullException("characters");
-            if (inputs == null) throw new ArgumentNullException("inputs");
             if (outputs == null) throw new ArgumentNullException("outputs");
-            if (count < 0 || count > characters.Length || count > inputs.Length || count > outputs.Length)
-                throw new ArgumentOutOfRangeException("count", count, "negative or longer than an array");
-            ThrowIfDisposed();
-            handle.DestroyFinalizedCharacters();
-            if (stepPointers.Length < count)
-            {
-                stepPointers = new IntPtr[count];
-                stepRefs = new bool[count];
-            }
+            PrepareStep(characters, inputs, count, outputs.Length);
             int status;
             try
             {
-                for (int i = 0; i < count; ++i)
-                {
-                    if (characters[i] == null) throw new ArgumentNullException("characters", "element " + i + " is null");
-                    CharacterHandle h = characters[i].Handle;
-                    if (h.IsClosed) throw new ObjectDisposedException("Character", "element " + i + " is disposed");
-                    h.DangerousAddRef(ref stepRefs[i]); // kept valid until the call returns
-                    stepPointers[i] = h.DangerousGetHandle();
-                    inputs[i].StructSize = (uint)sizeof(FrameInput);
-                    outputs[i].StructSize = (uint)sizeof(FrameOutput);
-                }
-                fixed (IntPtr* p = stepPointers)
+                stepScratch.Acquire(characters, count);
+                SetStructSizes(inputs, outputs, count);
+                fixed (IntPtr* p = stepScratch.Pointers)
                 fixed (FrameInput* pin = inputs)
                 fixed (FrameOutput* pout = outputs)
                 {
@@ -139,13 +145,9 @@ namespace Mfp
             }
             finally
             {
-                for (int i = 0; i < count; ++i)
-                {
-                    if (stepRefs[i]) characters[i].Handle.DangerousRelease();
-                    stepRefs[i] = false;
-                }
+                stepScratch.Release();
             }
-            bridge.RethrowPending();
+            if (bridge != null) bridge.RethrowPending();
             MfpException.Check(status, "mfp_step_many");
         }
 
@@ -153,6 +155,7 @@ namespace Mfp
         public void Dispose()
         {
             if (handle.IsClosed) return;
+            CancelOpenStep(); // else mfp_context_destroy would do nothing
             foreach (WeakReference w in characters)
             {
                 CharacterHandle ch = w.Target as CharacterHandle;
@@ -161,6 +164,26 @@ namespace Mfp
             characters.Clear();
             handle.DestroyFinalizedCharacters();
             handle.Dispose();
+        }
+
+        // The checks every step makes before native code runs, and the queued characters destroyed.
+        private void PrepareStep(Character[] characters, FrameInput[] inputs, int count, int outputCount)
+        {
+            if (characters == null) throw new ArgumentNullException("characters");
+            if (inputs == null) throw new ArgumentNullException("inputs");
+            if (count < 0 || count > characters.Length || count > inputs.Length || count > outputCount)
+                throw new ArgumentOutOfRangeException("count", count, "negative or longer than an array");
+            ThrowIfDisposed();
+            handle.DestroyFinalizedCharacters();
+        }
+
+        private static unsafe void SetStructSizes(FrameInput[] inputs, FrameOutput[] outputs, int count)
+        {
+            for (int i = 0; i < count; ++i)
+            {
+                if (inputs != null) inputs[i].StructSize = (uint)sizeof(FrameInput);
+                if (outputs != null) outputs[i].StructSize = (uint)sizeof(FrameOutput);
+            }
         }
 
         private void ThrowIfDisposed()

@@ -5,7 +5,8 @@ using System.Runtime.InteropServices;
 namespace Mfp
 {
     /// <summary>
-    /// Owns an mfp_context and the GCHandle its raycast callback gets as user pointer. Each live
+    /// Owns an mfp_context and the GCHandle its raycast callback gets as user pointer (none for a
+    /// context without a ray caster). Each live
     /// <see cref="CharacterHandle"/> holds a reference on it (DangerousAddRef), so the native context
     /// is destroyed only after its last character handle is released, in whatever order
     /// finalizers run. Characters whose handles were finalized wait in a queue: a finalizer must not
@@ -14,13 +15,13 @@ namespace Mfp
     /// </summary>
     public sealed class ContextHandle : SafeHandle
     {
-        private readonly IntPtr callbackHandle; // GCHandle of the RaycastBridge
+        private readonly IntPtr callbackHandle; // GCHandle of the RaycastBridge; zero without one
         private readonly List<IntPtr> finalizedCharacters = new List<IntPtr>();
         private volatile int finalizedCount;
 
         internal ContextHandle(IntPtr context, GCHandle callback) : base(IntPtr.Zero, true)
         {
-            callbackHandle = GCHandle.ToIntPtr(callback);
+            callbackHandle = callback.IsAllocated ? GCHandle.ToIntPtr(callback) : IntPtr.Zero;
             SetHandle(context);
             MfpDiagnostics.Contexts(1);
         }
@@ -62,8 +63,11 @@ namespace Mfp
                 finalizedCount = 0;
             }
             MfpDiagnostics.Contexts(-1);
-            GCHandle.FromIntPtr(callbackHandle).Free();
-            MfpDiagnostics.GCHandles(-1);
+            if (callbackHandle != IntPtr.Zero)
+            {
+                GCHandle.FromIntPtr(callbackHandle).Free();
+                MfpDiagnostics.GCHandles(-1);
+            }
             return true;
         }
     }

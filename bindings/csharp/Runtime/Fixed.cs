@@ -41,8 +41,9 @@ namespace Mfp
             return new Fixed(v * OneRaw);
         }
 
-        /// <summary>Nearest value (halves away from zero), saturated, NaN to 0: mfp_fixed_from_float.</summary>
-        public static Fixed FromFloat(float v) { return new Fixed(Native.mfp_fixed_from_float(v)); }
+        /// <summary>Nearest value (halves away from zero), saturated, NaN to 0: mfp_fixed_from_float,
+        /// computed in C# (<see cref="FloatConversion"/>), bit-identical and without a native call.</summary>
+        public static Fixed FromFloat(float v) { return new Fixed(FloatConversion.FixedFromFloat(v)); }
 
         /// <summary>Nearest value (halves away from zero), saturated, NaN to 0: mfp_fixed_from_double.</summary>
         public static Fixed FromDouble(double v) { return new Fixed(Native.mfp_fixed_from_double(v)); }
@@ -56,8 +57,9 @@ namespace Mfp
             return new Fixed(raw);
         }
 
-        /// <summary>Raw / 65536 rounded to the nearest float (ties to even): mfp_fixed_to_float.</summary>
-        public float ToFloat() { return Native.mfp_fixed_to_float(Raw); }
+        /// <summary>Raw / 65536 rounded to the nearest float (ties to even): mfp_fixed_to_float,
+        /// computed in C# (<see cref="FloatConversion"/>), bit-identical and without a native call.</summary>
+        public float ToFloat() { return FloatConversion.FixedToFloat(Raw); }
 
         /// <summary>Raw / 65536 exactly: mfp_fixed_to_double.</summary>
         public double ToDouble() { return Native.mfp_fixed_to_double(Raw); }

@@ -79,19 +79,19 @@ namespace Mfp
         }
 
         /// <summary>Casts rays[i] into hits[i], i &lt; count (the safe API).</summary>
-        public unsafe bool Raycast(Ray[] rays, Hit[] hits, int count)
+        public unsafe bool Raycast(GroundRay[] rays, GroundHit[] hits, int count)
         {
             if (rays == null) throw new ArgumentNullException("rays");
             if (hits == null) throw new ArgumentNullException("hits");
             if (count < 0 || count > rays.Length || count > hits.Length) throw new ArgumentOutOfRangeException("count");
             if (count == 0) return true;
-            fixed (Ray* r = rays)
-            fixed (Hit* h = hits)
+            fixed (GroundRay* r = rays)
+            fixed (GroundHit* h = hits)
                 return Raycast(r, h, count);
         }
 
         /// <summary>Casts rays[i] into hits[i], i &lt; count, on native arrays.</summary>
-        public unsafe bool Raycast(Ray* rays, Hit* hits, int count)
+        public unsafe bool Raycast(GroundRay* rays, GroundHit* hits, int count)
         {
             return Native.mfp_ground_raycast(rays, hits, count, Live()) == 0;
         }

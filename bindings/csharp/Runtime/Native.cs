@@ -88,9 +88,9 @@ namespace Mfp
         /// <summary>Steps count characters of the context with all their rays in one callback.</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_many(ContextHandle context, IntPtr* characters, FrameInput* inputs, FrameOutput* outputs, int count);
         /// <summary>Phase one of a two-phase step (1.1): the step's rays into rays[0..capacity).</summary>
-        [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_begin(ContextHandle context, IntPtr* characters, FrameInput* inputs, int count, Ray* rays, int capacity, out int rayCount);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_begin(ContextHandle context, IntPtr* characters, FrameInput* inputs, int count, GroundRay* rays, int capacity, out int rayCount);
         /// <summary>Phase two (1.1): hits[i] answers rays[i] of the open step.</summary>
-        [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_end(ContextHandle context, Hit* hits, int hitCount, FrameOutput* outputs);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_end(ContextHandle context, GroundHit* hits, int hitCount, FrameOutput* outputs);
         /// <summary>Closes the open step; nothing changes (1.1).</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern void mfp_step_cancel(ContextHandle context);
         /// <summary>The last step's debug rays; out may be NULL with capacity 0 to ask the count.</summary>
@@ -119,6 +119,6 @@ namespace Mfp
         /// <summary>Adds indexCount / 3 triangles.</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_ground_add_triangles(GroundHandle g, FixedVector3* vertices, int vertexCount, int* indices, int indexCount, int layer);
         /// <summary>The ground's mfp_raycast_fn, called with the ground as its user pointer.</summary>
-        [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_ground_raycast(Ray* rays, Hit* hits, int count, GroundHandle ground);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_ground_raycast(GroundRay* rays, GroundHit* hits, int count, GroundHandle ground);
     }
 }

@@ -3,9 +3,10 @@ using System.Runtime.InteropServices;
 
 namespace Mfp
 {
-    /// <summary>A ray mfp asks the engine to cast: the raw <c>mfp_ray</c>.</summary>
+    /// <summary>A ray mfp asks the engine to cast: the raw <c>mfp_ray</c>. Not named Ray, which
+    /// would clash with UnityEngine.Ray in any script that imports both namespaces.</summary>
     [Serializable, StructLayout(LayoutKind.Sequential)]
-    public struct Ray
+    public struct GroundRay
     {
         /// <summary>World-space start.</summary>
         public FixedVector3 Origin;
@@ -25,12 +26,12 @@ namespace Mfp
         public int FromPlant;
     }
 
-    /// <summary>The engine's answer to one ray: the raw <c>mfp_hit</c>.</summary>
+    /// <summary>The engine's answer to one ray: the raw <c>mfp_hit</c> (GroundHit beside GroundRay).</summary>
     [Serializable, StructLayout(LayoutKind.Sequential)]
-    public struct Hit
+    public struct GroundHit
     {
         /// <summary>0 miss, 1 hit.</summary>
-        public int IsHit;
+        public int Hit;
         /// <summary>Along the ray, 0..MaxDistance.</summary>
         public Fixed Distance;
         /// <summary>Origin + Direction * Distance (within 1/256 m).</summary>
@@ -39,13 +40,13 @@ namespace Mfp
         public FixedVector3 Normal;
 
         /// <summary>A miss (every field zero).</summary>
-        public static readonly Hit Miss = default(Hit);
+        public static readonly GroundHit Miss = default(GroundHit);
 
         /// <summary>A hit at distance with this point and normal.</summary>
-        public static Hit At(Fixed distance, FixedVector3 point, FixedVector3 normal)
+        public static GroundHit At(Fixed distance, FixedVector3 point, FixedVector3 normal)
         {
-            Hit h;
-            h.IsHit = 1;
+            GroundHit h;
+            h.Hit = 1;
             h.Distance = distance;
             h.Point = point;
             h.Normal = normal;
@@ -64,7 +65,7 @@ namespace Mfp
         /// <summary>The hit, or To on a miss.</summary>
         public FixedVector3 HitPoint;
         /// <summary>0/1.</summary>
-        public int IsHit;
+        public int Hit;
         /// <summary>The limb that cast it.</summary>
         public Limb Limb;
         /// <summary>What the ray was for.</summary>

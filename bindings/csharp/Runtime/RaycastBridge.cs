@@ -13,8 +13,8 @@ namespace Mfp
     {
         private readonly IRaycaster raycaster;
         private readonly IUnsafeRaycaster unsafeRaycaster; // the same object when it offers both
-        private Ray[] rays = new Ray[0];
-        private Hit[] hits = new Hit[0];
+        private GroundRay[] rays = new GroundRay[0];
+        private GroundHit[] hits = new GroundHit[0];
         private ExceptionDispatchInfo pending;
 
         internal RaycastBridge(IRaycaster raycaster)
@@ -24,20 +24,20 @@ namespace Mfp
         }
 
         /// <summary>Runs the ray caster; 0 on success, 1 on failure or exception. Never throws.</summary>
-        internal unsafe int Raycast(Ray* nativeRays, Hit* nativeHits, int count)
+        internal unsafe int Raycast(GroundRay* nativeRays, GroundHit* nativeHits, int count)
         {
             try
             {
                 if (unsafeRaycaster != null) return unsafeRaycaster.Raycast(nativeRays, nativeHits, count) ? 0 : 1;
                 if (rays.Length < count)
                 {
-                    rays = new Ray[count];
-                    hits = new Hit[count];
+                    rays = new GroundRay[count];
+                    hits = new GroundHit[count];
                 }
                 for (int i = 0; i < count; ++i)
                 {
                     rays[i] = nativeRays[i];
-                    hits[i] = default(Hit);
+                    hits[i] = default(GroundHit);
                 }
                 if (!raycaster.Raycast(rays, hits, count)) return 1;
                 for (int i = 0; i < count; ++i) nativeHits[i] = hits[i];

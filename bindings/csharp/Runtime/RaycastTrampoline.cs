@@ -12,20 +12,20 @@ namespace Mfp
     {
         /// <summary>mfp_raycast_fn as a delegate type (cdecl, which matters on 32-bit Windows).</summary>
         [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
-        internal unsafe delegate int RaycastFn(Ray* rays, Hit* hits, int count, IntPtr user);
+        internal unsafe delegate int RaycastFn(GroundRay* rays, GroundHit* hits, int count, IntPtr user);
 
 #if NET5_0_OR_GREATER
         // .NET 5+: a real unmanaged entry point, no delegate to keep alive. (Not compiled by the
         // Mono build here; kept minimal and checked by reading.)
         [System.Runtime.InteropServices.UnmanagedCallersOnly(CallConvs = new[] { typeof(System.Runtime.CompilerServices.CallConvCdecl) })]
-        private static unsafe int RaycastUnmanaged(Ray* rays, Hit* hits, int count, IntPtr user)
+        private static unsafe int RaycastUnmanaged(GroundRay* rays, GroundHit* hits, int count, IntPtr user)
         {
             return Dispatch(rays, hits, count, user);
         }
 
         /// <summary>The function pointer to pass as mfp_context_def.raycast.</summary>
         internal static readonly unsafe IntPtr FunctionPointer =
-            (IntPtr)(delegate* unmanaged[Cdecl]<Ray*, Hit*, int, IntPtr, int>)&RaycastUnmanaged;
+            (IntPtr)(delegate* unmanaged[Cdecl]<GroundRay*, GroundHit*, int, IntPtr, int>)&RaycastUnmanaged;
 #else
         // Held in a static field for the life of the process, so the function pointer made from it
         // stays valid (a collected delegate would leave native code calling freed memory).
@@ -35,13 +35,13 @@ namespace Mfp
         internal static readonly IntPtr FunctionPointer = Marshal.GetFunctionPointerForDelegate(Callback);
 
         [MonoPInvokeCallback(typeof(RaycastFn))]
-        private static unsafe int Raycast(Ray* rays, Hit* hits, int count, IntPtr user)
+        private static unsafe int Raycast(GroundRay* rays, GroundHit* hits, int count, IntPtr user)
         {
             return Dispatch(rays, hits, count, user);
         }
 #endif
 
-        private static unsafe int Dispatch(Ray* rays, Hit* hits, int count, IntPtr user)
+        private static unsafe int Dispatch(GroundRay* rays, GroundHit* hits, int count, IntPtr user)
         {
             try
             {

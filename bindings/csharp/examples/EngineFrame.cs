@@ -93,7 +93,7 @@ public static class EngineFrame
         }
 
         // excerpt: raycast
-        public bool Raycast(Ray[] rays, Hit[] hits, int count)
+        public bool Raycast(GroundRay[] rays, GroundHit[] hits, int count)
         {
             for (int i = 0; i < count; ++i)
             {
@@ -102,7 +102,7 @@ public static class EngineFrame
                 if (!Query(origin, direction, rays[i].MaxDistance.ToDouble(), rays[i].LayerMask, out distance))
                     continue; // hits[i] arrives as a miss
                 Vec normal = new Vec(0, direction.Y < 0 ? 1 : -1, 0); // facing the ray's origin
-                hits[i] = Hit.At(Fixed.FromDouble(distance), ToFixed(origin + direction * distance), ToFixed(normal));
+                hits[i] = GroundHit.At(Fixed.FromDouble(distance), ToFixed(origin + direction * distance), ToFixed(normal));
             }
             return true; // false fails the step (MfpException MFP_ERR_CALLBACK), and nothing changes
         }

@@ -14,7 +14,7 @@ namespace Mfp.Tests
             Native.EnsureAbi();
             Type[] types =
             {
-                typeof(FixedVector3), typeof(FixedQuaternion), typeof(Ray), typeof(Hit), typeof(NativeAllocator), typeof(ContextDef),
+                typeof(FixedVector3), typeof(FixedQuaternion), typeof(GroundRay), typeof(GroundHit), typeof(NativeAllocator), typeof(ContextDef),
                 typeof(LimbDef), typeof(PelvisDef), typeof(CharacterDef), typeof(LimbPose), typeof(FrameInput), typeof(LimbOutput),
                 typeof(FrameOutput), typeof(DebugRay), typeof(TwoBoneInput), typeof(TwoBoneOutput),
             };
@@ -28,11 +28,11 @@ namespace Mfp.Tests
         [Test]
         public static void TheSizeCheckCatchesAMismatch()
         {
-            int size = Marshal.SizeOf(typeof(Ray));
-            Native.CheckSize(Native.MFP_TYPE_RAY, "Ray", size, size);
-            MfpAbiException e = Check.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_RAY, "Ray", size + 4, size + 4), "a ray 4 bytes too big");
-            Check.True(e.Message.Contains("Ray") && e.Message.Contains((size + 4).ToString()) && e.Message.Contains(size.ToString()), "message names the struct and both sizes: " + e.Message);
-            Check.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_RAY, "Ray", size, size - 4), "a wrong unmanaged size alone");
+            int size = Marshal.SizeOf(typeof(GroundRay));
+            Native.CheckSize(Native.MFP_TYPE_RAY, "GroundRay", size, size);
+            MfpAbiException e = Check.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_RAY, "GroundRay", size + 4, size + 4), "a ray 4 bytes too big");
+            Check.True(e.Message.Contains("GroundRay") && e.Message.Contains((size + 4).ToString()) && e.Message.Contains(size.ToString()), "message names the struct and both sizes: " + e.Message);
+            Check.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_RAY, "GroundRay", size, size - 4), "a wrong unmanaged size alone");
             Check.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_FRAME_INPUT, "FrameInput", size, size), "the wrong struct's size");
         }
 
@@ -57,13 +57,14 @@ namespace Mfp.Tests
             {
                 "MFP_OK", "MFP_ERR_NULL", "MFP_ERR_STRUCT_SIZE", "MFP_ERR_INVALID_ARG", "MFP_ERR_RANGE", "MFP_ERR_NO_MEMORY",
                 "MFP_ERR_CALLBACK", "MFP_ERR_BAD_STATE", "MFP_ERR_BUFFER_TOO_SMALL", "MFP_ERR_NO_LIMB",
+                "MFP_ERR_IN_STEP", // 1.1
             };
             for (int i = 0; i < names.Length; ++i)
             {
                 Check.Equal(names[i], MfpException.NameOf(-i), "name of " + (-i));
                 Check.Equal(-i, (int)Enum.Parse(typeof(Status), ((Status)(-i)).ToString()), "Status enum value " + (-i));
             }
-            Check.Equal("MFP_ERR_UNKNOWN", MfpException.NameOf(-10), "name of -10");
+            Check.Equal("MFP_ERR_UNKNOWN", MfpException.NameOf(-11), "name of -11");
             Check.Equal("MFP_ERR_UNKNOWN", MfpException.NameOf(5), "name of 5");
             MfpException e = new MfpException(Native.MFP_ERR_RANGE, "mfp_step");
             Check.Equal(Status.Range, e.Status, "status");

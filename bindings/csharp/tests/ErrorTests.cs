@@ -141,7 +141,7 @@ namespace Mfp.Tests
                 {
                     uint want = r.Kind == RayKind.Foot ? Native.MFP_DEBUG_RGBA_FOOT : r.Kind == RayKind.Toe ? Native.MFP_DEBUG_RGBA_TOE : Native.MFP_DEBUG_RGBA_SIDE;
                     Check.Equal(want, r.Rgba, "colour by kind");
-                    Check.Equal(1, r.IsHit, "every ray hits the plane");
+                    Check.Equal(1, r.Hit, "every ray hits the plane");
                     Check.Equal(Fixed.Zero, r.HitPoint.Y, "on the plane");
                 }
             }

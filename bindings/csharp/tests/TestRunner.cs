@@ -17,6 +17,8 @@ namespace Mfp.Tests
         public static string[] TracePaths = new string[0];
         /// <summary>Set by the golden-trace test for the summary line.</summary>
         public static int TracesMatched, TraceFrames;
+        /// <summary>Set by the two-phase golden-trace test for the summary line.</summary>
+        public static int TracesMatchedInTwoPhases;
 
         public static int Main(string[] args)
         {
@@ -48,7 +50,7 @@ namespace Mfp.Tests
                 return 1;
             }
             Console.WriteLine("test-csharp: " + TracesMatched + " of " + TracePaths.Length + " golden traces match (" + TraceFrames +
-                              " frames), " + tests.Count + " tests passed");
+                              " frames), " + TracesMatchedInTwoPhases + " in two phases too, " + tests.Count + " tests passed");
             return 0;
         }
     }

@@ -60,7 +60,7 @@ namespace Mfp.Tests
         public Exception Throw;
         public int Calls;
 
-        public bool Raycast(Ray[] rays, Hit[] hits, int count)
+        public bool Raycast(GroundRay[] rays, GroundHit[] hits, int count)
         {
             Calls++;
             if (Throw != null) throw Throw;
@@ -70,7 +70,7 @@ namespace Mfp.Tests
                 // The plane y = 0 along a downward ray: distance = origin.y (when in reach).
                 Fixed d = rays[i].Origin.Y;
                 if (rays[i].Direction.Y.Raw != -Native.MFP_FIXED_ONE || d < Fixed.Zero || d > rays[i].MaxDistance) continue;
-                hits[i] = Hit.At(d, new FixedVector3(rays[i].Origin.X, Fixed.Zero, rays[i].Origin.Z), TestScene.V(0, 1, 0));
+                hits[i] = GroundHit.At(d, new FixedVector3(rays[i].Origin.X, Fixed.Zero, rays[i].Origin.Z), TestScene.V(0, 1, 0));
             }
             return true;
         }

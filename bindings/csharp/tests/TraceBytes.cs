@@ -98,20 +98,20 @@ namespace Mfp.Tests
         }
 
         /// <summary>One hit record for ray r; false for an unknown kind.</summary>
-        public bool Hit(ref Ray r, out Hit h)
+        public bool GroundHit(ref GroundRay r, out GroundHit h)
         {
-            h = default(Hit);
+            h = default(GroundHit);
             switch (U8())
             {
                 case 0: return true;
                 case 1:
-                    h.IsHit = 1;
+                    h.Hit = 1;
                     h.Distance = Fx();
                     h.Point = CanonicalPoint(ref r, h.Distance);
                     h.Normal = Vec();
                     return true;
                 case 2:
-                    h.IsHit = I32();
+                    h.Hit = I32();
                     h.Distance = Fx();
                     h.Point = Vec();
                     h.Normal = Vec();
@@ -122,7 +122,7 @@ namespace Mfp.Tests
 
         /// <summary>origin + direction * distance per component, the product rounded half away from
         /// zero and the sum saturated (trace_canonical_point).</summary>
-        public static FixedVector3 CanonicalPoint(ref Ray r, Fixed distance)
+        public static FixedVector3 CanonicalPoint(ref GroundRay r, Fixed distance)
         {
             return new FixedVector3(Along(r.Origin.X, r.Direction.X, distance), Along(r.Origin.Y, r.Direction.Y, distance),
                                     Along(r.Origin.Z, r.Direction.Z, distance));
@@ -150,7 +150,7 @@ namespace Mfp.Tests
         public ulong Hash() { return Xxh64.Hash(bytes.ToArray()); }
 
         /// <summary>XXH64 of every field of the rays, in order (trace_rays_hash).</summary>
-        public static ulong RaysHash(Ray[] rays, int count)
+        public static ulong RaysHash(GroundRay[] rays, int count)
         {
             TraceWriter w = new TraceWriter();
             for (int i = 0; i < count; ++i)

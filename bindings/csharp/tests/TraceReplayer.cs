@@ -7,12 +7,23 @@ namespace Mfp.Tests
     /// Replays a golden trace (tools/trace/TRACE_FORMAT.md) through the idiomatic API, exactly as
     /// tools/trace/replay.c does through the C ABI: recorded hits come back through an IRaycaster,
     /// and every step status, rays hash, output hash and state hash must equal the recorded one.
+    /// In two phases (as replay.c --two-phase) every step goes through Context.StepBegin and
+    /// OpenStep.End on a context without a ray caster, the recorded hits as the engine's answer,
+    /// and a recorded callback failure becomes a cancel (OpenStep.Dispose without End), which must
+    /// leave the same state as the failing step did.
     /// </summary>
     public sealed class TraceReplayer : IRaycaster
     {
         private const uint Magic = 0x5450464D;
         private const int MaxCharacters = 64;
 
+        private readonly bool twoPhase;
+        // Two phases: the rays and hits buffers, and one-character arrays for the per-character mode.
+        private readonly GroundRay[] rays = new GroundRay[MaxCharacters * Context.MaxRaysPerCharacter];
+        private readonly GroundHit[] hits = new GroundHit[MaxCharacters * Context.MaxRaysPerCharacter];
+        private readonly Character[] oneCharacter = new Character[1];
+        private readonly FrameInput[] oneInput = new FrameInput[1];
+        private readonly FrameOutput[] oneOutput = new FrameOutput[1];
         private TraceReader input;
         private int frame;
         private string failure;
@@ -23,20 +34,20 @@ namespace Mfp.Tests
         private int called;
 
         /// <summary>The frame count on success, else throws with the first mismatch.</summary>
-        public static int Replay(byte[] data)
+        public static int Replay(byte[] data, bool twoPhase = false)
         {
-            TraceReplayer r = new TraceReplayer();
+            TraceReplayer r = new TraceReplayer(twoPhase);
             int frames = r.Run(data);
             if (r.failure != null) throw new Exception(r.failure);
             return frames;
         }
 
         /// <summary>Replays a file; throws naming it on a mismatch.</summary>
-        public static int ReplayFile(string path)
+        public static int ReplayFile(string path, bool twoPhase = false)
         {
             try
             {
-                return Replay(File.ReadAllBytes(path));
+                return Replay(File.ReadAllBytes(path), twoPhase);
             }
             catch (Exception e)
             {
@@ -44,19 +55,56 @@ namespace Mfp.Tests
             }
         }
 
+        private TraceReplayer(bool twoPhase) { this.twoPhase = twoPhase; }
+
         private void Fail(string why, int character)
         {
             if (failure == null) failure = "frame " + frame + ", character " + character + ": " + why;
         }
 
-        bool IRaycaster.Raycast(Ray[] rays, Hit[] hits, int count)
+        bool IRaycaster.Raycast(GroundRay[] rays, GroundHit[] hits, int count) { return AnswerRays(rays, hits, count); }
+
+        // The recorded answer to the step's rays: checks them against the record, fills the hits,
+        // and returns whether the recorded callback succeeded.
+        private bool AnswerRays(GroundRay[] rays, GroundHit[] hits, int count)
         {
             called++;
             if ((uint)count != rayCount) { Fail("the library cast a different number of rays", -1); return false; }
             if (TraceWriter.RaysHash(rays, count) != raysHash) { Fail("the library cast different rays", -1); return false; }
             for (int i = 0; i < count; ++i)
-                if (!input.Hit(ref rays[i], out hits[i])) { Fail("bad hit record", -1); return false; }
+                if (!input.GroundHit(ref rays[i], out hits[i])) { Fail("bad hit record", -1); return false; }
             return result == 0;
+        }
+
+        // A step of characters[0..count) in two phases, as an engine without a callback does it.
+        private void StepInTwoPhases(Context context, Character[] characters, FrameInput[] inputs, FrameOutput[] outputs, int count)
+        {
+            using (OpenStep step = context.StepBegin(characters, inputs, count, rays))
+            {
+                if (step.RayCount > 0)
+                {
+                    Array.Clear(hits, 0, step.RayCount);
+                    if (!AnswerRays(rays, hits, step.RayCount))
+                        throw new MfpException(Native.MFP_ERR_CALLBACK, "the engine's ray casts (cancelled)");
+                }
+                step.End(hits, outputs);
+            }
+        }
+
+        // Character k alone in two phases, through the one-element arrays.
+        private void StepOneInTwoPhases(Context context, Character[] chars, FrameInput[] inputs, FrameOutput[] outputs, int k)
+        {
+            oneCharacter[0] = chars[k];
+            oneInput[0] = inputs[k];
+            oneOutput[0] = outputs[k];
+            try
+            {
+                StepInTwoPhases(context, oneCharacter, oneInput, oneOutput, 1);
+            }
+            finally
+            {
+                outputs[k] = oneOutput[0];
+            }
         }
 
         private void ReadRecord()
@@ -97,7 +145,7 @@ namespace Mfp.Tests
             uint count = input.U32(), frames = input.U32();
             if (count == 0 || count > MaxCharacters) { Fail("bad character count", -1); return 0; }
 
-            using (Context context = new Context(this))
+            using (Context context = twoPhase ? new Context() : new Context(this))
             {
                 Character[] chars = new Character[count];
                 uint[] limbs = new uint[count];
@@ -133,14 +181,16 @@ namespace Mfp.Tests
                     }
                     if (mode == 1)
                     {
-                        Step(() => context.StepMany(chars, inputs, outputs, (int)count), -1);
+                        if (twoPhase) Step(() => StepInTwoPhases(context, chars, inputs, outputs, (int)count), -1);
+                        else Step(() => context.StepMany(chars, inputs, outputs, (int)count), -1);
                     }
                     else
                     {
                         for (int i = 0; i < count && failure == null; ++i)
                         {
                             int k = i;
-                            Step(() => chars[k].Step(ref inputs[k], ref outputs[k]), k);
+                            if (twoPhase) Step(() => StepOneInTwoPhases(context, chars, inputs, outputs, k), k);
+                            else Step(() => chars[k].Step(ref inputs[k], ref outputs[k]), k);
                         }
                     }
                     for (int i = 0; i < count && failure == null; ++i)

@@ -9,15 +9,31 @@ namespace Mfp.Tests
         [Test]
         public static void EveryGoldenTraceMatches()
         {
+            int frames;
+            TestRunner.TracesMatched = ReplayAll(false, out frames);
+            TestRunner.TraceFrames = frames;
+        }
+
+        /// <summary>Every golden trace replays through Context.StepBegin / OpenStep.End (a context
+        /// without a ray caster) with every hash equal too.</summary>
+        [Test]
+        public static void EveryGoldenTraceMatchesInTwoPhases()
+        {
+            int frames;
+            TestRunner.TracesMatchedInTwoPhases = ReplayAll(true, out frames);
+        }
+
+        private static int ReplayAll(bool twoPhase, out int frames)
+        {
             Check.True(TestRunner.TracePaths.Length > 0, "golden trace files on the command line");
-            int matched = 0, frames = 0;
+            int matched = 0;
+            frames = 0;
             foreach (string path in TestRunner.TracePaths)
             {
-                frames += TraceReplayer.ReplayFile(path);
+                frames += TraceReplayer.ReplayFile(path, twoPhase);
                 matched++;
             }
-            TestRunner.TracesMatched = matched;
-            TestRunner.TraceFrames = frames;
+            return matched;
         }
 
         /// <summary>The replayer can fail: a flipped byte in the magic, in the last expected output
@@ -25,6 +41,18 @@ namespace Mfp.Tests
         /// replay itself can notice) must each be reported, and the file checksum must be checked.</summary>
         [Test]
         public static void CorruptedCopiesAreCaught()
+        {
+            CorruptedCopiesAreCaught(false);
+        }
+
+        /// <summary>The same through the two-phase path.</summary>
+        [Test]
+        public static void CorruptedCopiesAreCaughtInTwoPhases()
+        {
+            CorruptedCopiesAreCaught(true);
+        }
+
+        private static void CorruptedCopiesAreCaught(bool twoPhase)
         {
             foreach (string path in TestRunner.TracePaths)
             {
@@ -36,12 +64,12 @@ namespace Mfp.Tests
                     byte[] copy = (byte[])data.Clone();
                     copy[at[k]] ^= 0x10;
                     Reseal(copy);
-                    Exception e = Check.Throws<Exception>(() => TraceReplayer.Replay(copy), Path.GetFileName(path) + " corrupted at " + at[k]);
+                    Exception e = Check.Throws<Exception>(() => TraceReplayer.Replay(copy, twoPhase), Path.GetFileName(path) + " corrupted at " + at[k]);
                     Check.True(e.Message.Contains(expected[k]), Path.GetFileName(path) + ": '" + expected[k] + "' in '" + e.Message + "'");
                 }
                 byte[] unsealed = (byte[])data.Clone();
                 unsealed[data.Length - 8 - 1] ^= 0x10;
-                Exception bad = Check.Throws<Exception>(() => TraceReplayer.Replay(unsealed), "a flip without re-sealing");
+                Exception bad = Check.Throws<Exception>(() => TraceReplayer.Replay(unsealed, twoPhase), "a flip without re-sealing");
                 Check.True(bad.Message.Contains("file checksum mismatch"), "checksum mismatch reported: " + bad.Message);
             }
         }

@@ -1,6 +1,7 @@
-// The few UnityEngine types the example adapter (Runtime/Unity/MfpFootPlacer.cs) uses, with
-// their Unity signatures and no behaviour, so the adapter type-checks here without Unity. It is
-// compiled, never run: nothing in this file is Unity.
+// The few UnityEngine types the example adapter (Runtime/Unity/MfpFootPlacer.cs) and the name
+// clash test (UnityNameClashTests.cs) use, with their Unity signatures and no behaviour, so the
+// adapter type-checks here without Unity. Nothing in this file is Unity, and nothing in it does
+// anything (the clash test only reads fields it set).
 using System;
 
 namespace UnityEngine
@@ -24,7 +25,8 @@ namespace UnityEngine
         public Color(float r, float g, float b, float a) { this.r = r; this.g = g; this.b = b; this.a = a; }
     }
 
-    // Unity has its own Ray: kept here so that a name clash with Mfp.Ray would show.
+    // Unity has its own Ray: kept here so that a name clash with an Mfp type would show (Mfp's is
+    // GroundRay for that reason).
     public struct Ray
     {
         public Vector3 origin, direction;

@@ -99,7 +99,7 @@ namespace Mfp.Unity
         }
 
         /// <summary>mfp's ray callback: one Physics.Raycast per ray.</summary>
-        public bool Raycast(Ray[] rays, Hit[] hits, int count)
+        public bool Raycast(GroundRay[] rays, GroundHit[] hits, int count)
         {
             for (int i = 0; i < count; ++i)
             {
@@ -107,7 +107,7 @@ namespace Mfp.Unity
                 Vector3 origin = ToUnity(rays[i].Origin), direction = ToUnity(rays[i].Direction);
                 if (!Physics.Raycast(origin, direction, out hit, rays[i].MaxDistance.ToFloat(), unchecked((int)rays[i].LayerMask)))
                     continue; // hits[i] arrives as a miss
-                hits[i] = Hit.At(Fixed.FromFloat(hit.distance), ToFixed(hit.point), ToFixed(hit.normal));
+                hits[i] = GroundHit.At(Fixed.FromFloat(hit.distance), ToFixed(hit.point), ToFixed(hit.normal));
             }
             return true;
         }
