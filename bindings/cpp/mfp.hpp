@@ -7,11 +7,23 @@
 //   mfp::FrameInput in;                                 // fill the FK pose each frame
 //   mfp::FrameOutput out = hero.step(in);
 //
-// Errors are exceptions: every failing status throws mfp::Error (status() and its name), and the
-// failed call changed nothing. A raycaster's exception is caught before it can reach C and is
-// rethrown by the step that ran it. Objects are move-only and own their handles; a Character keeps
-// its context alive, so destruction order does not matter. The one exception is the reference
-// Ground, which must outlive a Context built on it.
+// Errors: every fallible call has a try_ form returning mfp::Result<T> (mfp::Status when there is
+// no value): ok(), status(), name() and the failing C function(), and the failed call changed
+// nothing. With exceptions on (MFP_CPP_EXCEPTIONS, detected from the compiler) each also has a
+// throwing form, the API above, which throws mfp::Error for a failing status; built with
+// -fno-exceptions only the try_ forms exist (constructors become try_create factories):
+//
+//   mfp::Result<mfp::Context> context = mfp::Context::try_create(ground);
+//   if (!context) return report(context.function(), context.name());
+//
+// A raycaster fails the step by throwing (caught before it can reach C, and rethrown by the step
+// that ran it) or by returning false. Objects are move-only and own their handles; a Character
+// keeps its context alive and a Context the Ground it casts into, so destruction order does not
+// matter.
+//
+// Engines that batch their own ray casts step in two phases: Context::step_begin (or
+// Character::step_begin) hands out the rays and returns an OpenStep, which end(hits) finishes and
+// whose destructor cancels an unended step. mfp::Context(mfp::two_phase_only) has no raycaster.
 //
 // The types derive from the C structs (Vec3 is an mfp_vec3, LimbDef an mfp_limb_def at its
 // defaults, ...), so C code and this binding share data freely. Fixed is Q16.16 with integer-only,
@@ -20,10 +32,14 @@
 #define MFP_HPP
 
 #include "mfp/character.hpp"
+#include "mfp/config.hpp"
 #include "mfp/context.hpp"
+#include "mfp/context_core.hpp"
 #include "mfp/error.hpp"
 #include "mfp/fixed.hpp"
 #include "mfp/ground.hpp"
+#include "mfp/open_step.hpp"
+#include "mfp/result.hpp"
 #include "mfp/solve.hpp"
 #include "mfp/values.hpp"
 

@@ -1,4 +1,4 @@
-// mfp C++ binding: Context, its raycast callback, and batched stepping.
+// mfp C++ binding: Context, its raycast callback, and batched and two-phase stepping.
 #ifndef MFP_CPP_CONTEXT_HPP
 #define MFP_CPP_CONTEXT_HPP
 
@@ -8,66 +8,22 @@
 #include <type_traits>
 #include <vector>
 
+#include "context_core.hpp"
 #include "error.hpp"
 #include "ground.hpp"
+#include "open_step.hpp"
 #include "values.hpp"
 
 namespace mfp {
 
-// The rays of one raycast call, and the hits to fill: hits[i] answers rays[i] (see mfp_raycast_fn
-// for what a hit must hold).
-template <class T>
-class Span {
-public:
-    Span(T *data, int32_t size) noexcept : data_(data), size_(size_t(size > 0 ? size : 0)) {}
-    T *begin() const noexcept { return data_; }
-    T *end() const noexcept { return data_ + size_; }
-    T &operator[](size_t i) const noexcept { return data_[i]; }
-    size_t size() const noexcept { return size_; }
-    T *data() const noexcept { return data_; }
 
-private:
-    T *data_;
-    size_t size_;
-};
-using RaySpan = Span<const mfp_ray>;
-using HitSpan = Span<mfp_hit>;
-
-// The engine's ground query: fill every hit. To fail the step (MFP_ERR_CALLBACK, nothing changes),
-// throw: the exception is caught before it reaches C, and the step rethrows it after the library
-// returns.
-using Raycaster = std::function<void(RaySpan rays, HitSpan hits)>;
-
-namespace detail {
-// What a Context and all of its Characters share; it outlives them all, so the C context is
-// destroyed only when nothing can reach it any more, whatever order objects die in.
-struct ContextCore {
-    mfp_context *context = nullptr;
-    Raycaster raycast;               // empty for a context on a Ground
-    std::exception_ptr pending;      // what the raycaster threw during the current step
-
-    ~ContextCore() { mfp_context_destroy(context); }
-
-    static int32_t trampoline(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *user) noexcept {
-        ContextCore *core = static_cast<ContextCore *>(user);
-        try {
-            core->raycast(RaySpan(rays, count), HitSpan(hits, count));
-            return 0;
-        } catch (...) {
-            core->pending = std::current_exception();
-            return 1;
-        }
-    }
-
-    // After a call that may have run the raycaster: its exception first, then the status.
-    void finish(mfp_status status, const char *function) {
-        if (pending) std::rethrow_exception(std::exchange(pending, nullptr));
-        check(status, function);
-    }
-};
-}  // namespace detail
 
 class Character;
+
+// Selects the Context constructor for a context without a raycaster, which steps in two phases
+// only (step_begin; step_many and Character::step give MFP_ERR_NULL).
+struct TwoPhaseOnly {};
+inline constexpr TwoPhaseOnly two_phase_only{};
 
 // Characters stepped together: one mfp_step_many call casts all their rays in one raycast call.
 // Add characters once, then each frame fill input(i), step, and read output(i). It holds raw
@@ -78,6 +34,7 @@ public:
     // Returns the character's index in the batch (mfp_ray.character in the raycaster).
     size_t add(const Character &character);
     size_t size() const noexcept { return characters_.size(); }
+    // i out of range: std::out_of_range (an abort without exceptions).
     FrameInput &input(size_t i) { return inputs_.at(i); }
     const FrameOutput &output(size_t i) const { return outputs_.at(i); }
 
@@ -92,51 +49,101 @@ private:
 // its characters from one thread at a time; separate contexts may run on separate threads.
 class Context {
 public:
-    // On any callable void(RaySpan, HitSpan): a lambda over the engine's physics, say.
+    // On any callable void(RaySpan, HitSpan) or bool(RaySpan, HitSpan): a lambda over the engine's
+    // physics, say (see Raycaster).
     template <class F, class = std::enable_if_t<std::is_invocable_v<F &, RaySpan, HitSpan>>>
-    explicit Context(F &&raycast, const mfp_allocator *allocator = nullptr) {
-        core_ = std::make_shared<detail::ContextCore>();
-        core_->raycast = Raycaster(std::forward<F>(raycast));
-        create(&detail::ContextCore::trampoline, core_.get(), allocator);
+    static Result<Context> try_create(F &&raycast, const mfp_allocator *allocator = nullptr) {
+        auto core = std::make_shared<detail::ContextCore>();
+        core->raycast = detail::to_raycast_fn(std::forward<F>(raycast));
+        void *user = core.get();
+        return create(std::move(core), &detail::ContextCore::trampoline, user, allocator);
     }
     // On the reference ground, which the library then casts into directly (no C++ in between).
-    // The ground must outlive the context and its characters.
-    explicit Context(const Ground &ground, const mfp_allocator *allocator = nullptr) {
-        core_ = std::make_shared<detail::ContextCore>();
-        create(&mfp_ground_raycast, ground.get(), allocator);
+    // The context shares the ground: it stays alive as long as the context or one of its
+    // characters does, whatever becomes of the Ground object.
+    static Result<Context> try_create(const Ground &ground, const mfp_allocator *allocator = nullptr) {
+        if (!ground.get()) return Result<Context>::failure(MFP_ERR_NULL, "mfp_context_create");  // moved from
+        auto core = std::make_shared<detail::ContextCore>();
+        core->ground = ground.ground_;
+        return create(std::move(core), &mfp_ground_raycast, ground.get(), allocator);
+    }
+    // Without a raycaster: the engine casts every step's rays itself (step_begin).
+    static Result<Context> try_create(TwoPhaseOnly, const mfp_allocator *allocator = nullptr) {
+        return create(std::make_shared<detail::ContextCore>(), nullptr, nullptr, allocator);
     }
 
     // Grows the stepping scratch for this many characters up front (see mfp_context_reserve).
-    void reserve(int32_t characters) { detail::check(mfp_context_reserve(get(), characters), "mfp_context_reserve"); }
+    Status try_reserve(int32_t characters) noexcept {
+        return Status(mfp_context_reserve(get(), characters), "mfp_context_reserve");
+    }
 
-    // Steps every character of the batch with one mfp_step_many: all or nothing.
-    void step_many(Batch &batch) {
-        step_many(batch.characters_.data(), batch.inputs_.data(), batch.outputs_.data(),
-                  int32_t(batch.characters_.size()));
+    // Steps every character of the batch with one mfp_step_many: all or nothing. With exceptions,
+    // what the raycaster threw is rethrown here.
+    Status try_step_many(Batch &batch) {
+        return try_step_many(batch.characters_.data(), batch.inputs_.data(), batch.outputs_.data(),
+                             int32_t(batch.characters_.size()));
     }
     // The same on caller-owned arrays of count entries each.
+    Status try_step_many(mfp_character *const *characters, const mfp_frame_input *inputs, mfp_frame_output *outputs,
+                         int32_t count) {
+        if (!core_) return Status(MFP_ERR_NULL, "mfp_step_many");
+        return core_->finish(mfp_step_many(get(), characters, inputs, outputs, count), "mfp_step_many");
+    }
+
+    // Phase one of a two-phase step of the batch (mfp_step_begin): rays gets the rays to cast (its
+    // capacity reused). End the step with the hits; that writes the batch's outputs. Fails (nothing
+    // changed) as step_many would for the same batch, or with MFP_ERR_IN_STEP while a step is open
+    // on this context.
+    Result<OpenStep> try_step_begin(Batch &batch, std::vector<Ray> &rays) {
+        return try_step_begin(batch.characters_.data(), batch.inputs_.data(), int32_t(batch.characters_.size()),
+                              rays, batch.outputs_.data());
+    }
+    // The same on caller-owned arrays of count entries; end(hits) writes outputs when given, else
+    // pass them to end.
+    Result<OpenStep> try_step_begin(mfp_character *const *characters, const mfp_frame_input *inputs, int32_t count,
+                                    std::vector<Ray> &rays, mfp_frame_output *outputs = nullptr) {
+        return detail::begin_step(core_, characters, inputs, count, rays, outputs);
+    }
+
+#if MFP_CPP_EXCEPTIONS
+    // The throwing forms: each is its try_ twin, throwing Error on failure (nothing changed).
+    template <class F, class = std::enable_if_t<std::is_invocable_v<F &, RaySpan, HitSpan>>>
+    explicit Context(F &&raycast, const mfp_allocator *allocator = nullptr)
+        : Context(try_create(std::forward<F>(raycast), allocator).value()) {}
+    explicit Context(const Ground &ground, const mfp_allocator *allocator = nullptr)
+        : Context(try_create(ground, allocator).value()) {}
+    explicit Context(TwoPhaseOnly, const mfp_allocator *allocator = nullptr)
+        : Context(try_create(two_phase_only, allocator).value()) {}
+    void reserve(int32_t characters) { try_reserve(characters).value(); }
+    void step_many(Batch &batch) { try_step_many(batch).value(); }
     void step_many(mfp_character *const *characters, const mfp_frame_input *inputs, mfp_frame_output *outputs,
                    int32_t count) {
-        core("mfp_step_many").finish(mfp_step_many(get(), characters, inputs, outputs, count), "mfp_step_many");
+        try_step_many(characters, inputs, outputs, count).value();
     }
+    OpenStep step_begin(Batch &batch, std::vector<Ray> &rays) { return try_step_begin(batch, rays).value(); }
+    OpenStep step_begin(mfp_character *const *characters, const mfp_frame_input *inputs, int32_t count,
+                        std::vector<Ray> &rays, mfp_frame_output *outputs = nullptr) {
+        return try_step_begin(characters, inputs, count, rays, outputs).value();
+    }
+#endif
 
     mfp_context *get() const noexcept { return core_ ? core_->context : nullptr; }  // NULL once moved from
 
 private:
     friend class Character;
 
-    detail::ContextCore &core(const char *function) const {
-        if (!core_) throw Error(MFP_ERR_NULL, function);
-        return *core_;
-    }
+    explicit Context(std::shared_ptr<detail::ContextCore> core) noexcept : core_(std::move(core)) {}
 
-    void create(mfp_raycast_fn fn, void *user, const mfp_allocator *allocator) {
+    static Result<Context> create(std::shared_ptr<detail::ContextCore> core, mfp_raycast_fn fn, void *user,
+                                  const mfp_allocator *allocator) {
         mfp_context_def def;
         mfp_context_def_default(&def);
         def.raycast = fn;
         def.raycast_user = user;
         def.allocator = allocator;
-        detail::check(mfp_context_create(&def, &core_->context), "mfp_context_create");
+        const mfp_status status = mfp_context_create(&def, &core->context);
+        if (status != MFP_OK) return Result<Context>::failure(status, "mfp_context_create");
+        return Context(std::move(core));
     }
 
     std::shared_ptr<detail::ContextCore> core_;

@@ -2,9 +2,14 @@
 #ifndef MFP_CPP_FIXED_HPP
 #define MFP_CPP_FIXED_HPP
 
+#include "config.hpp"
+
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
+#if MFP_CPP_EXCEPTIONS
 #include <stdexcept>
+#endif
 
 #include <mfp.h>
 
@@ -17,7 +22,8 @@ namespace mfp {
 // - * rounds to nearest, ties away from zero (libfixmath's fix16_mul rounding, bit for bit), and
 //   saturates where fix16_mul would return its overflow marker;
 // - / rounds the exact quotient to nearest, ties away from zero, and saturates; x / 0 throws
-//   std::domain_error, as the C# (DivideByZeroException) and Rust (a panic) bindings fail too.
+//   std::domain_error, as the C# (DivideByZeroException) and Rust (a panic) bindings fail too
+//   (built without exceptions, it aborts).
 // The C# and Rust bindings' operators follow the same rules, so clients in different languages
 // compute the same bits.
 class Fixed {
@@ -49,7 +55,7 @@ public:
         return Fixed(saturate(divide_rounded(int64_t(a.raw_) * b.raw_, MFP_FIXED_ONE)), 0);
     }
     friend constexpr Fixed operator/(Fixed a, Fixed b) {
-        if (b.raw_ == 0) throw std::domain_error("mfp::Fixed: division by zero");
+        if (b.raw_ == 0) divided_by_zero();
         return Fixed(saturate(divide_rounded(int64_t(a.raw_) * MFP_FIXED_ONE, b.raw_)), 0);
     }
     Fixed &operator+=(Fixed b) noexcept { return *this = *this + b; }
@@ -66,6 +72,14 @@ public:
 
 private:
     constexpr Fixed(mfp_fixed raw, int) noexcept : raw_(raw) {}
+
+    [[noreturn]] static void divided_by_zero() {
+#if MFP_CPP_EXCEPTIONS
+        throw std::domain_error("mfp::Fixed: division by zero");
+#else
+        std::abort();
+#endif
+    }
 
     static constexpr mfp_fixed saturate(int64_t v) noexcept {
         return v > std::numeric_limits<int32_t>::max()   ? std::numeric_limits<int32_t>::max()

@@ -1,73 +1,97 @@
-// mfp C++ binding: the reference ground (mfp_ground), owned.
+// mfp C++ binding: the reference ground (mfp_ground), shared by the Ground object and the contexts
+// that cast into it.
 #ifndef MFP_CPP_GROUND_HPP
 #define MFP_CPP_GROUND_HPP
 
+#include <memory>
 #include <utility>
 #include <vector>
 
-#include "error.hpp"
+#include "result.hpp"
 #include "values.hpp"
 
 namespace mfp {
 
 // The library's deterministic ray caster over planes, boxes, heightfields and triangle meshes (see
-// mfp_ground_* in mfp.h). Move-only; destroyed with the object. A Context built on a Ground (see
-// Context) reads it at every step, so the Ground must outlive that Context.
+// mfp_ground_* in mfp.h). Move-only. A Context built on a Ground shares it (see Context), so the
+// C ground is destroyed only when the Ground object and every context casting into it are gone:
+// destruction order does not matter, and a temporary Ground is safe to build a Context on. Shapes
+// added later are seen by those contexts too.
 class Ground {
 public:
-    // allocator: NULL for malloc/free; copied by the library.
-    explicit Ground(const mfp_allocator *allocator = nullptr) {
-        detail::check(mfp_ground_create(allocator, &ground_), "mfp_ground_create");
+    // allocator: NULL for malloc/free; copied by the library. MFP_ERR_NO_MEMORY when it fails.
+    static Result<Ground> try_create(const mfp_allocator *allocator = nullptr) {
+        mfp_ground *ground = nullptr;
+        const mfp_status status = mfp_ground_create(allocator, &ground);
+        if (status != MFP_OK) return Result<Ground>::failure(status, "mfp_ground_create");
+        return Ground(std::shared_ptr<mfp_ground>(ground, &mfp_ground_destroy));
     }
-    ~Ground() { mfp_ground_destroy(ground_); }
-    Ground(Ground &&other) noexcept : ground_(std::exchange(other.ground_, nullptr)) {}
-    Ground &operator=(Ground &&other) noexcept {
-        if (this != &other) {
-            mfp_ground_destroy(ground_);
-            ground_ = std::exchange(other.ground_, nullptr);
-        }
-        return *this;
-    }
+
+    Ground(Ground &&other) noexcept = default;
+    Ground &operator=(Ground &&other) noexcept = default;
     Ground(const Ground &) = delete;
     Ground &operator=(const Ground &) = delete;
 
-    // Each add copies its input and returns *this, so shapes chain. layer: 0..31.
+    // Each add copies its input. layer: 0..31.
+    Status try_add_plane(const mfp_vec3 &point, const mfp_vec3 &normal, int32_t layer = 0) {
+        return Status(mfp_ground_add_plane(get(), point, normal, layer), "mfp_ground_add_plane");
+    }
+    Status try_add_box(const mfp_vec3 &center, const mfp_vec3 &half_extents, const mfp_quat &rotation = Quat(),
+                       int32_t layer = 0) {
+        return Status(mfp_ground_add_box(get(), center, half_extents, rotation, layer), "mfp_ground_add_box");
+    }
+    // heights: columns * rows values, row by row (see mfp_ground_add_heightfield).
+    Status try_add_heightfield(const mfp_vec3 &origin, Fixed cell_size, int32_t columns, int32_t rows,
+                               const std::vector<mfp_fixed> &heights, int32_t layer = 0) {
+        if (heights.size() != size_t(columns) * size_t(rows) || columns < 0 || rows < 0)
+            return Status(MFP_ERR_INVALID_ARG, "mfp_ground_add_heightfield");
+        return Status(mfp_ground_add_heightfield(get(), origin, cell_size.raw(), columns, rows, heights.data(), layer),
+                      "mfp_ground_add_heightfield");
+    }
+    // indices: three per triangle, into vertices.
+    Status try_add_triangles(const std::vector<mfp_vec3> &vertices, const std::vector<int32_t> &indices,
+                             int32_t layer = 0) {
+        return Status(mfp_ground_add_triangles(get(), vertices.data(), int32_t(vertices.size()), indices.data(),
+                                               int32_t(indices.size()), layer),
+                      "mfp_ground_add_triangles");
+    }
+
+    // Casts rays itself (what a Context built on this Ground does every step); hits[i] for rays[i].
+    Status try_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count) const {
+        return Status(mfp_ground_raycast(rays, hits, count, get()) == 0 ? MFP_OK : MFP_ERR_INVALID_ARG,
+                      "mfp_ground_raycast");
+    }
+
+#if MFP_CPP_EXCEPTIONS
+    // The throwing forms: each is its try_ twin, throwing Error on failure (nothing changed).
+    explicit Ground(const mfp_allocator *allocator = nullptr) : Ground(try_create(allocator).value()) {}
+    // The adds return *this, so shapes chain.
     Ground &add_plane(const mfp_vec3 &point, const mfp_vec3 &normal, int32_t layer = 0) {
-        detail::check(mfp_ground_add_plane(ground_, point, normal, layer), "mfp_ground_add_plane");
-        return *this;
+        return try_add_plane(point, normal, layer).value(), *this;
     }
     Ground &add_box(const mfp_vec3 &center, const mfp_vec3 &half_extents, const mfp_quat &rotation = Quat(),
                     int32_t layer = 0) {
-        detail::check(mfp_ground_add_box(ground_, center, half_extents, rotation, layer), "mfp_ground_add_box");
-        return *this;
+        return try_add_box(center, half_extents, rotation, layer).value(), *this;
     }
-    // heights: columns * rows values, row by row (see mfp_ground_add_heightfield).
     Ground &add_heightfield(const mfp_vec3 &origin, Fixed cell_size, int32_t columns, int32_t rows,
                             const std::vector<mfp_fixed> &heights, int32_t layer = 0) {
-        if (heights.size() != size_t(columns) * size_t(rows) || columns < 0 || rows < 0)
-            throw Error(MFP_ERR_INVALID_ARG, "mfp_ground_add_heightfield");
-        detail::check(mfp_ground_add_heightfield(ground_, origin, cell_size.raw(), columns, rows, heights.data(), layer),
-                      "mfp_ground_add_heightfield");
-        return *this;
+        return try_add_heightfield(origin, cell_size, columns, rows, heights, layer).value(), *this;
     }
-    // indices: three per triangle, into vertices.
     Ground &add_triangles(const std::vector<mfp_vec3> &vertices, const std::vector<int32_t> &indices,
                           int32_t layer = 0) {
-        detail::check(mfp_ground_add_triangles(ground_, vertices.data(), int32_t(vertices.size()), indices.data(),
-                                               int32_t(indices.size()), layer),
-                      "mfp_ground_add_triangles");
-        return *this;
+        return try_add_triangles(vertices, indices, layer).value(), *this;
     }
+    void raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count) const { try_raycast(rays, hits, count).value(); }
+#endif
 
-    // Casts rays itself (what a Context built on this Ground does every step).
-    void raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count) const {
-        if (mfp_ground_raycast(rays, hits, count, ground_) != 0) throw Error(MFP_ERR_INVALID_ARG, "mfp_ground_raycast");
-    }
-
-    mfp_ground *get() const noexcept { return ground_; }  // NULL once moved from
+    mfp_ground *get() const noexcept { return ground_.get(); }  // NULL once moved from
 
 private:
-    mfp_ground *ground_ = nullptr;
+    friend class Context;
+
+    explicit Ground(std::shared_ptr<mfp_ground> ground) noexcept : ground_(std::move(ground)) {}
+
+    std::shared_ptr<mfp_ground> ground_;  // shared with the contexts built on this Ground
 };
 
 }  // namespace mfp

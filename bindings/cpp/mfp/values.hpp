@@ -69,6 +69,10 @@ struct FrameInput : mfp_frame_input {
     FrameInput(const mfp_frame_input &in) noexcept : mfp_frame_input(in) {}
 };
 
+// A ray the library asks to be cast, and the engine's answer to it (see mfp_ray, mfp_hit).
+using Ray = mfp_ray;
+using Hit = mfp_hit;
+
 // One frame's result: all zero but struct_size until a step writes it.
 struct FrameOutput : mfp_frame_output {
     FrameOutput() noexcept {

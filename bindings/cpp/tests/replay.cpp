@@ -3,9 +3,14 @@
 // mfp::Batch for the step_many frames. Every frame's output and state hash must be the recorded
 // one, as with the C replayer; a step's recorded error must come back as the same mfp::Error.
 //
-//   replay-cpp TRACE...     exit 0 when every trace matches
-// With --corrupt, each trace's last expected state hash is flipped (checksum re-sealed) and the
-// replay must catch it.
+// With --two-phase, every step goes through the two-phase API instead (Context::step_begin and
+// Character::step_begin on a context without a raycaster, OpenStep::end with the recorded hits),
+// and must give the same; a recorded callback failure becomes the engine giving up between the
+// phases (the OpenStep destroyed unended, which cancels the step).
+//
+//   replay-cpp [--two-phase] TRACE...     exit 0 when every trace matches
+// With --corrupt (after --two-phase, if any), each trace's last expected state hash is flipped
+// (checksum re-sealed) and the replay must catch it.
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -35,7 +40,8 @@ struct Record {
 
 class Replay {
 public:
-    explicit Replay(const std::vector<uint8_t> &bytes) : in_{bytes.data(), bytes.size(), 0, 0} {}
+    Replay(const std::vector<uint8_t> &bytes, bool two_phase)
+        : in_{bytes.data(), bytes.size(), 0, 0}, two_phase_(two_phase) {}
 
     // Returns the frame count; throws Mismatch.
     uint32_t run() {
@@ -48,8 +54,10 @@ public:
         const uint32_t count = trace_get_u32(&in_), frames = trace_get_u32(&in_);
         if (count == 0 || count > 64) throw Mismatch{"bad character count"};
 
-        mfp::Context context([this](mfp::RaySpan rays, mfp::HitSpan hits) { feed(rays, hits); });
-        for (uint32_t i = 0; i < count; ++i) characters_.push_back(create(context));
+        std::optional<mfp::Context> context;
+        if (two_phase_) context.emplace(mfp::two_phase_only);
+        else context.emplace([this](mfp::RaySpan rays, mfp::HitSpan hits) { feed(rays, hits); });
+        for (uint32_t i = 0; i < count; ++i) characters_.push_back(create(*context));
         for (const mfp::Character &c : characters_) batch_.add(c);
         slots_.resize(count);
 
@@ -60,9 +68,15 @@ public:
                 trace_get_frame_input(&in_, &batch_.input(i), limbs_[i]);
                 outputs_[i] = mfp::FrameOutput();
             }
-            if (mode == TRACE_STEP_MANY) {
-                step([&] { context.step_many(batch_); });
+            if (mode == TRACE_STEP_MANY && two_phase_) {
+                step([&] { cast_and_end(context->step_begin(batch_, rays_)); });
                 for (uint32_t i = 0; i < count; ++i) outputs_[i] = batch_.output(i);
+            } else if (mode == TRACE_STEP_MANY) {
+                step([&] { context->step_many(batch_); });
+                for (uint32_t i = 0; i < count; ++i) outputs_[i] = batch_.output(i);
+            } else if (two_phase_) {
+                for (uint32_t i = 0; i < count; ++i)
+                    step([&] { cast_and_end(characters_[i].step_begin(batch_.input(i), rays_, outputs_[i])); });
             } else {
                 for (uint32_t i = 0; i < count; ++i)
                     step([&] { characters_[i].step(batch_.input(i), outputs_[i]); });
@@ -120,6 +134,16 @@ private:
         if (record_.result != 0) throw RecordedCallbackFailure{};
     }
 
+    // The engine's half of a two-phase step: the recorded hits for its rays (none cast when it has
+    // none, as the callback is not called then). A recorded failure throws out of feed, and the
+    // step, never ended, is cancelled as it is destroyed.
+    void cast_and_end(mfp::OpenStep open) {
+        hits_.assign(rays_.size(), mfp::Hit{});
+        if (!rays_.empty())
+            feed(mfp::RaySpan(rays_.data(), int32_t(rays_.size())), mfp::HitSpan(hits_.data(), int32_t(hits_.size())));
+        open.end(hits_);
+    }
+
     // The recorded call through the binding (its decoding is trace_io.h's).
     void apply_call() {
         trace_call call;
@@ -145,6 +169,9 @@ private:
     }
 
     trace_in in_;
+    bool two_phase_;
+    std::vector<mfp::Ray> rays_;  // the open two-phase step's rays and their hits
+    std::vector<mfp::Hit> hits_;
     uint32_t frame_ = 0;
     Record record_;
     std::vector<mfp::Character> characters_;
@@ -162,9 +189,9 @@ std::optional<std::vector<uint8_t>> read(const char *path) {
 
 // Returns the frame count, or throws Mismatch (an mfp::Error from a recorded call that failed is
 // a mismatch too).
-uint32_t replay(const std::vector<uint8_t> &bytes) {
+uint32_t replay(const std::vector<uint8_t> &bytes, bool two_phase) {
     try {
-        return Replay(bytes).run();
+        return Replay(bytes, two_phase).run();
     } catch (const mfp::Error &e) {
         throw Mismatch{std::string("a recorded call failed: ") + e.what()};
     }
@@ -173,10 +200,14 @@ uint32_t replay(const std::vector<uint8_t> &bytes) {
 }  // namespace
 
 int main(int argc, char **argv) {
-    const bool corrupt = argc > 1 && std::string(argv[1]) == "--corrupt";
+    int first = 1;
+    const bool two_phase = argc > first && std::string(argv[first]) == "--two-phase";
+    first += two_phase ? 1 : 0;
+    const bool corrupt = argc > first && std::string(argv[first]) == "--corrupt";
+    first += corrupt ? 1 : 0;
     int failed = 0, traces = 0;
     unsigned long frames = 0;
-    for (int a = corrupt ? 2 : 1; a < argc; ++a, ++traces) {
+    for (int a = first; a < argc; ++a, ++traces) {
         std::optional<std::vector<uint8_t>> bytes = read(argv[a]);
         if (!bytes || bytes->size() < 64) {
             std::printf("FAIL %s: cannot read\n", argv[a]), ++failed;
@@ -189,7 +220,7 @@ int main(int argc, char **argv) {
             for (int i = 0; i < 8; ++i) b[b.size() - 8 + i] = uint8_t(sum >> (8 * i));
         }
         try {
-            frames += replay(*bytes);
+            frames += replay(*bytes, two_phase);
             if (corrupt) std::printf("MISSED %s: a wrong state hash replayed clean\n", argv[a]), ++failed;
         } catch (const Mismatch &m) {
             // A corrupted copy must be caught by the hash check itself, not by anything else.
@@ -198,7 +229,8 @@ int main(int argc, char **argv) {
                 std::printf("FAIL %s: caught for the wrong reason: %s\n", argv[a], m.why.c_str()), ++failed;
         }
     }
-    if (corrupt) std::printf("%d of %d corrupted traces caught\n", traces - failed, traces);
-    else std::printf("%d of %d traces match (%lu frames)\n", traces - failed, traces, frames);
+    const char *path = two_phase ? " in two phases" : "";
+    if (corrupt) std::printf("%d of %d corrupted traces caught%s\n", traces - failed, traces, path);
+    else std::printf("%d of %d traces match (%lu frames)%s\n", traces - failed, traces, frames, path);
     return failed || traces == 0 ? 1 : 0;
 }

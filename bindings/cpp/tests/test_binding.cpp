@@ -1,6 +1,6 @@
 // The C++ binding (bindings/cpp/mfp.hpp): Fixed arithmetic, GLM conversions, RAII and destruction
-// order, errors as exceptions, exceptions thrown by a lambda raycaster, batching, and placement
-// on analytic ground through the wrappers. Expected values come from arithmetic and geometry.
+// order, errors as exceptions, exceptions thrown by a lambda raycaster, batching, two-phase
+// stepping, and placement on analytic ground through the wrappers. Expected values come from arithmetic and geometry.
 #include <cmath>
 #include <cstdarg>
 #include <cstddef>
@@ -17,6 +17,8 @@ extern "C" {
 #include <mfp/glm.hpp>
 
 #include <glm/gtc/quaternion.hpp>
+
+#include "standing_pose.hpp"
 
 namespace {
 
@@ -299,6 +301,110 @@ void batch_equals_single_steps(void **) {
     }
 }
 
+// ------------------------------------------------------------------------- two-phase stepping
+
+// Stepping in two phases on a context without a raycaster, the reference ground casting the rays
+// between them, gives exactly what the callback path gives (outputs and state hashes), batched or
+// alone; the rays are the ones the callback is handed, and their vector is reused.
+void two_phase_steps_equal_callback_steps(void **) {
+    mfp::Ground ground;
+    ground.add_plane(mfp::Vec3(), mfp::Vec3::from_double(0.1, 1, 0));
+    std::vector<mfp::Ray> seen;
+    mfp::Context callback([&](mfp::RaySpan rays, mfp::HitSpan hits) {
+        seen.assign(rays.begin(), rays.end());
+        ground.raycast(rays.data(), hits.data(), int32_t(rays.size()));
+    });
+    mfp::Context engine(mfp::two_phase_only);
+    mfp::Character a(callback, {mfp::LimbDef(MFP_LIMB_LEFT_FOOT)}), b(engine, {mfp::LimbDef(MFP_LIMB_LEFT_FOOT)});
+    mfp::Character c(callback, {mfp::LimbDef(MFP_LIMB_LEFT_FOOT)}), d(engine, {mfp::LimbDef(MFP_LIMB_LEFT_FOOT)});
+    mfp::Batch batch;
+    batch.add(d);
+    std::vector<mfp::Ray> rays;
+    std::vector<mfp::Hit> hits;
+    mfp::FrameInput in = standing_pose();
+    for (int frame = 0; frame < 30; ++frame) {
+        in.limbs[MFP_LIMB_LEFT_FOOT].foot_position.z = mfp::Fixed::from_double(0.02 * frame).raw();
+        const mfp::FrameOutput want = a.step(in);
+        mfp::FrameOutput got;
+        mfp::OpenStep open = b.step_begin(in, rays, got);
+        assert_true(open.is_open());
+        assert_int_equal(rays.size(), seen.size());
+        assert_memory_equal(rays.data(), seen.data(), sizeof(mfp::Ray) * rays.size());
+        hits.resize(rays.size());
+        ground.raycast(rays.data(), hits.data(), int32_t(rays.size()));
+        open.end(hits);
+        assert_false(open.is_open());
+        assert_memory_equal(&got, &want, sizeof got);
+        assert_true(a.state_hash() == b.state_hash());
+
+        const mfp::FrameOutput want_batched = c.step(in);
+        batch.input(0) = in;
+        mfp::OpenStep batched = engine.step_begin(batch, rays);
+        ground.raycast(rays.data(), hits.data(), int32_t(rays.size()));
+        batched.end(hits);
+        assert_memory_equal(&batch.output(0), &want_batched, sizeof want_batched);
+        assert_true(c.state_hash() == d.state_hash());
+    }
+    expect_error([&] { b.step(in); }, MFP_ERR_NULL);  // no raycaster to step with
+    expect_error([&] { engine.step_many(batch); }, MFP_ERR_NULL);
+}
+
+// While a step is open, the context and its stepped character refuse with MFP_ERR_IN_STEP (and
+// change nothing); a wrong hit count leaves the step open; an OpenStep destroyed unended cancels
+// it, after which everything is as if it had never begun.
+void open_steps_refuse_and_cancel_changes_nothing(void **) {
+    mfp::Ground ground;
+    ground.add_plane(mfp::Vec3(), mfp::Vec3::from_double(0, 1, 0));
+    mfp::Context context(mfp::two_phase_only), twin_context(ground);
+    mfp::Character hero(context, {mfp::LimbDef(MFP_LIMB_LEFT_FOOT)}), twin(twin_context, {mfp::LimbDef(MFP_LIMB_LEFT_FOOT)});
+    const mfp::FrameInput in = standing_pose();
+    std::vector<mfp::Ray> rays;
+    std::vector<mfp::Hit> hits;
+    mfp::FrameOutput out;
+    for (int frame = 0; frame < 5; ++frame) {  // the same state as the twin, stepped by callback
+        mfp::OpenStep open = hero.step_begin(in, rays, out);
+        hits.resize(rays.size());
+        ground.raycast(rays.data(), hits.data(), int32_t(rays.size()));
+        open.end(hits);
+        twin.step(in);
+    }
+    const uint64_t before = hero.state_hash();
+    assert_true(before == twin.state_hash());
+    const mfp::FrameOutput kept = out;
+    {
+        mfp::OpenStep open = hero.step_begin(in, rays, out);
+        expect_error([&] { hero.step(in); }, MFP_ERR_IN_STEP);
+        expect_error([&] { mfp::OpenStep second = hero.step_begin(in, rays, out); }, MFP_ERR_IN_STEP);
+        expect_error([&] { hero.set_limb_active(MFP_LIMB_LEFT_FOOT, false); }, MFP_ERR_IN_STEP);
+        expect_error([&] { hero.save_state(); }, MFP_ERR_IN_STEP);
+        expect_error([&] { mfp::Character(context, {mfp::LimbDef(MFP_LIMB_LEFT_FOOT)}); }, MFP_ERR_IN_STEP);
+        expect_error([&] { context.reserve(4); }, MFP_ERR_IN_STEP);
+        assert_true(hero.state_hash() == before);  // getters answer from the state before the step
+        hits.assign(rays.size() + 1, mfp::Hit{});
+        expect_error([&] { open.end(hits); }, MFP_ERR_INVALID_ARG);
+        assert_true(open.is_open());
+        expect_error([&] { hero.step(in); }, MFP_ERR_IN_STEP);
+    }  // destroyed unended: cancelled
+    assert_true(hero.state_hash() == before);
+    assert_memory_equal(&out, &kept, sizeof out);
+
+    mfp::OpenStep moved = hero.step_begin(in, rays, out);
+    mfp::OpenStep taken = std::move(moved);
+    assert_false(moved.is_open());
+    taken.cancel();
+    assert_false(taken.is_open());
+    assert_true(hero.state_hash() == before);
+
+    mfp::OpenStep open = hero.step_begin(in, rays, out);  // after the cancels, the next step is the twin's
+    hits.resize(rays.size());
+    ground.raycast(rays.data(), hits.data(), int32_t(rays.size()));
+    open.end(hits);
+    const mfp::FrameOutput want = twin.step(in);
+    assert_memory_equal(&out, &want, sizeof out);
+    assert_true(hero.state_hash() == twin.state_hash());
+    assert_true(hero.state_hash() != before);  // the step did move the state on
+}
+
 // Every allocation is freed, whatever order the objects die in (a character outliving its Context
 // object keeps the context alive), and moves transfer ownership.
 struct Counter {
@@ -339,6 +445,30 @@ void handles_are_released_in_any_order(void **) {
     assert_int_equal(counter.live, 0);
 }
 
+// A Context shares the Ground it casts into: one built on a temporary Ground, or kept past its
+// Ground object's scope, places the foot exactly as one whose Ground is alive (and ASan sees no
+// freed ground read).
+void a_context_keeps_its_ground_alive(void **) {
+    mfp::Ground kept;
+    kept.add_plane(mfp::Vec3(), mfp::Vec3::from_double(0, 1, 0));
+    mfp::Context reference_context(kept);
+    mfp::Character reference(reference_context, {mfp::LimbDef(MFP_LIMB_LEFT_FOOT)});
+    mfp::Context from_temporary(mfp::Ground().add_plane(mfp::Vec3(), mfp::Vec3::from_double(0, 1, 0)));
+    std::optional<mfp::Context> outliving;
+    {
+        mfp::Ground scoped;
+        scoped.add_plane(mfp::Vec3(), mfp::Vec3::from_double(0, 1, 0));
+        outliving.emplace(scoped);
+    }
+    mfp::Character a(from_temporary, {mfp::LimbDef(MFP_LIMB_LEFT_FOOT)}), b(*outliving, {mfp::LimbDef(MFP_LIMB_LEFT_FOOT)});
+    outliving.reset();  // the character alone keeps context and ground
+    const mfp::Vec3 ankle = mfp::Vec3::from_double(0, 0.09, 0);
+    const mfp::FrameOutput want = settle(reference, ankle), got_a = settle(a, ankle), got_b = settle(b, ankle);
+    assert_true(want.limbs[MFP_LIMB_LEFT_FOOT].flags & MFP_FLAG_GROUNDED);
+    assert_memory_equal(&got_a, &want, sizeof want);
+    assert_memory_equal(&got_b, &want, sizeof want);
+}
+
 void debug_rays_come_back_per_limb(void **) {
     mfp::Ground ground;
     ground.add_plane(mfp::Vec3(), mfp::Vec3::from_double(0, 1, 0));
@@ -370,7 +500,10 @@ int main() {
         cmocka_unit_test(failing_calls_throw_their_status_and_change_nothing),
         cmocka_unit_test(raycaster_exceptions_are_rethrown_after_the_step),
         cmocka_unit_test(batch_equals_single_steps),
+        cmocka_unit_test(two_phase_steps_equal_callback_steps),
+        cmocka_unit_test(open_steps_refuse_and_cancel_changes_nothing),
         cmocka_unit_test(handles_are_released_in_any_order),
+        cmocka_unit_test(a_context_keeps_its_ground_alive),
         cmocka_unit_test(debug_rays_come_back_per_limb),
     };
     return cmocka_run_group_tests_name("cpp_binding", tests, nullptr, nullptr);
