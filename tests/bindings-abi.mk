@@ -5,7 +5,7 @@
 # Reads text only: no build needed.
 .PHONY: check-bindings-abi
 check-bindings-abi:
-	@perl tests/check-bindings-abi.pl capi/include/mfp.h bindings/rust/src/sys bindings/csharp/Runtime
+	@perl tests/check-bindings-abi.pl capi/include/mfp.h bindings/rust/mfp-sys/src bindings/csharp/Runtime
 	@tests/check-bindings-abi-selftest.sh
 
 ifeq ($(CROSS)$(PLATFORM),elf)

@@ -5,7 +5,7 @@
 # pass, so that every failure below comes from its change alone.
 set -e
 header=capi/include/mfp.h
-rust=bindings/rust/src/sys
+rust=bindings/rust/mfp-sys/src
 cs=bindings/csharp/Runtime
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -61,11 +61,11 @@ expect constant mfp.h 's/^#define MFP_ERR_RANGE -4 /#define MFP_ERR_RANGE -40 /'
 expect renamed-field mfp.h 's/^\( *uint32_t \)layer_mask;\( *\/\* the character.s mask\)/\1layer_bits;\2/' \
   'Rust .*rust/types\.rs: mfp_ray: field layer_bits is missing' \
   'Rust .*rust/types\.rs: mfp_ray: field layer_mask is not in mfp\.h' \
-  'C# .*cs/RayTypes\.cs: mfp_ray (Ray): field layer_bits (LayerBits) is missing' \
-  'C# .*cs/RayTypes\.cs: mfp_ray (Ray): field LayerMask is not in mfp\.h'
+  'C# .*cs/RayTypes\.cs: mfp_ray (GroundRay): field layer_bits (LayerBits) is missing' \
+  'C# .*cs/RayTypes\.cs: mfp_ray (GroundRay): field LayerMask is not in mfp\.h'
 expect reordered-field mfp.h '/^ *mfp_vec3 point;/{h;d;}; /^ *mfp_vec3 normal;/G' \
   'Rust .*rust/types\.rs: mfp_hit: fields out of order: field 3 is point, mfp\.h has normal there' \
-  'C# .*cs/RayTypes\.cs: mfp_hit (Hit): fields out of order: field 3 is Point, mfp\.h has Normal there'
+  'C# .*cs/RayTypes\.cs: mfp_hit (GroundHit): fields out of order: field 3 is Point, mfp\.h has Normal there'
 expect parameter-type mfp.h 's/mfp_set_layer_mask(mfp_character \*ch, uint32_t mask)/mfp_set_layer_mask(mfp_character *ch, int32_t mask)/' \
   'Rust .*rust/functions\.rs: mfp_set_layer_mask parameter 2 is u32, mfp\.h.s i32 wants i32' \
   'C# .*cs/Native\.cs: mfp_set_layer_mask parameter 2 is uint, mfp\.h.s i32 wants int'
@@ -79,14 +79,14 @@ expect extra-function rust/functions.rs 's/^extern "C" {$/&\n    pub fn mfp_extr
   'Rust .*rust/functions\.rs: function mfp_extra is not in mfp\.h'
 expect out-for-const cs/Native.cs 's/mfp_set_limb_def(CharacterHandle ch, ref LimbDef def)/mfp_set_limb_def(CharacterHandle ch, out LimbDef def)/' \
   'C# .*cs/Native\.cs: mfp_set_limb_def parameter 2 is out LimbDef'
-expect callback cs/RaycastTrampoline.cs 's/delegate int RaycastFn(Ray\* rays, Hit\* hits, int count/delegate int RaycastFn(Ray* rays, Hit* hits, uint count/' \
+expect callback cs/RaycastTrampoline.cs 's/delegate int RaycastFn(GroundRay\* rays, GroundHit\* hits, int count/delegate int RaycastFn(GroundRay* rays, GroundHit* hits, uint count/' \
   'C# .*cs/RaycastTrampoline\.cs: delegate RaycastFn (mfp_raycast_fn) parameter 3 is uint'
 expect typedef rust/types.rs 's/^pub type mfp_fixed = i32;/pub type mfp_fixed = u32;/' \
   'Rust .*rust/types\.rs: type mfp_fixed is u32, mfp\.h says i32'
 expect enum-member cs/Enums.cs '/Reached = Native.MFP_FLAG_REACHED,/d' \
   'C# .*cs/Enums\.cs: enum LimbFlags lacks MFP_FLAG_REACHED'
-expect function-pointer cs/RaycastTrampoline.cs 's/unmanaged\[Cdecl\]<Ray\*, Hit\*, int,/unmanaged[Cdecl]<Ray*, Hit*, uint,/' \
-  'C# .*cs/RaycastTrampoline\.cs: delegate\* unmanaged<Ray\*, Hit\*, uint, IntPtr, int> is none of mfp\.h.s function-pointer typedefs'
+expect function-pointer cs/RaycastTrampoline.cs 's/unmanaged\[Cdecl\]<GroundRay\*, GroundHit\*, int,/unmanaged[Cdecl]<GroundRay*, GroundHit*, uint,/' \
+  'C# .*cs/RaycastTrampoline\.cs: delegate\* unmanaged<GroundRay\*, GroundHit\*, uint, IntPtr, int> is none of mfp\.h.s function-pointer typedefs'
 
 if [ "$failed" -ne 0 ]; then
   echo "check-bindings-abi self-test: $failed failure(s)"

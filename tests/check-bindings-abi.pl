@@ -6,7 +6,7 @@
 # parameter types, the opaque structs and the typedefs. It skips only function-like macros,
 # MFP_API (the dllexport/dllimport/visibility attribute, not a value) and the valueless include
 # guard, and says so. Then:
-#   Rust (bindings/rust/src/sys, RustSys.pm) keeps the C names and spells each C type one way
+#   Rust (bindings/rust/mfp-sys/src, RustSys.pm) keeps the C names and spells each C type one way
 #     (int32_t i32, const T * *const T, T x[N] [T; N], ... see Header.pm): constants must have
 #     the header's values, #[repr(C)] structs the same fields in the same order with the same
 #     types, extern "C" fns the same types, pub types the same as the typedefs.

@@ -1,6 +1,7 @@
-# The Rust binding: cargo test (offline, no dependencies) with its target
-# folder in $(B)/rust; build.rs builds its own libmfp.a there through this
-# Makefile. Included by the top-level Makefile. cargo test also builds
+# The Rust binding, a workspace of two crates (mfp-sys, the raw ABI; mfp, the
+# safe API): cargo test (offline, no dependencies) tests both, with its target
+# folder in $(B)/rust; mfp-sys/build.rs builds its own libmfp.a there through
+# this Makefile. Included by the top-level Makefile. cargo test also builds
 # examples/readme.rs, README's Rust example, which must print what the C one does, and
 # examples/engine_frame.rs, docs/INTEGRATION.md's, whose output must fit its scene's geometry
 # (tests/check-engine-frame.sh).

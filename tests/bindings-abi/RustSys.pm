@@ -1,4 +1,4 @@
-# Reads the Rust binding's raw layer, bindings/rust/src/sys/*.rs, into Header.pm's model (the
+# Reads the Rust binding's raw layer, bindings/rust/mfp-sys/src/*.rs, into Header.pm's model (the
 # Rust names are the C names): pub const MFP_*: T = V; every #[repr(C)] pub struct with its
 # fields in order (one whose fields all start with _ is an opaque handle); pub type X = T; the
 # fns of its extern "C" blocks. Each item remembers its file, for the checker's messages.

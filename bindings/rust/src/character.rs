@@ -6,21 +6,45 @@ use crate::context::Context;
 use crate::error::{check, Result};
 use crate::limb::Limb;
 use crate::limb_def::LimbDef;
+use crate::raycast::Raycaster;
 use crate::sys;
 use crate::{DebugRay, Fixed, FrameInput, FrameOutput};
 
 /// A character of a [`Context`], which it borrows: it cannot outlive it.
-/// Dropping it destroys it (`mfp_character_destroy`). Neither `Send` nor
-/// `Sync`, like its context. Every failing call returns the library's
-/// [`crate::Error`] and changes nothing.
+/// Either its own ([`Context::create_character`]: dropping it destroys it,
+/// `mfp_character_destroy`) or a view of a character the context owns
+/// ([`Context::character`]: dropping the view leaves the character). Every
+/// failing call returns the library's [`crate::Error`] and changes nothing.
+///
+/// Not `Send`: two characters of one context on two threads would use the
+/// context at once. To move characters, let the context own them
+/// ([`Context::add_character`]) and move the context.
+///
+/// ```compile_fail
+/// fn assert_send<T: Send>() {}
+/// assert_send::<mfp::Character<'static>>();
+/// ```
 pub struct Character<'ctx> {
     raw: NonNull<sys::mfp_character>,
     ctx: &'ctx Context<'ctx>,
+    destroy_on_drop: bool,
 }
 
 impl<'ctx> Character<'ctx> {
+    /// A character the caller owns: dropping it destroys it.
     pub(crate) fn from_raw(raw: NonNull<sys::mfp_character>, ctx: &'ctx Context<'ctx>) -> Character<'ctx> {
-        Character { raw, ctx }
+        Character { raw, ctx, destroy_on_drop: true }
+    }
+
+    /// A view of a character its context owns: dropping it leaves the character.
+    pub(crate) fn view(raw: NonNull<sys::mfp_character>, ctx: &'ctx Context<'ctx>) -> Character<'ctx> {
+        Character { raw, ctx, destroy_on_drop: false }
+    }
+
+    /// Hands the character over to its context (no destroy on drop).
+    pub(crate) fn into_owned_by_context(mut self) -> NonNull<sys::mfp_character> {
+        self.destroy_on_drop = false;
+        self.raw
     }
 
     pub(crate) fn as_raw(&self) -> *mut sys::mfp_character {
@@ -41,6 +65,18 @@ impl<'ctx> Character<'ctx> {
         // SAFETY: live character; input and output have the C layouts.
         self.ctx.run(|| unsafe { sys::mfp_step(ch, inp, outp) })?;
         Ok(out)
+    }
+
+    /// [`Character::step`] with its rays cast by `raycaster` instead of the
+    /// context's (which it need not have: [`Context::without_raycaster`]),
+    /// e.g. an ECS system's per-frame query. Bit-identical to `step`. A
+    /// panic in the raycaster cancels the step (nothing changes) and
+    /// unwinds from here.
+    pub fn step_with<R: Raycaster + ?Sized>(&mut self, input: &FrameInput, raycaster: &mut R) -> Result<FrameOutput> {
+        let ctx = self.ctx;
+        let mut outputs = [FrameOutput::new()];
+        ctx.step_many_with(&mut [self], core::slice::from_ref(input), &mut outputs, raycaster)?;
+        Ok(outputs[0])
     }
 
     /// Activates or deactivates a limb (an inactive limb casts no rays and
@@ -204,8 +240,10 @@ impl<'ctx> Character<'ctx> {
 
 impl Drop for Character<'_> {
     fn drop(&mut self) {
-        // SAFETY: the character is live (its context outlives it) and owned.
-        unsafe { sys::mfp_character_destroy(self.raw.as_ptr()) }
+        if self.destroy_on_drop {
+            // SAFETY: the character is live (its context outlives it) and owned.
+            unsafe { sys::mfp_character_destroy(self.raw.as_ptr()) }
+        }
     }
 }
 

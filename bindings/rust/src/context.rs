@@ -1,5 +1,5 @@
-//! `Context`: owns the library context, its raycaster, and (through
-//! borrows) its characters.
+//! `Context`: owns the library context, its raycaster, and its characters
+//! (through borrows, or by id).
 use core::cell::{Cell, RefCell};
 use core::ffi::c_void;
 use core::marker::PhantomData;
@@ -8,24 +8,35 @@ use std::panic::resume_unwind;
 
 use crate::character::Character;
 use crate::character_def::CharacterDef;
+use crate::character_id::OwnedCharacters;
 use crate::error::{check, Error, Result};
 use crate::raycast::{trampoline, CallbackSlot, Raycaster};
+use crate::step_with::CastScratch;
 use crate::sys;
 use crate::{FrameInput, FrameOutput, Ground};
 
 /// A library context: its raycaster and its characters' scratch.
 ///
-/// Characters borrow the context ([`Character<'ctx>`]), so none can outlive
-/// it (`mfp_context_destroy` destroys them) and a character of one context
-/// cannot be stepped after its context is gone. The raycaster lives as long
-/// as the context (`'r`).
+/// Characters either borrow the context ([`Character<'ctx>`], from
+/// [`Context::create_character`]), so none can outlive it
+/// (`mfp_context_destroy` destroys them), or are owned by it and named by a
+/// [`crate::CharacterId`] ([`Context::add_character`]), so that a context and its
+/// characters can live together in one struct, component or resource. The
+/// raycaster lives as long as the context (`'r`).
 ///
-/// **Threads.** A context and its characters are neither `Send` nor `Sync`:
-/// the library allows one thread at a time per context, the raycaster may
-/// hold thread-bound state (an `Rc`, a `RefCell`), and characters borrow the
-/// context. Run contexts on several threads by creating each one on its own
-/// thread (e.g. `std::thread::scope`); a [`Ground`] is `Sync` and can serve
-/// all of them at once.
+/// **Threads.** A context is `Send` (its stored raycaster must be `Send`
+/// too): move it, with the characters it owns, to another thread and step
+/// it there. It is not `Sync`, and a borrowing [`Character`] is not `Send`:
+/// the library allows one thread at a time per context, so two characters
+/// of one context must not be driven from two threads. A [`Ground`] is
+/// `Sync` and can serve many contexts on many threads at once.
+///
+/// **Stepping.** [`Character::step`] and [`Context::step_many`] cast their
+/// rays through the stored raycaster; [`Character::step_with`] and
+/// [`Context::step_many_with`] through one passed per call (an ECS
+/// system's query); [`Context::step_begin`] hands the rays out and takes
+/// the hits back ([`crate::OpenStep`]), for engines that batch their own queries.
+/// All of them give the same results, bit for bit.
 ///
 /// ```
 /// use mfp::{CharacterDef, Context, Fixed, FrameInput, Hit, Limb, LimbDef, Ray, RaycastError, Vec3};
@@ -50,15 +61,28 @@ pub struct Context<'r> {
     /// (by the trampoline during a step, by `run` after it).
     slot: NonNull<CallbackSlot<'r>>,
     stepping: Cell<bool>,
-    /// Reused by step_many, so that stepping a batch does not allocate.
+    /// Reused by step_many and step_begin, so that stepping a batch does not allocate.
     batch: RefCell<Vec<*mut sys::mfp_character>>,
+    /// The rays and hits of step_many_with, reused for the same reason.
+    pub(crate) cast_scratch: RefCell<CastScratch>,
+    /// The characters the context owns (add_character).
+    pub(crate) owned: OwnedCharacters,
     _raycaster: PhantomData<&'r ()>,
 }
 
+// SAFETY: the context and everything its pointers reach (the library
+// context, the callback slot, the owned characters) belong to this value
+// alone; the library lets any one thread at a time use a context; the stored
+// raycaster is Send (Context::new requires it) and so is a caught panic's
+// payload. Borrowing Characters hold a &Context, so none exists while the
+// context moves, and Context is not Sync, so no two threads share it.
+unsafe impl Send for Context<'_> {}
+
 impl<'r> Context<'r> {
     /// A context whose rays go to `raycaster` (a closure, a [`Ground`], or
-    /// any [`Raycaster`]), through an `extern "C"` trampoline.
-    pub fn new<R: Raycaster + 'r>(raycaster: R) -> Result<Context<'r>> {
+    /// any [`Raycaster`]), through an `extern "C"` trampoline. The context
+    /// stores it, so it must be `Send`, as the context is.
+    pub fn new<R: Raycaster + Send + 'r>(raycaster: R) -> Result<Context<'r>> {
         let slot = CallbackSlot { raycaster: Some(Box::new(raycaster)), panic: None };
         Context::create(slot, Some(trampoline), None)
     }
@@ -68,6 +92,15 @@ impl<'r> Context<'r> {
     pub fn with_ground(ground: &'r Ground) -> Result<Context<'r>> {
         let slot = CallbackSlot { raycaster: None, panic: None };
         Context::create(slot, Some(sys::mfp_ground_raycast), Some(ground.as_raw().cast()))
+    }
+
+    /// A context without a raycaster: it steps with one passed per call
+    /// ([`Character::step_with`], [`Context::step_many_with`]) or in two
+    /// phases ([`Context::step_begin`]); [`Character::step`] and
+    /// [`Context::step_many`] give [`Error::Null`].
+    pub fn without_raycaster() -> Result<Context<'r>> {
+        let slot = CallbackSlot { raycaster: None, panic: None };
+        Context::create(slot, None, None)
     }
 
     fn create(
@@ -90,6 +123,8 @@ impl<'r> Context<'r> {
                 slot,
                 stepping: Cell::new(false),
                 batch: RefCell::new(Vec::new()),
+                cast_scratch: RefCell::new(CastScratch::default()),
+                owned: OwnedCharacters::default(),
                 _raycaster: PhantomData,
             }),
             (result, _) => {
@@ -98,6 +133,24 @@ impl<'r> Context<'r> {
                 Err(result.err().unwrap_or(Error::NoMemory))
             }
         }
+    }
+
+    pub(crate) fn as_raw(&self) -> *mut sys::mfp_context {
+        self.raw.as_ptr()
+    }
+
+    /// Fills the reused pointer array with `characters` for a call that reads
+    /// it, then makes the call; [`Error::InStep`] if a step of this context
+    /// already holds the array (a raycaster stepping its own context).
+    pub(crate) fn with_batch(
+        &self,
+        characters: &mut [&mut Character<'_>],
+        call: impl FnOnce(*const *mut sys::mfp_character) -> Result<()>,
+    ) -> Result<()> {
+        let mut batch = self.batch.try_borrow_mut().map_err(|_| Error::InStep)?;
+        batch.clear();
+        batch.extend(characters.iter().map(|c| c.as_raw()));
+        call(batch.as_ptr())
     }
 
     /// Grows the step scratch for `characters` characters up front (it
@@ -144,13 +197,11 @@ impl<'r> Context<'r> {
             return Err(Error::InvalidArg);
         }
         let count = i32::try_from(characters.len()).map_err(|_| Error::Range)?;
-        let mut batch = self.batch.try_borrow_mut().map_err(|_| Error::InvalidArg)?;
-        batch.clear();
-        batch.extend(characters.iter().map(|c| c.as_raw()));
-        let (chars, ins, outs) = (batch.as_ptr(), inputs.as_ptr().cast(), outputs.as_mut_ptr().cast());
+        let (ins, outs) = (inputs.as_ptr().cast(), outputs.as_mut_ptr().cast());
         // SAFETY: count entries behind each pointer; FrameInput and
         // FrameOutput have the layouts of the C structs (tests/layout.rs).
-        self.run(|| unsafe { sys::mfp_step_many(self.raw.as_ptr(), chars, ins, outs, count) })
+        let ctx = self.as_raw();
+        self.with_batch(characters, |chars| self.run(|| unsafe { sys::mfp_step_many(ctx, chars, ins, outs, count) }))
     }
 
     /// Runs a stepping call: no re-entry (a raycaster cannot reach its own

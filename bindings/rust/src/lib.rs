@@ -1,12 +1,16 @@
 //! Safe Rust binding of **mfp**, deterministic foot placement: a C++17 core
 //! in Q16.16 fixed point behind the stable C ABI of `capi/include/mfp.h`
-//! (the raw declarations are in [`sys`]).
+//! (the raw declarations are the `mfp-sys` crate, re-exported as [`sys`]).
 //!
 //! A [`Context`] owns a [`Raycaster`] (a closure, or the reference
-//! [`Ground`]); [`Character`]s borrow their context; each
-//! [`Character::step`] casts its rays in one call and returns where the feet
-//! go. Every number is a [`Fixed`]; the same inputs give bit-identical
-//! outputs everywhere. Failures are [`Error`]s named by the library's status.
+//! [`Ground`]) or none; [`Character`]s borrow their context, or the context
+//! owns them ([`CharacterId`]); each [`Character::step`] casts its rays in
+//! one call and returns where the feet go. [`Character::step_with`] casts
+//! them with a raycaster passed per call, and [`Context::step_begin`] hands
+//! them to the engine and takes the hits back ([`OpenStep`]). Every number
+//! is a [`Fixed`]; the same inputs give bit-identical outputs everywhere,
+//! on every stepping path. Failures are [`Error`]s named by the library's
+//! status. A context, with the characters it owns, is `Send`.
 //!
 //! ```
 //! use mfp::{CharacterDef, Context, Fixed, FrameInput, Ground, Limb, LimbDef, Quat, Vec3};
@@ -40,10 +44,12 @@
 //! ```
 #![warn(missing_docs)]
 
-pub mod sys;
+/// The raw C ABI of `capi/include/mfp.h` (the `mfp-sys` crate).
+pub use mfp_sys as sys;
 
 mod character;
 mod character_def;
+mod character_id;
 mod context;
 mod error;
 mod fixed;
@@ -51,12 +57,15 @@ mod frame;
 mod ground;
 mod limb;
 mod limb_def;
+mod open_step;
 mod raycast;
+mod step_with;
 mod two_bone;
 mod vector;
 
 pub use character::Character;
 pub use character_def::{CharacterDef, PelvisDef};
+pub use character_id::CharacterId;
 pub use context::Context;
 pub use error::{status_name, Error, Result};
 pub use fixed::Fixed;
@@ -64,9 +73,15 @@ pub use frame::{DebugRay, FrameInput, FrameOutput, LimbFlags, LimbOutput, LimbPo
 pub use ground::Ground;
 pub use limb::{Limb, RayKind};
 pub use limb_def::LimbDef;
+pub use open_step::OpenStep;
 pub use raycast::{Hit, RaycastError, Raycaster, Ray};
 pub use two_bone::{solve_two_bone, TwoBoneInput, TwoBoneOutput};
 pub use vector::{Quat, Vec3};
+
+/// README.md's examples, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeExamples;
 
 /// The version of the library actually linked: MAJOR << 16 | MINOR << 8 | PATCH.
 pub fn version() -> u32 {

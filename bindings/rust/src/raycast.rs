@@ -146,7 +146,7 @@ where
 /// What the trampoline's user pointer points at: the context's raycaster and
 /// the payload of a panic caught in it, taken by the stepping call.
 pub(crate) struct CallbackSlot<'r> {
-    pub(crate) raycaster: Option<Box<dyn Raycaster + 'r>>,
+    pub(crate) raycaster: Option<Box<dyn Raycaster + Send + 'r>>,
     pub(crate) panic: Option<Box<dyn Any + Send + 'static>>,
 }
 

@@ -1,20 +1,13 @@
 //! Every error path returns the exact Error (status) and changes nothing.
 mod common;
 
-use std::cell::Cell;
+use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
 
-use common::{biped, floor, standing};
+use common::{biped, floor, standing, warm};
 use mfp::{
-    solve_two_bone, Character, Context, DebugRay, Error, Fixed, FrameInput, FrameOutput, Hit, Limb, LimbDef, Ray,
+    solve_two_bone, Context, DebugRay, Error, Fixed, FrameInput, FrameOutput, Hit, Limb, LimbDef, Ray,
     RaycastError, TwoBoneInput, Vec3,
 };
-
-/// Steps a few frames so that the state is not the initial one.
-fn warm(ch: &mut Character<'_>) {
-    for _ in 0..5 {
-        ch.step(&standing(0.05)).unwrap();
-    }
-}
 
 #[test]
 fn a_limb_the_character_lacks_or_an_unknown_id() {
@@ -100,10 +93,10 @@ fn a_too_small_buffer() {
 
 #[test]
 fn a_failing_raycaster_gives_callback_error() {
-    let fail = Cell::new(false);
+    let fail = AtomicBool::new(false); // the stored raycaster must be Send
     let ground = floor(0.0);
     let ctx = Context::new(|rays: &[Ray], hits: &mut [Hit]| {
-        if fail.get() {
+        if fail.load(Relaxed) {
             return Err(RaycastError::with_code(7).unwrap());
         }
         ground.raycast(rays, hits);
@@ -113,7 +106,7 @@ fn a_failing_raycaster_gives_callback_error() {
     let mut ch = ctx.create_character(&biped()).unwrap();
     warm(&mut ch);
     let before = ch.state_hash().unwrap();
-    fail.set(true);
+    fail.store(true, Relaxed);
     assert_eq!(ch.step(&standing(0.05)), Err(Error::Callback));
     let mut other = ctx.create_character(&biped()).unwrap();
     let inputs = [standing(0.05), standing(0.05)];
@@ -121,7 +114,7 @@ fn a_failing_raycaster_gives_callback_error() {
     assert_eq!(ctx.step_many(&mut [&mut ch, &mut other], &inputs, &mut outputs), Err(Error::Callback));
     assert_eq!(outputs, [FrameOutput::new(); 2], "no output changes");
     assert_eq!(ch.state_hash().unwrap(), before);
-    fail.set(false);
+    fail.store(false, Relaxed);
     assert!(ch.step(&standing(0.05)).is_ok());
 }
 

@@ -1,10 +1,11 @@
-//! Every golden trace replayed through the safe API, and proof that the
-//! replayer can fail.
+//! Every golden trace replayed through the safe API on every stepping path
+//! (the stored raycaster, two phases, a raycaster per call), and proof that
+//! the replayer can fail on each.
 mod trace;
 
 use std::path::{Path, PathBuf};
 
-use trace::replay::replay;
+use trace::replay::{replay, PATHS};
 use trace::xxh64::xxh64;
 
 fn traces() -> Vec<PathBuf> {
@@ -28,16 +29,24 @@ fn every_golden_trace_matches() {
     let paths = traces();
     let (mut matched, mut frames, mut failures) = (0, 0u64, Vec::new());
     for path in &paths {
-        match replay(std::fs::read(path).unwrap()) {
-            Ok(n) => {
-                println!("ok   {}: {n} frames", name(path));
-                matched += 1;
-                frames += n as u64;
-            }
-            Err(why) => failures.push(format!("FAIL {}: {why}", name(path))),
+        let data = std::fs::read(path).unwrap();
+        let results: Vec<_> = PATHS.iter().map(|&how| (how, replay(data.clone(), how))).collect();
+        let failed: Vec<String> = results
+            .iter()
+            .filter_map(|(how, result)| result.as_ref().err().map(|why| format!("FAIL {} ({how:?}): {why}", name(path))))
+            .collect();
+        if failed.is_empty() {
+            let n = *results[0].1.as_ref().unwrap();
+            println!("ok   {}: {n} frames on each path", name(path));
+            matched += 1;
+            frames += n as u64;
         }
+        failures.extend(failed);
     }
-    println!("{matched} of {} golden traces match ({frames} frames)", paths.len());
+    println!(
+        "{matched} of {} golden traces match ({frames} frames) through the callback, two-phase and step_with paths",
+        paths.len()
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
@@ -59,15 +68,17 @@ fn corrupted_traces_are_reported() {
         // The last character's expected state hash of the last frame ends
         // just before the 8-byte trailer; its output hash is the 8 before it.
         let cases = [(n - 8 - 1, "state hash differs"), (n - 8 - 16, "output hash differs"), (0, "not a version 1 trace")];
-        for (at, expected) in cases {
-            match replay(corrupted(data.clone(), at)) {
-                Ok(_) => panic!("{}: a flip at byte {at} replayed clean", name(&path)),
-                Err(why) => assert!(why.contains(expected), "{}: flip at {at}: {why}", name(&path)),
+        for how in PATHS {
+            for (at, expected) in cases {
+                match replay(corrupted(data.clone(), at), how) {
+                    Ok(_) => panic!("{} ({how:?}): a flip at byte {at} replayed clean", name(&path)),
+                    Err(why) => assert!(why.contains(expected), "{} ({how:?}): flip at {at}: {why}", name(&path)),
+                }
             }
+            let mut unsealed = data.clone();
+            unsealed[n / 2] ^= 1;
+            assert_eq!(replay(unsealed, how), Err("file checksum mismatch".to_string()));
         }
-        let mut unsealed = data.clone();
-        unsealed[n / 2] ^= 1;
-        assert_eq!(replay(unsealed), Err("file checksum mismatch".to_string()));
     }
 }
 

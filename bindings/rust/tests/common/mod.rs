@@ -1,6 +1,6 @@
 //! A biped standing still, shared by the behaviour tests.
 #![allow(dead_code)]
-use mfp::{CharacterDef, Fixed, FrameInput, Limb, LimbDef, Quat, Vec3};
+use mfp::{Character, CharacterDef, Fixed, FrameInput, Limb, LimbDef, Quat, Vec3};
 
 /// Two feet with the library's defaults.
 pub fn biped() -> CharacterDef {
@@ -27,4 +27,12 @@ pub fn floor(y: f64) -> mfp::Ground {
     let mut g = mfp::Ground::new().unwrap();
     g.add_plane(Vec3::from_f64(0.0, y, 0.0), Vec3::Y, 0).unwrap();
     g
+}
+
+/// Steps `ch` five frames standing at 0.05 on its context's raycaster, so
+/// that its state is not the initial one.
+pub fn warm(ch: &mut Character<'_>) {
+    for _ in 0..5 {
+        ch.step(&standing(0.05)).unwrap();
+    }
 }

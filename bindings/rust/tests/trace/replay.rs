@@ -1,8 +1,8 @@
 //! Replays a golden trace through the safe API, as tools/trace/replay.c does
-//! through the C ABI: the recorded hits come back through a closure
-//! raycaster, and every frame's output, state and rays hash must match.
-use std::cell::RefCell;
-use std::rc::Rc;
+//! through the C ABI, on each stepping path ([`Path`]): the recorded hits
+//! come back as the raycaster's (or the engine's) answer, and every frame's
+//! output, state and rays hash must match.
+use std::sync::{Arc, Mutex, MutexGuard};
 
 use mfp::{Character, CharacterDef, Context, Error, FrameInput, FrameOutput, Hit, Limb, Ray, RaycastError};
 
@@ -10,11 +10,30 @@ use super::hashes::{canonical_point, output_hash, rays_hash};
 use super::reader::Reader;
 use super::xxh64::xxh64;
 
+/// How a replay steps its characters; every path must give the recorded
+/// outputs and state hashes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Path {
+    /// A context with a stored raycaster (the trampoline):
+    /// `Character::step` and `Context::step_many`.
+    Callback,
+    /// A context without a raycaster: `Context::step_begin`, the recorded
+    /// hits to `OpenStep::end`, a recorded callback failure as
+    /// `OpenStep::cancel` (tools/trace/replay.c --two-phase).
+    TwoPhase,
+    /// Characters owned by a context without a raycaster, stepped by view:
+    /// `Character::step_with` and `Context::step_many_with`.
+    StepWith,
+}
+
+/// Every stepping path.
+pub const PATHS: [Path; 3] = [Path::Callback, Path::TwoPhase, Path::StepWith];
+
 const MAGIC: u32 = 0x5450_464D;
 const MAX_CHARACTERS: u32 = 64;
 
 /// The stream and the callback record being replayed, shared by the
-/// replayer and its raycaster closure (never borrowed across a step).
+/// replayer and its raycaster closure (never locked across a step).
 struct Replay {
     input: Reader,
     frame: u32,
@@ -96,8 +115,8 @@ fn flag(v: i32) -> Option<bool> {
 }
 
 /// One run-time call record, applied to its character.
-fn apply_call(state: &RefCell<Replay>, chars: &mut [Character<'_>], slots: &mut [Vec<u8>]) {
-    let mut r = state.borrow_mut();
+fn apply_call(state: &Mutex<Replay>, chars: &mut [Character<'_>], slots: &mut [Vec<u8>]) {
+    let mut r = lock(state);
     let (op, c) = (r.input.u8(), r.input.u8() as usize);
     let Some(ch) = chars.get_mut(c) else { return r.fail("a call names no character", c as i64) };
     let result: Option<mfp::Result<()>> = match op {
@@ -122,8 +141,68 @@ fn apply_call(state: &RefCell<Replay>, chars: &mut [Character<'_>], slots: &mut 
     }
 }
 
-/// Replays a whole trace: Ok(frames), or why it does not match.
-pub fn replay(data: Vec<u8>) -> Result<u32, String> {
+fn lock(state: &Mutex<Replay>) -> MutexGuard<'_, Replay> {
+    state.lock().expect("a replay raycaster panicked")
+}
+
+/// The characters' definitions, from the trace's header.
+fn read_definitions(r: &mut Reader, count: u32) -> Result<Vec<CharacterDef>, String> {
+    (0..count)
+        .map(|i| {
+            let layer_mask = r.u32();
+            let pelvis = r.pelvis_def().ok_or(format!("character {i}: bad pelvis definition"))?;
+            let limb_count = r.u8();
+            if !(1..=4).contains(&limb_count) {
+                return Err(format!("character {i}: bad limb count"));
+            }
+            let limbs: Option<Vec<_>> = (0..limb_count).map(|_| r.limb_def()).collect();
+            let limbs = limbs.ok_or(format!("character {i}: bad limb definition"))?;
+            Ok(CharacterDef { layer_mask, pelvis, limbs })
+        })
+        .collect()
+}
+
+/// One recorded step of `chars` (a batch frame's, or one character's) on
+/// `path`; `rays` and `hits` are the two-phase path's reused buffers.
+struct Stepper<'a> {
+    path: Path,
+    state: &'a Mutex<Replay>,
+    rays: Vec<Ray>,
+    hits: Vec<Hit>,
+}
+
+impl Stepper<'_> {
+    fn step(
+        &mut self,
+        ctx: &Context<'_>,
+        batch: bool,
+        chars: &mut [&mut Character<'_>],
+        inputs: &[FrameInput],
+        outputs: &mut [FrameOutput],
+    ) -> Result<(), Error> {
+        let state = self.state;
+        let mut recorded = |rays: &[Ray], hits: &mut [Hit]| lock(state).raycast(rays, hits);
+        match (self.path, batch, chars) {
+            (Path::Callback, false, [ch]) => ch.step(&inputs[0]).map(|out| outputs[0] = out),
+            (Path::Callback, _, chars) => ctx.step_many(chars, inputs, outputs),
+            (Path::StepWith, false, [ch]) => ch.step_with(&inputs[0], &mut recorded).map(|out| outputs[0] = out),
+            (Path::StepWith, _, chars) => ctx.step_many_with(chars, inputs, outputs, &mut recorded),
+            (Path::TwoPhase, _, chars) => {
+                let open = ctx.step_begin(chars, inputs, &mut self.rays)?;
+                self.hits.clear();
+                self.hits.resize(self.rays.len(), Hit::MISS);
+                if !self.rays.is_empty() && recorded(&self.rays, &mut self.hits).is_err() {
+                    open.cancel(); // the engine gives up, as the recorded callback did
+                    return Err(Error::Callback);
+                }
+                open.end(&self.hits, outputs)
+            }
+        }
+    }
+}
+
+/// Replays a whole trace on `path`: Ok(frames), or why it does not match.
+pub fn replay(data: Vec<u8>, path: Path) -> Result<u32, String> {
     if data.len() < 8 {
         return Err("too short".into());
     }
@@ -140,7 +219,7 @@ pub fn replay(data: Vec<u8>) -> Result<u32, String> {
     if count == 0 || count > MAX_CHARACTERS {
         return Err("bad character count".into());
     }
-    let state = Rc::new(RefCell::new(Replay {
+    let state = Arc::new(Mutex::new(Replay {
         input,
         frame: 0,
         result: 0,
@@ -149,35 +228,40 @@ pub fn replay(data: Vec<u8>) -> Result<u32, String> {
         called: 0,
         failure: None,
     }));
-    let shared = Rc::clone(&state);
-    let ctx = Context::new(move |rays: &[Ray], hits: &mut [Hit]| shared.borrow_mut().raycast(rays, hits))
-        .map_err(|e| format!("context creation failed: {e}"))?;
-
-    let mut chars = Vec::new();
-    let mut limb_sets = Vec::new();
-    for i in 0..count {
-        let def = {
-            let r = &mut state.borrow_mut().input;
-            let layer_mask = r.u32();
-            let pelvis = r.pelvis_def().ok_or(format!("character {i}: bad pelvis definition"))?;
-            let limb_count = r.u8();
-            if !(1..=4).contains(&limb_count) {
-                return Err(format!("character {i}: bad limb count"));
-            }
-            let limbs: Option<Vec<_>> = (0..limb_count).map(|_| r.limb_def()).collect();
-            let limbs = limbs.ok_or(format!("character {i}: bad limb definition"))?;
-            CharacterDef { layer_mask, pelvis, limbs }
-        };
-        limb_sets.push(def.limbs.iter().map(|l| l.limb).collect::<Vec<_>>());
-        chars.push(ctx.create_character(&def).map_err(|e| format!("character {i}: creation failed: {e}"))?);
+    let mut ctx = match path {
+        Path::Callback => {
+            let shared = Arc::clone(&state);
+            Context::new(move |rays: &[Ray], hits: &mut [Hit]| lock(&shared).raycast(rays, hits))
+        }
+        Path::TwoPhase | Path::StepWith => Context::without_raycaster(),
     }
+    .map_err(|e| format!("context creation failed: {e}"))?;
 
+    let defs = read_definitions(&mut lock(&state).input, count)?;
+    let created = |i: usize, e: Error| format!("character {i}: creation failed: {e}");
+    let mut ids = Vec::new();
+    if path == Path::StepWith {
+        for (i, def) in defs.iter().enumerate() {
+            ids.push(ctx.add_character(def).map_err(|e| created(i, e))?);
+        }
+    }
+    let ctx = ctx; // from here on only shared: the characters borrow it
+    let mut chars = Vec::new();
+    for (i, def) in defs.iter().enumerate() {
+        chars.push(match ids.get(i) {
+            Some(id) => ctx.character(*id).expect("an owned character"),
+            None => ctx.create_character(def).map_err(|e| created(i, e))?,
+        });
+    }
+    let limb_sets: Vec<Vec<Limb>> = defs.iter().map(|d| d.limbs.iter().map(|l| l.limb).collect()).collect();
+
+    let mut stepper = Stepper { path, state: &state, rays: Vec::new(), hits: Vec::new() };
     let mut slots = vec![Vec::new(); chars.len()];
     let mut inputs = vec![FrameInput::new(mfp::Fixed::ZERO); chars.len()];
     let mut outputs = vec![FrameOutput::new(); chars.len()];
     for frame in 0..frames {
         let mode = {
-            let mut r = state.borrow_mut();
+            let mut r = lock(&state);
             r.frame = frame;
             if r.failure.is_some() || r.input.failed {
                 break;
@@ -188,7 +272,7 @@ pub fn replay(data: Vec<u8>) -> Result<u32, String> {
             for _ in 0..calls {
                 apply_call(&state, &mut chars, &mut slots);
             }
-            let r = &mut state.borrow_mut().input;
+            let r = &mut lock(&state).input;
             for (input, limbs) in inputs.iter_mut().zip(&limb_sets) {
                 *input = FrameInput::new(r.fixed());
                 input.root_position = r.vec3();
@@ -205,21 +289,21 @@ pub fn replay(data: Vec<u8>) -> Result<u32, String> {
         };
         outputs.iter_mut().for_each(|o| *o = FrameOutput::new());
         if mode == 1 {
-            state.borrow_mut().read_record();
+            lock(&state).read_record();
             let mut batch: Vec<&mut Character<'_>> = chars.iter_mut().collect();
-            let got = ctx.step_many(&mut batch, &inputs, &mut outputs);
-            state.borrow_mut().check_step(got, -1);
+            let got = stepper.step(&ctx, true, &mut batch, &inputs, &mut outputs);
+            lock(&state).check_step(got, -1);
         } else {
             for (i, ch) in chars.iter_mut().enumerate() {
-                if state.borrow().failure.is_some() {
+                if lock(&state).failure.is_some() {
                     break;
                 }
-                state.borrow_mut().read_record();
-                let got = ch.step(&inputs[i]).map(|out| outputs[i] = out);
-                state.borrow_mut().check_step(got, i as i64);
+                lock(&state).read_record();
+                let got = stepper.step(&ctx, false, &mut [ch], &inputs[i..=i], &mut outputs[i..=i]);
+                lock(&state).check_step(got, i as i64);
             }
         }
-        let mut r = state.borrow_mut();
+        let mut r = lock(&state);
         for (i, ch) in chars.iter().enumerate() {
             if r.failure.is_some() {
                 break;
@@ -232,7 +316,7 @@ pub fn replay(data: Vec<u8>) -> Result<u32, String> {
             }
         }
     }
-    let r = state.borrow();
+    let r = lock(&state);
     if let Some(why) = &r.failure {
         return Err(why.clone());
     }

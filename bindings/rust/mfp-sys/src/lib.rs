@@ -2,7 +2,9 @@
 //! opaque handles, the callback type, every constant and every function.
 //!
 //! Everything here is `unsafe` to call and follows the header's rules; the
-//! safe API in the crate root is built on it. Names are the C names.
+//! safe API, the `mfp` crate, is built on it. Names are the C names. The
+//! build script builds (or finds) libmfp.a and links it, with libfixmath and
+//! the C++ runtime the target needs (README.md in the binding's folder).
 #![allow(non_camel_case_types)]
 
 mod constants;
