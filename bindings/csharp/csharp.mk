@@ -27,20 +27,20 @@ test-csharp: $(SHARED) $(CS_DIR)/MfpTests.exe $(CS_DIR)/libfixref.so $(TRACES)
 	@tail -n 1 $(CS_DIR)/tests.log
 	@$(MAKE) --no-print-directory -s test-csharp-example
 
-# README's C# example (examples/Readme.cs, shown verbatim) must print what its C example prints.
-$(CS_DIR)/Readme.exe: bindings/csharp/examples/Readme.cs $(CS_DIR)/Mfp.dll
+# README's C# example (Samples~/Examples/Readme.cs, shown verbatim) must print what its C example prints.
+$(CS_DIR)/Readme.exe: bindings/csharp/Samples~/Examples/Readme.cs $(CS_DIR)/Mfp.dll
 	@mcs $(CS_FLAGS) -target:exe -r:$(CS_DIR)/Mfp.dll -out:$@ $< > $(CS_DIR)/build-example.log 2>&1 \
 	  || { cat $(CS_DIR)/build-example.log; exit 1; }
 
-# docs/INTEGRATION.md's C# example (examples/EngineFrame.cs, an engine frame feeding its own IK),
+# docs/INTEGRATION.md's C# example (Samples~/Examples/EngineFrame.cs, an engine frame feeding its own IK),
 # its output held to its scene's geometry (tests/check-engine-frame.sh).
-$(CS_DIR)/EngineFrame.exe: bindings/csharp/examples/EngineFrame.cs $(CS_DIR)/Mfp.dll
+$(CS_DIR)/EngineFrame.exe: bindings/csharp/Samples~/Examples/EngineFrame.cs $(CS_DIR)/Mfp.dll
 	@mcs $(CS_FLAGS) -target:exe -r:$(CS_DIR)/Mfp.dll -out:$@ $< > $(CS_DIR)/build-engine-frame.log 2>&1 \
 	  || { cat $(CS_DIR)/build-engine-frame.log; exit 1; }
 
 .PHONY: test-csharp-example
 test-csharp-example: $(SHARED) $(CS_DIR)/Readme.exe $(CS_DIR)/EngineFrame.exe
-	@tests/check-readme-example.sh csharp bindings/csharp/examples/Readme.cs
+	@tests/check-readme-example.sh csharp bindings/csharp/Samples~/Examples/Readme.cs
 	@out=$$(cd $(CS_DIR) && LD_LIBRARY_PATH=$(abspath $(B)) mono Readme.exe) && [ "$$out" = "placed ankle y = 0.1000, ik weight 1.00" ] \
 	  || { echo "test-csharp: README's example printed '$$out'"; exit 1; }
 	@LD_LIBRARY_PATH=$(abspath $(B)) tests/check-engine-frame.sh "C#" mono $(CS_DIR)/EngineFrame.exe
