@@ -1,11 +1,113 @@
-// The few UnityEngine types the example adapter (Runtime/Unity/MfpFootPlacer.cs) and the name
-// clash test (UnityNameClashTests.cs) use, with their Unity signatures and no behaviour, so the
-// adapter type-checks here without Unity. Nothing in this file is Unity, and nothing in it does
-// anything (the clash test only reads fields it set).
+// The few UnityEngine types the Unity adapter (Runtime/Unity/*.cs) and the name clash test
+// (UnityNameClashTests.cs) use, with their Unity signatures, so the adapter compiles here without
+// Unity. Nothing in this file is Unity. Where a test drives the adapter, a stub has the least
+// behaviour Unity's type has for it: an Animator keeps the IK goals set on it (as Unity's does
+// within a frame), a batch of RaycastCommands is answered by StubScene.Cast when its JobHandle is
+// completed, and a GameObject finds its components. Members only tests use are marked "stub:".
 using System;
+using UnityEngine;
+
+namespace Unity.Collections
+{
+    /// <summary>Unity's allocator kinds; the stubs ignore the kind.</summary>
+    public enum Allocator { Invalid = 0, None = 1, Temp = 2, TempJob = 3, Persistent = 4 }
+
+    /// <summary>Whether a new NativeArray is zeroed.</summary>
+    public enum NativeArrayOptions { UninitializedMemory = 0, ClearMemory = 1 }
+
+    /// <summary>A managed stand-in for Unity's native buffer: one array allocated at construction.</summary>
+    public struct NativeArray<T> : IDisposable where T : struct
+    {
+        private T[] buffer;
+        private int offset, length;
+        private bool owner;
+
+        public NativeArray(int length, Allocator allocator, NativeArrayOptions options = NativeArrayOptions.ClearMemory)
+        {
+            buffer = new T[length];
+            offset = 0;
+            this.length = length;
+            owner = true;
+            StubNativeMemory.Live++;
+        }
+
+        public int Length { get { return length; } }
+        public bool IsCreated { get { return buffer != null; } }
+
+        public T this[int index]
+        {
+            get { return buffer[Index(index)]; }
+            set { buffer[Index(index)] = value; }
+        }
+
+        /// <summary>A view of [start, start + length) of this array, sharing its memory.</summary>
+        public NativeArray<T> GetSubArray(int start, int length)
+        {
+            if (start < 0 || length < 0 || start + length > this.length) throw new ArgumentOutOfRangeException("length");
+            NativeArray<T> view = this;
+            view.offset = offset + start;
+            view.length = length;
+            view.owner = false;
+            return view;
+        }
+
+        public void Dispose()
+        {
+            if (buffer == null) throw new ObjectDisposedException("NativeArray");
+            if (!owner) throw new InvalidOperationException("a sub-array cannot be disposed");
+            buffer = null;
+            StubNativeMemory.Live--;
+        }
+
+        private int Index(int index)
+        {
+            if (buffer == null) throw new ObjectDisposedException("NativeArray");
+            if (index < 0 || index >= length) throw new IndexOutOfRangeException();
+            return offset + index;
+        }
+    }
+
+    /// <summary>stub: how many NativeArrays are created and not yet disposed.</summary>
+    public static class StubNativeMemory { public static int Live; }
+}
+
+namespace Unity.Jobs
+{
+    using Unity.Collections;
+
+    /// <summary>A scheduled job. The stubs run a raycast batch in Complete, so that results read
+    /// before Complete are still the previous ones (as in Unity, where they are not ready).</summary>
+    public struct JobHandle
+    {
+        internal NativeArray<RaycastCommand> Commands;
+        internal NativeArray<RaycastHit> Results;
+
+        public void Complete()
+        {
+            if (!Commands.IsCreated) return;
+            for (int i = 0; i < Commands.Length; ++i)
+            {
+                RaycastHit hit;
+                Results[i] = StubScene.Cast != null && StubScene.Cast(Commands[i], out hit) ? hit : Miss(Commands[i]);
+            }
+            Commands = default(NativeArray<RaycastCommand>);
+        }
+
+        // Unity defines only a miss's collider (null): the rest here looks like a hit 0.3 m along
+        // the ray, so that a caster reading a miss as a hit shows.
+        private static RaycastHit Miss(RaycastCommand c)
+        {
+            Vector3 point = new Vector3(c.from.x + 0.3f * c.direction.x, c.from.y + 0.3f * c.direction.y, c.from.z + 0.3f * c.direction.z);
+            return RaycastHit.StubHit(null, 0.3f, point, new Vector3(0, 1, 0));
+        }
+    }
+}
 
 namespace UnityEngine
 {
+    using Unity.Collections;
+    using Unity.Jobs;
+
     public struct Vector3
     {
         public float x, y, z;
@@ -17,6 +119,7 @@ namespace UnityEngine
     {
         public float x, y, z, w;
         public Quaternion(float x, float y, float z, float w) { this.x = x; this.y = y; this.z = z; this.w = w; }
+        public static Quaternion identity { get { return new Quaternion(0, 0, 0, 1); } }
     }
 
     public struct Color
@@ -32,11 +135,69 @@ namespace UnityEngine
         public Vector3 origin, direction;
     }
 
+    public class Collider : Component { }
+
+    /// <summary>One raycast result; collider null means no hit.</summary>
     public struct RaycastHit
     {
-        public float distance { get { return 0; } }
-        public Vector3 point { get { return default(Vector3); } }
-        public Vector3 normal { get { return default(Vector3); } }
+        private Collider hitCollider;
+        public Collider collider { get { return hitCollider; } }
+        public float distance { get; set; }
+        public Vector3 point { get; set; }
+        public Vector3 normal { get; set; }
+
+        /// <summary>stub: a hit on collider (Unity fills hits natively).</summary>
+        public static RaycastHit StubHit(Collider collider, float distance, Vector3 point, Vector3 normal)
+        {
+            RaycastHit h = default(RaycastHit);
+            h.hitCollider = collider;
+            h.distance = distance;
+            h.point = point;
+            h.normal = normal;
+            return h;
+        }
+    }
+
+    /// <summary>One ray of a batch (Unity 2019.3 - 2022.1's constructor with a layer mask).</summary>
+    public struct RaycastCommand
+    {
+        public Vector3 from { get; set; }
+        public Vector3 direction { get; set; }
+        public float distance { get; set; }
+        public int layerMask { get; set; }
+        public int maxHits { get; set; }
+
+        public RaycastCommand(Vector3 from, Vector3 direction, float distance = float.MaxValue, int layerMask = -5, int maxHits = 1)
+        {
+            this.from = from;
+            this.direction = direction;
+            this.distance = distance;
+            this.layerMask = layerMask;
+            this.maxHits = maxHits;
+        }
+
+        /// <summary>Casts commands into results (results[i] answers commands[i] when maxHits is 1).</summary>
+        public static JobHandle ScheduleBatch(NativeArray<RaycastCommand> commands, NativeArray<RaycastHit> results,
+                                              int minCommandsPerJob, JobHandle dependsOn = default(JobHandle))
+        {
+            if (results.Length < commands.Length) throw new ArgumentException("results is shorter than commands");
+            dependsOn.Complete();
+            StubScene.Batches++;
+            JobHandle job;
+            job.Commands = commands;
+            job.Results = results;
+            return job;
+        }
+    }
+
+    /// <summary>stub: the scene a raycast batch is cast against, which a test supplies.</summary>
+    public static class StubScene
+    {
+        /// <summary>Answers one command: true and the hit, or false for a miss.</summary>
+        public delegate bool Caster(RaycastCommand command, out RaycastHit hit);
+        public static Caster Cast;
+        /// <summary>How many batches were scheduled.</summary>
+        public static int Batches;
     }
 
     public enum HumanBodyBones { LeftUpperLeg = 1, RightUpperLeg = 2, LeftLowerLeg = 3, RightLowerLeg = 4, LeftFoot = 5, RightFoot = 6 }
@@ -44,10 +205,39 @@ namespace UnityEngine
     public enum AvatarIKHint { LeftKnee = 0, RightKnee = 1, LeftElbow = 2, RightElbow = 3 }
 
     public class Object { }
+
+    /// <summary>Holds components; AddComponent as in Unity.</summary>
+    public sealed class GameObject : Object
+    {
+        private readonly System.Collections.Generic.List<Component> components = new System.Collections.Generic.List<Component>();
+
+        public GameObject() { AddComponent<Transform>(); }
+
+        public Transform transform { get { return GetComponent<Transform>(); } }
+
+        public T AddComponent<T>() where T : Component, new()
+        {
+            T c = new T();
+            c.Attach(this);
+            components.Add(c);
+            return c;
+        }
+
+        public T GetComponent<T>()
+        {
+            foreach (Component c in components)
+                if (c is T) return (T)(object)c;
+            return default(T);
+        }
+    }
+
     public class Component : Object
     {
-        public Transform transform { get { return null; } }
-        public T GetComponent<T>() { return default(T); }
+        private GameObject owner;
+        internal void Attach(GameObject gameObject) { owner = gameObject; }
+        public GameObject gameObject { get { return owner; } }
+        public Transform transform { get { return owner != null ? owner.transform : null; } }
+        public T GetComponent<T>() { return owner != null ? owner.GetComponent<T>() : default(T); }
     }
     public class Behaviour : Component { }
     public class MonoBehaviour : Behaviour { }
@@ -58,31 +248,58 @@ namespace UnityEngine
         public Quaternion rotation { get; set; }
     }
 
+    /// <summary>Keeps the IK goals, hints and weights set on it, and the bones a test gives it.</summary>
     public class Animator : Behaviour
     {
+        private readonly Vector3[] goalPositions = new Vector3[4], hintPositions = new Vector3[4];
+        private readonly Quaternion[] goalRotations = new Quaternion[4];
+        private readonly float[] positionWeights = new float[4], rotationWeights = new float[4], hintWeights = new float[4];
+        private readonly Transform[] bones = new Transform[7];
+
         public Vector3 bodyPosition { get; set; }
-        public Transform GetBoneTransform(HumanBodyBones bone) { return null; }
-        public void SetIKPosition(AvatarIKGoal goal, Vector3 position) { }
-        public void SetIKRotation(AvatarIKGoal goal, Quaternion rotation) { }
-        public void SetIKPositionWeight(AvatarIKGoal goal, float weight) { }
-        public void SetIKRotationWeight(AvatarIKGoal goal, float weight) { }
-        public void SetIKHintPosition(AvatarIKHint hint, Vector3 position) { }
-        public void SetIKHintPositionWeight(AvatarIKHint hint, float weight) { }
+        public Transform GetBoneTransform(HumanBodyBones bone) { return bones[(int)bone]; }
+        public Vector3 GetIKPosition(AvatarIKGoal goal) { return goalPositions[(int)goal]; }
+        public Quaternion GetIKRotation(AvatarIKGoal goal) { return goalRotations[(int)goal]; }
+        public float GetIKPositionWeight(AvatarIKGoal goal) { return positionWeights[(int)goal]; }
+        public float GetIKRotationWeight(AvatarIKGoal goal) { return rotationWeights[(int)goal]; }
+        public Vector3 GetIKHintPosition(AvatarIKHint hint) { return hintPositions[(int)hint]; }
+        public float GetIKHintPositionWeight(AvatarIKHint hint) { return hintWeights[(int)hint]; }
+        public void SetIKPosition(AvatarIKGoal goal, Vector3 position) { goalPositions[(int)goal] = position; }
+        public void SetIKRotation(AvatarIKGoal goal, Quaternion rotation) { goalRotations[(int)goal] = rotation; }
+        public void SetIKPositionWeight(AvatarIKGoal goal, float weight) { positionWeights[(int)goal] = weight; }
+        public void SetIKRotationWeight(AvatarIKGoal goal, float weight) { rotationWeights[(int)goal] = weight; }
+        public void SetIKHintPosition(AvatarIKHint hint, Vector3 position) { hintPositions[(int)hint] = position; }
+        public void SetIKHintPositionWeight(AvatarIKHint hint, float weight) { hintWeights[(int)hint] = weight; }
+        /// <summary>stub: the bone GetBoneTransform returns (Unity's come from the Avatar).</summary>
+        public void StubSetBone(HumanBodyBones bone, Transform transform) { bones[(int)bone] = transform; }
     }
 
-    public static class Physics
+    public static class Time
     {
-        public static bool Raycast(Vector3 origin, Vector3 direction, out RaycastHit hitInfo, float maxDistance, int layerMask)
-        {
-            hitInfo = default(RaycastHit);
-            return false;
-        }
+        /// <summary>stub: what deltaTime returns.</summary>
+        public static float StubDeltaTime;
+        public static float deltaTime { get { return StubDeltaTime; } }
     }
-
-    public static class Time { public static float deltaTime { get { return 0; } } }
     public static class Mathf { public static float Clamp(float v, float lo, float hi) { return v < lo ? lo : v > hi ? hi : v; } }
-    public static class Debug { public static void DrawLine(Vector3 start, Vector3 end, Color color) { } }
+    public static class Debug
+    {
+        /// <summary>stub: how many lines were drawn.</summary>
+        public static int StubLinesDrawn;
+        public static void DrawLine(Vector3 start, Vector3 end, Color color) { StubLinesDrawn++; }
+    }
 
     [AttributeUsage(AttributeTargets.Class, AllowMultiple = true)]
     public sealed class RequireComponent : Attribute { public RequireComponent(Type type) { } }
+
+    /// <summary>Shows a field's help in the Inspector.</summary>
+    [AttributeUsage(AttributeTargets.Field)]
+    public sealed class TooltipAttribute : Attribute
+    {
+        public readonly string tooltip;
+        public TooltipAttribute(string tooltip) { this.tooltip = tooltip; }
+    }
+
+    /// <summary>Makes a private field serialized (shown in the Inspector).</summary>
+    [AttributeUsage(AttributeTargets.Field)]
+    public sealed class SerializeField : Attribute { }
 }

@@ -5,82 +5,127 @@ using UnityEngine;
 namespace Mfp.Unity
 {
     /// <summary>
-    /// Example adapter: foot placement for a humanoid Animator. Each OnAnimatorIK it reads the FK
-    /// foot, knee and hip bones, steps mfp (whose rays are cast with Physics.Raycast against
-    /// <see cref="groundLayers"/>), then drives the Animator's foot IK goals, knee hints and body
-    /// position. Enable "IK Pass" on the Animator layer. A starting point, not a finished rig: it
-    /// treats the foot bone as the ankle and assumes the model's feet point along +z and up +y.
+    /// Foot placement for a humanoid Animator. Each OnAnimatorIK it reads this frame's animated
+    /// foot goals (Animator.GetIKPosition / GetIKRotation), steps mfp in two phases with the rays
+    /// cast as one RaycastCommand batch against <see cref="groundLayers"/>, then drives the foot IK
+    /// goals, knee hints and body position. Enable "IK Pass" on the Animator layer. Inspector
+    /// changes apply at the next OnAnimatorIK; a frame allocates nothing. A starting point, not a
+    /// finished rig: the foot goal is taken as the ankle.
     /// </summary>
     [RequireComponent(typeof(Animator))]
-    public sealed class MfpFootPlacer : MonoBehaviour, IRaycaster
+    public sealed class MfpFootPlacer : MonoBehaviour
     {
-        /// <summary>Layers the feet stand on (a Unity layer mask, carried on every mfp ray).</summary>
+        // The defaults below are mfp_limb_def_default's (FootPlacerTests hold them to it); field
+        // initialisers cannot ask the native library, as Unity runs them while deserialising.
+
+        /// <summary>Layers the feet stand on: the layer mask of every RaycastCommand.</summary>
+        [Tooltip("Layers the feet stand on: the layer mask of every ground ray.")]
         public int groundLayers = ~0;
-        /// <summary>Ankle height above the ground contact, metres.</summary>
+
+        /// <summary>Ankle (foot IK goal) height above the ground contact, metres.</summary>
+        [Tooltip("Height of the ankle (the foot IK goal) above the ground it stands on, in metres. mfp's default 0.1.")]
         public float footHeight = 0.1f;
+
+        /// <summary>Where the toes point when the foot goal's rotation is the identity.</summary>
+        [Tooltip("Where the toes point when the foot IK goal's rotation (Animator.GetIKRotation) is the identity. " +
+                 "A Humanoid avatar's goal rotations are normalised so that this is its forward, +z (mfp's default).")]
+        public Vector3 footForward = new Vector3(0, 0, 1);
+
+        /// <summary>The legs' up, world space: the rays are cast along minus this.</summary>
+        [Tooltip("The legs' up in world space: the ground rays are cast along minus this, from above the foot. " +
+                 "+y, Unity's up (mfp's default).")]
+        public Vector3 footUp = new Vector3(0, 1, 0);
+
         /// <summary>Lower (or raise) the hips so both feet reach the ground.</summary>
+        [Tooltip("Lower or raise the hips (Animator.bodyPosition) so that both feet reach the ground.")]
         public bool adjustPelvis = true;
+
         /// <summary>Draw the last step's rays in the Scene view.</summary>
+        [Tooltip("Draw each step's ground rays in the Scene view (Debug.DrawLine).")]
         public bool drawDebugRays;
+
+        private static readonly AvatarIKGoal[] Goals = { AvatarIKGoal.LeftFoot, AvatarIKGoal.RightFoot };
+        private static readonly AvatarIKHint[] Hints = { AvatarIKHint.LeftKnee, AvatarIKHint.RightKnee };
+        private static readonly HumanBodyBones[] Knees = { HumanBodyBones.LeftLowerLeg, HumanBodyBones.RightLowerLeg };
+        private static readonly HumanBodyBones[] Hips = { HumanBodyBones.LeftUpperLeg, HumanBodyBones.RightUpperLeg };
+        private static readonly Limb[] Limbs = { Limb.LeftFoot, Limb.RightFoot };
 
         private Animator animator;
         private Context context;
-        private Character character;
-        private FrameInput input;
-        private FrameOutput output;
-
-        private static readonly HumanBodyBones[] Feet = { HumanBodyBones.LeftFoot, HumanBodyBones.RightFoot };
-        private static readonly HumanBodyBones[] Knees = { HumanBodyBones.LeftLowerLeg, HumanBodyBones.RightLowerLeg };
-        private static readonly HumanBodyBones[] Hips = { HumanBodyBones.LeftUpperLeg, HumanBodyBones.RightUpperLeg };
-        private static readonly AvatarIKGoal[] Goals = { AvatarIKGoal.LeftFoot, AvatarIKGoal.RightFoot };
-        private static readonly AvatarIKHint[] Hints = { AvatarIKHint.LeftKnee, AvatarIKHint.RightKnee };
-        private static readonly Limb[] Limbs = { Limb.LeftFoot, Limb.RightFoot };
+        private RaycastCommandCaster caster;
+        private bool settingsChanged;
+        // Everything a frame uses, allocated once.
+        private readonly Character[] characters = new Character[1];
+        private readonly FrameInput[] inputs = new FrameInput[1];
+        private readonly FrameOutput[] outputs = new FrameOutput[1];
+        private readonly GroundRay[] rays = new GroundRay[Context.MaxRaysPerCharacter];
+        private readonly GroundHit[] hits = new GroundHit[Context.MaxRaysPerCharacter];
+        private readonly DebugRay[] debugRays = new DebugRay[Context.MaxRaysPerCharacter];
 
         private void Awake()
         {
             animator = GetComponent<Animator>();
-            context = new Context(this);
-            LimbDef[] defs = new LimbDef[2];
-            for (int i = 0; i < 2; ++i)
-            {
-                defs[i] = LimbDef.Default(Limbs[i]);
-                defs[i].FootHeight = Fixed.FromFloat(footHeight);
-                defs[i].DebugRays = drawDebugRays ? 1 : 0;
-            }
-            PelvisDef pelvis = PelvisDef.Default();
-            pelvis.AdjustVertically = adjustPelvis ? 1 : 0;
-            pelvis.Damp = 1;
-            character = context.CreateCharacter(defs, pelvis, unchecked((uint)groundLayers));
-            input = FrameInput.Create(Fixed.One);
-            output = FrameOutput.Create();
+            context = new Context(); // no ray caster: two phases only, no callback into C# (IL2CPP)
+            caster = new RaycastCommandCaster(Context.MaxRaysPerCharacter);
+            LimbDef[] defs = new LimbDef[Limbs.Length];
+            for (int i = 0; i < defs.Length; ++i) defs[i] = WithInspectorSettings(LimbDef.Default(Limbs[i]));
+            characters[0] = context.CreateCharacter(defs, WithInspectorSettings(PelvisDef.Default()), unchecked((uint)groundLayers));
+            inputs[0] = FrameInput.Create(Fixed.One);
+            outputs[0] = FrameOutput.Create();
         }
+
+        // Unity calls this after an Inspector edit (in play mode too): apply it before the next step.
+        private void OnValidate() { settingsChanged = true; }
 
         private void OnDestroy()
         {
-            if (context != null) context.Dispose(); // destroys the character too
+            if (context != null) context.Dispose(); // cancels an open step, destroys the character
+            if (caster != null) caster.Dispose();
             context = null;
-            character = null;
+            caster = null;
+            characters[0] = null;
         }
 
         private void OnAnimatorIK(int layerIndex)
         {
+            Character character = characters[0];
             if (character == null) return;
-            input.Dt = Fixed.FromFloat(Mathf.Clamp(Time.deltaTime, 1e-4f, 1f));
-            input.RootPosition = ToFixed(transform.position);
-            input.RootRotation = ToFixed(transform.rotation);
-            for (int i = 0; i < 2; ++i)
+            if (settingsChanged) ApplyInspectorSettings(character);
+            ReadAnimatedPose(ref inputs[0]);
+            using (OpenStep step = context.StepBegin(characters, inputs, 1, rays))
             {
-                Transform foot = animator.GetBoneTransform(Feet[i]);
+                caster.Cast(rays, hits, step.RayCount);
+                step.End(hits, outputs);
+            }
+            WriteGoals(ref outputs[0]);
+            if (drawDebugRays) DrawDebugRays(character);
+        }
+
+        private void ReadAnimatedPose(ref FrameInput input)
+        {
+            input.Dt = Fixed.FromFloat(Mathf.Clamp(Time.deltaTime, 1e-4f, 1f));
+            input.RootPosition = UnityFixed.ToFixed(transform.position);
+            input.RootRotation = UnityFixed.ToFixed(transform.rotation);
+            for (int i = 0; i < Limbs.Length; ++i)
+            {
                 LimbPose pose;
-                pose.FootPosition = ToFixed(foot.position);
-                pose.FootRotation = ToFixed(foot.rotation);
-                pose.KneePosition = ToFixed(animator.GetBoneTransform(Knees[i]).position);
-                pose.HipPosition = ToFixed(animator.GetBoneTransform(Hips[i]).position);
+                // In OnAnimatorIK the bone Transforms still hold last frame's pose: this frame's
+                // animated feet are the IK goals, which the Animator has set from the animation.
+                pose.FootPosition = UnityFixed.ToFixed(animator.GetIKPosition(Goals[i]));
+                pose.FootRotation = UnityFixed.ToFixed(animator.GetIKRotation(Goals[i]));
+                // Knee and hip have no goal. Unity documents GetIKHintPosition only as the hint's
+                // current position, not as the animated knee, and the hip has no IK query at all,
+                // so both come from the bones, a frame old: mfp uses them for the knee hint's side
+                // and the pelvis' leg length, never for where the foot meets the ground.
+                pose.KneePosition = UnityFixed.ToFixed(animator.GetBoneTransform(Knees[i]).position);
+                pose.HipPosition = UnityFixed.ToFixed(animator.GetBoneTransform(Hips[i]).position);
                 input[Limbs[i]] = pose;
             }
-            character.Step(ref input, ref output);
+        }
 
-            for (int i = 0; i < 2; ++i)
+        private void WriteGoals(ref FrameOutput output)
+        {
+            for (int i = 0; i < Limbs.Length; ++i)
             {
                 LimbOutput limb = output[Limbs[i]];
                 float weight = limb.IkWeight.ToFloat();
@@ -89,42 +134,49 @@ namespace Mfp.Unity
                 float goalWeight = weight > 0f ? 1f : 0f;
                 animator.SetIKPositionWeight(Goals[i], goalWeight);
                 animator.SetIKRotationWeight(Goals[i], goalWeight);
-                animator.SetIKPosition(Goals[i], ToUnity(limb.IkPosition));
-                animator.SetIKRotation(Goals[i], ToUnity(limb.IkRotation));
+                animator.SetIKPosition(Goals[i], UnityFixed.ToUnity(limb.IkPosition));
+                animator.SetIKRotation(Goals[i], UnityFixed.ToUnity(limb.IkRotation));
                 animator.SetIKHintPositionWeight(Hints[i], weight);
-                animator.SetIKHintPosition(Hints[i], ToUnity(limb.HintPosition));
+                animator.SetIKHintPosition(Hints[i], UnityFixed.ToUnity(limb.HintPosition));
             }
-            animator.bodyPosition = animator.bodyPosition + ToUnity(output.PelvisOffset);
-            if (drawDebugRays) DrawDebugRays();
+            animator.bodyPosition = animator.bodyPosition + UnityFixed.ToUnity(output.PelvisOffset);
         }
 
-        /// <summary>mfp's ray callback: one Physics.Raycast per ray.</summary>
-        public bool Raycast(GroundRay[] rays, GroundHit[] hits, int count)
+        // Re-tunes the running character (mfp_set_limb_def keeps its run-time state).
+        private void ApplyInspectorSettings(Character character)
         {
+            settingsChanged = false;
+            for (int i = 0; i < Limbs.Length; ++i) character.SetLimbDef(WithInspectorSettings(character.GetLimbDef(Limbs[i])));
+            character.SetPelvisDef(WithInspectorSettings(character.GetPelvisDef()));
+            character.LayerMask = unchecked((uint)groundLayers);
+        }
+
+        private LimbDef WithInspectorSettings(LimbDef def)
+        {
+            def.FootHeight = Fixed.FromFloat(footHeight);
+            def.Forward = UnityFixed.ToFixed(footForward);
+            def.Up = UnityFixed.ToFixed(footUp);
+            def.DebugRays = drawDebugRays ? 1 : 0;
+            return def;
+        }
+
+        private PelvisDef WithInspectorSettings(PelvisDef def)
+        {
+            def.AdjustVertically = adjustPelvis ? 1 : 0;
+            def.Damp = 1;
+            return def;
+        }
+
+        private void DrawDebugRays(Character character)
+        {
+            int count = character.GetDebugRays(debugRays);
             for (int i = 0; i < count; ++i)
             {
-                RaycastHit hit;
-                Vector3 origin = ToUnity(rays[i].Origin), direction = ToUnity(rays[i].Direction);
-                if (!Physics.Raycast(origin, direction, out hit, rays[i].MaxDistance.ToFloat(), unchecked((int)rays[i].LayerMask)))
-                    continue; // hits[i] arrives as a miss
-                hits[i] = GroundHit.At(Fixed.FromFloat(hit.distance), ToFixed(hit.point), ToFixed(hit.normal));
-            }
-            return true;
-        }
-
-        private void DrawDebugRays()
-        {
-            foreach (DebugRay r in character.GetDebugRays())
-            {
-                Color c = new Color((r.Rgba >> 24) / 255f, (r.Rgba >> 16 & 0xFF) / 255f, (r.Rgba >> 8 & 0xFF) / 255f, 1f);
-                Debug.DrawLine(ToUnity(r.From), ToUnity(r.HitPoint), c);
+                uint rgba = debugRays[i].Rgba;
+                Color c = new Color((rgba >> 24) / 255f, (rgba >> 16 & 0xFF) / 255f, (rgba >> 8 & 0xFF) / 255f, 1f);
+                Debug.DrawLine(UnityFixed.ToUnity(debugRays[i].From), UnityFixed.ToUnity(debugRays[i].HitPoint), c);
             }
         }
-
-        private static FixedVector3 ToFixed(Vector3 v) { return FixedVector3.FromFloats(v.x, v.y, v.z); }
-        private static FixedQuaternion ToFixed(Quaternion q) { return FixedQuaternion.FromFloats(q.x, q.y, q.z, q.w); }
-        private static Vector3 ToUnity(FixedVector3 v) { return new Vector3(v.X.ToFloat(), v.Y.ToFloat(), v.Z.ToFloat()); }
-        private static Quaternion ToUnity(FixedQuaternion q) { return new Quaternion(q.X.ToFloat(), q.Y.ToFloat(), q.Z.ToFloat(), q.W.ToFloat()); }
     }
 }
 #endif

@@ -1,0 +1,124 @@
+using System;
+using Unity.Collections;
+using UnityEngine;
+using Mfp.Unity;
+
+namespace Mfp.Tests
+{
+    /// <summary>The Unity adapter MfpFootPlacer driven for a few frames over the stub Animator and a
+    /// RaycastCommand batch answered by a plane (FootPlacerRig), its results held to geometry.</summary>
+    public static class FootPlacerTests
+    {
+        private const float Tolerance = 1f / 256; // mfp's hit point precision, above the float <-> fixed rounding
+
+        private static void CheckNear(float expected, float actual, string what)
+        {
+            Check.True(Math.Abs(expected - actual) <= Tolerance, what + ": expected " + expected + ", got " + actual);
+        }
+
+        // Both foot goals after IK: fully weighted, on the animated feet's x and z and turned as they
+        // are (not as the stale bones), ankleY high.
+        private static void CheckFeetAt(FootPlacerRig rig, float ankleY, string what)
+        {
+            for (int side = 0; side < 2; ++side)
+            {
+                Vector3 goal = rig.Animator.GetIKPosition(FootPlacerRig.Goals[side]);
+                string foot = what + ", foot " + side;
+                CheckNear(ankleY, goal.y, foot + ": ankle height");
+                CheckNear(rig.AnimatedFeet[side].x, goal.x, foot + ": x of the animated goal");
+                CheckNear(rig.AnimatedFeet[side].z, goal.z, foot + ": z of the animated goal");
+                Check.Equal(1f, rig.Animator.GetIKPositionWeight(FootPlacerRig.Goals[side]), foot + ": goal weight");
+                // A flat ground turns the foot by nothing: the placed rotation is the animated one.
+                Quaternion q = rig.Animator.GetIKRotation(FootPlacerRig.Goals[side]), animated = rig.AnimatedRotations[side];
+                float dot = Math.Abs(q.x * animated.x + q.y * animated.y + q.z * animated.z + q.w * animated.w);
+                CheckNear(1f, dot, foot + ": |q . animated rotation| (1: the same rotation)");
+            }
+        }
+
+        [Test]
+        public static void FeetStandFootHeightAboveThePlane()
+        {
+            const float h = 0.25f;
+            int batches = StubScene.Batches;
+            FootPlacerRig.Run(h, 0.05f, p => p.groundLayers = 1 << 3, rig =>
+            {
+                rig.Frames(30); // 1 s, past the 0.2 s fade to IK
+                CheckFeetAt(rig, h + 0.1f, "plane at " + h);
+                Check.Equal(30, StubScene.Batches - batches, "one RaycastCommand batch a frame");
+                Check.Equal(0, FootPlacerRig.WrongMasks, "commands without the ground layers as their mask");
+                Check.Equal(0, FootPlacerRig.WrongDirections, "commands not straight down");
+            });
+        }
+
+        [Test]
+        public static void AMissLeavesTheAnimatedFoot()
+        {
+            // The plane 2 m below the feet: out of every ray's reach (0.5 above the foot + 0.22 + ...).
+            FootPlacerRig.Run(-2f, 2f, null, rig =>
+            {
+                rig.Frames(10);
+                for (int side = 0; side < 2; ++side)
+                {
+                    Check.Equal(0f, rig.Animator.GetIKPositionWeight(FootPlacerRig.Goals[side]), "no IK without ground, foot " + side);
+                    CheckNear(rig.AnimatedFeet[side].y, rig.Animator.GetIKPosition(FootPlacerRig.Goals[side]).y, "the animated ankle, foot " + side);
+                }
+            });
+        }
+
+        [Test]
+        public static void InspectorChangesApplyAtRunTime()
+        {
+            const float h = -0.5f;
+            FootPlacerRig.Run(h, 0.05f, null, rig =>
+            {
+                rig.Frames(30);
+                CheckFeetAt(rig, h + 0.1f, "default foot height");
+                rig.Placer.footHeight = 0.15f;
+                rig.Send("OnValidate"); // what the Inspector does after an edit
+                rig.Frames(30);
+                CheckFeetAt(rig, h + 0.15f, "foot height 0.15 set in play mode");
+                int lines = Debug.StubLinesDrawn;
+                rig.Frames(1);
+                Check.Equal(lines, Debug.StubLinesDrawn, "no debug rays drawn while drawDebugRays is off");
+                rig.Placer.groundLayers = FootPlacerRig.ExpectedMask = 1 << 5;
+                rig.Placer.drawDebugRays = true;
+                rig.Send("OnValidate");
+                rig.Frames(1);
+                Check.Equal(0, FootPlacerRig.WrongMasks, "commands without the new ground layers as their mask");
+                Check.True(Debug.StubLinesDrawn > lines, "debug rays drawn once drawDebugRays is on");
+            });
+        }
+
+        /// <summary>The Inspector's defaults are mfp_limb_def_default's and its layer mask's.</summary>
+        [Test]
+        public static void InspectorDefaultsAreTheLimbDefaults()
+        {
+            MfpFootPlacer placer = new GameObject().AddComponent<MfpFootPlacer>();
+            LimbDef d = LimbDef.Default(Limb.LeftFoot);
+            Check.Equal(d.FootHeight, Fixed.FromFloat(placer.footHeight), "footHeight");
+            Check.Equal(d.Forward, FixedVector3.FromFloats(placer.footForward.x, placer.footForward.y, placer.footForward.z), "footForward");
+            Check.Equal(d.Up, FixedVector3.FromFloats(placer.footUp.x, placer.footUp.y, placer.footUp.z), "footUp");
+            Check.Equal(-1, placer.groundLayers, "every layer");
+        }
+
+        /// <summary>Once running, a frame allocates no managed memory, debug rays drawn included,
+        /// and OnDestroy frees the NativeArrays.</summary>
+        [Test]
+        public static void AFrameAllocatesNothing()
+        {
+            int liveArrays = StubNativeMemory.Live;
+            FootPlacerRig.Run(0f, 0.05f, p => p.drawDebugRays = true, rig =>
+            {
+                Check.Equal(liveArrays + 2, StubNativeMemory.Live, "the caster's two persistent NativeArrays");
+                rig.Frames(3); // the binding's reused step arrays grow in the first steps
+                int lines = Debug.StubLinesDrawn;
+                long bytes = GC.GetAllocatedBytesForCurrentThread();
+                rig.Frames(50);
+                long allocated = GC.GetAllocatedBytesForCurrentThread() - bytes;
+                Check.Equal(0L, allocated, "managed bytes allocated by 50 frames");
+                Check.True(Debug.StubLinesDrawn - lines >= 50 * 6, "debug rays drawn (three a foot a frame at least)");
+            });
+            Check.Equal(liveArrays, StubNativeMemory.Live, "NativeArrays disposed in OnDestroy");
+        }
+    }
+}
