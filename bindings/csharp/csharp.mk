@@ -1,10 +1,10 @@
-# The C# binding: Mfp.dll from Runtime/*.cs, MfpTests.exe from tests/*.cs (plus the Unity adapter,
-# type-checked against tests/UnityStubs.cs), run under Mono against $(B)/libmfp.so.
+# The C# binding: Mfp.dll from Runtime/*.cs, MfpTests.exe from Tests~/Mono/*.cs (plus the Unity adapter,
+# driven through Tests~/Mono/UnityStubs.cs), run under Mono against $(B)/libmfp.so.
 # libfixref.so is the real libfixmath, for the tests to compare Fixed's operators with.
 CS_DIR     := $(B)/csharp
 CS_RUNTIME := $(sort $(wildcard bindings/csharp/Runtime/*.cs))
 CS_UNITY   := $(sort $(wildcard bindings/csharp/Runtime/Unity/*.cs))
-CS_TESTS   := $(sort $(wildcard bindings/csharp/tests/*.cs))
+CS_TESTS   := $(sort $(wildcard bindings/csharp/Tests~/Mono/*.cs))
 CS_FLAGS   := -langversion:7.2 -unsafe -warnaserror+ -nologo
 
 $(CS_DIR)/Mfp.dll: $(CS_RUNTIME)

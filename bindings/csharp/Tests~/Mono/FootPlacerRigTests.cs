@@ -10,7 +10,7 @@ namespace Mfp.Tests
     /// A humanoid for the MfpFootPlacer tests, driven as Unity drives it: Awake, then per frame the
     /// animated foot goals set on the stub Animator and OnAnimatorIK. The bones hold a different,
     /// stale pose, so reading them instead of the goals shows. The ground is the plane y = GroundY,
-    /// answering the RaycastCommand batches (tests/UnityStubs.cs).
+    /// answering the RaycastCommand batches (UnityStubs.cs).
     /// </summary>
     public sealed class FootPlacerRig
     {

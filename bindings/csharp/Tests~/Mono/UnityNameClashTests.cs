@@ -13,7 +13,7 @@ namespace UnityScriptView
 {
     public static class UnityNameClashTests
     {
-        // UnityEngine type names that a Unity script commonly sees: the stubs' (tests/UnityStubs.cs)
+        // UnityEngine type names that a Unity script commonly sees: the stubs' (UnityStubs.cs)
         // and others of the UnityEngine namespace, so that a new Mfp type cannot take one.
         private static readonly string[] CommonUnityNames =
         {
