@@ -13,6 +13,8 @@
 #                   $(BUILD_DIR)/windows (mingw-w64; tests/windows.mk)
 #   make wasm       libmfp.a for WebAssembly in $(BUILD_DIR)/wasm (emscripten;
 #                   tests/wasm.mk)
+#   make unity-package  the Unity package with its Linux, Windows and WebGL plugins, and
+#                   its tarball, in $(BUILD_DIR)/unity (bindings/csharp/unity.mk)
 #   make bench      the benchmarks (figures, no pass/fail); make bench-compilers: their
 #                   fixed/float ratios under gcc and clang, -O2 and -O3
 #   make install    PREFIX=/usr/local DESTDIR=
