@@ -15,7 +15,7 @@
 # make still builds what it can.
 set -e
 
-packages="g++ make libfixmath-dev libcmocka-dev libglm-dev nlohmann-json3-dev clang libclang-rt-14-dev libxxhash-dev libxml2-utils pkg-config mono-mcs mono-runtime valgrind libbenchmark-dev cmake"
+packages="g++ make libfixmath-dev libcmocka-dev libglm-dev nlohmann-json3-dev clang libclang-rt-14-dev libxxhash-dev libxml2-utils pkg-config mono-mcs mono-runtime libnunit-cil-dev nunit-console valgrind libbenchmark-dev cmake"
 
 # A cross prefix (aarch64-linux-gnu-) needs its compiler and libfixmath for
 # that architecture.
@@ -63,7 +63,8 @@ if ! command -v "$dpkg_query" > /dev/null 2>&1; then
   echo "install-deps: no dpkg here (not Debian): nothing installed. mfp needs:"
   echo "  the library: a C++17 compiler and libfixmath (or FIXMATH_SRC=<its source>, see README)"
   echo "  make test:   cmocka, GLM, nlohmann-json, xxhash, clang with libFuzzer, valgrind,"
-  echo "               Google Benchmark, mono, cargo, xmllint, pkg-config, cmake"
+  echo "               Google Benchmark, mono, NUnit 2.6 (nunit-console), cargo, xmllint,"
+  echo "               pkg-config, cmake"
   echo "  Debian's names: $packages"
   exit 0
 fi

@@ -2,18 +2,20 @@ using System;
 using Unity.Collections;
 using UnityEngine;
 using Mfp.Unity;
+using NUnit.Framework;
 
 namespace Mfp.Tests
 {
     /// <summary>The Unity adapter MfpFootPlacer driven for a few frames over the stub Animator and a
     /// RaycastCommand batch answered by a plane (FootPlacerRig), its results held to geometry.</summary>
+    [TestFixture]
     public static class FootPlacerTests
     {
         private const float Tolerance = 1f / 256; // mfp's hit point precision, above the float <-> fixed rounding
 
         private static void CheckNear(float expected, float actual, string what)
         {
-            Check.True(Math.Abs(expected - actual) <= Tolerance, what + ": expected " + expected + ", got " + actual);
+            Assert.IsTrue(Math.Abs(expected - actual) <= Tolerance, what + ": expected " + expected + ", got " + actual);
         }
 
         // Both foot goals after IK: fully weighted, on the animated feet's x and z and turned as they
@@ -27,7 +29,7 @@ namespace Mfp.Tests
                 CheckNear(ankleY, goal.y, foot + ": ankle height");
                 CheckNear(rig.AnimatedFeet[side].x, goal.x, foot + ": x of the animated goal");
                 CheckNear(rig.AnimatedFeet[side].z, goal.z, foot + ": z of the animated goal");
-                Check.Equal(1f, rig.Animator.GetIKPositionWeight(FootPlacerRig.Goals[side]), foot + ": goal weight");
+                Assert.AreEqual(1f, rig.Animator.GetIKPositionWeight(FootPlacerRig.Goals[side]), foot + ": goal weight");
                 // A flat ground turns the foot by nothing: the placed rotation is the animated one.
                 Quaternion q = rig.Animator.GetIKRotation(FootPlacerRig.Goals[side]), animated = rig.AnimatedRotations[side];
                 float dot = Math.Abs(q.x * animated.x + q.y * animated.y + q.z * animated.z + q.w * animated.w);
@@ -44,9 +46,9 @@ namespace Mfp.Tests
             {
                 rig.Frames(30); // 1 s, past the 0.2 s fade to IK
                 CheckFeetAt(rig, h + 0.1f, "plane at " + h);
-                Check.Equal(30, StubScene.Batches - batches, "one RaycastCommand batch a frame");
-                Check.Equal(0, FootPlacerRig.WrongMasks, "commands without the ground layers as their mask");
-                Check.Equal(0, FootPlacerRig.WrongDirections, "commands not straight down");
+                Assert.AreEqual(30, StubScene.Batches - batches, "one RaycastCommand batch a frame");
+                Assert.AreEqual(0, FootPlacerRig.WrongMasks, "commands without the ground layers as their mask");
+                Assert.AreEqual(0, FootPlacerRig.WrongDirections, "commands not straight down");
             });
         }
 
@@ -59,7 +61,7 @@ namespace Mfp.Tests
                 rig.Frames(10);
                 for (int side = 0; side < 2; ++side)
                 {
-                    Check.Equal(0f, rig.Animator.GetIKPositionWeight(FootPlacerRig.Goals[side]), "no IK without ground, foot " + side);
+                    Assert.AreEqual(0f, rig.Animator.GetIKPositionWeight(FootPlacerRig.Goals[side]), "no IK without ground, foot " + side);
                     CheckNear(rig.AnimatedFeet[side].y, rig.Animator.GetIKPosition(FootPlacerRig.Goals[side]).y, "the animated ankle, foot " + side);
                 }
             });
@@ -79,13 +81,13 @@ namespace Mfp.Tests
                 CheckFeetAt(rig, h + 0.15f, "foot height 0.15 set in play mode");
                 int lines = Debug.StubLinesDrawn;
                 rig.Frames(1);
-                Check.Equal(lines, Debug.StubLinesDrawn, "no debug rays drawn while drawDebugRays is off");
+                Assert.AreEqual(lines, Debug.StubLinesDrawn, "no debug rays drawn while drawDebugRays is off");
                 rig.Placer.groundLayers = FootPlacerRig.ExpectedMask = 1 << 5;
                 rig.Placer.drawDebugRays = true;
                 rig.Send("OnValidate");
                 rig.Frames(1);
-                Check.Equal(0, FootPlacerRig.WrongMasks, "commands without the new ground layers as their mask");
-                Check.True(Debug.StubLinesDrawn > lines, "debug rays drawn once drawDebugRays is on");
+                Assert.AreEqual(0, FootPlacerRig.WrongMasks, "commands without the new ground layers as their mask");
+                Assert.IsTrue(Debug.StubLinesDrawn > lines, "debug rays drawn once drawDebugRays is on");
             });
         }
 
@@ -95,10 +97,10 @@ namespace Mfp.Tests
         {
             MfpFootPlacer placer = new GameObject().AddComponent<MfpFootPlacer>();
             LimbDef d = LimbDef.Default(Limb.LeftFoot);
-            Check.Equal(d.FootHeight, Fixed.FromFloat(placer.footHeight), "footHeight");
-            Check.Equal(d.Forward, FixedVector3.FromFloats(placer.footForward.x, placer.footForward.y, placer.footForward.z), "footForward");
-            Check.Equal(d.Up, FixedVector3.FromFloats(placer.footUp.x, placer.footUp.y, placer.footUp.z), "footUp");
-            Check.Equal(-1, placer.groundLayers, "every layer");
+            Assert.AreEqual(d.FootHeight, Fixed.FromFloat(placer.footHeight), "footHeight");
+            Assert.AreEqual(d.Forward, FixedVector3.FromFloats(placer.footForward.x, placer.footForward.y, placer.footForward.z), "footForward");
+            Assert.AreEqual(d.Up, FixedVector3.FromFloats(placer.footUp.x, placer.footUp.y, placer.footUp.z), "footUp");
+            Assert.AreEqual(-1, placer.groundLayers, "every layer");
         }
 
         /// <summary>Once running, a frame allocates no managed memory, debug rays drawn included,
@@ -109,16 +111,16 @@ namespace Mfp.Tests
             int liveArrays = StubNativeMemory.Live;
             FootPlacerRig.Run(0f, 0.05f, p => p.drawDebugRays = true, rig =>
             {
-                Check.Equal(liveArrays + 2, StubNativeMemory.Live, "the caster's two persistent NativeArrays");
+                Assert.AreEqual(liveArrays + 2, StubNativeMemory.Live, "the caster's two persistent NativeArrays");
                 rig.Frames(3); // the binding's reused step arrays grow in the first steps
                 int lines = Debug.StubLinesDrawn;
                 long bytes = GC.GetAllocatedBytesForCurrentThread();
                 rig.Frames(50);
                 long allocated = GC.GetAllocatedBytesForCurrentThread() - bytes;
-                Check.Equal(0L, allocated, "managed bytes allocated by 50 frames");
-                Check.True(Debug.StubLinesDrawn - lines >= 50 * 6, "debug rays drawn (three a foot a frame at least)");
+                Assert.AreEqual(0L, allocated, "managed bytes allocated by 50 frames");
+                Assert.IsTrue(Debug.StubLinesDrawn - lines >= 50 * 6, "debug rays drawn (three a foot a frame at least)");
             });
-            Check.Equal(liveArrays, StubNativeMemory.Live, "NativeArrays disposed in OnDestroy");
+            Assert.AreEqual(liveArrays, StubNativeMemory.Live, "NativeArrays disposed in OnDestroy");
         }
     }
 }

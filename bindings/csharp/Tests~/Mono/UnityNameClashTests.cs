@@ -8,9 +8,11 @@ using System.Reflection;
 using UnityEngine;
 using Mfp;
 using Mfp.Tests;
+using NUnit.Framework;
 
 namespace UnityScriptView
 {
+    [TestFixture]
     public static class UnityNameClashTests
     {
         // UnityEngine type names that a Unity script commonly sees: the stubs' (UnityStubs.cs)
@@ -37,12 +39,12 @@ namespace UnityScriptView
             Quaternion q = new Quaternion(0, 0, 0, 1);
             Color c = new Color(1, 0, 0, 1);
             Debug.DrawLine(unityRay.origin, unityHit.point, c);
-            Check.Equal(-1f, mfpRay.Direction.Y.ToFloat(), "Mfp's ray");
-            Check.Equal(1, mfpHit.Hit, "Mfp's hit");
-            Check.Equal(-1f, unityRay.direction.y, "Unity's ray");
-            Check.Equal(1f, q.w, "Unity's quaternion");
-            Check.Equal(typeof(UnityEngine.Ray), unityRay.GetType(), "Ray is UnityEngine's here");
-            Check.Equal(typeof(Mfp.GroundRay), typeof(GroundRay), "GroundRay is Mfp's");
+            Assert.AreEqual(-1f, mfpRay.Direction.Y.ToFloat(), "Mfp's ray");
+            Assert.AreEqual(1, mfpHit.Hit, "Mfp's hit");
+            Assert.AreEqual(-1f, unityRay.direction.y, "Unity's ray");
+            Assert.AreEqual(1f, q.w, "Unity's quaternion");
+            Assert.AreEqual(typeof(UnityEngine.Ray), unityRay.GetType(), "Ray is UnityEngine's here");
+            Assert.AreEqual(typeof(Mfp.GroundRay), typeof(GroundRay), "GroundRay is Mfp's");
         }
 
         /// <summary>No public type of Mfp.dll has the name of a UnityEngine type: neither one the
@@ -52,11 +54,11 @@ namespace UnityScriptView
         {
             string[] stubNames = typeof(Vector3).Assembly.GetTypes()
                 .Where(t => t.Namespace == "UnityEngine").Select(t => t.Name).ToArray();
-            Check.True(stubNames.Contains("Ray") && stubNames.Contains("RaycastHit"), "the stubs have Unity's Ray and RaycastHit");
+            Assert.IsTrue(stubNames.Contains("Ray") && stubNames.Contains("RaycastHit"), "the stubs have Unity's Ray and RaycastHit");
             string[] clashes = typeof(Context).Assembly.GetExportedTypes()
                 .Where(t => t.Namespace == "Mfp" && (stubNames.Contains(t.Name) || CommonUnityNames.Contains(t.Name)))
                 .Select(t => t.Name).ToArray();
-            Check.True(clashes.Length == 0, "no Mfp type named as a UnityEngine one, found: " + string.Join(", ", clashes));
+            Assert.IsTrue(clashes.Length == 0, "no Mfp type named as a UnityEngine one, found: " + string.Join(", ", clashes));
         }
     }
 }

@@ -1,4 +1,5 @@
 using System;
+using NUnit.Framework;
 
 namespace Mfp.Tests
 {
@@ -12,6 +13,7 @@ namespace Mfp.Tests
     /// of random patterns (anywhere, and within the exponents whose results are neither 0 nor
     /// saturated). Floats are compared by their bits, so -0 and +0 differ.
     /// </summary>
+    [TestFixture]
     public static class FloatConversionTests
     {
         private static ulong state = 0x9E3779B97F4A7C15ul;
@@ -114,7 +116,7 @@ namespace Mfp.Tests
                 uint biased = 109 + (bits >> 23 & 0xFF) % 34;
                 CheckFromFloat((bits & 0x807FFFFFu) | biased << 23, ref n);
             }
-            Check.True(n > 6000000, "patterns checked: " + n);
+            Assert.IsTrue(n > 6000000, "patterns checked: " + n);
         }
 
         [Test]
@@ -154,7 +156,7 @@ namespace Mfp.Tests
                 uint v = Random32();
                 CheckToFloat((int)(v >> (int)(Random32() % 32)), ref n);
             }
-            Check.True(n > 6000000, "values checked: " + n);
+            Assert.IsTrue(n > 6000000, "values checked: " + n);
         }
     }
 }

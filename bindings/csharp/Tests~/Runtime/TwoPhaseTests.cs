@@ -1,9 +1,11 @@
 using System;
+using NUnit.Framework;
 
 namespace Mfp.Tests
 {
     /// <summary>Context.StepBegin / OpenStep.End / cancel: the same results as the callback path,
     /// the open-step refusals of mfp.h (MFP_ERR_IN_STEP, nothing changed), and no allocation.</summary>
+    [TestFixture]
     public static class TwoPhaseTests
     {
         private static readonly GroundRay[] Rays = new GroundRay[4 * Context.MaxRaysPerCharacter];
@@ -18,7 +20,8 @@ namespace Mfp.Tests
         {
             using (OpenStep step = ctx.StepBegin(chars, inputs, count, Rays))
             {
-                Check.True(ground.Raycast(Rays, Hits, step.RayCount), "the ground casts the rays");
+                // Not Assert.IsTrue: NUnit's assertions allocate, and AStepAllocatesNothing counts bytes.
+                if (!ground.Raycast(Rays, Hits, step.RayCount)) Assert.Fail("the ground casts the rays");
                 step.End(Hits, outputs);
             }
         }
@@ -49,10 +52,10 @@ namespace Mfp.Tests
                     a.Step(ref input, ref expected);
                     inputs[0] = input;
                     StepInTwoPhases(without, ground, b, inputs, outputs, 1);
-                    Check.Equal(TraceWriter.OutputHash(ref expected), TraceWriter.OutputHash(ref outputs[0]), "output of frame " + frame);
-                    Check.Equal(a.StateHash, b[0].StateHash, "state of frame " + frame);
+                    Assert.AreEqual(TraceWriter.OutputHash(ref expected), TraceWriter.OutputHash(ref outputs[0]), "output of frame " + frame);
+                    Assert.AreEqual(a.StateHash, b[0].StateHash, "state of frame " + frame);
                 }
-                Check.Equal(a.DebugRayCount, b[0].DebugRayCount, "debug rays kept");
+                Assert.AreEqual(a.DebugRayCount, b[0].DebugRayCount, "debug rays kept");
             }
         }
 
@@ -65,9 +68,9 @@ namespace Mfp.Tests
                 ulong before = ch.StateHash;
                 FrameInput input = TestScene.Standing(0.1);
                 FrameOutput output = FrameOutput.Create();
-                Check.Status("MFP_ERR_NULL", () => ch.Step(ref input, ref output), "Step without a ray caster");
-                Check.Status("MFP_ERR_NULL", () => ctx.StepMany(new[] { ch }, new[] { input }, new FrameOutput[1], 1), "StepMany without one");
-                Check.Equal(before, ch.StateHash, "nothing changed");
+                MfpAssert.Status("MFP_ERR_NULL", () => ch.Step(ref input, ref output), "Step without a ray caster");
+                MfpAssert.Status("MFP_ERR_NULL", () => ctx.StepMany(new[] { ch }, new[] { input }, new FrameOutput[1], 1), "StepMany without one");
+                Assert.AreEqual(before, ch.StateHash, "nothing changed");
             }
         }
 
@@ -86,12 +89,12 @@ namespace Mfp.Tests
                 FrameInput[] inputs = { input };
                 using (OpenStep step = ctx.StepBegin(inStep, inputs, 1, Rays))
                 {
-                    Check.True(step.IsOpen && ctx.HasOpenStep, "the step is open");
+                    Assert.IsTrue(step.IsOpen && ctx.HasOpenStep, "the step is open");
                     string[] names = { "mfp_set_limb_active", "mfp_set_layer_mask", "mfp_enable_plant", "mfp_disable_plant",
                                        "mfp_set_plant_blend_weight", "mfp_set_limb_def", "mfp_set_pelvis_def", "mfp_save_state",
                                        "mfp_load_state", "mfp_step", "mfp_step_many", "mfp_step_many", "mfp_step_begin",
                                        "mfp_character_create", "mfp_context_reserve" };
-                    Action[] calls =
+                    TestDelegate[] calls =
                     {
                         () => ch.SetLimbActive(Limb.LeftFoot, false),
                         () => ch.LayerMask = 1,
@@ -111,19 +114,19 @@ namespace Mfp.Tests
                     };
                     for (int i = 0; i < calls.Length; ++i)
                     {
-                        MfpException e = Check.Status("MFP_ERR_IN_STEP", calls[i], names[i] + " while a step is open");
-                        Check.Equal(Status.InStep, e.Status, names[i] + ": Status.InStep");
-                        Check.Equal(names[i], e.Function, names[i] + ": the function named");
-                        Check.Equal(before, ch.StateHash, names[i] + ": state unchanged");
-                        Check.True(step.IsOpen, names[i] + ": the step is still open");
+                        MfpException e = MfpAssert.Status("MFP_ERR_IN_STEP", calls[i], names[i] + " while a step is open");
+                        Assert.AreEqual(Status.InStep, e.Status, names[i] + ": Status.InStep");
+                        Assert.AreEqual(names[i], e.Function, names[i] + ": the function named");
+                        Assert.AreEqual(before, ch.StateHash, names[i] + ": state unchanged");
+                        Assert.IsTrue(step.IsOpen, names[i] + ": the step is still open");
                     }
                     // Getters answer, and a character outside the step may still change.
-                    Check.True(ch.IsLimbActive(Limb.LeftFoot) && ch.LayerMask == 0xFFFFFFFFu, "getters answer");
+                    Assert.IsTrue(ch.IsLimbActive(Limb.LeftFoot) && ch.LayerMask == 0xFFFFFFFFu, "getters answer");
                     outside.LayerMask = 2;
-                    Check.Equal(2u, outside.LayerMask, "a character outside the step changes");
-                    Check.True(ground.Raycast(Rays, Hits, step.RayCount), "cast");
+                    Assert.AreEqual(2u, outside.LayerMask, "a character outside the step changes");
+                    Assert.IsTrue(ground.Raycast(Rays, Hits, step.RayCount), "cast");
                     step.End(Hits, new FrameOutput[1]);
-                    Check.True(!step.IsOpen && !ctx.HasOpenStep, "closed by End");
+                    Assert.IsTrue(!step.IsOpen && !ctx.HasOpenStep, "closed by End");
                 }
                 ch.SetLimbActive(Limb.LeftFoot, false); // accepted again
             });
@@ -142,13 +145,13 @@ namespace Mfp.Tests
                 OpenStep step = ctx.StepBegin(new[] { cancelled }, new[] { lower }, 1, Rays);
                 OpenStep copy = step;
                 step.Dispose();
-                Check.True(!copy.IsOpen && !ctx.HasOpenStep, "cancelled, for every copy");
+                Assert.IsTrue(!copy.IsOpen && !ctx.HasOpenStep, "cancelled, for every copy");
                 copy.Dispose(); // a no-op now
-                Check.Throws<InvalidOperationException>(() => copy.End(Hits, new FrameOutput[1]), "End after cancel");
-                Check.Equal(before, cancelled.StateHash, "state unchanged by the cancelled step");
+                Assert.Throws<InvalidOperationException>(() => copy.End(Hits, new FrameOutput[1]), "End after cancel");
+                Assert.AreEqual(before, cancelled.StateHash, "state unchanged by the cancelled step");
                 FrameOutput a = TestScene.StepFrames(cancelled, lower, 1), b = TestScene.StepFrames(twin, lower, 1);
-                Check.Equal(TraceWriter.OutputHash(ref b), TraceWriter.OutputHash(ref a), "the next step as if none had begun");
-                Check.Equal(twin.StateHash, cancelled.StateHash, "and the same state");
+                Assert.AreEqual(TraceWriter.OutputHash(ref b), TraceWriter.OutputHash(ref a), "the next step as if none had begun");
+                Assert.AreEqual(twin.StateHash, cancelled.StateHash, "and the same state");
             });
         }
 
@@ -162,20 +165,20 @@ namespace Mfp.Tests
                 FrameInput[] inputs = { TestScene.Standing(0.1) };
                 ulong before = chars[0].StateHash;
                 // A biped standing casts three rays per foot.
-                Check.Status("MFP_ERR_BUFFER_TOO_SMALL", () => ctx.StepBegin(chars, inputs, 1, new GroundRay[5]), "5 rays for 6");
-                Check.True(!ctx.HasOpenStep, "no step opened");
-                Check.Equal(before, chars[0].StateHash, "state unchanged");
+                MfpAssert.Status("MFP_ERR_BUFFER_TOO_SMALL", () => ctx.StepBegin(chars, inputs, 1, new GroundRay[5]), "5 rays for 6");
+                Assert.IsTrue(!ctx.HasOpenStep, "no step opened");
+                Assert.AreEqual(before, chars[0].StateHash, "state unchanged");
                 using (OpenStep step = ctx.StepBegin(chars, inputs, 1, new GroundRay[6]))
                 {
-                    Check.Equal(6, step.RayCount, "six rays");
-                    Check.Throws<ArgumentException>(() => step.End(new GroundHit[5], new FrameOutput[1]), "5 hits for 6");
-                    Check.Throws<ArgumentException>(() => step.End(new GroundHit[6], new FrameOutput[0]), "no room for the output");
-                    Check.Throws<ArgumentNullException>(() => step.End(null, new FrameOutput[1]), "null hits");
-                    Check.True(step.IsOpen, "still open after bad ends");
-                    Check.Equal(before, chars[0].StateHash, "state unchanged");
+                    Assert.AreEqual(6, step.RayCount, "six rays");
+                    Assert.Throws<ArgumentException>(() => step.End(new GroundHit[5], new FrameOutput[1]), "5 hits for 6");
+                    Assert.Throws<ArgumentException>(() => step.End(new GroundHit[6], new FrameOutput[0]), "no room for the output");
+                    Assert.Throws<ArgumentNullException>(() => step.End(null, new FrameOutput[1]), "null hits");
+                    Assert.IsTrue(step.IsOpen, "still open after bad ends");
+                    Assert.AreEqual(before, chars[0].StateHash, "state unchanged");
                 }
-                Check.True(!ctx.HasOpenStep, "cancelled by Dispose");
-                Check.Equal(before, chars[0].StateHash, "state unchanged after the cancel");
+                Assert.IsTrue(!ctx.HasOpenStep, "cancelled by Dispose");
+                Assert.AreEqual(before, chars[0].StateHash, "state unchanged after the cancel");
             }
         }
 
@@ -188,16 +191,16 @@ namespace Mfp.Tests
             Character[] chars = { ctx.CreateCharacter(TestScene.BipedLimbs()) };
             OpenStep step = ctx.StepBegin(chars, new[] { TestScene.Standing(0.1) }, 1, Rays);
             chars[0].Dispose();
-            Check.Equal(live + 1, MfpDiagnostics.LiveCharacters, "but destroyed only when the step closes");
+            Assert.AreEqual(live + 1, MfpDiagnostics.LiveCharacters, "but destroyed only when the step closes");
             step.Dispose();
-            Check.Equal(live, MfpDiagnostics.LiveCharacters, "destroyed by the cancel");
-            Check.True(chars[0].IsDisposed, "and disposed");
+            Assert.AreEqual(live, MfpDiagnostics.LiveCharacters, "destroyed by the cancel");
+            Assert.IsTrue(chars[0].IsDisposed, "and disposed");
             chars[0] = ctx.CreateCharacter(TestScene.BipedLimbs());
             step = ctx.StepBegin(chars, new[] { TestScene.Standing(0.1) }, 1, Rays);
             ctx.Dispose(); // cancels the open step first, else mfp_context_destroy would do nothing
-            Check.True(!step.IsOpen, "the step closed with its context");
-            Check.Equal(live, MfpDiagnostics.LiveCharacters, "its character destroyed");
-            Check.Equal(blocks, CountingAllocator.Live, "the context destroyed, its memory back");
+            Assert.IsTrue(!step.IsOpen, "the step closed with its context");
+            Assert.AreEqual(live, MfpDiagnostics.LiveCharacters, "its character destroyed");
+            Assert.AreEqual(blocks, CountingAllocator.Live, "the context destroyed, its memory back");
             ground.Dispose();
         }
 
@@ -226,8 +229,8 @@ namespace Mfp.Tests
                     StepInTwoPhases(ctx, ground, chars, inputs, outputs, 2);
                 }
                 long allocated = GC.GetAllocatedBytesForCurrentThread() - bytes;
-                Check.Equal(0L, allocated, "managed bytes allocated by 50 steps");
-                Check.Equal(allocations, CountingAllocator.Allocations, "native allocations by 50 steps");
+                Assert.AreEqual(0L, allocated, "managed bytes allocated by 50 steps");
+                Assert.AreEqual(allocations, CountingAllocator.Allocations, "native allocations by 50 steps");
             }
         }
     }

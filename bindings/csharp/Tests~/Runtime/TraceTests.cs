@@ -1,17 +1,20 @@
 using System;
 using System.IO;
+using NUnit.Framework;
 
 namespace Mfp.Tests
 {
+    [TestFixture]
     public static class TraceTests
     {
-        /// <summary>Every golden trace replays through the binding with every hash equal.</summary>
+        /// <summary>Every golden trace replays through the binding with every hash equal. Prints the
+        /// line csharp.mk's summary is made of.</summary>
         [Test]
         public static void EveryGoldenTraceMatches()
         {
             int frames;
-            TestRunner.TracesMatched = ReplayAll(false, out frames);
-            TestRunner.TraceFrames = frames;
+            int matched = ReplayAll(false, out frames);
+            Console.WriteLine("golden traces: " + matched + " of " + GoldenTraces.Paths().Length + " match (" + frames + " frames)");
         }
 
         /// <summary>Every golden trace replays through Context.StepBegin / OpenStep.End (a context
@@ -20,15 +23,24 @@ namespace Mfp.Tests
         public static void EveryGoldenTraceMatchesInTwoPhases()
         {
             int frames;
-            TestRunner.TracesMatchedInTwoPhases = ReplayAll(true, out frames);
+            int matched = ReplayAll(true, out frames);
+            Console.WriteLine("golden traces in two phases: " + matched + " match");
+        }
+
+        /// <summary>The golden trace files: at least one, or the test fails saying where it looked.</summary>
+        private static string[] TracePaths()
+        {
+            string[] paths = GoldenTraces.Paths();
+            Assert.IsTrue(paths.Length > 0, "golden traces (*.mfpt) in " + (GoldenTraces.Folder() ?? "no tests/golden/traces found") +
+                                            "; set " + GoldenTraces.Variable + " to their folder");
+            return paths;
         }
 
         private static int ReplayAll(bool twoPhase, out int frames)
         {
-            Check.True(TestRunner.TracePaths.Length > 0, "golden trace files on the command line");
             int matched = 0;
             frames = 0;
-            foreach (string path in TestRunner.TracePaths)
+            foreach (string path in TracePaths())
             {
                 frames += TraceReplayer.ReplayFile(path, twoPhase);
                 matched++;
@@ -54,7 +66,7 @@ namespace Mfp.Tests
 
         private static void CorruptedCopiesAreCaught(bool twoPhase)
         {
-            foreach (string path in TestRunner.TracePaths)
+            foreach (string path in TracePaths())
             {
                 byte[] data = File.ReadAllBytes(path);
                 int[] at = { 0, data.Length - 8 - 16, data.Length - 8 - 1 };
@@ -64,13 +76,13 @@ namespace Mfp.Tests
                     byte[] copy = (byte[])data.Clone();
                     copy[at[k]] ^= 0x10;
                     Reseal(copy);
-                    Exception e = Check.Throws<Exception>(() => TraceReplayer.Replay(copy, twoPhase), Path.GetFileName(path) + " corrupted at " + at[k]);
-                    Check.True(e.Message.Contains(expected[k]), Path.GetFileName(path) + ": '" + expected[k] + "' in '" + e.Message + "'");
+                    Exception e = Assert.Throws<Exception>(() => TraceReplayer.Replay(copy, twoPhase), Path.GetFileName(path) + " corrupted at " + at[k]);
+                    Assert.IsTrue(e.Message.Contains(expected[k]), Path.GetFileName(path) + ": '" + expected[k] + "' in '" + e.Message + "'");
                 }
                 byte[] unsealed = (byte[])data.Clone();
                 unsealed[data.Length - 8 - 1] ^= 0x10;
-                Exception bad = Check.Throws<Exception>(() => TraceReplayer.Replay(unsealed, twoPhase), "a flip without re-sealing");
-                Check.True(bad.Message.Contains("file checksum mismatch"), "checksum mismatch reported: " + bad.Message);
+                Exception bad = Assert.Throws<Exception>(() => TraceReplayer.Replay(unsealed, twoPhase), "a flip without re-sealing");
+                Assert.IsTrue(bad.Message.Contains("file checksum mismatch"), "checksum mismatch reported: " + bad.Message);
             }
         }
 

@@ -1,8 +1,10 @@
 using System;
+using NUnit.Framework;
 
 namespace Mfp.Tests
 {
     /// <summary>Results through the binding that follow from geometry alone.</summary>
+    [TestFixture]
     public static class PhysicsTests
     {
         /// <summary>On a flat plane at y = 0.25 (FK ankles at 0.1, below it) each foot ends, at full
@@ -19,15 +21,15 @@ namespace Mfp.Tests
                 foreach (Limb l in new[] { Limb.LeftFoot, Limb.RightFoot })
                 {
                     LimbOutput x = o[l];
-                    Check.Equal(Fixed.One, x.IkWeight, l + " IK weight");
-                    Check.Equal(Fixed.FromDouble(0.25).Raw + def.FootHeight.Raw, x.IkPosition.Y.Raw, l + " ankle height");
-                    Check.Equal(Fixed.FromDouble(0.25), x.ContactPoint.Y, l + " contact on the plane");
-                    Check.Equal(TestScene.V(0, 1, 0), x.ContactNormal, l + " contact normal");
-                    Check.Equal(FixedQuaternion.Identity, x.IkRotation, l + " flat foot");
-                    Check.True((x.Flags & (LimbFlags.Active | LimbFlags.Grounded | LimbFlags.ToeHit | LimbFlags.SideHit)) ==
+                    Assert.AreEqual(Fixed.One, x.IkWeight, l + " IK weight");
+                    Assert.AreEqual(Fixed.FromDouble(0.25).Raw + def.FootHeight.Raw, x.IkPosition.Y.Raw, l + " ankle height");
+                    Assert.AreEqual(Fixed.FromDouble(0.25), x.ContactPoint.Y, l + " contact on the plane");
+                    Assert.AreEqual(TestScene.V(0, 1, 0), x.ContactNormal, l + " contact normal");
+                    Assert.AreEqual(FixedQuaternion.Identity, x.IkRotation, l + " flat foot");
+                    Assert.IsTrue((x.Flags & (LimbFlags.Active | LimbFlags.Grounded | LimbFlags.ToeHit | LimbFlags.SideHit)) ==
                                (LimbFlags.Active | LimbFlags.Grounded | LimbFlags.ToeHit | LimbFlags.SideHit), l + " flags " + x.Flags);
                 }
-                Check.Equal(Fixed.Zero, o.RightHand.IkWeight, "absent limbs are zero");
+                Assert.AreEqual(Fixed.Zero, o.RightHand.IkWeight, "absent limbs are zero");
             }
         }
 
@@ -49,9 +51,9 @@ namespace Mfp.Tests
                     o[l].IkRotation.Rotate(0, 0, 1, out fx, out fy, out fz);
                     o[l].IkRotation.Rotate(1, 0, 0, out sx, out sy, out sz);
                     double pitch = Math.Atan2(fy, fz) * 180 / Math.PI, roll = Math.Atan2(sy, sx) * 180 / Math.PI;
-                    Check.True(Math.Abs(pitch - 20) <= 0.1, l + " pitch " + pitch);
-                    Check.True(Math.Abs(roll) <= 0.1, l + " roll " + roll);
-                    Check.True(Math.Abs(fx) < 1e-3, l + " no yaw " + fx);
+                    Assert.IsTrue(Math.Abs(pitch - 20) <= 0.1, l + " pitch " + pitch);
+                    Assert.IsTrue(Math.Abs(roll) <= 0.1, l + " roll " + roll);
+                    Assert.IsTrue(Math.Abs(fx) < 1e-3, l + " no yaw " + fx);
                 }
             }
         }
@@ -69,17 +71,17 @@ namespace Mfp.Tests
             input.Hint = TestScene.V(0, 0.5, 1);
             input.Soften = Fixed.Zero;
             TwoBoneOutput o = TwoBone.Solve(input);
-            Check.Equal(1, o.Reached, "reached");
-            Check.True(Distance(o.Ankle, input.Target) <= 1.0 / 1024, "ankle on target");
-            Check.True(Math.Abs(Distance(o.Knee, input.Hip) - Distance(input.Knee, input.Hip)) < 2e-3, "thigh length kept");
-            Check.True(Math.Abs(Distance(o.Ankle, o.Knee) - Distance(input.Ankle, input.Knee)) < 2e-3, "calf length kept");
-            Check.True(o.Knee.Z.ToDouble() > 0.1, "knee bends toward the hint");
+            Assert.AreEqual(1, o.Reached, "reached");
+            Assert.IsTrue(Distance(o.Ankle, input.Target) <= 1.0 / 1024, "ankle on target");
+            Assert.IsTrue(Math.Abs(Distance(o.Knee, input.Hip) - Distance(input.Knee, input.Hip)) < 2e-3, "thigh length kept");
+            Assert.IsTrue(Math.Abs(Distance(o.Ankle, o.Knee) - Distance(input.Ankle, input.Knee)) < 2e-3, "calf length kept");
+            Assert.IsTrue(o.Knee.Z.ToDouble() > 0.1, "knee bends toward the hint");
             TwoBoneInput zero = input;
             zero.Knee = zero.Hip;
-            Check.Status("MFP_ERR_INVALID_ARG", () => TwoBone.Solve(zero), "a zero-length thigh");
+            MfpAssert.Status("MFP_ERR_INVALID_ARG", () => TwoBone.Solve(zero), "a zero-length thigh");
             TwoBoneInput far = input;
             far.Target = TestScene.V(0, 100, 0);
-            Check.Status("MFP_ERR_RANGE", () => TwoBone.Solve(far), "a target beyond MFP_MAX_LIMB_REACH");
+            MfpAssert.Status("MFP_ERR_RANGE", () => TwoBone.Solve(far), "a target beyond MFP_MAX_LIMB_REACH");
         }
 
         private static double Distance(FixedVector3 a, FixedVector3 b)

@@ -1,8 +1,10 @@
 using System;
 using System.Runtime.InteropServices;
+using NUnit.Framework;
 
 namespace Mfp.Tests
 {
+    [TestFixture]
     public static class AbiTests
     {
         /// <summary>The start-up check passes against the built library, and each struct's size
@@ -19,9 +21,9 @@ namespace Mfp.Tests
                 typeof(FrameOutput), typeof(DebugRay), typeof(TwoBoneInput), typeof(TwoBoneOutput),
             };
             for (int id = 1; id <= types.Length; ++id)
-                Check.Equal(Native.mfp_abi_sizeof(id), Marshal.SizeOf(types[id - 1]), types[id - 1].Name + " size");
-            Check.Equal(-1, Native.mfp_abi_sizeof(0), "unknown type id 0");
-            Check.Equal(-1, Native.mfp_abi_sizeof(17), "unknown type id 17");
+                Assert.AreEqual(Native.mfp_abi_sizeof(id), Marshal.SizeOf(types[id - 1]), types[id - 1].Name + " size");
+            Assert.AreEqual(-1, Native.mfp_abi_sizeof(0), "unknown type id 0");
+            Assert.AreEqual(-1, Native.mfp_abi_sizeof(17), "unknown type id 17");
         }
 
         /// <summary>The checker catches a wrong size, in either of its two measures.</summary>
@@ -30,10 +32,10 @@ namespace Mfp.Tests
         {
             int size = Marshal.SizeOf(typeof(GroundRay));
             Native.CheckSize(Native.MFP_TYPE_RAY, "GroundRay", size, size);
-            MfpAbiException e = Check.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_RAY, "GroundRay", size + 4, size + 4), "a ray 4 bytes too big");
-            Check.True(e.Message.Contains("GroundRay") && e.Message.Contains((size + 4).ToString()) && e.Message.Contains(size.ToString()), "message names the struct and both sizes: " + e.Message);
-            Check.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_RAY, "GroundRay", size, size - 4), "a wrong unmanaged size alone");
-            Check.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_FRAME_INPUT, "FrameInput", size, size), "the wrong struct's size");
+            MfpAbiException e = Assert.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_RAY, "GroundRay", size + 4, size + 4), "a ray 4 bytes too big");
+            Assert.IsTrue(e.Message.Contains("GroundRay") && e.Message.Contains((size + 4).ToString()) && e.Message.Contains(size.ToString()), "message names the struct and both sizes: " + e.Message);
+            Assert.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_RAY, "GroundRay", size, size - 4), "a wrong unmanaged size alone");
+            Assert.Throws<MfpAbiException>(() => Native.CheckSize(Native.MFP_TYPE_FRAME_INPUT, "FrameInput", size, size), "the wrong struct's size");
         }
 
         /// <summary>The major version is checked; minor and patch may differ.</summary>
@@ -41,12 +43,12 @@ namespace Mfp.Tests
         public static void TheVersionCheckCatchesAnotherMajor()
         {
             uint v = Native.mfp_version();
-            Check.Equal(1u, v >> 16, "library major version");
+            Assert.AreEqual(1u, v >> 16, "library major version");
             Native.CheckVersion(v);
             Native.CheckVersion(1u << 16 | 7u << 8 | 3u);
-            MfpAbiException e = Check.Throws<MfpAbiException>(() => Native.CheckVersion(2u << 16), "major 2");
-            Check.True(e.Message.Contains("2.0.0"), "message names the version: " + e.Message);
-            Check.Throws<MfpAbiException>(() => Native.CheckVersion(0), "major 0");
+            MfpAbiException e = Assert.Throws<MfpAbiException>(() => Native.CheckVersion(2u << 16), "major 2");
+            Assert.IsTrue(e.Message.Contains("2.0.0"), "message names the version: " + e.Message);
+            Assert.Throws<MfpAbiException>(() => Native.CheckVersion(0), "major 0");
         }
 
         /// <summary>Every status has its header name; anything else is MFP_ERR_UNKNOWN.</summary>
@@ -61,14 +63,14 @@ namespace Mfp.Tests
             };
             for (int i = 0; i < names.Length; ++i)
             {
-                Check.Equal(names[i], MfpException.NameOf(-i), "name of " + (-i));
-                Check.Equal(-i, (int)Enum.Parse(typeof(Status), ((Status)(-i)).ToString()), "Status enum value " + (-i));
+                Assert.AreEqual(names[i], MfpException.NameOf(-i), "name of " + (-i));
+                Assert.AreEqual(-i, (int)Enum.Parse(typeof(Status), ((Status)(-i)).ToString()), "Status enum value " + (-i));
             }
-            Check.Equal("MFP_ERR_UNKNOWN", MfpException.NameOf(-11), "name of -11");
-            Check.Equal("MFP_ERR_UNKNOWN", MfpException.NameOf(5), "name of 5");
+            Assert.AreEqual("MFP_ERR_UNKNOWN", MfpException.NameOf(-11), "name of -11");
+            Assert.AreEqual("MFP_ERR_UNKNOWN", MfpException.NameOf(5), "name of 5");
             MfpException e = new MfpException(Native.MFP_ERR_RANGE, "mfp_step");
-            Check.Equal(Status.Range, e.Status, "status");
-            Check.True(e.Message.Contains("mfp_step") && e.Message.Contains("MFP_ERR_RANGE"), "message: " + e.Message);
+            Assert.AreEqual(Status.Range, e.Status, "status");
+            Assert.IsTrue(e.Message.Contains("mfp_step") && e.Message.Contains("MFP_ERR_RANGE"), "message: " + e.Message);
         }
     }
 }

@@ -1,9 +1,11 @@
 using System;
+using NUnit.Framework;
 
 namespace Mfp.Tests
 {
     /// <summary>An exception thrown by a ray caster never reaches native code: it is caught in the
     /// trampoline and rethrown, the very same object with its stack, by the step that made the call.</summary>
+    [TestFixture]
     public static class CallbackExceptionTests
     {
         [Test]
@@ -19,16 +21,16 @@ namespace Mfp.Tests
                 caster.Throw = boom;
                 FrameInput input = TestScene.Standing(0.1);
                 FrameOutput output = FrameOutput.Create();
-                InvalidOperationException e = Check.Throws<InvalidOperationException>(() => ch.Step(ref input, ref output), "step");
-                Check.True(ReferenceEquals(boom, e), "the very exception object");
-                Check.Equal("boom", e.Message, "message");
-                Check.True(e.StackTrace != null && e.StackTrace.Contains("SwitchableRaycaster.Raycast"), "the ray caster's frame is in the stack: " + e.StackTrace);
-                Check.Equal(before, ch.StateHash, "state hash unchanged");
-                Check.Equal(Fixed.Zero, output.LeftFoot.IkWeight, "output untouched");
+                InvalidOperationException e = Assert.Throws<InvalidOperationException>(() => ch.Step(ref input, ref output), "step");
+                Assert.IsTrue(ReferenceEquals(boom, e), "the very exception object");
+                Assert.AreEqual("boom", e.Message, "message");
+                Assert.IsTrue(e.StackTrace != null && e.StackTrace.Contains("SwitchableRaycaster.Raycast"), "the ray caster's frame is in the stack: " + e.StackTrace);
+                Assert.AreEqual(before, ch.StateHash, "state hash unchanged");
+                Assert.AreEqual(Fixed.Zero, output.LeftFoot.IkWeight, "output untouched");
                 caster.Throw = null;
                 ch.Step(ref input, ref output);
-                Check.True(ch.StateHash != before, "the next step works");
-                Check.True((output.LeftFoot.Flags & LimbFlags.Grounded) != 0, "and sees the ground");
+                Assert.IsTrue(ch.StateHash != before, "the next step works");
+                Assert.IsTrue((output.LeftFoot.Flags & LimbFlags.Grounded) != 0, "and sees the ground");
             }
         }
 
@@ -45,14 +47,14 @@ namespace Mfp.Tests
                 ulong before0 = chars[0].StateHash, before1 = chars[1].StateHash;
                 caster.Throw = new InvalidOperationException("boom");
                 FrameOutput[] fresh = { FrameOutput.Create(), FrameOutput.Create() };
-                InvalidOperationException e = Check.Throws<InvalidOperationException>(() => ctx.StepMany(chars, inputs, fresh, 2), "step_many");
-                Check.Equal("boom", e.Message, "message");
-                Check.Equal(before0, chars[0].StateHash, "first state unchanged");
-                Check.Equal(before1, chars[1].StateHash, "second state unchanged");
-                Check.Equal(Fixed.Zero, fresh[1].LeftFoot.IkWeight, "outputs untouched");
+                InvalidOperationException e = Assert.Throws<InvalidOperationException>(() => ctx.StepMany(chars, inputs, fresh, 2), "step_many");
+                Assert.AreEqual("boom", e.Message, "message");
+                Assert.AreEqual(before0, chars[0].StateHash, "first state unchanged");
+                Assert.AreEqual(before1, chars[1].StateHash, "second state unchanged");
+                Assert.AreEqual(Fixed.Zero, fresh[1].LeftFoot.IkWeight, "outputs untouched");
                 caster.Throw = null;
                 ctx.StepMany(chars, inputs, fresh, 2);
-                Check.True(chars[0].StateHash != before0 && chars[1].StateHash != before1, "the next batch works");
+                Assert.IsTrue(chars[0].StateHash != before0 && chars[1].StateHash != before1, "the next batch works");
             }
         }
 
@@ -70,8 +72,8 @@ namespace Mfp.Tests
                 ground.Dispose();
                 FrameInput input = TestScene.Standing(0.1);
                 FrameOutput output = FrameOutput.Create();
-                Check.Throws<ObjectDisposedException>(() => ch.Step(ref input, ref output), "step over a disposed ground");
-                Check.Equal(before, ch.StateHash, "state unchanged");
+                Assert.Throws<ObjectDisposedException>(() => ch.Step(ref input, ref output), "step over a disposed ground");
+                Assert.AreEqual(before, ch.StateHash, "state unchanged");
             }
         }
     }

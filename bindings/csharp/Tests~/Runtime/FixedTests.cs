@@ -1,7 +1,9 @@
 using System;
+using NUnit.Framework;
 
 namespace Mfp.Tests
 {
+    [TestFixture]
     public static class FixedTests
     {
         private static Fixed R(int raw) { return Fixed.FromRaw(raw); }
@@ -11,34 +13,34 @@ namespace Mfp.Tests
         public static void KnownProductsAndQuotients()
         {
             // 1.5 * 2.25 = 3.375 exactly: 98304 * 147456 / 65536 = 221184.
-            Check.Equal(221184, (R(98304) * R(147456)).Raw, "1.5 * 2.25");
-            Check.Equal(-221184, (R(-98304) * R(147456)).Raw, "-1.5 * 2.25");
-            Check.Equal(221184, (R(-98304) * R(-147456)).Raw, "-1.5 * -2.25");
+            Assert.AreEqual(221184, (R(98304) * R(147456)).Raw, "1.5 * 2.25");
+            Assert.AreEqual(-221184, (R(-98304) * R(147456)).Raw, "-1.5 * 2.25");
+            Assert.AreEqual(221184, (R(-98304) * R(-147456)).Raw, "-1.5 * -2.25");
             // Tiny products: 2^-16 * 2^-16 = 2^-32 rounds to 0; 256 * 128 = 2^15 raw^2 is exactly half
             // a unit: away from zero, to 1 and -1; 181 * 181 = 32761 is just below half: 0.
-            Check.Equal(0, (R(1) * R(1)).Raw, "2^-16 squared");
-            Check.Equal(0, (R(-1) * R(1)).Raw, "-(2^-16 squared)");
-            Check.Equal(1, (R(256) * R(128)).Raw, "exactly half a unit");
-            Check.Equal(-1, (R(-256) * R(128)).Raw, "minus exactly half a unit");
-            Check.Equal(0, (R(181) * R(181)).Raw, "just below half a unit");
-            Check.Equal(1, (R(182) * R(181)).Raw, "just above half a unit (32942)");
-            Check.Equal(Fixed.MaxValue, R(200 << 16) * R(200 << 16), "200 * 200 saturates");
-            Check.Equal(Fixed.MinValue, R(-200 << 16) * R(200 << 16), "-200 * 200 saturates");
+            Assert.AreEqual(0, (R(1) * R(1)).Raw, "2^-16 squared");
+            Assert.AreEqual(0, (R(-1) * R(1)).Raw, "-(2^-16 squared)");
+            Assert.AreEqual(1, (R(256) * R(128)).Raw, "exactly half a unit");
+            Assert.AreEqual(-1, (R(-256) * R(128)).Raw, "minus exactly half a unit");
+            Assert.AreEqual(0, (R(181) * R(181)).Raw, "just below half a unit");
+            Assert.AreEqual(1, (R(182) * R(181)).Raw, "just above half a unit (32942)");
+            Assert.AreEqual(Fixed.MaxValue, R(200 << 16) * R(200 << 16), "200 * 200 saturates");
+            Assert.AreEqual(Fixed.MinValue, R(-200 << 16) * R(200 << 16), "-200 * 200 saturates");
             // 1 / 3 = 21845.33 raw -> 21845; 2 / 3 = 43690.67 -> 43691; 1 / 0 throws.
-            Check.Equal(21845, (Fixed.One / R(3 << 16)).Raw, "1 / 3");
-            Check.Equal(43691, (R(2 << 16) / R(3 << 16)).Raw, "2 / 3");
-            Check.Equal(-43691, (R(-2 << 16) / R(3 << 16)).Raw, "-2 / 3");
-            Check.Equal(-43691, (R(2 << 16) / R(-3 << 16)).Raw, "2 / -3");
-            Check.Throws<DivideByZeroException>(() => (Fixed.One / Fixed.Zero).ToString(), "1 / 0");
-            Check.Equal(Fixed.MaxValue, R(30000 << 16) / R(1 << 14), "30000 / 0.25 saturates");
+            Assert.AreEqual(21845, (Fixed.One / R(3 << 16)).Raw, "1 / 3");
+            Assert.AreEqual(43691, (R(2 << 16) / R(3 << 16)).Raw, "2 / 3");
+            Assert.AreEqual(-43691, (R(-2 << 16) / R(3 << 16)).Raw, "-2 / 3");
+            Assert.AreEqual(-43691, (R(2 << 16) / R(-3 << 16)).Raw, "2 / -3");
+            Assert.Throws<DivideByZeroException>(() => (Fixed.One / Fixed.Zero).ToString(), "1 / 0");
+            Assert.AreEqual(Fixed.MaxValue, R(30000 << 16) / R(1 << 14), "30000 / 0.25 saturates");
             // Sums: exact, or saturated, including the negation of MinValue.
-            Check.Equal(3 << 16, (Fixed.One + R(2 << 16)).Raw, "1 + 2");
-            Check.Equal(Fixed.MaxValue, Fixed.MaxValue + R(1), "MaxValue + raw 1");
-            Check.Equal(Fixed.MinValue, Fixed.MinValue - R(1), "MinValue - raw 1");
-            Check.Equal(Fixed.MaxValue, -Fixed.MinValue, "-MinValue");
-            Check.Equal(-(5 << 16), (-R(5 << 16)).Raw, "-5");
-            Check.True(R(1) > R(0) && R(-1) < R(0) && R(3) >= R(3) && R(3) <= R(3) && R(3) != R(4), "comparisons");
-            Check.True(R(7).Equals(R(7)) && R(7).CompareTo(R(8)) < 0 && R(7).GetHashCode() == 7, "equality and ordering");
+            Assert.AreEqual(3 << 16, (Fixed.One + R(2 << 16)).Raw, "1 + 2");
+            Assert.AreEqual(Fixed.MaxValue, Fixed.MaxValue + R(1), "MaxValue + raw 1");
+            Assert.AreEqual(Fixed.MinValue, Fixed.MinValue - R(1), "MinValue - raw 1");
+            Assert.AreEqual(Fixed.MaxValue, -Fixed.MinValue, "-MinValue");
+            Assert.AreEqual(-(5 << 16), (-R(5 << 16)).Raw, "-5");
+            Assert.IsTrue(R(1) > R(0) && R(-1) < R(0) && R(3) >= R(3) && R(3) <= R(3) && R(3) != R(4), "comparisons");
+            Assert.IsTrue(R(7).Equals(R(7)) && R(7).CompareTo(R(8)) < 0 && R(7).GetHashCode() == 7, "equality and ordering");
         }
 
         /// <summary>+, - and * against the real libfixmath's saturating fix16_sadd, fix16_ssub and
@@ -93,25 +95,25 @@ namespace Mfp.Tests
         [Test]
         public static void KnownConversions()
         {
-            Check.Equal(98304, Fixed.FromDouble(1.5).Raw, "1.5");
-            Check.Equal(6554, Fixed.FromFloat(0.1f).Raw, "0.1f = 6553.6001 raw");
-            Check.Equal(6554, Fixed.FromDouble(0.1).Raw, "0.1 = 6553.6 raw");
-            Check.Equal(1, Fixed.FromDouble(0.5 / 65536).Raw, "half a unit rounds away from zero");
-            Check.Equal(-1, Fixed.FromDouble(-0.5 / 65536).Raw, "minus half a unit rounds away from zero");
-            Check.Equal(2, Fixed.FromDouble(1.5 / 65536).Raw, "1.5 units");
-            Check.Equal(int.MaxValue, Fixed.FromDouble(1e9).Raw, "saturates up");
-            Check.Equal(int.MinValue, Fixed.FromFloat(-1e9f).Raw, "saturates down");
-            Check.Equal(0, Fixed.FromDouble(double.NaN).Raw, "NaN");
-            Check.Equal(int.MaxValue, ((Fixed)double.PositiveInfinity).Raw, "infinity");
-            Check.Equal(1.0 / 65536, Fixed.FromRaw(1).ToDouble(), "raw 1 to double");
-            Check.Equal(32768f, Fixed.MaxValue.ToFloat(), "MaxValue to float rounds to 32768");
-            Check.Equal(-32768.0, (double)Fixed.MinValue, "MinValue to double");
-            Check.Equal(3 << 16, Fixed.FromInt(3).Raw, "FromInt");
-            Check.Throws<ArgumentOutOfRangeException>(() => Fixed.FromInt(40000), "FromInt out of range");
-            Check.Equal(32767 << 16, Fixed.FromDoubleChecked(32767).Raw, "checked in range");
-            Check.Status("MFP_ERR_RANGE", () => Fixed.FromDoubleChecked(1e9), "checked saturation");
-            Check.Status("MFP_ERR_RANGE", () => Fixed.FromDoubleChecked(double.NaN), "checked NaN");
-            Check.Equal("1.5", Fixed.FromDouble(1.5).ToString(), "ToString");
+            Assert.AreEqual(98304, Fixed.FromDouble(1.5).Raw, "1.5");
+            Assert.AreEqual(6554, Fixed.FromFloat(0.1f).Raw, "0.1f = 6553.6001 raw");
+            Assert.AreEqual(6554, Fixed.FromDouble(0.1).Raw, "0.1 = 6553.6 raw");
+            Assert.AreEqual(1, Fixed.FromDouble(0.5 / 65536).Raw, "half a unit rounds away from zero");
+            Assert.AreEqual(-1, Fixed.FromDouble(-0.5 / 65536).Raw, "minus half a unit rounds away from zero");
+            Assert.AreEqual(2, Fixed.FromDouble(1.5 / 65536).Raw, "1.5 units");
+            Assert.AreEqual(int.MaxValue, Fixed.FromDouble(1e9).Raw, "saturates up");
+            Assert.AreEqual(int.MinValue, Fixed.FromFloat(-1e9f).Raw, "saturates down");
+            Assert.AreEqual(0, Fixed.FromDouble(double.NaN).Raw, "NaN");
+            Assert.AreEqual(int.MaxValue, ((Fixed)double.PositiveInfinity).Raw, "infinity");
+            Assert.AreEqual(1.0 / 65536, Fixed.FromRaw(1).ToDouble(), "raw 1 to double");
+            Assert.AreEqual(32768f, Fixed.MaxValue.ToFloat(), "MaxValue to float rounds to 32768");
+            Assert.AreEqual(-32768.0, (double)Fixed.MinValue, "MinValue to double");
+            Assert.AreEqual(3 << 16, Fixed.FromInt(3).Raw, "FromInt");
+            Assert.Throws<ArgumentOutOfRangeException>(() => Fixed.FromInt(40000), "FromInt out of range");
+            Assert.AreEqual(32767 << 16, Fixed.FromDoubleChecked(32767).Raw, "checked in range");
+            MfpAssert.Status("MFP_ERR_RANGE", () => Fixed.FromDoubleChecked(1e9), "checked saturation");
+            MfpAssert.Status("MFP_ERR_RANGE", () => Fixed.FromDoubleChecked(double.NaN), "checked NaN");
+            Assert.AreEqual("1.5", Fixed.FromDouble(1.5).ToString(), "ToString");
         }
 
         /// <summary>Over 200,000 random floats and raw values, the conversions equal an independent
@@ -142,15 +144,15 @@ namespace Mfp.Tests
         public static void VectorsAndQuaternions()
         {
             FixedVector3 a = TestScene.V(1, 2, 3), b = TestScene.V(0.5, -1, 0.25);
-            Check.Equal(TestScene.V(1.5, 1, 3.25), a + b, "sum");
-            Check.Equal(TestScene.V(0.5, 3, 2.75), a - b, "difference");
-            Check.Equal(TestScene.V(1.5, 3, 4.5), a * Fixed.FromDouble(1.5), "scaled");
+            Assert.AreEqual(TestScene.V(1.5, 1, 3.25), a + b, "sum");
+            Assert.AreEqual(TestScene.V(0.5, 3, 2.75), a - b, "difference");
+            Assert.AreEqual(TestScene.V(1.5, 3, 4.5), a * Fixed.FromDouble(1.5), "scaled");
             double x, y, z;
             // 90 degrees about y takes +z to +x.
             FixedQuaternion q = FixedQuaternion.FromDoubles(0, Math.Sqrt(0.5), 0, Math.Sqrt(0.5));
             q.Rotate(0, 0, 1, out x, out y, out z);
-            Check.True(Math.Abs(x - 1) < 1e-4 && Math.Abs(y) < 1e-4 && Math.Abs(z) < 1e-4, "rotated to +x: " + x + ", " + y + ", " + z);
-            Check.Equal(FixedQuaternion.Identity, FixedQuaternion.FromFloats(0, 0, 0, 1), "identity");
+            Assert.IsTrue(Math.Abs(x - 1) < 1e-4 && Math.Abs(y) < 1e-4 && Math.Abs(z) < 1e-4, "rotated to +x: " + x + ", " + y + ", " + z);
+            Assert.AreEqual(FixedQuaternion.Identity, FixedQuaternion.FromFloats(0, 0, 0, 1), "identity");
         }
     }
 }

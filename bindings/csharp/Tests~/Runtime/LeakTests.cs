@@ -1,21 +1,23 @@
 using System;
 using System.Runtime.CompilerServices;
 using System.Threading;
+using NUnit.Framework;
 
 namespace Mfp.Tests
 {
     /// <summary>Every native object and GCHandle the binding makes is released exactly once, by
     /// Dispose or by the finalizers, in any order.</summary>
+    [TestFixture]
     public static class LeakTests
     {
         private static void AllReleased(string what)
         {
-            Check.Equal(0, CountingAllocator.Live, what + ": live native blocks");
-            Check.Equal(0, CountingAllocator.BadFrees, what + ": bad or double frees");
-            Check.Equal(0, MfpDiagnostics.LiveContexts, what + ": live contexts");
-            Check.Equal(0, MfpDiagnostics.LiveCharacters, what + ": live characters");
-            Check.Equal(0, MfpDiagnostics.LiveGrounds, what + ": live grounds");
-            Check.Equal(0, MfpDiagnostics.LiveGCHandles, what + ": live GCHandles");
+            Assert.AreEqual(0, CountingAllocator.Live, what + ": live native blocks");
+            Assert.AreEqual(0, CountingAllocator.BadFrees, what + ": bad or double frees");
+            Assert.AreEqual(0, MfpDiagnostics.LiveContexts, what + ": live contexts");
+            Assert.AreEqual(0, MfpDiagnostics.LiveCharacters, what + ": live characters");
+            Assert.AreEqual(0, MfpDiagnostics.LiveGrounds, what + ": live grounds");
+            Assert.AreEqual(0, MfpDiagnostics.LiveGCHandles, what + ": live GCHandles");
         }
 
         private static void CollectUntil(Func<bool> done)
@@ -59,14 +61,14 @@ namespace Mfp.Tests
             ground.AddPlane(FixedVector3.Zero, TestScene.V(0, 1, 0));
             Context ctx = new Context(ground, CountingAllocator.Native);
             Character[] chars = Populate(ctx, 3);
-            Check.True(CountingAllocator.Live > 0, "the allocator is used");
-            Check.Equal(3, MfpDiagnostics.LiveCharacters, "three characters");
-            Check.Equal(1, MfpDiagnostics.LiveGCHandles, "one GCHandle per context");
+            Assert.IsTrue(CountingAllocator.Live > 0, "the allocator is used");
+            Assert.AreEqual(3, MfpDiagnostics.LiveCharacters, "three characters");
+            Assert.AreEqual(1, MfpDiagnostics.LiveGCHandles, "one GCHandle per context");
             chars[0].Dispose(); // one by hand, the rest by the context
-            Check.Equal(2, MfpDiagnostics.LiveCharacters, "one destroyed");
+            Assert.AreEqual(2, MfpDiagnostics.LiveCharacters, "one destroyed");
             ctx.Dispose();
             ctx.Dispose();
-            foreach (Character ch in chars) Check.True(ch.IsDisposed, "character disposed with its context");
+            foreach (Character ch in chars) Assert.IsTrue(ch.IsDisposed, "character disposed with its context");
             ground.Dispose();
             AllReleased("after Dispose");
         }
@@ -80,7 +82,7 @@ namespace Mfp.Tests
                 Ground ground = new Ground(CountingAllocator.Native);
                 ground.AddPlane(FixedVector3.Zero, TestScene.V(0, 1, 0));
                 Populate(new Context(ground, CountingAllocator.Native), 4);
-                Check.Equal(4, MfpDiagnostics.LiveCharacters, "four characters");
+                Assert.AreEqual(4, MfpDiagnostics.LiveCharacters, "four characters");
             });
             CollectUntil(() => CountingAllocator.Live == 0 && MfpDiagnostics.LiveGrounds == 0);
             AllReleased("after the finalizers");
@@ -98,16 +100,16 @@ namespace Mfp.Tests
                 ctx.Reserve(4); // the step scratch for four now, so only the characters come and go
                 int baseline = CountingAllocator.Live;
                 OnOtherThread(() => Populate(ctx, 3));
-                Check.True(CountingAllocator.Live > baseline, "the dropped characters hold memory");
+                Assert.IsTrue(CountingAllocator.Live > baseline, "the dropped characters hold memory");
                 for (int i = 0; i < 3; ++i)
                 {
                     GC.Collect();
                     GC.WaitForPendingFinalizers();
                 }
-                Check.Equal(4, MfpDiagnostics.LiveCharacters, "finalized, queued, not yet destroyed");
+                Assert.AreEqual(4, MfpDiagnostics.LiveCharacters, "finalized, queued, not yet destroyed");
                 ctx.Reserve(0);
-                Check.Equal(1, MfpDiagnostics.LiveCharacters, "destroyed by the next context call");
-                Check.Equal(baseline, CountingAllocator.Live, "their memory is back");
+                Assert.AreEqual(1, MfpDiagnostics.LiveCharacters, "destroyed by the next context call");
+                Assert.AreEqual(baseline, CountingAllocator.Live, "their memory is back");
                 FrameInput input = TestScene.Standing(0.1);
                 FrameOutput output = FrameOutput.Create();
                 kept.Step(ref input, ref output);
