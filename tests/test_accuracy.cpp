@@ -211,7 +211,7 @@ void every_trace_replays_exactly(void **state) {
   print_errors("float oracle", m.float_oracle);
   if (!m.failure.empty()) print_message("replay failed: %s\n", m.failure.c_str());
   assert_true(m.failure.empty());
-  assert_int_equal(m.traces, 8);  // the nine of TRACE_FORMAT.md but hostile
+  assert_int_equal(m.traces, 8);  // the nine of tools/trace/TRACE_FORMAT.md but hostile
 }
 
 void discrete_state_agrees(void **state) {

@@ -21,7 +21,7 @@ namespace Mfp
                 catch (DllNotFoundException e)
                 {
                     return new MfpAbiException("the native library '" + Library + "' was not found (see the package's " +
-                                               "Runtime/Plugins/README.md for where it goes): " + e.Message);
+                                               "the package's Runtime/Plugins/README.md for where it goes): " + e.Message);
                 }
                 catch (EntryPointNotFoundException e)
                 {
