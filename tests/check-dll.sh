@@ -3,17 +3,15 @@
 # imports only DLLs that every Windows has (libgcc, libstdc++ and winpthread
 # are linked in). Usage: check-dll.sh DLL [OBJDUMP]
 set -e
+. tests/list-checks.sh
 dll="$1"
 objdump="${2:-x86_64-w64-mingw32-objdump}"
 dump=$($objdump -p "$dll")
-exports=$(echo "$dump" | sed -n '/\[Ordinal\/Name Pointer\] Table/,/^$/p' | sed '1d' | awk 'NF {print $NF}' | sort)
-declared=$(sed -n 's/^MFP_API .*[ *]\(mfp_[a-z0-9_]*\)(.*/\1/p' capi/include/mfp.h | sort)
+exports=$(echo "$dump" | sed -n '/\[Ordinal\/Name Pointer\] Table/,/^$/p' | sed '1d' | awk 'NF {print $NF}' | LC_ALL=C sort)
+declared=$(mfp_api_functions)
 [ -n "$declared" ] || { echo "check-dll: found no MFP_API function in capi/include/mfp.h"; exit 1; }
-if [ "$exports" != "$declared" ]; then
-  echo "check-dll: $dll's exports differ from mfp.h's MFP_API functions (< exported, > declared):"
-  printf '%s\n' "$exports" > /tmp/check-dll-exports.$$
-  printf '%s\n' "$declared" | diff /tmp/check-dll-exports.$$ - || true
-  rm -f /tmp/check-dll-exports.$$
+if lists_differ "check-dll: $dll's exports differ from mfp.h's MFP_API functions (< exported, > declared):" \
+  "$exports" "$declared"; then
   exit 1
 fi
 imports=$(echo "$dump" | sed -n 's/^[[:space:]]*DLL Name: //p' | sort -u)

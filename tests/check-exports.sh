@@ -3,6 +3,7 @@
 # symbol version capi/mfp.map gives it: MFP_1.1 for the names listed under MFP_1.1, MFP_1 for
 # the rest. Its SONAME is libmfp.so.<MFP_VERSION_MAJOR>. Usage: check-exports.sh LIBRARY
 set -e
+. tests/list-checks.sh
 lib="$1"
 nm="${NM:-nm}"
 tmp=$(mktemp -d)
@@ -16,15 +17,13 @@ if [ -n "$bad" ]; then
   exit 1
 fi
 
-sed -n 's/^MFP_API [^(]*[ *]\(mfp_[a-z0-9_]*\)(.*/\1/p' capi/include/mfp.h | sort > "$tmp/declared"
+mfp_api_functions > "$tmp/declared"
 sed -n '/^MFP_1\.1 {/,/}/s/^ *\(mfp_[a-z0-9_]*\);$/\1/p' capi/mfp.map | sort > "$tmp/in_1_1"
 while read -r name; do
   if grep -q -x "$name" "$tmp/in_1_1"; then echo "$name@@MFP_1.1"; else echo "$name@@MFP_1"; fi
-done < "$tmp/declared" | sort > "$tmp/expected"
-grep '^mfp_' "$tmp/exported" | sort > "$tmp/actual"
-if ! cmp -s "$tmp/expected" "$tmp/actual"; then
-  echo "check-exports: $lib's exports differ from mfp.h's MFP_API functions and mfp.map's versions (< expected, > exported):"
-  diff "$tmp/expected" "$tmp/actual" || true
+done < "$tmp/declared" | LC_ALL=C sort > "$tmp/expected"
+if lists_differ "check-exports: $lib's exports differ from mfp.h's MFP_API functions and mfp.map's versions (< expected, > exported):" \
+  "$(cat "$tmp/expected")" "$(grep '^mfp_' "$tmp/exported" | LC_ALL=C sort)"; then
   exit 1
 fi
 
