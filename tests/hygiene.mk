@@ -1,26 +1,19 @@
-# check-build-hygiene: a build installs nothing, install-deps.sh copes without dpkg, a missing
-# libfixmath is named, and FIXMATH_SRC builds it in (tests/check-build-hygiene.sh). libfixmath's
-# source comes from make deps-windows.
-.PHONY: check-build-hygiene
+# The tree's own checks, run natively only (they read files, or build for this machine):
+# - check-build-hygiene: a build installs nothing, install-deps.sh copes without dpkg, a missing
+#   libfixmath is named, and FIXMATH_SRC builds it in (tests/check-build-hygiene.sh); libfixmath's
+#   source comes from make deps-windows;
+# - check-source-list: capi/library-sources.txt names exactly the library's sources;
+# - check-doc-citations: every citation of docs/ names a section that exists.
+.PHONY: check-build-hygiene check-source-list check-doc-citations
 check-build-hygiene: deps-windows
 	@tests/check-build-hygiene.sh "$(MAKE)" $(abspath $(DEPS_DIR))/src/libfixmath
 
-ifeq ($(CROSS)$(PLATFORM),elf)
-TEST_EXTRA += check-build-hygiene
-endif
-
-.PHONY: check-source-list
 check-source-list:
 	@tests/check-source-list.sh
 
-ifeq ($(CROSS)$(PLATFORM),elf)
-TEST_EXTRA += check-source-list
-endif
-
-.PHONY: check-doc-citations
 check-doc-citations:
 	@tests/check-doc-citations.sh
 
 ifeq ($(CROSS)$(PLATFORM),elf)
-TEST_EXTRA += check-doc-citations
+TEST_EXTRA += check-build-hygiene check-source-list check-doc-citations
 endif
