@@ -38,11 +38,7 @@ char *put_vec(char *p, const mfp_vec3 &v) {
 
 bool write_csv(const Scenario &s, const RunRecord &r, const char *path, std::string *error) {
   using namespace csv_detail;
-  if (!path) {
-    set_error(error, "no CSV path given");
-    return false;
-  }
-  if (!record_matches(s, r, error)) return false;
+  if (!can_write(s, r, path, "CSV", error)) return false;
 
   FILE *file = open_output(path, error);
   if (!file) return false;

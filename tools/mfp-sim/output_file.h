@@ -33,6 +33,17 @@ inline bool record_matches(const Scenario &s, const RunRecord &r, std::string *e
   return true;
 }
 
+// What every writer checks first: a path was given (else "no <kind> path given") and the
+// record fits the scenario.
+inline bool can_write(const Scenario &s, const RunRecord &r, const char *path, const char *kind,
+                      std::string *error) {
+  if (!path) {
+    set_error(error, std::string("no ") + kind + " path given");
+    return false;
+  }
+  return record_matches(s, r, error);
+}
+
 // Null, with the reason, when path cannot be opened for writing.
 inline FILE *open_output(const char *path, std::string *error) {
   FILE *f = fopen(path, "wb");

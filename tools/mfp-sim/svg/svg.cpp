@@ -92,11 +92,7 @@ std::string assemble(const std::string &title, const std::string &sub, double he
 
 bool write_svg(const Scenario &s, const RunRecord &r, const char *path, std::string *error) {
   using namespace svg_detail;
-  if (!path) {
-    set_error(error, "no SVG path given");
-    return false;
-  }
-  if (!record_matches(s, r, error)) return false;
+  if (!can_write(s, r, path, "SVG", error)) return false;
 
   const int frames = (int)r.frames.size();
   const int characters = (int)s.characters.size();
