@@ -34,14 +34,15 @@ bool allocate_ray_buffers(const Allocator &a, size_t count, RayBuffers *out) {
 
 }  // namespace
 
-// Scratch holds nothing between steps, so growing it need not copy, except what an open
-// two-phase step keeps there (a character outside it may load a state with more limbs).
+// Scratch holds nothing between steps, so growing it need not copy, except the rays' geometry
+// of an open two-phase step (a character outside it may load a state with more limbs, which
+// grows the rays). The slots never grow while a step is open: only mfp_character_create and
+// mfp_context_reserve grow them, and an open step refuses both.
 bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays) {
   const Allocator &a = ctx->allocator;
   if (characters > ctx->batch_capacity) {
     mfp_batch_slot *slots = a.allocate_array<mfp_batch_slot>((size_t)characters);
     if (!slots) return false;
-    if (step_is_open(ctx)) memcpy(slots, ctx->slots, sizeof *slots * (size_t)ctx->open_character_count);
     a.free_array(ctx->slots, (size_t)ctx->batch_capacity);
     ctx->slots = slots;
     ctx->batch_capacity = characters;

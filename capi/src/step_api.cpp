@@ -30,10 +30,9 @@ mfp_status check_membership(const mfp_context *ctx, mfp_character *const *chars,
   return s;
 }
 
-// What mfp_step_many and mfp_step_begin check, in this order: ctx, the count, the arrays, each
-// input, then that the characters are distinct characters of ctx.
-mfp_status check_batch(const mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
-                       int32_t count) {
+// What every step checks, in this order: ctx, the count, the arrays, no open step, each input.
+mfp_status check_inputs(const mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                        int32_t count) {
   if (!ctx) return MFP_ERR_NULL;
   if (count < 0) return MFP_ERR_RANGE;
   if (count > 0 && (!chars || !inputs)) return MFP_ERR_NULL;
@@ -43,7 +42,15 @@ mfp_status check_batch(const mfp_context *ctx, mfp_character *const *chars, cons
     mfp_status s = check_frame_input(chars[i]->core, &inputs[i]);
     if (s != MFP_OK) return s;
   }
-  return check_membership(ctx, chars, count);
+  return MFP_OK;
+}
+
+// A batch's checks (mfp_step_many, mfp_step_begin): the inputs, then that the characters are
+// distinct characters of ctx (which mfp_step's one character is by construction).
+mfp_status check_batch(const mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                       int32_t count) {
+  mfp_status s = check_inputs(ctx, chars, inputs, count);
+  return s != MFP_OK ? s : check_membership(ctx, chars, count);
 }
 
 mfp_status check_outputs(const mfp_frame_output *outputs, int32_t count) {
@@ -79,7 +86,7 @@ void close_step(mfp_context *ctx) {
 
 MFP_EXPORT mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_output *out) {
   if (!ch || !in || !out) return MFP_ERR_NULL;
-  mfp_status s = check_batch(ch->context, &ch, in, 1);
+  mfp_status s = check_inputs(ch->context, &ch, in, 1);
   if (s == MFP_OK) s = check_output(out);
   if (s == MFP_OK && !ch->context->raycast) s = MFP_ERR_NULL;  // a two-phase-only context
   if (s != MFP_OK) return s;
