@@ -5,7 +5,7 @@
 #   cmake --install build-cmake --prefix /usr/local
 #
 # Options (cache variables):
-#   BUILD_SHARED_LIBS          OFF: libmfp.a; ON: libmfp.so.1 (ELF) or mfp.dll + libmfp.dll.a
+#   BUILD_SHARED_LIBS          OFF: libmfp.a; ON: libmfp.so.2 (ELF) or mfp.dll + libmfp.dll.a
 #                              (mingw). Not under Emscripten.
 #   MFP_LIBFIXMATH_SOURCE_DIR  libfixmath's upstream source tree (holding libfixmath/fix16.c):
 #                              fix16.c is then compiled into mfp itself. Takes precedence over

@@ -23,10 +23,12 @@ void foot_rays(const LimbConfig &config, const HeadingFrame &frame, vec3 foot, c
   const LimbSettings &s = config.settings;
   const vec3 down = neg(frame.up);
   const vec3 origin = add(foot, scale(frame.up, s.foot_offset_distance));
-  out[kRayFoot] = Ray{origin, down, lengths.length[kRayFoot], layer_mask, character, s.limb, kRayFoot, from_plant};
-  out[kRayToe] = Ray{add(origin, scale(frame.forward, s.foot_length)), down, lengths.length[kRayToe], layer_mask,
+  out[kRayFoot] = Ray{origin, down, lengths.length[kRayFoot], s.foot_radius, layer_mask, character, s.limb, kRayFoot, from_plant};
+  out[kRayToe] = Ray{add(origin, scale(frame.forward, s.foot_length)), down, lengths.length[kRayToe], s.foot_radius,
+                     layer_mask,
                      character, s.limb, kRayToe, from_plant};
-  out[kRaySide] = Ray{add(origin, scale(frame.right, s.foot_half_width)), down, lengths.length[kRaySide], layer_mask,
+  out[kRaySide] = Ray{add(origin, scale(frame.right, s.foot_half_width)), down, lengths.length[kRaySide],
+                      s.foot_radius, layer_mask,
                       character, s.limb, kRaySide, from_plant};
 }
 

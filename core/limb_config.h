@@ -31,7 +31,16 @@ struct LimbSettings {
   bool debug_rays;
   bool solve_leg;
   fx leg_soften;
+  // 2.0: every one off (0) by default, which places the limb exactly as in 1.x.
+  fx foot_radius;
+  fx height_smoothing_time;
+  fx rotation_smoothing_time;
+  bool sole_on_slope;
+  fx disable_plant_speed;  // m/s
+  int32_t transition_curve;  // TransitionCurve
 };
+
+enum TransitionCurve : int32_t { kCurveLinear = 0, kCurveSmoothstep = 1 };
 
 struct LimbConfig {
   LimbSettings settings;

@@ -30,6 +30,9 @@ struct LimbState {
   vec3 contact_point;
   vec3 contact_normal;
   PlantState plant;
+  // The FK ankle of the last step, for the plant's speed release (disable_plant_speed).
+  bool has_last_fk_foot;
+  vec3 last_fk_foot;
 };
 
 // A new limb: active, in FK, unplanted, plant blend weight 1 if it plants,

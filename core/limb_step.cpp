@@ -35,10 +35,11 @@ LimbHits checked_hits(const StepScratch &s, const Hit *hits, int32_t first, int3
     MFP_UNROLL(4) for (int kind = 0; kind < kRaysPerLimb; ++kind) {
       const CastRay &cast = s.cast[first + kind];
       const Hit &reported = hits[first + kind];
-      if (hit_is_valid(cast, down, reported)) checked[kind] = &reported;
+      if (hit_is_valid(cast, down, c.settings.foot_radius, reported)) checked[kind] = &reported;
       // A limb that draws them gave the character room for every limb's (place_character).
       if (c.settings.debug_rays && ch->debug_ray_count < ch->debug_ray_capacity) {
-        const Ray ray = {cast.origin, down, cast.max_distance, ch->layer_mask, 0, id, kind, from_plant};
+        const Ray ray = {cast.origin, down, cast.max_distance, c.settings.foot_radius, ch->layer_mask, 0, id, kind,
+                         from_plant};
         ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, *checked[kind]);
       }
     }

@@ -17,6 +17,7 @@ struct Ray {
   vec3 origin;
   vec3 direction;  // unit
   fx max_distance;
+  fx radius;  // 0: a ray; > 0: a swept sphere
   uint32_t layer_mask;
   int32_t character;
   int32_t limb;
@@ -29,9 +30,10 @@ struct Hit {
   fx distance;
   vec3 point;
   vec3 normal;  // facing the ray origin; any non-zero length (only the contact normal is normalised)
+  vec3 surface_velocity;  // m/s of the surface at point; used as given
 };
 
-constexpr Hit kMiss = {0, 0, {0, 0, 0}, {0, 0, 0}};
+constexpr Hit kMiss = {0, 0, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
 
 // Of a ray cast, what its hit is checked against besides what the limb knows (its direction
 // is down the limb's U, its kind its place in the limb's three).

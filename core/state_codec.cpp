@@ -70,6 +70,12 @@ void visit(IO &io, LimbSettings &s) {
   io.field(s.debug_rays);
   io.field(s.solve_leg);
   io.field(s.leg_soften);
+  io.field(s.foot_radius);
+  io.field(s.height_smoothing_time);
+  io.field(s.rotation_smoothing_time);
+  io.field(s.sole_on_slope);
+  io.field(s.disable_plant_speed);
+  io.field(s.transition_curve);
 }
 
 template <class IO>
@@ -89,6 +95,8 @@ void visit(IO &io, LimbState &st) {
   io.field(st.plant.point);
   io.field(st.plant.forward);
   visit(io, st.plant.held);
+  io.field(st.has_last_fk_foot);
+  io.field(st.last_fk_foot);
 }
 
 template <class IO>
@@ -125,7 +133,7 @@ bool is_valid(const LimbState &st) {
          is_unit_weight(st.plant_blend_target) && st.plant_blend_speed >= 0 && is_target(st.target) &&
          is_position(st.contact_point) && is_position(st.contact_normal) && is_unit_weight(p.plantedness) &&
          is_position(p.point) && is_position(p.forward) && (!p.planted || p.forward != kZero3) &&
-         is_target(p.held);
+         is_target(p.held) && is_position(st.last_fk_foot);
 }
 
 void write_header(ByteWriter &w, size_t payload) {

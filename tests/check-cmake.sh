@@ -169,13 +169,13 @@ native)
 
   build_mfp shared ON
   lib="$tmp/shared/prefix/lib"
-  for f in "libmfp.so.$version" libmfp.so.1 libmfp.so; do
+  for f in "libmfp.so.$version" "libmfp.so.${version%%.*}" libmfp.so; do
     [ -e "$lib/$f" ] || fail "shared: lib/$f was not installed"
   done
   exports=$(tests/check-exports.sh "$lib/libmfp.so.$version") || { echo "$exports"; fail "shared: exports"; }
   build_consumer shared
-  readelf -d "$tmp/shared/consumer/replay" | grep -q 'NEEDED.*\[libmfp\.so\.1\]' ||
-    fail "shared: the consumer does not link libmfp.so.1"
+  readelf -d "$tmp/shared/consumer/replay" | grep -q "NEEDED.*\\[libmfp\\.so\\.${version%%.*}\\]" ||
+    fail "shared: the consumer does not link libmfp.so.${version%%.*}"
   replay shared env LD_LIBRARY_PATH="$lib" "$tmp/shared/consumer/replay"
 
   configure_mfp "add_subdirectory" "$root/tests/cmake/subdirectory" "$tmp/subdirectory" -DMFP_SOURCE_ROOT="$root"

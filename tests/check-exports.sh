@@ -1,7 +1,7 @@
 #!/bin/sh
 # The shared library exports exactly mfp.h's MFP_API functions and nothing else, each with the
-# symbol version capi/mfp.map gives it: MFP_1.1 for the names listed under MFP_1.1, MFP_1 for
-# the rest. Its SONAME is libmfp.so.<MFP_VERSION_MAJOR>. Usage: check-exports.sh LIBRARY
+# symbol version MFP_<MFP_VERSION_MAJOR> (capi/mfp.map). Its SONAME is libmfp.so.<MFP_VERSION_MAJOR>.
+# Usage: check-exports.sh LIBRARY
 set -e
 . tests/list-checks.sh
 lib="$1"
@@ -17,17 +17,13 @@ if [ -n "$bad" ]; then
   exit 1
 fi
 
-mfp_api_functions > "$tmp/declared"
-sed -n '/^MFP_1\.1 {/,/}/s/^ *\(mfp_[a-z0-9_]*\);$/\1/p' capi/mfp.map | sort > "$tmp/in_1_1"
-while read -r name; do
-  if grep -q -x "$name" "$tmp/in_1_1"; then echo "$name@@MFP_1.1"; else echo "$name@@MFP_1"; fi
-done < "$tmp/declared" | LC_ALL=C sort > "$tmp/expected"
+major=$(sed -n 's/^#define MFP_VERSION_MAJOR \([0-9]*\)$/\1/p' capi/include/mfp.h)
+mfp_api_functions | sed "s/\$/@@MFP_$major/" | LC_ALL=C sort > "$tmp/expected"
 if lists_differ "check-exports: $lib's exports differ from mfp.h's MFP_API functions and mfp.map's versions (< expected, > exported):" \
   "$(cat "$tmp/expected")" "$(grep '^mfp_' "$tmp/exported" | LC_ALL=C sort)"; then
   exit 1
 fi
 
-major=$(sed -n 's/^#define MFP_VERSION_MAJOR \([0-9]*\)$/\1/p' capi/include/mfp.h)
 soname=$(${CROSS}readelf -d "$lib" | sed -n 's/.*SONAME.*\[\(.*\)\]/\1/p')
 [ "$soname" = "libmfp.so.$major" ] || { echo "check-exports: SONAME is '$soname', not libmfp.so.$major"; exit 1; }
-echo "check-exports: exactly mfp.h's $(wc -l < "$tmp/expected") functions exported ($(grep -c 'MFP_1\.1$' "$tmp/expected") at MFP_1.1, the rest at MFP_1), nothing else, SONAME $soname"
+echo "check-exports: exactly mfp.h's $(wc -l < "$tmp/expected") functions exported (at MFP_$major), nothing else, SONAME $soname"

@@ -17,7 +17,7 @@
 #     stay within a small budget (what crtbegin/crtend bring) and there is no
 #     thread-local data (.tdata/.tbss).
 #
-# Usage: check-no-globals.sh libmfp.a libmfp.so.1.0.0
+# Usage: check-no-globals.sh libmfp.a libmfp.so.2.0.0
 # Environment: NM (default ${CROSS}nm), CROSS (for ${CROSS}readelf),
 # CC (default ${CROSS}gcc, to find liblibfixmath.a), FIXMATH_A (its path).
 set -eu

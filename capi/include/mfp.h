@@ -13,8 +13,7 @@
  *   a call that fails changes nothing.
  * - A struct with a struct_size field is checked against this header's sizeof:
  *   any other value gives MFP_ERR_STRUCT_SIZE, and nothing is read or written
- *   past it. In 1.x no struct has grown, so every caller passes sizeof of its
- *   own struct. Fill one with its *_default() function, which sets struct_size
+ *   past it, so every caller passes sizeof of its own struct. Fill one with its *_default() function, which sets struct_size
  *   and every field to its documented default.
  * - Units: metres, seconds, degrees for user-facing angles.
  * - Coordinates: any right- or left-handed frame. mfp never assumes which way
@@ -66,8 +65,8 @@
 extern "C" {
 #endif
 
-#define MFP_VERSION_MAJOR 1
-#define MFP_VERSION_MINOR 1
+#define MFP_VERSION_MAJOR 2
+#define MFP_VERSION_MINOR 0
 #define MFP_VERSION_PATCH 0
 
 /* ------------------------------------------------------------------ values */
@@ -168,6 +167,8 @@ typedef struct mfp_ray {
     mfp_vec3 origin;       /* world space */
     mfp_vec3 direction;    /* unit length: minus the limb's up vector */
     mfp_fixed max_distance; /* metres along direction */
+    mfp_fixed radius;      /* 2.0. 0: a ray; > 0: a sphere of this radius, centred on origin, swept
+                              along direction (the limb's foot_radius) */
     uint32_t layer_mask;   /* the character's mask: the engine must ignore layers not in it */
     int32_t character;     /* index in the mfp_step_many batch (0 for mfp_step) */
     int32_t limb;          /* MFP_LIMB_* */
@@ -177,16 +178,20 @@ typedef struct mfp_ray {
 
 typedef struct mfp_hit {
     int32_t hit;        /* 0 miss, 1 hit */
-    mfp_fixed distance; /* along the ray, 0..max_distance */
-    mfp_vec3 point;     /* origin + direction * distance (within 1/256 m) */
-    mfp_vec3 normal;    /* surface normal facing the ray origin; any length but zero */
+    mfp_fixed distance; /* how far the ray (a sphere's centre) travelled, 0..max_distance */
+    mfp_vec3 point;     /* the contact on the surface: within radius + 1/256 m of
+                           origin + direction * distance (for a ray, that point itself) */
+    mfp_vec3 normal;    /* surface normal at the contact, facing the ray origin; any length but zero */
+    mfp_vec3 surface_velocity; /* 2.0. m/s of the surface at point (a moving platform); 0 for static
+                                  ground. A planted limb moves with it (see "Planting") */
 } mfp_hit;
 
 /* Fill hits[i] for rays[i], i < count. Return 0, or non-zero to fail the step
    (MFP_ERR_CALLBACK, nothing changes). A hit that contradicts its ray is
    treated as a miss: hit not 0 or 1, distance outside 0..max_distance, point
-   farther than 1/256 m from origin + direction * distance, zero normal, or a
-   normal facing away from the ray. Every hit arrives cleared to a miss (all
+   farther than radius + 1/256 m from origin + direction * distance, zero
+   normal, or a normal facing away from the ray. surface_velocity is used as
+   given (see "Planting"). Every hit arrives cleared to a miss (all
    zero), so a hit left unwritten is a miss. mfp calls it exactly once per
    step, with every ray of the step; it is not called when there are no rays. */
 typedef int32_t (*mfp_raycast_fn)(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *user);
@@ -249,6 +254,26 @@ typedef struct mfp_limb_def {
     int32_t debug_rays;              /* 0/1, default 0: keep this limb's rays for mfp_get_debug_rays */
     int32_t solve_leg;               /* 0/1, default 0: solve the leg in mfp_step (see "The leg solve in a step") */
     mfp_fixed leg_soften;            /* 0..1, default 0 (off): the solve's soften (mfp_solve_two_bone) */
+    /* 2.0. With every one of these at its default a limb is placed exactly as in 1.x. */
+    mfp_fixed foot_radius;           /* m, default 0 (rays): 0..foot_height. Each of the limb's rays is a
+                                        sphere of this radius (mfp_ray.radius), so a foot does not fall
+                                        through a grate or snag on an edge. The ankle rests foot_height
+                                        above where the sphere stopped: origin + direction * distance
+                                        + up * (foot_height - foot_radius) */
+    mfp_fixed height_smoothing_time; /* s, default 0 (off): 0..MFP_MAX_LENGTH. The placed ankle's offset
+                                        along up from this step's placement closes by min(1, dt / T) of
+                                        the way each step, so a step onto a stair lip eases in */
+    mfp_fixed rotation_smoothing_time; /* s, default 0 (off): 0..MFP_MAX_LENGTH. The same for the placed
+                                        rotation (a normalised lerp by min(1, dt / T)) */
+    int32_t sole_on_slope;           /* 0/1, default 0 (Mec: contact + up * foot_height, which sinks the
+                                        heel by foot_height * (1 - cos slope)). 1: the ankle stands
+                                        foot_height off the ground along the placed foot's own up, so
+                                        the tilted sole rests on a plane within 1 mm at any slope within
+                                        foot_rotation_limit; past it, the sole's lowest corner touches */
+    mfp_fixed disable_plant_speed;   /* m/s, default 0 (off): 0..MFP_MAX_LENGTH. A plant also ends when
+                                        the FK ankle moves faster than this in the plane normal to up */
+    int32_t transition_curve;        /* default 0: the IK/FK fades are linear (Mec); 1: they follow a
+                                        smoothstep of the same weight, 3w^2 - 2w^3 */
 } mfp_limb_def;
 
 /* Every field to its default; limb may be any value (validated on use). */
@@ -311,6 +336,11 @@ MFP_API void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
      FK foot ray hits, and it is neither planted nor waiting. The plant is
      that step's placement (the ankle's position in the plane normal to up,
      and the heading).
+   - (2.0) a plant also ENDS when disable_plant_speed is on and the FK ankle
+     moved faster than it, in the plane normal to up, since the last step.
+   - (2.0) on moving ground a plant moves with the surface: each step, after
+     placing the foot, the plant moves by the surface_velocity of the foot ray
+     cast from it, times dt. With every velocity 0 nothing moves.
    While planted, plantedness is 1; after a plant ends it fades to 0 over
    transition_time. The placed target blends unplanted -> planted by
    plant_blend_weight * plantedness (mfp_limb_output.plant_weight). */
@@ -387,7 +417,7 @@ typedef struct mfp_limb_output {
     mfp_vec3 ik_position;        /* final ankle, already blended FK <-> placed by ik_weight */
     mfp_quat ik_rotation;        /* final foot rotation: ground delta * FK rotation, blended likewise */
     mfp_vec3 hint_position;      /* knee (or elbow) hint: toe contact + calf vector + root * ik_hint_offset */
-    mfp_fixed ik_weight;         /* 0 = FK .. 1 = placed */
+    mfp_fixed ik_weight;         /* 0 = FK .. 1 = placed: the weight of the blend (eased by transition_curve) */
     mfp_fixed plant_weight;      /* effective planted contribution: plant blend weight * plantedness, 0..1 */
     int32_t flags;               /* MFP_FLAG_* */
     mfp_vec3 contact_point;      /* last foot-ray contact (held while the ray misses) */
@@ -506,7 +536,7 @@ MFP_API mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *ou
    an XXH64 checksum, and the same on every platform; capi/STATE_FORMAT.md
    describes them. Saving at frame k and loading later continues exactly as if
    the character had never stopped. */
-#define MFP_STATE_MAX_SIZE 1027 /* bytes, for a character with four limbs */
+#define MFP_STATE_MAX_SIZE 1163 /* bytes, for a character with four limbs */
 
 /* buffer NULL: *written = the size needed (at most MFP_STATE_MAX_SIZE).
    A capacity below it gives MFP_ERR_BUFFER_TOO_SMALL, with *written the size
@@ -602,10 +632,25 @@ MFP_API mfp_status mfp_ground_add_heightfield(mfp_ground *g, mfp_vec3 origin, mf
    Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_ground_add_triangles(mfp_ground *g, const mfp_vec3 *vertices, int32_t vertex_count,
                                     const int32_t *indices, int32_t index_count, int32_t layer);
-/* An mfp_raycast_fn: pass it with the ground as user pointer. Returns non-zero
-   only for NULL arguments or a negative count. It only reads the ground:
-   contexts on several threads may cast into one ground at once, as long as no
-   shape is being added to it. */
+/* Shapes are numbered in the order they were added, from 0, whatever their kind. */
+
+/* 2.0. The velocity (m/s, each component within +-MFP_MAX_LENGTH) that hits on the shape report
+   as mfp_hit.surface_velocity: a moving platform. It does not move the shape; the engine (or
+   mfp_ground_move_shape) does. Every shape starts at 0.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG (no such shape), MFP_ERR_RANGE. */
+MFP_API mfp_status mfp_ground_set_velocity(mfp_ground *g, int32_t shape, mfp_vec3 velocity);
+/* 2.0. Moves the shape by delta, for tools and tests that animate a platform. MFP_ERR_RANGE, and
+   the shape unmoved, when any of its points would leave +-MFP_MAX_COORDINATE.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG (no such shape), MFP_ERR_RANGE. */
+MFP_API mfp_status mfp_ground_move_shape(mfp_ground *g, int32_t shape, mfp_vec3 delta);
+
+/* An mfp_raycast_fn: pass it with the ground as user pointer. A ray with radius > 0 sweeps a
+   sphere, exactly, in integers: the hit is the first contact of the sphere centred on
+   origin + direction * distance, point the contact on the surface and normal the surface's
+   normal there (for an edge or a corner, from the contact toward the centre). A sphere that
+   starts touching or inside a shape does not hit it. Returns non-zero only for NULL arguments
+   or a negative count. It only reads the ground: contexts on several threads may cast into one
+   ground at once, as long as no shape is being added, moved or given a velocity. */
 MFP_API int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *ground);
 
 #ifdef __cplusplus

@@ -28,7 +28,7 @@ mfp_status check_limb_def(const mfp_limb_def *d) {
   if (d->struct_size != sizeof(mfp_limb_def)) return MFP_ERR_STRUCT_SIZE;
   if (!is_limb_id(d->limb)) return MFP_ERR_INVALID_ARG;
   if (!is_flag(d->plant_foot) || !is_flag(d->auto_extra_ray_distance) || !is_flag(d->debug_rays) ||
-      !is_flag(d->solve_leg))
+      !is_flag(d->solve_leg) || !is_flag(d->sole_on_slope))
     return MFP_ERR_INVALID_ARG;
   return to_status(check_limb_settings(to_core(*d)));
 }
@@ -61,7 +61,13 @@ LimbSettings to_core(const mfp_limb_def &d) {
                       d.extra_ray_distance_max,
                       d.debug_rays != 0,
                       d.solve_leg != 0,
-                      d.leg_soften};
+                      d.leg_soften,
+                      d.foot_radius,
+                      d.height_smoothing_time,
+                      d.rotation_smoothing_time,
+                      d.sole_on_slope != 0,
+                      d.disable_plant_speed,
+                      d.transition_curve};
 }
 
 mfp_limb_def to_c(const LimbSettings &s) {
@@ -89,6 +95,12 @@ mfp_limb_def to_c(const LimbSettings &s) {
   d.debug_rays = s.debug_rays;
   d.solve_leg = s.solve_leg;
   d.leg_soften = s.leg_soften;
+  d.foot_radius = s.foot_radius;
+  d.height_smoothing_time = s.height_smoothing_time;
+  d.rotation_smoothing_time = s.rotation_smoothing_time;
+  d.sole_on_slope = s.sole_on_slope;
+  d.disable_plant_speed = s.disable_plant_speed;
+  d.transition_curve = s.transition_curve;
   return d;
 }
 

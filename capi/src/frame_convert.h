@@ -29,13 +29,14 @@ void to_core(const Character &ch, const mfp_frame_input &in, FrameInput *out);
 
 static_assert(sizeof(Ray) == sizeof(mfp_ray) && MFP_SAME_FIELD(Ray, mfp_ray, origin) &&
                   MFP_SAME_FIELD(Ray, mfp_ray, direction) && MFP_SAME_FIELD(Ray, mfp_ray, max_distance) &&
+                  MFP_SAME_FIELD(Ray, mfp_ray, radius) &&
                   MFP_SAME_FIELD(Ray, mfp_ray, layer_mask) && MFP_SAME_FIELD(Ray, mfp_ray, character) &&
                   MFP_SAME_FIELD(Ray, mfp_ray, limb) && MFP_SAME_FIELD(Ray, mfp_ray, kind) &&
                   MFP_SAME_FIELD(Ray, mfp_ray, from_plant),
               "core::Ray and mfp_ray differ");
 static_assert(sizeof(Hit) == sizeof(mfp_hit) && MFP_SAME_FIELD(Hit, mfp_hit, hit) &&
                   MFP_SAME_FIELD(Hit, mfp_hit, distance) && MFP_SAME_FIELD(Hit, mfp_hit, point) &&
-                  MFP_SAME_FIELD(Hit, mfp_hit, normal),
+                  MFP_SAME_FIELD(Hit, mfp_hit, normal) && MFP_SAME_FIELD(Hit, mfp_hit, surface_velocity),
               "core::Hit and mfp_hit differ");
 static_assert(sizeof(LimbOutput) == sizeof(mfp_limb_output) &&
                   MFP_SAME_FIELD(LimbOutput, mfp_limb_output, ik_position) &&
