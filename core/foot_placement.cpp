@@ -1,5 +1,7 @@
 #include "foot_placement.h"
 
+#include "sole.h"
+
 namespace mfp::core {
 
 namespace {
@@ -72,9 +74,12 @@ Placement place_foot(const LimbConfig &config, const HeadingFrame &frame, const 
   p.target.position = add(c, scale(frame.up, s.foot_height));
   // The rotation taking the heading frame onto the ground frame, applied to the given one with
   // one rounding.
-  p.target.rotation = rotation_between(axes(of), ground_frame(frame, to_toe, to_side), rotation);
+  const Frame ground = ground_frame(frame, to_toe, to_side);
+  p.target.rotation = rotation_between(axes(of), ground, rotation);
+  GroundPlane plane;
+  if (s.sole_on_slope && ground_plane_under(config, c, foot, &plane) && rests_on_plane(config, plane, toe, side))
+    p.target.position = sole_resting_ankle(config, ground, plane, p.target.position);
   p.target.toe_point = add(c, to_toe);
-  p.contact = c;
   p.normal = foot.normal;
   return p;
 }

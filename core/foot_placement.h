@@ -9,15 +9,15 @@
 namespace mfp::core {
 
 struct Placement {
-  // position C + U * h; rotation delta * R, the ground's tilt applied to the
-  // given rotation; toe_point C + toe (clamped).
+  // position C + U * h (with sole_on_slope, raised until the sole rests on the plane); rotation
+  // delta * R, the ground's tilt applied to the given rotation; toe_point C + toe (clamped).
   FootTarget target;
-  vec3 contact;  // C
   vec3 normal;   // the foot ray's surface normal, as reported (not unit)
 };
 
 // Needs a foot hit; toe and side may be misses (then the foot is taken flat along that axis).
-// Hits must have passed hit_is_valid (a failed one is kMiss); frame is the one the rays were
+// Hits must have passed hit_is_valid (a failed one is kMiss), with each point where its ray came
+// to rest (resting_hit: a sphere's lowest point along -U); frame is the one the rays were
 // cast under. The rotation is tilted from the heading frame `of` onto the ground's: the FK frame
 // for both placements, since a plant's yaw (the plant frame times the FK one's inverse) followed
 // by the tilt from the plant frame is the tilt from the FK frame.

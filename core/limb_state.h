@@ -14,6 +14,9 @@ struct PlantState {
   vec3 point;             // the placed ankle at touch-down; only its part normal to U is used
   vec3 forward;           // the heading at touch-down (unit, normal to U then)
   FootTarget held;        // the last planted target, blended out after release
+  // What carry_plant's moves have rounded away so far, per axis in 2^-32 m (|each| <= 2^15), so
+  // that a plant on moving ground follows the exact sum of velocity * dt, not one rounding per step.
+  vec3 carry_remainder;
 };
 
 struct LimbState {

@@ -5,14 +5,17 @@
 #include "hit_check.h"
 #include "knee_hint.h"
 #include "plant.h"
+#include "smoothing.h"
 #include "transition.h"
 
 namespace mfp::core {
 namespace {
 
-// The limb's three checked hits: each the reported hit, or kMiss.
+// The limb's three checked hits, each the reported hit at rest (resting_hit) or kMiss, and the
+// foot ray's contact on the surface as reported.
 struct LimbHits {
-  const Hit *foot, *toe, *side;
+  Hit foot, toe, side;
+  vec3 foot_contact;
 };
 
 // Appends the limb's three rays from base under frame to rays and their geometry to s.cast.
@@ -28,23 +31,26 @@ void cast_rays(const Character &ch, int id, const HeadingFrame &frame, vec3 base
 // The three checked hits of the limb's rays from first (all misses for -1).
 LimbHits checked_hits(const StepScratch &s, const Hit *hits, int32_t first, int32_t from_plant, Character *ch,
                       int id) {
-  const Hit *checked[kRaysPerLimb] = {&kMiss, &kMiss, &kMiss};
+  Hit checked[kRaysPerLimb] = {kMiss, kMiss, kMiss};
+  vec3 foot_contact = kZero3;
   if (first >= 0) {
     const LimbConfig &c = ch->config(id);
+    const fx radius = c.settings.foot_radius;
     const vec3 down = neg(c.up);  // as foot_rays casts them
     MFP_UNROLL(4) for (int kind = 0; kind < kRaysPerLimb; ++kind) {
       const CastRay &cast = s.cast[first + kind];
       const Hit &reported = hits[first + kind];
-      if (hit_is_valid(cast, down, c.settings.foot_radius, reported)) checked[kind] = &reported;
+      const Hit &valid = hit_is_valid(cast, down, radius, reported) ? reported : kMiss;
+      checked[kind] = resting_hit(cast, down, radius, valid);
+      if (kind == kRayFoot) foot_contact = valid.point;
       // A limb that draws them gave the character room for every limb's (place_character).
       if (c.settings.debug_rays && ch->debug_ray_count < ch->debug_ray_capacity) {
-        const Ray ray = {cast.origin, down, cast.max_distance, c.settings.foot_radius, ch->layer_mask, 0, id, kind,
-                         from_plant};
-        ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, *checked[kind]);
+        const Ray ray = {cast.origin, down, cast.max_distance, radius, ch->layer_mask, 0, id, kind, from_plant};
+        ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, valid);
       }
     }
   }
-  return LimbHits{checked[0], checked[1], checked[2]};
+  return LimbHits{checked[0], checked[1], checked[2], foot_contact};
 }
 
 // Every field of *o but plant_weight and flags.
@@ -59,7 +65,7 @@ void blended_output(const LimbConfig &c, const LimbState &st, const HeadingFrame
   const vec3 fk_hint = knee_hint(fk_toe, pose.knee, pose.foot, offset);
   const vec3 placed_hint = st.has_target ? knee_hint(st.target.toe_point, pose.knee, pose.foot, offset) : fk_hint;
 
-  const fx w = st.ik_weight;
+  const fx w = eased_weight(st.ik_weight, s.transition_curve);
   if (w == 0 || !st.has_target) {
     // Exactly the FK pose, rotation bits included.
     o->ik_position = pose.foot;
@@ -117,10 +123,11 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
 
   const LimbHits fk = checked_hits(s, hits, s.first_ray[id], 0, ch, id);
   const LimbHits planted = checked_hits(s, hits, s.first_plant_ray[id], 1, ch, id);
-  const bool grounded = fk.foot->hit != 0;
+  const bool grounded = fk.foot.hit != 0;
+  const FootMotion motion = {st.has_last_fk_foot, sub(pose.foot, st.last_fk_foot), in.dt};
 
   // Plant: end it if due, start one at touch-down, place it while it lasts.
-  end_plant_if_due(c, frame, s.plant_frames[id], pose.foot, grounded, planted.foot->hit != 0, &plant);
+  end_plant_if_due(c, frame, s.plant_frames[id], pose.foot, motion, grounded, planted.foot.hit != 0, &plant);
   st.plant_blend_weight =
       move_toward(st.plant_blend_weight, st.plant_blend_target, mul_sat(st.plant_blend_speed, in.dt));
   // A plant that goes on at full blend weight replaces the unplanted target outright (blend at
@@ -128,18 +135,18 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
   const bool unplanted_target_used = !(plant.planted && st.plant_blend_weight == kOne);
   Placement unplanted = {};
   if (grounded && unplanted_target_used) {
-    unplanted = place_foot(c, frame, frame, fk_rotation, *fk.foot, *fk.toe, *fk.side);
+    unplanted = place_foot(c, frame, frame, fk_rotation, fk.foot, fk.toe, fk.side);
   } else if (grounded) {
-    unplanted.contact = fk.foot->point;
-    unplanted.normal = fk.foot->normal;
+    unplanted.normal = fk.foot.normal;
   }
   if (plant.planted) {
     // The FK rotation turned by the plant's yaw (about U, from the animated heading onto the
     // plant's) and tilted onto the ground under the plant: in one, the tilt from the FK frame.
-    plant.held =
-        place_foot(c, s.plant_frames[id], frame, fk_rotation, *planted.foot, *planted.toe, *planted.side).target;
+    plant.held = place_foot(c, s.plant_frames[id], frame, fk_rotation, planted.foot, planted.toe, planted.side).target;
+    carry_plant(planted.foot.surface_velocity, in.dt, &plant);  // for the next step's rays
   } else {
     touch_down_if_due(c, st.active, grounded, frame, unplanted.target, &plant);
+    if (plant.planted) carry_plant(fk.foot.surface_velocity, in.dt, &plant);
   }
   // The weights' step is a division: worked out only when one of them moves.
   const fx ik_target = grounded ? kOne : 0;
@@ -148,19 +155,25 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
   fade_plantedness(step, &plant);
   const fx plant_weight = mul(st.plant_blend_weight, plant.plantedness);
 
-  // The target: unplanted and planted blended, held while the weight fades.
+  // The target: unplanted and planted blended, eased from the last while the limb was placed,
+  // held while the weight fades.
   if (grounded) {
+    const FootTarget target = blend(unplanted.target, plant.held, plant_weight);
+    const bool eases = st.has_target && st.ik_weight > 0 &&
+                       (c.settings.height_smoothing_time > 0 || c.settings.rotation_smoothing_time > 0);
+    st.target = eases ? smoothed_target(c, st.target, target, in.dt) : target;
     st.has_target = true;
-    st.target = blend(unplanted.target, plant.held, plant_weight);
-    st.contact_point = unplanted.contact;
+    st.contact_point = fk.foot_contact;
     normalize(unplanted.normal, &st.contact_normal);  // non-zero: hit_is_valid
   }
   st.ik_weight = move_toward(st.ik_weight, ik_target, step);
+  st.has_last_fk_foot = true;
+  st.last_fk_foot = pose.foot;
 
   blended_output(c, st, frame, pose, fk_rotation, in, o);
   o->plant_weight = plant_weight;
   o->flags = (st.active ? kFlagActive : 0) | (plant.planted ? kFlagPlanted : 0);
-  if (grounded) o->flags |= kFlagGrounded | (fk.toe->hit ? kFlagToeHit : 0) | (fk.side->hit ? kFlagSideHit : 0);
+  if (grounded) o->flags |= kFlagGrounded | (fk.toe.hit ? kFlagToeHit : 0) | (fk.side.hit ? kFlagSideHit : 0);
 }
 
 }  // namespace mfp::core

@@ -1,5 +1,7 @@
 #include "plant.h"
 
+#include "input_limits.h"
+
 namespace mfp::core {
 namespace {
 
@@ -12,6 +14,14 @@ bool plant_slipped(const LimbConfig &config, const PlantState &plant, const Head
   // Both headings are unit and normal to U: their dot is the cosine of the
   // yaw between them.
   return dot(fk_frame.forward, planted.forward) < config.cos_release_angle;
+}
+
+// The speed release: the FK ankle moved farther than disable_plant_speed * dt in the plane
+// normal to U since the last step.
+bool plant_outrun(const LimbConfig &config, const FootMotion &motion) {
+  const fx speed = config.settings.disable_plant_speed;
+  if (speed == 0 || !motion.known) return false;
+  return length_exceeds(reject(motion.delta, config.up), mul_sat(speed, motion.dt));
 }
 
 }  // namespace
@@ -31,12 +41,14 @@ vec3 plant_ray_base(const PlantState &plant, vec3 up, vec3 fk_foot) {
 }
 
 void end_plant_if_due(const LimbConfig &config, const HeadingFrame &fk_frame, const HeadingFrame &planted,
-                      vec3 fk_foot, bool grounded, bool plant_foot_hit, PlantState *plant) {
+                      vec3 fk_foot, const FootMotion &motion, bool grounded, bool plant_foot_hit,
+                      PlantState *plant) {
   if (!grounded) {  // lift-off (inactive limbs cast nothing, so they lift too)
     plant->planted = false;
     plant->awaiting_liftoff = false;
   } else if (plant->planted && (!config.settings.plant_foot || !plant_foot_hit ||
-                                plant_slipped(config, *plant, fk_frame, planted, fk_foot))) {
+                                plant_slipped(config, *plant, fk_frame, planted, fk_foot) ||
+                                plant_outrun(config, motion))) {
     plant->planted = false;  // released on the ground: no new plant until lift-off
     plant->awaiting_liftoff = true;
   }
@@ -47,8 +59,30 @@ void touch_down_if_due(const LimbConfig &config, bool active, bool grounded, con
   if (plant->planted || !grounded || !active || !config.settings.plant_foot || plant->awaiting_liftoff) return;
   plant->planted = true;
   plant->point = placed.position;
+  plant->carry_remainder = kZero3;
   plant->forward = fk_frame.forward;
   plant->held = placed;
+}
+
+namespace {
+
+// One axis of carry_plant: the exact product plus what earlier steps rounded away, in Q32.32,
+// moved by its nearest whole ulp; the rest is kept for the next step.
+fx carried(fx position, fx velocity, fx dt, fx *remainder) {
+  const int64_t exact = (int64_t)velocity * dt + *remainder;
+  const int64_t move = (exact + 32768) >> 16;  // round half up: the rest stays in -2^15..2^15
+  *remainder = (fx)(exact - move * 65536);
+  const int64_t moved = (int64_t)position + move;
+  return moved > kMaxCoordinate ? kMaxCoordinate : moved < -kMaxCoordinate ? -kMaxCoordinate : (fx)moved;
+}
+
+}  // namespace
+
+void carry_plant(vec3 surface_velocity, fx dt, PlantState *plant) {
+  if (surface_velocity == kZero3) return;
+  vec3 &p = plant->point, &r = plant->carry_remainder;
+  p = {carried(p.x, surface_velocity.x, dt, &r.x), carried(p.y, surface_velocity.y, dt, &r.y),
+       carried(p.z, surface_velocity.z, dt, &r.z)};
 }
 
 void fade_plantedness(fx step, PlantState *plant) {

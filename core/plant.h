@@ -31,14 +31,29 @@ HeadingFrame plant_frame(const PlantState &plant, vec3 up);
 // from, like the FK foot's.
 vec3 plant_ray_base(const PlantState &plant, vec3 up, vec3 fk_foot);
 
+// How the FK ankle moved since the last step, for the speed release.
+struct FootMotion {
+  bool known;  // false on a character's first step, or the first after a load of a fresh state
+  vec3 delta;  // this step's FK ankle minus the last one
+  fx dt;
+};
+
 // Release and lift-off, first thing once the hits are in. grounded: the FK foot ray hit;
 // plant_foot_hit: the foot ray cast from the plant hit; planted: plant_frame(*plant, U).
+// With disable_plant_speed on, a plant is also released when the FK ankle moved faster than it
+// in the plane normal to U.
 void end_plant_if_due(const LimbConfig &config, const HeadingFrame &fk_frame, const HeadingFrame &planted,
-                      vec3 fk_foot, bool grounded, bool plant_foot_hit, PlantState *plant);
+                      vec3 fk_foot, const FootMotion &motion, bool grounded, bool plant_foot_hit,
+                      PlantState *plant);
 
 // Touch-down, for a limb that is not planted: the plant is this step's unplanted placement.
 void touch_down_if_due(const LimbConfig &config, bool active, bool grounded, const HeadingFrame &fk_frame,
                        const FootTarget &placed, PlantState *plant);
+
+// A plant on moving ground moves with it: by the surface velocity under it times dt. The
+// products' sub-ulp parts are kept (carry_remainder), so over any number of steps the plant is
+// within an ulp of the exact sum; it stays within the coordinate range.
+void carry_plant(vec3 surface_velocity, fx dt, PlantState *plant);
 
 // plantedness: 1 while planted, else toward 0 by step (the IK transition's step).
 void fade_plantedness(fx step, PlantState *plant);

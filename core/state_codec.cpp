@@ -95,6 +95,7 @@ void visit(IO &io, LimbState &st) {
   io.field(st.plant.point);
   io.field(st.plant.forward);
   visit(io, st.plant.held);
+  io.field(st.plant.carry_remainder);
   io.field(st.has_last_fk_foot);
   io.field(st.last_fk_foot);
 }
@@ -123,6 +124,12 @@ void visit(IO &io, CharacterImage &ch) {
 
 bool is_unit_weight(fx w) { return w >= 0 && w <= kOne; }
 
+// carry_plant leaves each component in -2^15..2^15.
+bool is_remainder(vec3 r) {
+  const fx limit = kOne / 2;
+  return in_range(r.x, -limit, limit) && in_range(r.y, -limit, limit) && in_range(r.z, -limit, limit);
+}
+
 bool is_target(const FootTarget &t) {
   return is_position(t.position) && is_rotation(t.rotation) && is_position(t.toe_point);
 }
@@ -133,7 +140,7 @@ bool is_valid(const LimbState &st) {
          is_unit_weight(st.plant_blend_target) && st.plant_blend_speed >= 0 && is_target(st.target) &&
          is_position(st.contact_point) && is_position(st.contact_normal) && is_unit_weight(p.plantedness) &&
          is_position(p.point) && is_position(p.forward) && (!p.planted || p.forward != kZero3) &&
-         is_target(p.held) && is_position(st.last_fk_foot);
+         is_target(p.held) && is_remainder(p.carry_remainder) && is_position(st.last_fk_foot);
 }
 
 void write_header(ByteWriter &w, size_t payload) {

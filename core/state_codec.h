@@ -16,8 +16,8 @@ constexpr uint32_t kStateMagic = 0x5350464Du;  // "MFPS" in file order
 constexpr uint16_t kStateVersion = 2;  // 2.0: the 2.0 limb settings, the last FK ankle
 constexpr size_t kStateHeaderSize = 12;        // magic, version, reserved, payload size
 constexpr size_t kStateChecksumSize = 8;
-// A four-limb character: 12 + 31 + 4 * 278 + 8 (tests check it).
-constexpr size_t kMaxStateSize = 1163;
+// A four-limb character: 12 + 31 + 4 * 290 + 8 (tests check it).
+constexpr size_t kMaxStateSize = 1211;
 
 size_t state_size(const Character &ch);
 

@@ -262,14 +262,20 @@ typedef struct mfp_limb_def {
                                         + up * (foot_height - foot_radius) */
     mfp_fixed height_smoothing_time; /* s, default 0 (off): 0..MFP_MAX_LENGTH. The placed ankle's offset
                                         along up from this step's placement closes by min(1, dt / T) of
-                                        the way each step, so a step onto a stair lip eases in */
+                                        the way each step, so a step onto a stair lip eases in (across
+                                        the ground the ankle follows at once). Only while the limb was
+                                        placed (IK weight above 0) the step before; no extra state */
     mfp_fixed rotation_smoothing_time; /* s, default 0 (off): 0..MFP_MAX_LENGTH. The same for the placed
                                         rotation (a normalised lerp by min(1, dt / T)) */
     int32_t sole_on_slope;           /* 0/1, default 0 (Mec: contact + up * foot_height, which sinks the
-                                        heel by foot_height * (1 - cos slope)). 1: the ankle stands
-                                        foot_height off the ground along the placed foot's own up, so
-                                        the tilted sole rests on a plane within 1 mm at any slope within
-                                        foot_rotation_limit; past it, the sole's lowest corner touches */
+                                        heel by foot_height * (1 - cos slope)). 1: when the foot, toe and
+                                        side rays rest on one plane (within 1 cm), the ankle is raised
+                                        along up until the lowest corner of the sole touches it (the
+                                        sole: the rectangle foot_height under the ankle along the placed
+                                        foot's up, to foot_length forward and foot_half_width to each
+                                        side). Within foot_rotation_limit the whole sole then rests on
+                                        the plane; past it, its lowest corner. On ground that is not one
+                                        plane (a stair lip) the placement is Mec's */
     mfp_fixed disable_plant_speed;   /* m/s, default 0 (off): 0..MFP_MAX_LENGTH. A plant also ends when
                                         the FK ankle moves faster than this in the plane normal to up */
     int32_t transition_curve;        /* default 0: the IK/FK fades are linear (Mec); 1: they follow a
@@ -340,7 +346,11 @@ MFP_API void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
      moved faster than it, in the plane normal to up, since the last step.
    - (2.0) on moving ground a plant moves with the surface: each step, after
      placing the foot, the plant moves by the surface_velocity of the foot ray
-     cast from it, times dt. With every velocity 0 nothing moves.
+     cast from it (at touch-down, of the FK foot ray) times dt, summed exactly
+     over the steps (the rounding is carried in the state). With every
+     velocity 0 nothing moves. An engine that moves its platform by a tick
+     Q16.16 cannot hold (1/60 s is 1092/65536 s to mfp) sees the plant lag by
+     the velocity times that rounding: 0.24 mm per second at 1 m/s and 60 Hz.
    While planted, plantedness is 1; after a plant ends it fades to 0 over
    transition_time. The placed target blends unplanted -> planted by
    plant_blend_weight * plantedness (mfp_limb_output.plant_weight). */
@@ -536,7 +546,7 @@ MFP_API mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *ou
    an XXH64 checksum, and the same on every platform; capi/STATE_FORMAT.md
    describes them. Saving at frame k and loading later continues exactly as if
    the character had never stopped. */
-#define MFP_STATE_MAX_SIZE 1163 /* bytes, for a character with four limbs */
+#define MFP_STATE_MAX_SIZE 1211 /* bytes, for a character with four limbs */
 
 /* buffer NULL: *written = the size needed (at most MFP_STATE_MAX_SIZE).
    A capacity below it gives MFP_ERR_BUFFER_TOO_SMALL, with *written the size

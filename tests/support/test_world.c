@@ -18,6 +18,7 @@ void test_world_add_plane(test_world *w, double px, double py, double pz, double
     p->normal[0] = nx / len, p->normal[1] = ny / len, p->normal[2] = nz / len;
     p->layer = layer;
     p->zmin = p->zmax = 0;
+    p->velocity[0] = p->velocity[1] = p->velocity[2] = 0;
 }
 
 void test_world_limit_last(test_world *w, double zmin, double zmax) {
@@ -39,6 +40,7 @@ int32_t test_world_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, vo
         double o[3] = {dbl(r->origin.x), dbl(r->origin.y), dbl(r->origin.z)};
         double d[3] = {dbl(r->direction.x), dbl(r->direction.y), dbl(r->direction.z)};
         double max = dbl(r->max_distance);
+        double radius = dbl(r->radius);
         double best = max + 1;
         const test_plane *hit = NULL;
         memset(&hits[i], 0, sizeof hits[i]);
@@ -49,8 +51,11 @@ int32_t test_world_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, vo
             if (pl->zmax > pl->zmin && (o[2] < pl->zmin || o[2] >= pl->zmax)) continue;
             double denom = dot_d(d, pl->normal);
             if (fabs(denom) < 1e-12) continue;
-            double diff[3] = {pl->point[0] - o[0], pl->point[1] - o[1], pl->point[2] - o[2]};
-            double t = dot_d(diff, pl->normal) / denom;
+            double diff[3] = {o[0] - pl->point[0], o[1] - pl->point[1], o[2] - pl->point[2]};
+            double start = dot_d(diff, pl->normal); /* the centre's height over the plane at t = 0 */
+            if (fabs(start) < radius) continue;     /* starts overlapping it */
+            double side = start >= 0 ? 1 : -1;
+            double t = (side * radius - start) / denom;
             if (t < 0 || t > max || t >= best) continue;
             best = t;
             hit = pl;
@@ -59,8 +64,11 @@ int32_t test_world_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, vo
         double sign = dot_d(d, hit->normal) > 0 ? -1 : 1;
         hits[i].hit = 1;
         hits[i].distance = fx(best);
-        hits[i].point = v3(o[0] + d[0] * best, o[1] + d[1] * best, o[2] + d[2] * best);
+        hits[i].point = v3(o[0] + d[0] * best - sign * hit->normal[0] * radius,
+                           o[1] + d[1] * best - sign * hit->normal[1] * radius,
+                           o[2] + d[2] * best - sign * hit->normal[2] * radius);
         hits[i].normal = v3(sign * hit->normal[0], sign * hit->normal[1], sign * hit->normal[2]);
+        hits[i].surface_velocity = v3(hit->velocity[0], hit->velocity[1], hit->velocity[2]);
     }
     return 0;
 }

@@ -15,6 +15,7 @@ typedef struct test_plane {
     int layer;
     /* When zmax > zmin, only rays whose origin z is in [zmin, zmax) see it. */
     double zmin, zmax;
+    double velocity[3]; /* reported as every hit's surface_velocity (0 unless set) */
 } test_plane;
 
 typedef struct test_world {
@@ -35,6 +36,8 @@ void test_world_add_plane(test_world *w, double px, double py, double pz, double
                           int layer);
 /* Limits the last plane added to rays starting at z in [zmin, zmax). */
 void test_world_limit_last(test_world *w, double zmin, double zmax);
+/* Rays and spheres (mfp_ray.radius > 0), in double: a sphere stops where it first touches a plane
+   (one it overlaps at the start is not seen), its hit point the contact on the plane. */
 int32_t test_world_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *user);
 
 /* Conversions for expectations. */

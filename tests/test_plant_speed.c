@@ -1,0 +1,84 @@
+/* disable_plant_speed (docs/DESIGN.md, "Planting"): a plant also ends when the FK ankle moves
+   faster than the set speed in the plane normal to up; movement along up does not count. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <math.h>
+#include <cmocka.h>
+
+#include "mfp.h"
+#include "test_scene.h"
+
+static const int32_t LEFT[1] = {MFP_LIMB_LEFT_FOOT};
+
+static double g_speed;
+static void tune(mfp_limb_def *d) {
+    d->disable_plant_speed = fx(g_speed);
+    d->disable_plant_distance = fx(10); /* so only the speed can release it here */
+}
+
+/* The step at which a settled, planted foot is released once the animation moves it at `speed`
+   m/s along the direction (dx, dy, dz); -1 if it stays planted for 30 steps. */
+static int released_at(double limit, double speed, double dx, double dy, double dz) {
+    g_speed = limit;
+    scene s;
+    scene_open(&s, LEFT, 1, tune);
+    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
+    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    mfp_frame_output out = settle(&s, &in);
+    assert_true(out.limbs[0].flags & MFP_FLAG_PLANTED);
+    int released = -1;
+    for (int k = 1; k <= 30 && released < 0; ++k) {
+        const double d = speed * DT * k;
+        in = test_frame(DT, v3(dx * d, 0.1 + dy * d, 1.0 + dz * d), quat_axis_angle(0, 1, 0, 0));
+        out = step(&s, &in);
+        if (!(out.limbs[0].flags & MFP_FLAG_PLANTED)) released = k;
+    }
+    scene_close(&s);
+    return released;
+}
+
+static void a_fast_foot_releases_its_plant_at_once(void **state) {
+    (void)state;
+    assert_int_equal(released_at(1.5, 2.0, 0, 0, 1), 1);
+    assert_int_equal(released_at(1.5, 2.0, 0.6, 0, 0.8), 1); /* any direction across the ground */
+}
+
+static void a_slow_foot_keeps_it(void **state) {
+    (void)state;
+    assert_int_equal(released_at(1.5, 1.0, 0, 0, 1), -1);
+    assert_int_equal(released_at(1.5, 1.4, 1, 0, 0), -1);
+}
+
+/* Up and down (a foot pressing into the floor, or lifting) is not a speed across the ground: the
+   ankle sinking 5 cm in one step (3 m/s) keeps its plant. */
+static void motion_along_up_does_not_count(void **state) {
+    (void)state;
+    g_speed = 1.5;
+    scene s;
+    scene_open(&s, LEFT, 1, tune);
+    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
+    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    settle(&s, &in);
+    in = test_frame(DT, v3(0, 0.05, 1.0), quat_axis_angle(0, 1, 0, 0)); /* 3 m/s down for one step */
+    mfp_frame_output out = step(&s, &in);
+    assert_true(out.limbs[0].flags & MFP_FLAG_PLANTED);
+    scene_close(&s);
+}
+
+/* Off (0, the default), no speed releases it. */
+static void off_it_never_releases(void **state) {
+    (void)state;
+    assert_int_equal(released_at(0, 10.0, 0, 0, 1), -1);
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(a_fast_foot_releases_its_plant_at_once),
+        cmocka_unit_test(a_slow_foot_keeps_it),
+        cmocka_unit_test(motion_along_up_does_not_count),
+        cmocka_unit_test(off_it_never_releases),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
