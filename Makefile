@@ -185,10 +185,12 @@ SIM_OBJ := $(patsubst %.cpp,$(B)/obj/%.o,$(SIM_SRC))
 # The simulator without its main(): test_sim_output links its writers.
 SIM_LIB_OBJ := $(filter-out $(B)/obj/tools/mfp-sim/main.o,$(SIM_OBJ))
 
-# Golden traces: the recorder (C++, runs the scenarios) and the replayer (C,
-# the C ABI only: what every build and platform checks itself with).
-RECORD_OBJ := $(B)/obj/tools/trace/record.o $(B)/obj/tools/trace/scenarios.o
+# Golden traces: the recorder (C++, runs the scenarios), the replayer (C,
+# the C ABI only: what every build and platform checks itself with) and the
+# upgrade of 1.x's version-1 traces (tests/trace-upgrade.mk).
+RECORD_OBJ := $(patsubst %,$(B)/obj/tools/trace/%.o,record scenarios scenarios_feet scenario_kit)
 REPLAY_OBJ := $(B)/obj/tools/trace/replay.o
+UPGRADE_OBJ := $(B)/obj/tools/trace/upgrade.o
 TRACES := $(sort $(wildcard tests/golden/traces/*.mfpt))
 
 STATIC := $(B)/libmfp.a
@@ -295,6 +297,9 @@ $(B)/mfp-trace-record$(EXE): $(RECORD_OBJ) $(STATIC)
 $(B)/mfp-replay$(EXE): $(REPLAY_OBJ) $(STATIC)
 	$(CXX) $(OPT) -o $@ $(REPLAY_OBJ) $(STATIC) $(FIXMATH_LIB) -lm $(LINK_EXTRA)
 
+$(B)/mfp-trace-upgrade$(EXE): $(UPGRADE_OBJ) $(STATIC)
+	$(CXX) $(OPT) -o $@ $(UPGRADE_OBJ) $(STATIC) $(FIXMATH_LIB) -lm $(LINK_EXTRA)
+
 # Every golden trace replayed by this build (CC, CXX, OPT, CROSS as given), through
 # the callback and again in two phases (mfp_step_begin / mfp_step_end), and
 # corrupted copies caught. REPLAY=<another replayer> replays through that one
@@ -387,4 +392,4 @@ install: $(STATIC) $(SHARED)
 clean:
 	rm -rf $(B)
 
--include $(LIB_OBJ:.o=.d) $(DLL_OBJ:.o=.d) $(SIM_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) $(RECORD_OBJ:.o=.d) $(REPLAY_OBJ:.o=.d) $(TEST_BIN:=.d)
+-include $(LIB_OBJ:.o=.d) $(DLL_OBJ:.o=.d) $(SIM_OBJ:.o=.d) $(TEST_SUPPORT_OBJ:.o=.d) $(RECORD_OBJ:.o=.d) $(REPLAY_OBJ:.o=.d) $(UPGRADE_OBJ:.o=.d) $(TEST_BIN:=.d)

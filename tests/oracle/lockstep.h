@@ -177,7 +177,7 @@ bool replay_lockstep(LockstepReplay &r, Visit &&visit, long *frames_out) {
   if (trace_get_u64(&tail) != XXH64(in->data, in->size - 8, 0)) return r.report("file checksum mismatch", -1), false;
   in->size -= 8;
   if (trace_get_u32(in) != TRACE_MAGIC || trace_get_u16(in) != TRACE_VERSION || trace_get_u16(in) != 0)
-    return r.report("not a version 1 trace", -1), false;
+    return r.report("not a version 2 trace", -1), false;
   const uint32_t count = trace_get_u32(in), frames = trace_get_u32(in);
   if (count == 0 || count > kMaxTraceCharacters) return r.report("bad character count", -1), false;
 

@@ -1,10 +1,12 @@
 // mfp-trace-record: runs the golden scenarios and writes one trace per
-// scenario (tools/trace/TRACE_FORMAT.md) into a folder. The traces are the
-// suite's expected behaviour: re-record them only for a deliberate,
-// documented change, with `make golden-traces`.
+// scenario (tools/trace/TRACE_FORMAT.md) into a folder: every scenario, or
+// those named. The traces are the suite's expected behaviour: re-record them
+// only for a deliberate, documented change, with `make golden-traces`.
 //
-//   mfp-trace-record OUT_DIR
+//   mfp-trace-record OUT_DIR [SCENARIO...]
 #include <stdio.h>
+
+#include <string.h>
 
 #include <string>
 #include <vector>
@@ -130,7 +132,8 @@ bool record(trace::Scenario &s, const std::string &path, long *frames_out, Cover
   trace_u64(&o, XXH64(o.data, o.size, 0));
   mfp_context_destroy(ctx);
   mfp_ground_destroy(s.ground);
-  if (o.failed) return false;
+  if (*s.failure) fprintf(stderr, "mfp-trace-record: %s: %s\n", s.name, *s.failure);
+  if (o.failed || *s.failure) return free(o.data), false;
 
   FILE *file = fopen(path.c_str(), "wb");
   bool ok = file && fwrite(o.data, 1, o.size, file) == o.size;
@@ -140,17 +143,33 @@ bool record(trace::Scenario &s, const std::string &path, long *frames_out, Cover
   return ok;
 }
 
+// The scenarios named in names[0..count), or all when count is 0; false for a name the suite lacks.
+bool choose(char **names, int count, std::vector<trace::GoldenScenario> *chosen) {
+  const std::vector<trace::GoldenScenario> all = trace::golden_scenarios();
+  if (count == 0) return *chosen = all, true;
+  for (int i = 0; i < count; ++i) {
+    size_t k = 0;
+    while (k < all.size() && strcmp(all[k].name, names[i]) != 0) ++k;
+    if (k == all.size()) return fprintf(stderr, "mfp-trace-record: no scenario %s\n", names[i]), false;
+    chosen->push_back(all[k]);
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
-  if (argc != 2) {
-    fprintf(stderr, "usage: mfp-trace-record OUT_DIR\n");
+  std::vector<trace::GoldenScenario> chosen;
+  if (argc < 2) {
+    fprintf(stderr, "usage: mfp-trace-record OUT_DIR [SCENARIO...]\n");
     return 2;
   }
+  if (!choose(argv + 2, argc - 2, &chosen)) return 2;
   long total = 0;
   printf("%-12s %6s %7s %8s %9s %8s %7s %7s %7s\n", "trace", "frames", "rays", "planted", "releases",
          "airborne", "pelvis", "reached", "failed");
-  for (trace::Scenario &s : trace::golden_scenarios()) {
+  for (const trace::GoldenScenario &g : chosen) {
+    trace::Scenario s = g.build();
     std::string path = std::string(argv[1]) + "/" + s.name + ".mfpt";
     long frames = 0;
     Coverage c;

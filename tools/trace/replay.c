@@ -110,13 +110,10 @@ static int apply_call(replay *r, mfp_character **chars, uint32_t count, uint8_t 
 
 static int run(replay *r, uint32_t *frames_out) {
     trace_in *in = &r->in;
-    if (in->size < 8) return fail(r, "too short", -1);
-    trace_in tail = {in->data + in->size - 8, 8, 0, 0};
-    if (trace_get_u64(&tail) != XXH64(in->data, in->size - 8, 0)) return fail(r, "file checksum mismatch", -1);
-    in->size -= 8;
-    if (trace_get_u32(in) != TRACE_MAGIC || trace_get_u16(in) != TRACE_VERSION || trace_get_u16(in) != 0)
-        return fail(r, "not a version 1 trace", -1);
-    const uint32_t count = trace_get_u32(in), frames = trace_get_u32(in);
+    if (!trace_strip_checksum(in)) return fail(r, "too short, or file checksum mismatch", -1);
+    uint32_t version, count, frames;
+    const char *refused = trace_get_header(in, &version, &count, &frames);
+    if (refused) return fail(r, refused, -1);
     if (count == 0 || count > MAX_CHARACTERS) return fail(r, "bad character count", -1);
 
     mfp_context_def cdef;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "mfp.h"
@@ -34,9 +35,22 @@ struct Scenario {
   std::function<void(int frame, std::vector<mfp_frame_input> *inputs)> inputs;
   std::function<void(int frame, std::vector<Call> *calls)> calls;  // may be empty
   std::function<bool(int frame)> step_many;                         // may be empty: mfp_step each
+  // Set by the scenario's own setup or inputs when a library call of theirs fails: the recording
+  // is then refused. Shared, so that the inputs' closure can set it.
+  std::shared_ptr<const char *> failure = std::make_shared<const char *>(nullptr);
 };
 
-// Every scenario of the golden suite, built anew (their grounds included).
-std::vector<Scenario> golden_scenarios();
+// A scenario of the golden suite by name; build makes it anew (its ground included), so a
+// scenario is only built when it is recorded.
+struct GoldenScenario {
+  const char *name;
+  Scenario (*build)();
+};
+
+// Every scenario of the golden suite, in recording order.
+std::vector<GoldenScenario> golden_scenarios();
+
+// The tenth, "feet" (scenarios_feet.cpp): 2.0's limb settings, a grate and a moving platform.
+GoldenScenario feet_scenario();
 
 }  // namespace trace

@@ -15,7 +15,7 @@
 #include "mfp.h"
 
 #define TRACE_MAGIC 0x5450464Du /* "MFPT" in file order */
-#define TRACE_VERSION 1
+#define TRACE_VERSION 2 /* 2.0's ray, hit and limb definition layouts; version 1 was mfp 1.x's */
 
 /* Run-time calls a frame may make before stepping. */
 enum trace_op {
@@ -103,11 +103,42 @@ static inline mfp_quat trace_get_quat(trace_in *in) {
     return q;
 }
 
+/* Takes the file's trailing checksum (XXH64 of every byte before it) off
+   in; false when the file is too short or the checksum does not match. */
+static inline int trace_strip_checksum(trace_in *in) {
+    if (in->size < 8) return 0;
+    trace_in tail = {in->data + in->size - 8, 8, 0, 0};
+    if (trace_get_u64(&tail) != XXH64(in->data, in->size - 8, 0)) return 0;
+    in->size -= 8;
+    return 1;
+}
+
+/* Reads the header. NULL when it is a version-2 header; otherwise why a
+   version-2 reader refuses the file (*version says which version it is, 0
+   when it is no trace at all). */
+static inline const char *trace_get_header(trace_in *in, uint32_t *version, uint32_t *characters, uint32_t *frames) {
+    const uint32_t magic = trace_get_u32(in);
+    *version = trace_get_u16(in);
+    const uint32_t reserved = trace_get_u16(in);
+    *characters = trace_get_u32(in), *frames = trace_get_u32(in);
+    if (in->failed || magic != TRACE_MAGIC || reserved != 0) return *version = 0, "not a trace (bad magic or header)";
+    if (*version == 1)
+        return "a version 1 trace (mfp 1.x's ray, hit and limb layouts): this reader takes version 2 only; "
+               "convert it with mfp-trace-upgrade";
+    if (*version != TRACE_VERSION) return "not a version 2 trace";
+    return NULL;
+}
+
 /* --------------------------------------------- definitions, both ways */
 
 /* Every field of an mfp_limb_def after struct_size, in struct order, as i32:
-   the same list serves both directions. */
-#define TRACE_LIMB_DEF_FIELDS(X, d)                                                                       \
+   the same list serves both directions. Version 1 stored the 1.x fields only;
+   version 2 appends 2.0's six. */
+#define TRACE_LIMB_DEF_FIELDS(X, d) TRACE_LIMB_DEF_FIELDS_1X(X, d) TRACE_LIMB_DEF_FIELDS_2_0(X, d)
+#define TRACE_LIMB_DEF_FIELDS_2_0(X, d)                                                                   \
+    X((d)->foot_radius) X((d)->height_smoothing_time) X((d)->rotation_smoothing_time)                     \
+    X((d)->sole_on_slope) X((d)->disable_plant_speed) X((d)->transition_curve)
+#define TRACE_LIMB_DEF_FIELDS_1X(X, d)                                                                    \
     X((d)->limb) X((d)->plant_foot) X((d)->disable_plant_distance) X((d)->disable_plant_angle)           \
     X((d)->forward.x) X((d)->forward.y) X((d)->forward.z) X((d)->up.x) X((d)->up.y) X((d)->up.z)         \
     X((d)->ik_hint_offset.x) X((d)->ik_hint_offset.y) X((d)->ik_hint_offset.z)                           \
@@ -132,6 +163,9 @@ static inline void trace_get_pelvis_def(trace_in *in, mfp_pelvis_def *d) {
     TRACE_PELVIS_DEF_FIELDS(TRACE_GET_FIELD, d)
 }
 
+/* Reads one limb definition in some version's layout. */
+typedef void (*trace_limb_def_reader)(trace_in *in, mfp_limb_def *d);
+
 /* ---------------------------------------------------------- characters */
 
 /* A recorded character, decoded: its definition's parts, and a bit per limb
@@ -144,18 +178,22 @@ typedef struct trace_character {
     uint32_t limbs_present;
 } trace_character;
 
-/* False for a limb count outside 1..4 (or a truncated trace). */
-static inline int trace_get_character(trace_in *in, trace_character *c) {
+/* False for a limb count outside 1..4 (or a truncated trace). The limb
+   definitions are read by get_limb_def (a version's layout). */
+static inline int trace_get_character_with(trace_in *in, trace_character *c, trace_limb_def_reader get_limb_def) {
     memset(c, 0, sizeof *c);
     c->layer_mask = trace_get_u32(in);
     trace_get_pelvis_def(in, &c->pelvis);
     c->limb_count = (int32_t)trace_get_u8(in);
     if (c->limb_count < 1 || c->limb_count > MFP_LIMB_COUNT) return 0;
     for (int l = 0; l < c->limb_count; ++l) {
-        trace_get_limb_def(in, &c->limbs[l]);
+        get_limb_def(in, &c->limbs[l]);
         c->limbs_present |= 1u << (c->limbs[l].limb & 3);
     }
     return !in->failed;
+}
+static inline int trace_get_character(trace_in *in, trace_character *c) {
+    return trace_get_character_with(in, c, trace_get_limb_def);
 }
 
 /* The mfp_character_def of a decoded character; it points into *c. */
@@ -181,8 +219,9 @@ typedef struct trace_call {
     mfp_pelvis_def pelvis_def;
 } trace_call;
 
-/* False for an unknown op (the call's arguments cannot be skipped then). */
-static inline int trace_get_call(trace_in *in, trace_call *c) {
+/* False for an unknown op (the call's arguments cannot be skipped then). A
+   limb definition is read by get_limb_def (a version's layout). */
+static inline int trace_get_call_with(trace_in *in, trace_call *c, trace_limb_def_reader get_limb_def) {
     memset(c, 0, sizeof *c);
     c->op = trace_get_u8(in), c->character = trace_get_u8(in);
     switch (c->op) {
@@ -191,13 +230,14 @@ static inline int trace_get_call(trace_in *in, trace_call *c) {
         case TRACE_OP_DISABLE_PLANT:
         case TRACE_OP_SET_PLANT_BLEND: c->limb = trace_get_i32(in), c->value = trace_get_i32(in); return 1;
         case TRACE_OP_SET_LAYER_MASK: c->value = trace_get_i32(in); return 1;
-        case TRACE_OP_SET_LIMB_DEF: trace_get_limb_def(in, &c->limb_def); return 1;
+        case TRACE_OP_SET_LIMB_DEF: get_limb_def(in, &c->limb_def); return 1;
         case TRACE_OP_SET_PELVIS_DEF: trace_get_pelvis_def(in, &c->pelvis_def); return 1;
         case TRACE_OP_SAVE_STATE:
         case TRACE_OP_LOAD_STATE: return 1;
         default: return 0;
     }
 }
+static inline int trace_get_call(trace_in *in, trace_call *c) { return trace_get_call_with(in, c, trace_get_limb_def); }
 
 /* Makes the call on the library's character; save and load use its one
    state slot. */
@@ -263,9 +303,11 @@ static inline mfp_vec3 trace_canonical_point(const mfp_ray *r, mfp_fixed distanc
     return v;
 }
 
+/* Canonical: a hit at the canonical point of a surface that does not move. */
 static inline int trace_hit_is_canonical(const mfp_ray *r, const mfp_hit *h) {
     mfp_vec3 p = trace_canonical_point(r, h->distance);
-    return h->hit == 1 && p.x == h->point.x && p.y == h->point.y && p.z == h->point.z;
+    const mfp_vec3 v = h->surface_velocity;
+    return h->hit == 1 && p.x == h->point.x && p.y == h->point.y && p.z == h->point.z && !v.x && !v.y && !v.z;
 }
 
 static inline void trace_hit(trace_out *o, const mfp_ray *r, const mfp_hit *h) {
@@ -283,10 +325,12 @@ static inline void trace_hit(trace_out *o, const mfp_ray *r, const mfp_hit *h) {
         trace_i32(o, h->distance);
         trace_vec(o, h->point);
         trace_vec(o, h->normal);
+        trace_vec(o, h->surface_velocity);
     }
 }
-/* False for an unknown kind. */
-static inline int trace_get_hit(trace_in *in, const mfp_ray *r, mfp_hit *h) {
+/* False for an unknown kind. A raw hit has a surface velocity from version 2
+   on (with_velocity); every other hit's is 0. */
+static inline int trace_get_hit_with(trace_in *in, const mfp_ray *r, mfp_hit *h, int with_velocity) {
     memset(h, 0, sizeof *h);
     switch (trace_get_u8(in)) {
         case TRACE_HIT_MISS: return 1;
@@ -301,21 +345,25 @@ static inline int trace_get_hit(trace_in *in, const mfp_ray *r, mfp_hit *h) {
             h->distance = trace_get_i32(in);
             h->point = trace_get_vec(in);
             h->normal = trace_get_vec(in);
+            if (with_velocity) h->surface_velocity = trace_get_vec(in);
             return 1;
         default: return 0;
     }
 }
+static inline int trace_get_hit(trace_in *in, const mfp_ray *r, mfp_hit *h) { return trace_get_hit_with(in, r, h, 1); }
 
 /* ----------------------------------------------------------- hashing */
 
-/* XXH64 of every field of the rays, little-endian, in order. */
-static inline uint64_t trace_rays_hash(const mfp_ray *rays, int32_t count) {
+/* XXH64 of every field of the rays, little-endian, in order; radius (2.0's)
+   only with_radius (version 2 on). */
+static inline uint64_t trace_rays_hash_with(const mfp_ray *rays, int32_t count, int with_radius) {
     trace_out o = {0, 0, 0, 0};
     for (int32_t i = 0; i < count; ++i) {
         const mfp_ray *r = &rays[i];
         trace_vec(&o, r->origin);
         trace_vec(&o, r->direction);
         trace_i32(&o, r->max_distance);
+        if (with_radius) trace_i32(&o, r->radius);
         trace_u32(&o, r->layer_mask);
         trace_i32(&o, r->character), trace_i32(&o, r->limb), trace_i32(&o, r->kind), trace_i32(&o, r->from_plant);
     }
@@ -323,6 +371,7 @@ static inline uint64_t trace_rays_hash(const mfp_ray *rays, int32_t count) {
     free(o.data);
     return h;
 }
+static inline uint64_t trace_rays_hash(const mfp_ray *rays, int32_t count) { return trace_rays_hash_with(rays, count, 1); }
 
 /* XXH64 of every field of a frame output after struct_size, little-endian. */
 static inline uint64_t trace_output_hash(const mfp_frame_output *f) {

@@ -51,7 +51,8 @@ struct Recorder {
     result = 0;
     if (mfp_ground_raycast(r, h, count, ground) != 0) result = 1;
     for (int32_t i = 0; i < count; ++i) {
-      if (h[i].hit == 1) {
+      // Only a ray's hit lies on its axis; a sphere's contact is radius off it, and stays raw.
+      if (h[i].hit == 1 && r[i].radius == 0) {
         mfp_vec3 p = trace_canonical_point(&r[i], h[i].distance);
         if (abs(p.x - h[i].point.x) <= 2 && abs(p.y - h[i].point.y) <= 2 && abs(p.z - h[i].point.z) <= 2)
           h[i].point = p;

@@ -45,13 +45,9 @@ public:
 
     // Returns the frame count; throws Mismatch.
     uint32_t run() {
-        if (in_.size < 8) throw Mismatch{"too short"};
-        trace_in tail = {in_.data + in_.size - 8, 8, 0, 0};
-        if (trace_get_u64(&tail) != XXH64(in_.data, in_.size - 8, 0)) throw Mismatch{"file checksum"};
-        in_.size -= 8;
-        if (trace_get_u32(&in_) != TRACE_MAGIC || trace_get_u16(&in_) != TRACE_VERSION || trace_get_u16(&in_) != 0)
-            throw Mismatch{"not a version 1 trace"};
-        const uint32_t count = trace_get_u32(&in_), frames = trace_get_u32(&in_);
+        if (!trace_strip_checksum(&in_)) throw Mismatch{"too short, or file checksum mismatch"};
+        uint32_t version = 0, count = 0, frames = 0;
+        if (const char *refused = trace_get_header(&in_, &version, &count, &frames)) throw Mismatch{refused};
         if (count == 0 || count > 64) throw Mismatch{"bad character count"};
 
         std::optional<mfp::Context> context;

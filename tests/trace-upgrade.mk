@@ -1,0 +1,29 @@
+# test-trace-upgrade: the version-2 golden traces are 1.x's version-1 traces upgraded, and the
+# recorder agrees (tools/trace/TRACE_FORMAT.md, "Re-recordings").
+# - Every trace in tests/golden/traces-v1/ is converted by mfp-trace-upgrade, which replays it
+#   through this build and refuses any ray, status or output that differs from 1.x's; each
+#   result must be byte-identical to the golden of the same name in tests/golden/traces/.
+# - The same scenarios, and only those (the suite's later ones have no 1.x trace), are recorded
+#   afresh by mfp-trace-record; each must be byte-identical to the golden too.
+# - A copy of each version-1 trace with one expected output hash wrong must be refused.
+
+TRACES_V1 := $(sort $(wildcard tests/golden/traces-v1/*.mfpt))
+TRACE_UPGRADE_DIR := $(B)/trace-upgrade
+
+.PHONY: test-trace-upgrade
+test-trace-upgrade: $(B)/mfp-trace-upgrade$(EXE) $(B)/mfp-trace-record$(EXE)
+	@rm -rf $(TRACE_UPGRADE_DIR) && mkdir -p $(TRACE_UPGRADE_DIR)/upgraded $(TRACE_UPGRADE_DIR)/recorded
+	@for t in $(TRACES_V1); do \
+	  $(RUN) $(B)/mfp-trace-upgrade$(EXE) $$t $(TRACE_UPGRADE_DIR)/upgraded/$$(basename $$t) || exit 1; \
+	done > $(TRACE_UPGRADE_DIR)/log 2>&1 || { cat $(TRACE_UPGRADE_DIR)/log; exit 1; }
+	@$(RUN) $(B)/mfp-trace-upgrade$(EXE) --corrupt $(TRACES_V1) >> $(TRACE_UPGRADE_DIR)/log 2>&1 \
+	  || { cat $(TRACE_UPGRADE_DIR)/log; exit 1; }
+	@$(RUN) $(B)/mfp-trace-record$(EXE) $(TRACE_UPGRADE_DIR)/recorded $(basename $(notdir $(TRACES_V1))) \
+	  >> $(TRACE_UPGRADE_DIR)/log 2>&1 || { cat $(TRACE_UPGRADE_DIR)/log; exit 1; }
+	@for t in $(notdir $(TRACES_V1)); do \
+	  cmp tests/golden/traces/$$t $(TRACE_UPGRADE_DIR)/upgraded/$$t || { echo "test-trace-upgrade: $$t upgraded differs from the golden"; exit 1; }; \
+	  cmp tests/golden/traces/$$t $(TRACE_UPGRADE_DIR)/recorded/$$t || { echo "test-trace-upgrade: $$t recorded differs from the golden"; exit 1; }; \
+	done
+	@echo "test-trace-upgrade: $(words $(TRACES_V1)) version-1 traces replayed with every 1.x output matched; upgraded and re-recorded, each byte-identical to its version-2 golden; corrupted copies refused"
+
+TEST_EXTRA += test-trace-upgrade
