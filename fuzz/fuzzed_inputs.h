@@ -43,7 +43,7 @@ inline void limb_def(FuzzedDataProvider &d, mfp_limb_def *def, int32_t limb) {
     mfp_limb_def_default(def, limb);
     const int changes = d.ConsumeIntegralInRange<int>(0, 6);
     for (int i = 0; i < changes; ++i) {
-        switch (d.ConsumeIntegralInRange<int>(0, 21)) {
+        switch (d.ConsumeIntegralInRange<int>(0, 27)) {
             case 0: def->plant_foot = d.ConsumeIntegralInRange<int32_t>(-1, 2); break;
             case 1: tweak(d, &def->disable_plant_distance, -0.1, 1); break;
             case 2: tweak(d, &def->disable_plant_angle, -10, 200); break;
@@ -65,6 +65,12 @@ inline void limb_def(FuzzedDataProvider &d, mfp_limb_def *def, int32_t limb) {
             case 18: def->solve_leg = d.ConsumeIntegralInRange<int32_t>(-1, 2); break;
             case 19: tweak(d, &def->leg_soften, -0.2, 1.2); break;
             case 20: def->limb = d.ConsumeIntegralInRange<int32_t>(-1, 5); break;
+            case 21: tweak(d, &def->foot_radius, -0.02, 0.15); break;
+            case 22: tweak(d, &def->height_smoothing_time, -0.1, 1); break;
+            case 23: tweak(d, &def->rotation_smoothing_time, -0.1, 1); break;
+            case 24: def->sole_on_slope = d.ConsumeIntegralInRange<int32_t>(-1, 2); break;
+            case 25: tweak(d, &def->disable_plant_speed, -0.5, 5); break;
+            case 26: def->transition_curve = d.ConsumeIntegralInRange<int32_t>(-1, 2); break;
             default: def->struct_size += d.ConsumeIntegralInRange<int32_t>(-8, 8); break;
         }
     }

@@ -1,6 +1,7 @@
 // A raycast callback whose every hit the fuzzer chooses: plausible contacts, misses, and the
 // hostile kinds the library must survive (hits behind the origin or past max_distance, points
-// off the ray, zero, tiny and backward normals, raw extremes, invalid hit flags, error returns).
+// off the ray, zero, tiny and backward normals, raw extremes, invalid hit flags, error returns,
+// surface velocities up to the extremes).
 #ifndef MFP_FUZZ_HOSTILE_RAYCAST_H
 #define MFP_FUZZ_HOSTILE_RAYCAST_H
 
@@ -44,6 +45,9 @@ inline void fill_hit(FuzzedDataProvider &d, const mfp_ray &r, mfp_hit &h) {
             h.distance = d.ConsumeIntegralInRange<int32_t>(0, r.max_distance > 0 ? r.max_distance : 0);
             h.point = along(r, h.distance);
             h.normal = {back.x + fixed_in(d, -0.7, 0.7), back.y + fixed_in(d, -0.7, 0.7), back.z + fixed_in(d, -0.7, 0.7)};
+            if (d.ConsumeBool())  // moving ground, plausible or extreme
+                h.surface_velocity = d.ConsumeBool() ? mfp_vec3{fixed_in(d, -3, 3), fixed_in(d, -3, 3), fixed_in(d, -3, 3)}
+                                                     : mfp_vec3{any_fixed(d), any_fixed(d), any_fixed(d)};
             return;
         }
         case 4:  // behind the origin or past the end
@@ -69,13 +73,14 @@ inline void fill_hit(FuzzedDataProvider &d, const mfp_ray &r, mfp_hit &h) {
             h.normal = back;
             return;
         case 7:  // a hit flag other than 0/1
-            h = mfp_hit{d.ConsumeIntegral<int32_t>(), r.max_distance / 2, along(r, r.max_distance / 2), back};
+            h = mfp_hit{d.ConsumeIntegral<int32_t>(), r.max_distance / 2, along(r, r.max_distance / 2), back, mfp_vec3{}};
             return;
         default:  // every field raw
             h.hit = d.ConsumeIntegralInRange<int32_t>(0, 1);
             h.distance = any_fixed(d);
             h.point = {any_fixed(d), any_fixed(d), any_fixed(d)};
             h.normal = {any_fixed(d), any_fixed(d), any_fixed(d)};
+            h.surface_velocity = {any_fixed(d), any_fixed(d), any_fixed(d)};
             return;
     }
 }

@@ -55,6 +55,11 @@ static const defect kLimbInvalid[] = {
     LIMB1("debug_rays INT32_MIN", debug_rays, INT32_MIN),
     LIMB1("solve_leg 2", solve_leg, 2),
     LIMB1("solve_leg -1", solve_leg, -1),
+    LIMB1("sole_on_slope 2", sole_on_slope, 2),
+    LIMB1("sole_on_slope -1", sole_on_slope, -1),
+    LIMB1("transition_curve 2", transition_curve, 2),
+    LIMB1("transition_curve -1", transition_curve, -1),
+    LIMB1("transition_curve INT32_MAX", transition_curve, INT32_MAX),
 };
 static const defect kLimbVector[] = {
     LIMB_ZERO("forward zero", forward),
@@ -75,6 +80,10 @@ static const defect kLimbLength[] = {
     LIMB1("foot_ground_threshold -1 raw", foot_ground_threshold, -1),
     LIMB1("extra_ray_distance_min -1 raw", extra_ray_distance_min, -1),
     LIMB1("extra_ray_distance_max -1 raw (below the minimum)", extra_ray_distance_max, -1),
+    LIMB1("foot_radius -1 raw", foot_radius, -1),
+    LIMB1("height_smoothing_time -1 raw", height_smoothing_time, -1),
+    LIMB1("rotation_smoothing_time -1 m", rotation_smoothing_time, -ONE),
+    LIMB1("disable_plant_speed -1 raw", disable_plant_speed, -1),
 };
 /* Past a limit by the least step, and further. */
 static const defect kLimbRange[] = {
@@ -103,6 +112,11 @@ static const defect kLimbRange[] = {
     LIMB1("leg_soften -1 raw", leg_soften, -1),
     LIMB1("leg_soften 1 + 1 raw", leg_soften, ONE + 1),
     LIMB1("leg_soften 2", leg_soften, 2 * ONE),
+    {"foot_radius = foot_height 0.1 + 1 raw", 2, {LF_(foot_height, 6554), LF_(foot_radius, 6554 + 1)}},
+    {"foot_radius 0.2 > foot_height 0.15", 2, {LF_(foot_radius, 2 * 6554), LF_(foot_height, 9830)}},
+    LIMB1("height_smoothing_time max + 1 raw", height_smoothing_time, MAX_LENGTH + 1),
+    LIMB1("rotation_smoothing_time max + 1 raw", rotation_smoothing_time, MAX_LENGTH + 1),
+    LIMB1("disable_plant_speed max + 1 raw", disable_plant_speed, MAX_LENGTH + 1),
 };
 
 static const defect kPelvisSize[] = {
@@ -144,6 +158,13 @@ static const defect kLimbEdges[] = {
     LIMB1("transition_time 0", transition_time, 0),
     {"extra_ray_distance_min = max", 2, {LF_(extra_ray_distance_min, ONE), LF_(extra_ray_distance_max, ONE)}},
     LIMB1("leg_soften 1", leg_soften, ONE),
+    {"foot_radius = foot_height 0.1", 2, {LF_(foot_height, 6554), LF_(foot_radius, 6554)}},
+    {"foot_radius 0 with foot_height 0", 2, {LF_(foot_radius, 0), LF_(foot_height, 0)}},
+    LIMB1("height_smoothing_time max", height_smoothing_time, MAX_LENGTH),
+    LIMB1("rotation_smoothing_time max", rotation_smoothing_time, MAX_LENGTH),
+    LIMB1("disable_plant_speed max", disable_plant_speed, MAX_LENGTH),
+    LIMB1("sole_on_slope 1", sole_on_slope, 1),
+    LIMB1("transition_curve 1", transition_curve, 1),
     {"up (0, 0, 1 raw)", 3, {LF_(up.x, 0), LF_(up.y, 0), LF_(up.z, 1)}},
 };
 static const defect kPelvisEdges[] = {

@@ -132,6 +132,8 @@ static mfp_limb_def retuned_limb_def(int32_t limb) {
     d.foot_length = 3 * ONE / 10, d.foot_half_width = 7 * ONE / 100, d.foot_height = 12 * ONE / 100;
     d.transition_time = 35 * ONE / 100, d.disable_plant_distance = 4 * ONE / 10;
     d.extra_ray_distance = ONE / 20, d.ik_hint_offset.z = ONE / 5;
+    d.foot_radius = ONE / 50, d.height_smoothing_time = ONE / 10, d.rotation_smoothing_time = ONE / 20;
+    d.sole_on_slope = 1, d.disable_plant_speed = 2 * ONE, d.transition_curve = 1;
     return d;
 }
 static mfp_status set_limb(fixture *f, mfp_limb_def d) {

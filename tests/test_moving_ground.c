@@ -120,12 +120,51 @@ static void on_static_ground_the_plant_stays_put(void **state) {
     scene_close(&s);
 }
 
+/* The engine's velocities are used as given, so a hostile one (every component at the extreme,
+   for 200 steps) must still leave the plant within the coordinate range and the state one that
+   saves and loads. */
+static int32_t racing_floor(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *user) {
+    int32_t status = test_world_raycast(rays, hits, count, user);
+    for (int32_t i = 0; i < count; ++i)
+        if (hits[i].hit) hits[i].surface_velocity = (mfp_vec3){INT32_MAX, INT32_MIN, INT32_MAX};
+    return status;
+}
+
+static void a_hostile_velocity_keeps_the_state_sound(void **state) {
+    (void)state;
+    test_world w;
+    test_world_init(&w);
+    test_world_add_plane(&w, 0, 0, 0, 0, 1, 0, 0);
+    mfp_context_def def;
+    mfp_context_def_default(&def);
+    def.raycast = racing_floor;
+    def.raycast_user = &w;
+    mfp_context *ctx = NULL;
+    assert_int_equal(mfp_context_create(&def, &ctx), MFP_OK);
+    g_release_distance = 64; /* so the plant is kept however far it runs */
+    mfp_character *ch = test_character(ctx, LEFT, 1, tune);
+    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    mfp_frame_output out = test_output();
+    for (int k = 0; k < 200; ++k) assert_int_equal(mfp_step(ch, &in, &out), MFP_OK);
+    unsigned char saved[MFP_STATE_MAX_SIZE];
+    size_t written = 0;
+    assert_int_equal(mfp_save_state(ch, saved, sizeof saved, &written), MFP_OK);
+    assert_int_equal(mfp_load_state(ch, saved, written), MFP_OK);
+    const mfp_fixed limit = MFP_MAX_COORDINATE * MFP_FIXED_ONE;
+    for (int k = 0; k < 3; ++k) {
+        const mfp_fixed c = (&out.limbs[0].ik_position.x)[k];
+        assert_true(c >= -limit && c <= limit);
+    }
+    mfp_context_destroy(ctx);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(a_plant_rides_a_platform_without_skating),
         cmocka_unit_test(a_sliding_animation_does_not_drag_the_plant),
         cmocka_unit_test(a_tick_q16_cannot_hold_drifts_by_its_rounding),
         cmocka_unit_test(on_static_ground_the_plant_stays_put),
+        cmocka_unit_test(a_hostile_velocity_keeps_the_state_sound),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
