@@ -99,6 +99,42 @@ CELL(mesh_range) {
     SUB(0, mfp_ground_add_triangles(f->ground, far, 3, kIndices, 3, 0))
     return CELL_DONE;
 }
+/* The fixture's ground holds one shape, its plane (shape 0). A refused call must leave the probe's
+   hits as they were, surface_velocity included. (Marked unused until test_contract.c's table
+   lists them.) */
+static const mfp_vec3 kOneMetrePerSecond = {MFP_FIXED_ONE, 0, 0};
+CELL(velocity_null) { SUB(0, mfp_ground_set_velocity(NULL, 0, kOneMetrePerSecond)) return CELL_DONE; }
+CELL(velocity_invalid) {
+    static const int32_t shapes[] = {-1, 1, INT32_MAX, INT32_MIN};
+    if (k >= COUNT(shapes)) return CELL_DONE;
+    return mfp_ground_set_velocity(f->ground, shapes[k], kOneMetrePerSecond);
+}
+/* For sub-case k < 6: base with component k % 3 set just past +limit (k < 3) or -limit metres. */
+static mfp_vec3 one_component_past(int k, int32_t limit, mfp_vec3 base) {
+    const mfp_fixed past = limit * MFP_FIXED_ONE + 1;
+    mfp_fixed c[3] = {base.x, base.y, base.z};
+    c[k % 3] = k < 3 ? past : -past;
+    const mfp_vec3 v = {c[0], c[1], c[2]};
+    return v;
+}
+/* Each component just past +-MFP_MAX_LENGTH m/s, the others sound. */
+CELL(velocity_range) {
+    if (k >= 6) return CELL_DONE;
+    const mfp_vec3 sound = {MFP_FIXED_ONE, 0, -MFP_FIXED_ONE};
+    return mfp_ground_set_velocity(f->ground, 0, one_component_past(k, MFP_MAX_LENGTH, sound));
+}
+CELL(move_null) { SUB(0, mfp_ground_move_shape(NULL, 0, kOneMetrePerSecond)) return CELL_DONE; }
+CELL(move_invalid) {
+    static const int32_t shapes[] = {-1, 1, INT32_MAX, INT32_MIN};
+    if (k >= COUNT(shapes)) return CELL_DONE;
+    return mfp_ground_move_shape(f->ground, shapes[k], kOneMetrePerSecond);
+}
+/* The plane's point (the origin) moved just past +-MFP_MAX_COORDINATE on each axis. */
+CELL(move_range) {
+    if (k >= 6) return CELL_DONE;
+    return mfp_ground_move_shape(f->ground, 0, one_component_past(k, MFP_MAX_COORDINATE, kZero3));
+}
+
 /* mfp_ground_raycast is a callback: it answers non-zero (here MFP_ERR_NULL / MFP_ERR_RANGE by
    analogy in the table) and writes no hit. */
 CELL(raycast_null) {

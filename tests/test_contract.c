@@ -112,6 +112,8 @@ static const row kContract[] = {
     {"mfp_ground_add_heightfield",
      {NUL(field_null), INVALID(field_invalid), LENGTH(field_length, MFP_ERR_RANGE), RANGE(field_range)}},
     {"mfp_ground_add_triangles", {NUL(mesh_null), INVALID(mesh_invalid), RANGE(mesh_range)}},
+    {"mfp_ground_set_velocity", {NUL(velocity_null), INVALID(velocity_invalid), RANGE(velocity_range)}},
+    {"mfp_ground_move_shape", {NUL(move_null), INVALID(move_invalid), RANGE(move_range)}},
     {"mfp_ground_raycast (returns non-zero)", {NUL(raycast_null), INVALID(raycast_invalid)}},
     {"mfp_fixed_from_double_checked", {NUL(checked_null), RANGE(checked_range)}},
     {"mfp_abi_sizeof (returns -1)", {INVALID(abi_sizeof_invalid)}},

@@ -211,7 +211,25 @@ static mfp_status bad_triangles(mfp_ground *g, pick *p) {
 }
 
 typedef mfp_status (*case_list)(mfp_ground *g, pick *p);
-static const case_list kLists[3] = {bad_plane_or_box, bad_heightfield, bad_triangles};
+/* Velocities and moves: both scenes have shape 0 (a plane), neither a shape 4. */
+static mfp_status bad_motion(mfp_ground *g, pick *p) {
+    const mfp_vec3 slow = v3r(ONE, 0, 0), fast_x = v3r(MFP_MAX_LENGTH * ONE + 1, 0, 0);
+    const mfp_vec3 fast_z = v3r(0, 0, -MFP_MAX_LENGTH * ONE - 1), out_x = v3r(MAXC + 1, 0, 0), out_y = v3r(0, -MAXC - 1, 0);
+    static const int32_t bad_shapes[4] = {-1, 4, INT32_MIN, INT32_MAX};
+    CASE(MFP_ERR_NULL, "set_velocity: NULL ground", mfp_ground_set_velocity(NULL, 0, slow))
+    for (int s = 0; s < 4; ++s)
+        CASE(MFP_ERR_INVALID_ARG, "set_velocity: no such shape", mfp_ground_set_velocity(g, bad_shapes[s], slow))
+    CASE(MFP_ERR_RANGE, "set_velocity: x past +MFP_MAX_LENGTH", mfp_ground_set_velocity(g, 0, fast_x))
+    CASE(MFP_ERR_RANGE, "set_velocity: z past -MFP_MAX_LENGTH", mfp_ground_set_velocity(g, 0, fast_z))
+    CASE(MFP_ERR_INVALID_ARG, "set_velocity: no such shape, and too fast", mfp_ground_set_velocity(g, 4, fast_x))
+    CASE(MFP_ERR_NULL, "move_shape: NULL ground", mfp_ground_move_shape(NULL, 0, slow))
+    for (int s = 0; s < 4; ++s) CASE(MFP_ERR_INVALID_ARG, "move_shape: no such shape", mfp_ground_move_shape(g, bad_shapes[s], slow))
+    CASE(MFP_ERR_RANGE, "move_shape: the plane's point past +MFP_MAX_COORDINATE in x", mfp_ground_move_shape(g, 0, out_x))
+    CASE(MFP_ERR_RANGE, "move_shape: the plane's point past -MFP_MAX_COORDINATE in y", mfp_ground_move_shape(g, 0, out_y))
+    return NO_CASE;
+}
+
+static const case_list kLists[4] = {bad_plane_or_box, bad_heightfield, bad_triangles, bad_motion};
 
 /* Sound arguments of each shape, which must be accepted after all that. */
 static void sound_calls_succeed(mfp_ground *g) {
@@ -236,7 +254,7 @@ static void every_bad_shape_fails_and_changes_nothing(void **state) {
         for (int i = 0; i < PROBES; ++i) seen += before[i].hit;
         assert_true(seen > 0); /* the probe sees the ground, so a change would show */
         int cases = 0;
-        for (int list = 0; list < 3; ++list)
+        for (int list = 0; list < COUNT(kLists); ++list)
             for (int k = 0;; ++k, ++cases) {
                 pick p = {k, 0, MFP_OK, NULL};
                 const long live = counts.live_bytes, allocs = counts.allocs, frees = counts.frees;
@@ -249,7 +267,7 @@ static void every_bad_shape_fails_and_changes_nothing(void **state) {
                 probe(g, after);
                 if (memcmp(before, after, sizeof before)) fail_msg("scene %d, %s: the ground changed", scene, p.what);
             }
-        assert_int_equal(cases, 89); /* every case ran */
+        assert_int_equal(cases, 104); /* every case ran */
         sound_calls_succeed(g);
         mfp_ground_destroy(g);
         assert_allocator_clean(&counts);

@@ -22,6 +22,13 @@ static void tune_rich(mfp_limb_def *d) {
     d->auto_extra_ray_distance = d->limb == 1;
     d->debug_rays = 1;
     d->ik_hint_offset = v3(0.01 * d->limb, 0, 0.2);
+    /* The 2.0 settings, so that rollback covers what they keep from step to step. */
+    d->foot_radius = fx(0.02);
+    d->height_smoothing_time = fx(0.05);
+    d->rotation_smoothing_time = fx(0.04);
+    d->sole_on_slope = 1;
+    d->disable_plant_speed = fx(3);
+    d->transition_curve = d->limb == 1;
 }
 
 /* Flat ground, then a 0.2 m step up at z > 1, then a slope beyond z = 2. */
@@ -80,7 +87,7 @@ static size_t save(mfp_character *ch, uint8_t *buf) {
 /* Offsets from capi/STATE_FORMAT.md. */
 #define PAYLOAD 12
 #define LIMB0 (PAYLOAD + 31) /* the first limb's settings */
-#define STATE0 (LIMB0 + 92)  /* its run-time values */
+#define STATE0 (LIMB0 + 113) /* its run-time values */
 
 static uint32_t le32(const uint8_t *p) { return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24; }
 
@@ -94,14 +101,14 @@ static void the_bytes_are_as_documented(void **state) {
         assert_int_equal(mfp_set_layer_mask(r.s.ch, 0xA1B2C3D4u), MFP_OK);
         size_t needed = 0;
         assert_int_equal(mfp_save_state(r.s.ch, NULL, 0, &needed), MFP_OK);
-        assert_int_equal(needed, 12 + 31 + 244 * (size_t)limbs + 8);
+        assert_int_equal(needed, 12 + 31 + 290 * (size_t)limbs + 8);
         uint8_t buf[MFP_STATE_MAX_SIZE];
         size_t n = 0;
         assert_int_equal(mfp_save_state(r.s.ch, buf, needed - 1, &n), MFP_ERR_BUFFER_TOO_SMALL);
         assert_int_equal(n, needed);
         assert_int_equal(save(r.s.ch, buf), needed);
         assert_memory_equal(buf, "MFPS", 4);
-        assert_int_equal(buf[4] | buf[5] << 8, 1); /* version */
+        assert_int_equal(buf[4] | buf[5] << 8, 2); /* version */
         assert_int_equal(buf[6] | buf[7] << 8, 0);
         assert_int_equal(le32(buf + 8), needed - 20);
         assert_int_equal(le32(buf + 12), 0xA1B2C3D4u);       /* layer mask */
@@ -114,6 +121,11 @@ static void the_bytes_are_as_documented(void **state) {
         assert_int_equal(le32(buf + LIMB0 + 1), (uint32_t)fx(0.30));
         assert_int_equal(le32(buf + LIMB0 + 49), (uint32_t)fx(0.22)); /* foot_length */
         assert_int_equal(buf[LIMB0 + 86], 1);                         /* debug_rays */
+        assert_int_equal(le32(buf + LIMB0 + 92), (uint32_t)fx(0.02)); /* foot_radius, the first 2.0 setting */
+        assert_int_equal(le32(buf + LIMB0 + 100), (uint32_t)fx(0.04)); /* rotation_smoothing_time */
+        assert_int_equal(buf[LIMB0 + 104], 1);                        /* sole_on_slope */
+        assert_int_equal(le32(buf + LIMB0 + 105), (uint32_t)fx(3));   /* disable_plant_speed */
+        assert_int_equal(le32(buf + LIMB0 + 109), 0);                 /* transition_curve */
         assert_int_equal(buf[STATE0], 1);                             /* active */
         uint64_t sum = XXH64(buf, needed - 8, 0), stored = 0;
         for (int i = 0; i < 8; ++i) stored |= (uint64_t)buf[needed - 8 + i] << (8 * i);
@@ -237,7 +249,8 @@ static void malformed_states_are_rejected_and_change_nothing(void **state) {
         int width;
     } fields[] = {
         {"bad magic", 0, 0x5350464E, 4},
-        {"version 2", 4, 2, 2},
+        {"version 1 (a 1.x state)", 4, 1, 2},
+        {"version 3", 4, 3, 2},
         {"reserved 1", 6, 1, 2},
         {"pelvis flag 2", PAYLOAD + 4, 2, 1},
         {"min leg above max", PAYLOAD + 10, (uint32_t)fx(2), 4},
@@ -250,6 +263,11 @@ static void malformed_states_are_rejected_and_change_nothing(void **state) {
         {"foot_length 0", LIMB0 + 49, 0, 4},
         {"rotation limit 90", LIMB0 + 61, (uint32_t)fx(90), 4},
         {"debug_rays 3", LIMB0 + 86, 3, 1},
+        {"foot_radius above foot_height", LIMB0 + 92, (uint32_t)fx(0.2), 4},
+        {"height smoothing -1 raw", LIMB0 + 96, (uint32_t)-1, 4},
+        {"sole_on_slope 2", LIMB0 + 104, 2, 1},
+        {"disable_plant_speed 65", LIMB0 + 105, (uint32_t)fx(65), 4},
+        {"transition_curve 2", LIMB0 + 109, 2, 4},
         {"active 7", STATE0, 7, 1},
         {"ik weight 1.5", STATE0 + 1, (uint32_t)fx(1.5), 4},
         {"negative blend speed", STATE0 + 13, (uint32_t)fx(-1), 4},
@@ -257,6 +275,10 @@ static void malformed_states_are_rejected_and_change_nothing(void **state) {
         {"held rotation zero", STATE0 + 30, 0, 16},
         {"planted 2", STATE0 + 18 + 40 + 24, 2, 1},
         {"plantedness 2", STATE0 + 18 + 40 + 24 + 2, (uint32_t)fx(2), 4},
+        {"carry remainder 2^15 + 1", STATE0 + 152, 32769, 4},
+        {"carry remainder -2^15 - 1", STATE0 + 160, (uint32_t)-32769, 4},
+        {"has a last FK ankle 2", STATE0 + 164, 2, 1},
+        {"last FK ankle beyond the world", STATE0 + 169, (uint32_t)fx(-20000), 4},
     };
     for (size_t f = 0; f < sizeof fields / sizeof fields[0]; ++f) {
         memcpy(bad, good, n);

@@ -381,11 +381,11 @@ static void two_phases_allocate_nothing(void **state) {
     assert_allocator_clean(&counts);
 }
 
-/* Two-phase stepping came with 1.1: the library loaded says so, as the header does. */
-static void the_library_is_version_1_1(void **state) {
+/* Two-phase stepping came with 1.1 and stays in 2.x: the library loaded says so, as the header
+   does. */
+static void the_library_has_two_phase_stepping(void **state) {
     (void)state;
-    assert_int_equal(MFP_VERSION_MAJOR, 1);
-    assert_true(MFP_VERSION_MINOR >= 1);
+    assert_true(MFP_VERSION_MAJOR >= 2 || (MFP_VERSION_MAJOR == 1 && MFP_VERSION_MINOR >= 1));
     assert_int_equal(mfp_version(), (uint32_t)(MFP_VERSION_MAJOR << 16 | MFP_VERSION_MINOR << 8 | MFP_VERSION_PATCH));
 }
 
@@ -398,7 +398,7 @@ int main(void) {
         cmocka_unit_test(begin_and_end_check_their_arguments),
         cmocka_unit_test(a_context_without_a_callback_steps_in_two_phases_only),
         cmocka_unit_test(two_phases_allocate_nothing),
-        cmocka_unit_test(the_library_is_version_1_1),
+        cmocka_unit_test(the_library_has_two_phase_stepping),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

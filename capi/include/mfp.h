@@ -168,7 +168,8 @@ typedef struct mfp_ray {
     mfp_vec3 direction;    /* unit length: minus the limb's up vector */
     mfp_fixed max_distance; /* metres along direction */
     mfp_fixed radius;      /* 2.0. 0: a ray; > 0: a sphere of this radius, centred on origin, swept
-                              along direction (the limb's foot_radius) */
+                              along direction (the limb's foot_radius). The reference ground reports
+                              a miss for a negative radius or one past MFP_MAX_LENGTH */
     uint32_t layer_mask;   /* the character's mask: the engine must ignore layers not in it */
     int32_t character;     /* index in the mfp_step_many batch (0 for mfp_step) */
     int32_t limb;          /* MFP_LIMB_* */
@@ -658,7 +659,8 @@ MFP_API mfp_status mfp_ground_move_shape(mfp_ground *g, int32_t shape, mfp_vec3 
    sphere, exactly, in integers: the hit is the first contact of the sphere centred on
    origin + direction * distance, point the contact on the surface and normal the surface's
    normal there (for an edge or a corner, from the contact toward the centre). A sphere that
-   starts touching or inside a shape does not hit it. Returns non-zero only for NULL arguments
+   starts touching or inside a shape does not hit it (a mesh or a heightfield:
+   touching any one of its triangles). Returns non-zero only for NULL arguments
    or a negative count. It only reads the ground: contexts on several threads may cast into one
    ground at once, as long as no shape is being added, moved or given a velocity. */
 MFP_API int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *ground);

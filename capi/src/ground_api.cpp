@@ -122,6 +122,27 @@ MFP_EXPORT mfp_status mfp_ground_add_triangles(mfp_ground *g, const mfp_vec3 *ve
   return MFP_OK;
 }
 
+// A shape index the ground has: shapes are numbered across kinds in the order added.
+static bool is_shape(const mfp_ground *g, int32_t shape) {
+  return shape >= 0 && shape < mfp::core::ground_shape_count(g->core);
+}
+
+MFP_EXPORT mfp_status mfp_ground_set_velocity(mfp_ground *g, int32_t shape, mfp_vec3 velocity) {
+  if (!g) return MFP_ERR_NULL;
+  if (!is_shape(g, shape)) return MFP_ERR_INVALID_ARG;
+  const fx v[3] = {velocity.x, velocity.y, velocity.z};
+  for (fx c : v)
+    if (c < -mfp::core::kMaxLength || c > mfp::core::kMaxLength) return MFP_ERR_RANGE;
+  mfp::core::ground_set_velocity(&g->core, shape, mfp::core::to_core(velocity));
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_ground_move_shape(mfp_ground *g, int32_t shape, mfp_vec3 delta) {
+  if (!g) return MFP_ERR_NULL;
+  if (!is_shape(g, shape)) return MFP_ERR_INVALID_ARG;
+  return mfp::core::ground_move_shape(&g->core, shape, mfp::core::to_core(delta)) ? MFP_OK : MFP_ERR_RANGE;
+}
+
 MFP_EXPORT int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *ground) {
   if (!ground) return MFP_ERR_NULL;
   if (count < 0) return MFP_ERR_INVALID_ARG;

@@ -5,20 +5,8 @@
 #include "math/wide_normalize.h"
 
 namespace mfp::core {
-namespace {
 
-constexpr int64_t kAxisOne = (int64_t)1 << 27;  // the axes' unit
-
-// A parameter t = num / den, den > 0 (num and den in the same units).
-struct Fraction {
-  int64_t num, den;
-};
-
-// a < b exactly: num and den are below 2^60 and 2^45, so the cross products
-// need 128 bits.
 bool less(Fraction a, Fraction b) { return less(mul_wide(a.num, b.den), mul_wide(b.num, a.den)); }
-
-}  // namespace
 
 bool make_box(vec3 center, vec3 half_extents, quat rotation, Box *out) {
   const int64_t h[3] = {half_extents.x, half_extents.y, half_extents.z};
@@ -57,10 +45,26 @@ bool make_box(vec3 center, vec3 half_extents, quat rotation, Box *out) {
   return true;
 }
 
-void intersect(const Box &b, const RayQuery &q, Nearest *best) {
+void box_corners(const Box &b, int64_t out[8][3]) {
+  const int64_t c[3] = {b.center.x, b.center.y, b.center.z};
+  for (int k = 0; k < 8; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      // half is h * 2^27 and the axes have 27 fraction bits: (half >> 27) * axis fits (< 2^57).
+      int64_t sum = 0;
+      for (int a = 0; a < 3; ++a) {
+        const int64_t u[3] = {b.axis[a].x, b.axis[a].y, b.axis[a].z};
+        const int64_t term = (b.half[a] / kAxisOne) * u[i];
+        sum += ((k >> a) & 1) ? term : -term;
+      }
+      out[k][i] = c[i] + div_round(sum, kAxisOne);
+    }
+  }
+}
+
+BoxEntry enter_box(const Box &b, const RayQuery &q, int64_t grow, SlabEntry *out) {
   // Along the ray, the offset from the centre along axis a is
   // s(t) = t * den - num with num = axis . (center - o), den = axis . d, and
-  // the box is |s| <= half on every axis.
+  // the box is |s| <= half + grow on every axis.
   const int64_t rel[3] = {(int64_t)b.center.x - q.o[0], (int64_t)b.center.y - q.o[1],
                           (int64_t)b.center.z - q.o[2]};
   bool entered = false;
@@ -72,32 +76,40 @@ void intersect(const Box &b, const RayQuery &q, Nearest *best) {
     const wide3 &u = b.axis[a];
     int64_t num = u.x * rel[0] + u.y * rel[1] + u.z * rel[2];  // < 2^59.5
     int64_t den = u.x * q.d[0] + u.y * q.d[1] + u.z * q.d[2];  // < 2^44.8
-    int64_t h = b.half[a];                                      // <= 2^57
+    int64_t h = b.half[a] + grow;                               // <= 2^57 + 2^49
     if (den == 0) {
-      if (num - h > 0 || num + h < 0) return;  // parallel and outside this slab
+      if (num - h > 0 || num + h < 0) return BoxEntry::kMiss;  // parallel and outside this slab
       continue;
     }
     // Entering where s = -half (den > 0) or s = +half (den < 0).
     Fraction in = den > 0 ? Fraction{num - h, den} : Fraction{-(num + h), -den};
-    Fraction out = den > 0 ? Fraction{num + h, den} : Fraction{-(num - h), -den};
+    Fraction out_at = den > 0 ? Fraction{num + h, den} : Fraction{-(num - h), -den};
     if (!entered || less(enter, in)) {
       entered = true;
       enter = in;
       face = a;
       face_sign = den > 0 ? -1 : 1;  // the entered face's outward normal is -sign(den) * axis
     }
-    if (!bounded || less(out, leave)) {
+    if (!bounded || less(out_at, leave)) {
       bounded = true;
-      leave = out;
+      leave = out_at;
     }
   }
-  if (!entered) return;
-  if (enter.num < 0) return;           // starts inside (or on the surface, heading out)
-  if (less(leave, enter)) return;      // passes beside the box
+  if (!entered) return BoxEntry::kMiss;
+  if (less(leave, enter)) return BoxEntry::kMiss;  // passes beside the box
+  *out = SlabEntry{enter, face, face_sign};
+  // Starts inside (or on the surface, heading out), unless the box is behind.
+  if (enter.num < 0) return leave.num < 0 ? BoxEntry::kMiss : BoxEntry::kInside;
+  return BoxEntry::kEnters;
+}
+
+void intersect(const Box &b, const RayQuery &q, Nearest *best) {
+  SlabEntry e;
+  if (enter_box(b, q, 0, &e) != BoxEntry::kEnters) return;
   int64_t t;
-  if (!div_q16(enter.num, enter.den, search_limit(*best, q), &t)) return;
-  const wide3 &u = b.axis[face];
-  offer(best, q, t, face_sign > 0 ? u : wide3{-u.x, -u.y, -u.z});
+  if (!div_q16(e.enter.num, e.enter.den, search_limit(*best, q), &t)) return;
+  const wide3 &u = b.axis[e.face];
+  offer(best, q, t, e.face_sign > 0 ? u : wide3{-u.x, -u.y, -u.z});
 }
 
 }  // namespace mfp::core

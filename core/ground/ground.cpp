@@ -1,7 +1,9 @@
 #include "ground.h"
 
+#include "input_limits.h"
 #include "nearest.h"
 #include "ray_query.h"
+#include "sphere_sweep.h"
 
 namespace mfp::core {
 namespace {
@@ -12,7 +14,7 @@ bool add_shape(Ground *g, Array<T> *list, const T &shape, uint8_t kind, int32_t 
   // Reserve both first, so a failure leaves nothing half-added.
   if (!g->shapes.reserve(g->allocator, g->shapes.size + 1)) return false;
   if (!list->reserve(g->allocator, list->size + 1)) return false;
-  g->shapes.push(ShapeRef{kind, (uint8_t)layer, (int32_t)list->size});
+  g->shapes.push(ShapeRef{kind, (uint8_t)layer, (int32_t)list->size, kZero3});
   list->push(shape);
   return true;
 }
@@ -46,19 +48,37 @@ bool ground_add(Ground *g, const Heightfield &h, int32_t layer) {
 bool ground_add(Ground *g, const Mesh &m, int32_t layer) { return add_shape(g, &g->meshes, m, kShapeMesh, layer); }
 
 Hit ground_raycast(const Ground &g, const Ray &ray) {
-  RayQuery q;
-  if (!prepare_ray(ray, &q)) return kMiss;
-  Nearest best = {false, 0, kZero3};
+  if (ray.radius < 0 || ray.radius > kMaxLength) return kMiss;
+  SphereQuery s;
+  if (!prepare_ray(ray, &s.q)) return kMiss;
+  const RayQuery &q = s.q;
+  s.r = ray.radius;
+  const bool sphere = s.r > 0;
+  Nearest best = {};
+  vec3 velocity = kZero3;
   for (size_t k = 0; k < g.shapes.size; ++k) {
-    const ShapeRef &s = g.shapes.data[k];
-    if (!((q.layer_mask >> s.layer) & 1u)) continue;
-    switch (s.kind) {
-      case kShapePlane: intersect(g.planes.data[s.index], q, &best); break;
-      case kShapeBox: intersect(g.boxes.data[s.index], q, &best); break;
-      case kShapeHeightfield: intersect(g.heightfields.data[s.index], q, &best); break;
-      case kShapeMesh: intersect(g.meshes.data[s.index], q, &best); break;
+    const ShapeRef &shape = g.shapes.data[k];
+    if (!((q.layer_mask >> shape.layer) & 1u)) continue;
+    const bool had = best.found;
+    const int64_t before = best.t;
+    switch (shape.kind) {
+      case kShapePlane:
+        sphere ? sweep(g.planes.data[shape.index], s, &best) : intersect(g.planes.data[shape.index], q, &best);
+        break;
+      case kShapeBox:
+        sphere ? sweep(g.boxes.data[shape.index], s, &best) : intersect(g.boxes.data[shape.index], q, &best);
+        break;
+      case kShapeHeightfield:
+        sphere ? sweep(g.heightfields.data[shape.index], s, &best)
+               : intersect(g.heightfields.data[shape.index], q, &best);
+        break;
+      case kShapeMesh:
+        sphere ? sweep(g.meshes.data[shape.index], s, &best) : intersect(g.meshes.data[shape.index], q, &best);
+        break;
       default: break;
     }
+    // A shape replaces the best only with a strictly nearer hit: then it is the one hit.
+    if (best.found && (!had || best.t < before)) velocity = shape.velocity;
   }
   if (!best.found) return kMiss;
 
@@ -68,7 +88,8 @@ Hit ground_raycast(const Ground &g, const Ray &ray) {
   const int64_t dir[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
   int64_t p[3];
   MFP_UNROLL(4) for (int i = 0; i < 3; ++i) {
-    p[i] = q.o[i] + scaled(dir[i], t);
+    // A ray's point is on it; a sphere's is the contact, about r from its centre.
+    p[i] = sphere ? best.point[i] : q.o[i] + scaled(dir[i], t);
     if (p[i] < kMin || p[i] > kMax) return kMiss;
   }
   Hit h;
@@ -76,6 +97,7 @@ Hit ground_raycast(const Ground &g, const Ray &ray) {
   h.distance = (fx)t;
   h.point = {(fx)p[0], (fx)p[1], (fx)p[2]};
   h.normal = best.normal;
+  h.surface_velocity = velocity;
   return h;
 }
 

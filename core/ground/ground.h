@@ -23,6 +23,7 @@ struct ShapeRef {
   uint8_t kind;   // ShapeKind
   uint8_t layer;  // 0..31
   int32_t index;  // into the array of that kind
+  vec3 velocity;  // reported by every hit on the shape; 0 unless set
 };
 
 struct Ground {
@@ -45,11 +46,26 @@ bool ground_add(Ground *g, const Box &b, int32_t layer);
 bool ground_add(Ground *g, const Heightfield &h, int32_t layer);
 bool ground_add(Ground *g, const Mesh &m, int32_t layer);
 
+// The number of shapes added so far; shapes are numbered 0.. in that order.
+inline int32_t ground_shape_count(const Ground &g) { return (int32_t)g.shapes.size; }
+
+// Sets the velocity that hits on shape `shape` (< ground_shape_count) report.
+void ground_set_velocity(Ground *g, int32_t shape, vec3 velocity);
+
+// Moves shape `shape` (< ground_shape_count) by delta, its bounds with it.
+// False, with the shape unmoved, when any of its points would leave
+// +-kMaxCoordinate: a plane's point; a box's centre and corners (as rounded
+// to Q16.16); every vertex of a heightfield or a mesh.
+bool ground_move_shape(Ground *g, int32_t shape, vec3 delta);
+
 // The nearest hit within max_distance among the layers in the ray's mask,
-// kMiss if none. The hit satisfies the raycast contract: 0 <= distance <=
-// max_distance, point = origin + direction * distance rounded, unit normal
-// with dot(normal, direction) < 0. A hit whose point does not fit in Q16.16
-// is a miss.
+// kMiss if none, with the velocity of the shape hit. The hit satisfies the
+// raycast contract: 0 <= distance <= max_distance, unit normal with
+// dot(normal, direction) < 0, and for a ray (radius 0) point = origin +
+// direction * distance rounded. A ray with radius > 0 sweeps a sphere
+// (sphere_sweep.h): point is the contact on the surface. A negative radius,
+// or one above kMaxLength, is a miss. A hit whose point does not fit in
+// Q16.16 is a miss.
 Hit ground_raycast(const Ground &g, const Ray &ray);
 
 }  // namespace mfp::core

@@ -6,17 +6,21 @@
 namespace mfp::core {
 namespace {
 
-// d . (a x b), exactly. Each d[i] * a[j] fits in 64 bits (2^17 * 2^32.5),
-// each full term in 128.
-i128 volume(const int64_t d[3], const int64_t a[3], const int64_t b[3]) {
-  return mul_wide(d[0] * a[1], b[2]) - mul_wide(d[0] * a[2], b[1]) + mul_wide(d[1] * a[2], b[0]) -
-         mul_wide(d[1] * a[0], b[2]) + mul_wide(d[2] * a[0], b[1]) - mul_wide(d[2] * a[1], b[0]);
-}
-
 int64_t min3(int64_t a, int64_t b, int64_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); }
 int64_t max3(int64_t a, int64_t b, int64_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); }
 
 }  // namespace
+
+wide3 triangle_normal(const int64_t va[3], const int64_t vb[3], const int64_t vc[3]) {
+  // Edges are below 2^31 raw, so each product fits in 64 bits and each difference in 128.
+  int64_t e1[3], e2[3];
+  for (int i = 0; i < 3; ++i) {
+    e1[i] = vb[i] - va[i];
+    e2[i] = vc[i] - va[i];
+  }
+  return reduce_normal(mul_wide(e1[1], e2[2]) - mul_wide(e1[2], e2[1]), mul_wide(e1[2], e2[0]) - mul_wide(e1[0], e2[2]),
+                       mul_wide(e1[0], e2[1]) - mul_wide(e1[1], e2[0]));
+}
 
 void intersect_triangle(vec3 a, vec3 b, vec3 c, const RayQuery &q, const Bounds &near, Nearest *best) {
   const int64_t va[3] = {a.x, a.y, a.z}, vb[3] = {b.x, b.y, b.z}, vc[3] = {c.x, c.y, c.z};
@@ -29,22 +33,15 @@ void intersect_triangle(vec3 a, vec3 b, vec3 c, const RayQuery &q, const Bounds 
     B[i] = vb[i] - q.o[i];
     C[i] = vc[i] - q.o[i];
   }
-  int s[3] = {sign(volume(q.d, A, B)), sign(volume(q.d, B, C)), sign(volume(q.d, C, A))};
+  // Each d[i] * A[j] fits in 64 bits (2^17 * 2^32.5).
+  int s[3] = {sign(triple_product(q.d, A, B)), sign(triple_product(q.d, B, C)), sign(triple_product(q.d, C, A))};
   bool positive = s[0] > 0 || s[1] > 0 || s[2] > 0;
   bool negative = s[0] < 0 || s[1] < 0 || s[2] < 0;
   if (positive == negative) return;  // outside the triangle, or in its plane / degenerate
 
   // The volumes sum to d . N with N = (b - a) x (c - a), which is therefore
-  // non-zero with the volumes' sign. Edges are below 2^31 raw, so each
-  // product fits in 64 bits and each difference in 128.
-  int64_t e1[3], e2[3];
-  for (int i = 0; i < 3; ++i) {
-    e1[i] = vb[i] - va[i];
-    e2[i] = vc[i] - va[i];
-  }
-  wide3 n = reduce_normal(mul_wide(e1[1], e2[2]) - mul_wide(e1[2], e2[1]),
-                          mul_wide(e1[2], e2[0]) - mul_wide(e1[0], e2[2]),
-                          mul_wide(e1[0], e2[1]) - mul_wide(e1[1], e2[0]));
+  // non-zero with the volumes' sign.
+  wide3 n = triangle_normal(va, vb, vc);
   int64_t den = n.x * q.d[0] + n.y * q.d[1] + n.z * q.d[2];  // < 2^46.6
   // A rounded normal that no longer agrees with the exact orientation means a
   // ray grazing the plane within 2^-27 rad: no hit.

@@ -7,6 +7,10 @@
 
 namespace mfp::core {
 
+// (b - a) x (c - a) for vertices within +-2^30 raw, computed exactly and then
+// scaled down to kNormalBits (wide_math.h); zero for a degenerate triangle.
+wide3 triangle_normal(const int64_t va[3], const int64_t vb[3], const int64_t vc[3]);
+
 // Offers the hit of the ray with the closed triangle abc (vertices within
 // +-2^30 raw), if any, when the triangle's box overlaps `near`, a box around
 // the part of the ray still worth testing.
