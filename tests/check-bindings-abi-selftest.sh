@@ -63,9 +63,9 @@ expect renamed-field mfp.h 's/^\( *uint32_t \)layer_mask;\( *\/\* the character.
   'Rust .*rust/types\.rs: mfp_ray: field layer_mask is not in mfp\.h' \
   'C# .*cs/RayTypes\.cs: mfp_ray (GroundRay): field layer_bits (LayerBits) is missing' \
   'C# .*cs/RayTypes\.cs: mfp_ray (GroundRay): field LayerMask is not in mfp\.h'
-expect reordered-field mfp.h '/^ *mfp_vec3 point;/{h;d;}; /^ *mfp_vec3 normal;/G' \
-  'Rust .*rust/types\.rs: mfp_hit: fields out of order: field 3 is point, mfp\.h has normal there' \
-  'C# .*cs/RayTypes\.cs: mfp_hit (GroundHit): fields out of order: field 3 is Point, mfp\.h has Normal there'
+expect reordered-field mfp.h '/^typedef struct mfp_hit {/,/} mfp_hit;/{/^ *int32_t hit;/{h;d;}; /^ *mfp_fixed distance;/G;}' \
+  'Rust .*rust/types\.rs: mfp_hit: fields out of order: field 1 is hit, mfp\.h has distance there' \
+  'C# .*cs/RayTypes\.cs: mfp_hit (GroundHit): fields out of order: field 1 is Hit, mfp\.h has Distance there'
 expect parameter-type mfp.h 's/mfp_set_layer_mask(mfp_character \*ch, uint32_t mask)/mfp_set_layer_mask(mfp_character *ch, int32_t mask)/' \
   'Rust .*rust/functions\.rs: mfp_set_layer_mask parameter 2 is u32, mfp\.h.s i32 wants i32' \
   'C# .*cs/Native\.cs: mfp_set_layer_mask parameter 2 is uint, mfp\.h.s i32 wants int'

@@ -2,7 +2,8 @@
 # The Unity package tarball that make unity-package writes: it holds package/package.json and
 # the three native plugins, each with a .meta enabling it for exactly its own platform (and the
 # Editor on its OS for the desktop ones), the plugins are the libraries just built (the Linux
-# one exporting the 1.1 functions), and assembling it again gives the same bytes.
+# one exporting the two-phase and the 2.0 moving-ground functions), and assembling it again gives
+# the same bytes.
 # Usage: check-unity-tarball.sh TARBALL LINUX_SO WINDOWS_DLL WEBGL_A
 set -e
 tarball="$1" linux="$2" windows="$3" webgl="$4"
@@ -25,8 +26,10 @@ check_plugin() {  # file in the package, the built library, the platform it must
 check_plugin Linux/x86_64/libmfp.so "$linux" "Standalone: Linux64" 1
 check_plugin Windows/x86_64/mfp.dll "$windows" "Standalone: Win64" 1
 check_plugin WebGL/libmfp.a "$webgl" "WebGL: WebGL" 0
-nm -D --defined-only "$plugins/Linux/x86_64/libmfp.so" | grep -q ' mfp_step_begin' ||
-  { echo "check-unity-tarball: the Linux plugin lacks mfp_step_begin"; failed=1; }
+for symbol in mfp_step_begin mfp_ground_set_velocity; do
+  nm -D --defined-only "$plugins/Linux/x86_64/libmfp.so" | grep -q " $symbol" ||
+    { echo "check-unity-tarball: the Linux plugin lacks $symbol"; failed=1; }
+done
 tools/unity-package.sh "$tmp/again" "$linux" "$windows" "$webgl" > /dev/null
 cmp -s "$tarball" "$tmp/again/$(basename "$tarball")" || { echo "check-unity-tarball: assembled again, the tarball differs"; failed=1; }
 [ "$failed" = 0 ] || exit 1

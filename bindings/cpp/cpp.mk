@@ -32,16 +32,20 @@ $(CPP_BINDING_DIR)/sanitize/%: bindings/cpp/tests/%.cpp $(CPP_BINDING_HDR) tools
 	@mkdir -p $(dir $@)
 	clang++ -std=c++17 $(WARN) $(SAN_OPT) -Ibindings/cpp -Icapi/include -Itools/trace -o $@ $< $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
 
-test-cpp: $(CPP_BINDING_DIR)/test_binding $(CPP_BINDING_DIR)/replay $(CPP_BINDING_DIR)/sanitize/test_binding $(CPP_RESULTS_SUITES)
+# test_abi2: ABI 2.0's limb settings and moving ground through the binding (also under ASan + UBSan).
+CPP_ABI2_SUITES := $(addprefix $(CPP_BINDING_DIR)/,test_abi2 sanitize/test_abi2)
+test-cpp: $(CPP_BINDING_DIR)/test_binding $(CPP_BINDING_DIR)/replay $(CPP_BINDING_DIR)/sanitize/test_binding $(CPP_RESULTS_SUITES) $(CPP_ABI2_SUITES)
 	@$(CPP_BINDING_DIR)/test_binding > $(CPP_BINDING_DIR)/test.log 2>&1 || { cat $(CPP_BINDING_DIR)/test.log; exit 1; }
 	@$(CPP_BINDING_DIR)/sanitize/test_binding > $(CPP_BINDING_DIR)/sanitize.log 2>&1 || { cat $(CPP_BINDING_DIR)/sanitize.log; exit 1; }
+	@rm -f $(CPP_BINDING_DIR)/abi2.log
+	@for suite in $(CPP_ABI2_SUITES); do $$suite >> $(CPP_BINDING_DIR)/abi2.log 2>&1 || { cat $(CPP_BINDING_DIR)/abi2.log; exit 1; }; done
 	@rm -f $(CPP_BINDING_DIR)/results.log
 	@for suite in $(CPP_RESULTS_SUITES); do $$suite >> $(CPP_BINDING_DIR)/results.log 2>&1 || { cat $(CPP_BINDING_DIR)/results.log; exit 1; }; done
 	@$(CPP_BINDING_DIR)/replay $(TRACES) > $(CPP_BINDING_DIR)/replay.log 2>&1 || { cat $(CPP_BINDING_DIR)/replay.log; exit 1; }
 	@$(CPP_BINDING_DIR)/replay --corrupt $(TRACES) >> $(CPP_BINDING_DIR)/replay.log 2>&1 || { cat $(CPP_BINDING_DIR)/replay.log; exit 1; }
 	@$(CPP_BINDING_DIR)/replay --two-phase $(TRACES) >> $(CPP_BINDING_DIR)/replay.log 2>&1 || { cat $(CPP_BINDING_DIR)/replay.log; exit 1; }
 	@$(CPP_BINDING_DIR)/replay --two-phase --corrupt $(TRACES) >> $(CPP_BINDING_DIR)/replay.log 2>&1 || { cat $(CPP_BINDING_DIR)/replay.log; exit 1; }
-	@echo "test-cpp: $$(grep 'traces match' $(CPP_BINDING_DIR)/replay.log | paste -sd ';' | sed 's/;/; /'), $$(grep 'corrupted' $(CPP_BINDING_DIR)/replay.log | paste -sd ';' | sed 's/;/; /'); $$(grep -o '[0-9]* test(s)' $(CPP_BINDING_DIR)/test.log | tail -n 1) passed (also under ASan + UBSan); results API: $$(grep PASSED $(CPP_BINDING_DIR)/results.log | grep -o '[0-9]*' | paste -sd '+' | sed 's/+/ + /g') test(s) passed (with exceptions; without exceptions and RTTI, also under ASan + UBSan)"
+	@echo "test-cpp: $$(grep 'traces match' $(CPP_BINDING_DIR)/replay.log | paste -sd ';' | sed 's/;/; /'), $$(grep 'corrupted' $(CPP_BINDING_DIR)/replay.log | paste -sd ';' | sed 's/;/; /'); $$(grep -o '[0-9]* test(s)' $(CPP_BINDING_DIR)/test.log | tail -n 1) passed (also under ASan + UBSan); ABI 2.0 additions: $$(grep -o '[0-9]* test(s)' $(CPP_BINDING_DIR)/abi2.log | tail -n 1) passed (also under ASan + UBSan); results API: $$(grep PASSED $(CPP_BINDING_DIR)/results.log | grep -o '[0-9]*' | paste -sd '+' | sed 's/+/ + /g') test(s) passed (with exceptions; without exceptions and RTTI, also under ASan + UBSan)"
 
 BINDING_TESTS += test-cpp
 

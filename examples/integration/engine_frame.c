@@ -76,50 +76,75 @@ static quatf from_mfp_quat(mfp_quat q) {
 typedef struct { /* a horizontal surface: the top of something */
     float min_x, max_x, min_z, max_z, y;
     int layer;
+    vec3f velocity; /* m/s: a moving platform's; 0 for static things */
 } surface;
 
 static const surface world[] = {
-    {0.0f, 2.0f, -2.0f, 2.0f, 0.0f, LAYER_GROUND},   /* the floor, right of the step's edge at x = 0 */
-    {-2.0f, 0.0f, -2.0f, 2.0f, 0.1f, LAYER_GROUND},  /* the step, 10 cm up */
-    {0.05f, 0.3f, -0.3f, 0.4f, 0.05f, LAYER_DEBRIS}, /* a crate lid under the right foot */
+    {0.0f, 2.0f, -2.0f, 2.0f, 0.0f, LAYER_GROUND, {0.0f, 0.0f, 0.0f}},   /* the floor, right of the step's edge at x = 0 */
+    {-2.0f, 0.0f, -2.0f, 2.0f, 0.1f, LAYER_GROUND, {0.0f, 0.0f, 0.0f}},  /* the step, 10 cm up */
+    {0.05f, 0.3f, -0.3f, 0.4f, 0.05f, LAYER_DEBRIS, {0.0f, 0.0f, 0.0f}}, /* a crate lid under the right foot */
 };
 
-/* The engine's ray query: the nearest surface within max_distance on a layer in layer_mask, its
-   normal facing the ray's origin. */
-static int physics_raycast(vec3f origin, vec3f direction, float max_distance, uint32_t layer_mask, float *distance,
-                           vec3f *point, vec3f *normal) {
+static float clampf(float v, float lo, float hi) { return v < lo ? lo : v > hi ? hi : v; }
+static float root(float v) { /* the square root of v >= 0 by Newton's method: no libm needed */
+    float r = v > 1.0f ? v : 1.0f;
+    for (int i = 0; i < 30; ++i) r = 0.5f * (r + v / r);
+    return r;
+}
+
+/* The engine's sphere cast (a ray cast when radius is 0): the nearest surface within
+   max_distance on a layer in layer_mask that a sphere of this radius, swept from origin along
+   direction, touches. distance is how far the sphere's centre travelled, point the contact on
+   the surface, normal from the contact toward the centre (facing the cast's origin), velocity
+   the surface's. A sphere meets a top on its face or, centred past its rim, on the rim; exact
+   for this engine's casts, which go straight down or up. */
+typedef struct {
+    float distance;
+    vec3f point, normal, velocity;
+} contact;
+
+static int physics_cast(vec3f origin, vec3f direction, float max_distance, float radius, uint32_t layer_mask,
+                        contact *c) {
     int found = 0;
     for (size_t i = 0; i < sizeof world / sizeof world[0]; ++i) {
         const surface *s = &world[i];
         if (!(layer_mask & (1u << s->layer)) || direction.y == 0.0f) continue;
-        const float t = (s->y - origin.y) / direction.y;
-        const vec3f p = add(origin, scale(direction, t));
-        if (t < 0.0f || t > max_distance || (found && t >= *distance)) continue;
-        if (p.x < s->min_x || p.x > s->max_x || p.z < s->min_z || p.z > s->max_z) continue;
+        const float through = (s->y - origin.y) / direction.y; /* where the centre crosses the top's plane */
+        const vec3f centre = add(origin, scale(direction, through));
+        const vec3f nearest = vec(clampf(centre.x, s->min_x, s->max_x), s->y, clampf(centre.z, s->min_z, s->max_z));
+        const float gap2 = (centre.x - nearest.x) * (centre.x - nearest.x) + (centre.z - nearest.z) * (centre.z - nearest.z);
+        if (gap2 > radius * radius) continue; /* the sphere passes beside the top */
+        const float lift = root(radius * radius - gap2); /* the centre's height off the top at contact */
+        const float t = through - lift / (direction.y < 0.0f ? -direction.y : direction.y);
+        if (t < 0.0f || t > max_distance || (found && t >= c->distance)) continue;
         found = 1;
-        *distance = t;
-        *point = p;
-        *normal = vec(0.0f, direction.y < 0.0f ? 1.0f : -1.0f, 0.0f);
+        c->distance = t;
+        c->point = nearest;
+        c->normal = radius > 0.0f ? sub(add(origin, scale(direction, t)), nearest)
+                                  : vec(0.0f, direction.y < 0.0f ? 1.0f : -1.0f, 0.0f);
+        c->velocity = s->velocity;
     }
     return found;
 }
 
 /* excerpt: raycast */
 /* mfp's raycast callback: every ray of the step in one call. Each ray goes to the engine's own
-   query with the character's layer mask; hits[i] must be written for every ray, a miss included. */
+   query with the character's layer mask, as a sphere cast of the ray's radius (the limb's
+   foot_radius; 0 is a plain ray cast); hits[i] must be written for every ray, a miss included. */
 static int32_t raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *user) {
     (void)user; /* the physics world, in a real engine */
     for (int32_t i = 0; i < count; ++i) {
-        float distance = 0.0f;
-        vec3f point, normal;
+        contact c;
+        memset(&c, 0, sizeof c);
         memset(&hits[i], 0, sizeof hits[i]); /* hit = 0: a miss */
-        if (!physics_raycast(from_mfp(rays[i].origin), from_mfp(rays[i].direction),
-                             mfp_fixed_to_float(rays[i].max_distance), rays[i].layer_mask, &distance, &point, &normal))
+        if (!physics_cast(from_mfp(rays[i].origin), from_mfp(rays[i].direction), mfp_fixed_to_float(rays[i].max_distance),
+                          mfp_fixed_to_float(rays[i].radius), rays[i].layer_mask, &c))
             continue;
         hits[i].hit = 1;
-        hits[i].distance = mfp_fixed_from_float(distance);
-        hits[i].point = to_mfp(point);
-        hits[i].normal = to_mfp(normal); /* facing the ray's origin; any length */
+        hits[i].distance = mfp_fixed_from_float(c.distance); /* how far the sphere's centre went */
+        hits[i].point = to_mfp(c.point);                     /* the contact, on the surface */
+        hits[i].normal = to_mfp(c.normal);                   /* facing the ray's origin; any length */
+        hits[i].surface_velocity = to_mfp(c.velocity);       /* the hit body's: a planted foot rides along */
     }
     return 0; /* non-zero fails the step (MFP_ERR_CALLBACK) and changes nothing */
 }
@@ -266,6 +291,7 @@ int main(void) {
         legs[i].foot_half_width = mfp_fixed_from_float(0.05f);
         legs[i].extra_ray_distance = mfp_fixed_from_float(0.25f); /* find ground up to 25 cm below the sole */
         legs[i].solve_leg = 1;                                    /* thigh and calf rotations in the output */
+        legs[i].foot_radius = mfp_fixed_from_float(0.02f); /* cast 2 cm spheres: no falling through gaps */
     }
     mfp_pelvis_def pelvis;
     mfp_pelvis_def_default(&pelvis);

@@ -97,6 +97,7 @@ int main() {
             leg.foot_length = mfp::Fixed::from_float(0.15f).raw();
             leg.extra_ray_distance = mfp::Fixed::from_float(0.25f).raw();
             leg.solve_leg = 1;
+            leg.foot_radius = mfp::Fixed::from_float(0.02f).raw();  // cast 2 cm spheres: no falling through gaps
             legs.push_back(leg);
         }
         mfp::PelvisDef pelvis;

@@ -12,7 +12,7 @@
 
 namespace mfp {
 
-// The library's deterministic ray caster over planes, boxes, heightfields and triangle meshes (see
+// The library's deterministic ray (and sphere) caster over planes, boxes, heightfields and triangle meshes (see
 // mfp_ground_* in mfp.h). Move-only. A Context built on a Ground shares it (see Context), so the
 // C ground is destroyed only when the Ground object and every context casting into it are gone:
 // destruction order does not matter, and a temporary Ground is safe to build a Context on. Shapes
@@ -56,7 +56,21 @@ public:
                       "mfp_ground_add_triangles");
     }
 
+    // Shapes are numbered in the order they were added, from 0, whatever their kind.
+    // The velocity (m/s, each component within +-MFP_MAX_LENGTH) hits on the shape report as
+    // mfp_hit::surface_velocity: a moving platform. It does not move the shape (try_move_shape does);
+    // every shape starts at 0. MFP_ERR_INVALID_ARG for no such shape, MFP_ERR_RANGE; nothing changes.
+    Status try_set_velocity(int32_t shape, const mfp_vec3 &velocity) {
+        return Status(mfp_ground_set_velocity(get(), shape, velocity), "mfp_ground_set_velocity");
+    }
+    // Moves the shape by delta (tools and tests that animate a platform). MFP_ERR_RANGE, the shape
+    // unmoved, when any of its points would leave +-MFP_MAX_COORDINATE.
+    Status try_move_shape(int32_t shape, const mfp_vec3 &delta) {
+        return Status(mfp_ground_move_shape(get(), shape, delta), "mfp_ground_move_shape");
+    }
+
     // Casts rays itself (what a Context built on this Ground does every step); hits[i] for rays[i].
+    // A ray with radius > 0 sweeps a sphere.
     Status try_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count) const {
         return Status(mfp_ground_raycast(rays, hits, count, get()) == 0 ? MFP_OK : MFP_ERR_INVALID_ARG,
                       "mfp_ground_raycast");
@@ -81,6 +95,10 @@ public:
                           int32_t layer = 0) {
         return try_add_triangles(vertices, indices, layer).value(), *this;
     }
+    Ground &set_velocity(int32_t shape, const mfp_vec3 &velocity) {
+        return try_set_velocity(shape, velocity).value(), *this;
+    }
+    Ground &move_shape(int32_t shape, const mfp_vec3 &delta) { return try_move_shape(shape, delta).value(), *this; }
     void raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count) const { try_raycast(rays, hits, count).value(); }
 #endif
 

@@ -44,7 +44,8 @@ struct Quat : mfp_quat {
     }
 };
 
-// A limb definition with every field at its documented default (mfp_limb_def_default).
+// A limb definition with every field at its documented default (mfp_limb_def_default); 2.0's
+// foot_radius .. transition_curve default to 0, Mec's placement.
 struct LimbDef : mfp_limb_def {
     explicit LimbDef(int32_t limb_id) noexcept { mfp_limb_def_default(this, limb_id); }
     LimbDef(const mfp_limb_def &def) noexcept : mfp_limb_def(def) {}
@@ -69,7 +70,9 @@ struct FrameInput : mfp_frame_input {
     FrameInput(const mfp_frame_input &in) noexcept : mfp_frame_input(in) {}
 };
 
-// A ray the library asks to be cast, and the engine's answer to it (see mfp_ray, mfp_hit).
+// A ray the library asks to be cast, and the engine's answer to it (see mfp_ray, mfp_hit). A ray
+// with radius > 0 is a sphere the engine must sweep (a PhysX sweep, a Unity SpherecastCommand);
+// a hit's surface_velocity is the hit body's velocity at the contact, 0 for static ground.
 using Ray = mfp_ray;
 using Hit = mfp_hit;
 

@@ -18,26 +18,13 @@ extern "C" {
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "expect_error.hpp"
 #include "standing_pose.hpp"
 
 namespace {
 
 const double kPi = 3.14159265358979323846;
 const mfp_fixed kUlp = 1;
-
-// Throws if fn does not throw mfp::Error with that status.
-template <class F>
-void expect_error(F &&fn, mfp_status status) {
-    try {
-        fn();
-    } catch (const mfp::Error &e) {
-        assert_int_equal(e.status(), status);
-        assert_string_equal(e.name(), mfp_status_name(status));
-        assert_non_null(std::strstr(e.what(), mfp_status_name(status)));
-        return;
-    }
-    fail_msg("no mfp::Error %s", mfp_status_name(status));
-}
 
 // ------------------------------------------------------------------------------------- Fixed
 

@@ -52,6 +52,25 @@ namespace Mfp
         public int SolveLeg;
         /// <summary>0..1, default 0 (off): the leg solve's soften.</summary>
         public Fixed LegSoften;
+        /// <summary>Metres, 0..FootHeight, default 0 (thin rays). Above 0, each of the limb's rays is a
+        /// sphere of this radius (GroundRay.Radius), so a foot does not fall through a grate or snag on
+        /// an edge; the ankle rests FootHeight above where the sphere stopped.</summary>
+        public Fixed FootRadius;
+        /// <summary>Seconds, 0..MFP_MAX_LENGTH, default 0 (off). The placed ankle's height closes on this
+        /// step's placement by min(1, dt / T) of the way each step, so a step onto a stair lip eases in.</summary>
+        public Fixed HeightSmoothingTime;
+        /// <summary>Seconds, 0..MFP_MAX_LENGTH, default 0 (off). The same for the placed rotation (a
+        /// normalised lerp by min(1, dt / T)).</summary>
+        public Fixed RotationSmoothingTime;
+        /// <summary>0/1, default 0 (Mec: contact + up * FootHeight, which sinks the heel on a slope by
+        /// FootHeight * (1 - cos slope)). 1: the tilted sole rests on the ground, within 1 mm on a plane
+        /// at any slope within FootRotationLimit.</summary>
+        public int SoleOnSlope;
+        /// <summary>Metres per second, 0..MFP_MAX_LENGTH, default 0 (off). A plant also ends when the FK
+        /// ankle moves faster than this in the plane normal to up.</summary>
+        public Fixed DisablePlantSpeed;
+        /// <summary>Default 0: linear IK/FK fades (Mec); 1: a smoothstep of the same weight, 3w^2 - 2w^3.</summary>
+        public int TransitionCurve;
 
         /// <summary>Every field at its documented default (mfp_limb_def_default).</summary>
         public static LimbDef Default(Limb limb)

@@ -78,7 +78,26 @@ namespace Mfp
             }
         }
 
-        /// <summary>Casts rays[i] into hits[i], i &lt; count (the safe API).</summary>
+        /// <summary>Sets the velocity (m/s, each component within +-MFP_MAX_LENGTH) that hits on a shape
+        /// report as <see cref="GroundHit.SurfaceVelocity"/>: a moving platform. Shapes are numbered in
+        /// the order they were added, from 0, whatever their kind; every shape starts at zero. It does not
+        /// move the shape (<see cref="MoveShape"/> does). MfpException (InvalidArg: no such shape; Range)
+        /// and nothing changed on bad input.</summary>
+        public void SetVelocity(int shape, FixedVector3 velocity)
+        {
+            MfpException.Check(Native.mfp_ground_set_velocity(Live(), shape, velocity), "mfp_ground_set_velocity");
+        }
+
+        /// <summary>Moves a shape (numbered as for <see cref="SetVelocity"/>) by delta, for tools and tests
+        /// that animate a platform. MfpException (Range, the shape unmoved, when any of its points would
+        /// leave +-MFP_MAX_COORDINATE; InvalidArg: no such shape).</summary>
+        public void MoveShape(int shape, FixedVector3 delta)
+        {
+            MfpException.Check(Native.mfp_ground_move_shape(Live(), shape, delta), "mfp_ground_move_shape");
+        }
+
+        /// <summary>Casts rays[i] into hits[i], i &lt; count (the safe API). A ray with a Radius above 0 sweeps
+        /// a sphere.</summary>
         public unsafe bool Raycast(GroundRay[] rays, GroundHit[] hits, int count)
         {
             if (rays == null) throw new ArgumentNullException("rays");

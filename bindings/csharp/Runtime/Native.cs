@@ -118,6 +118,10 @@ namespace Mfp
         [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_ground_add_heightfield(GroundHandle g, FixedVector3 origin, int cellSize, int columns, int rows, Fixed* heights, int layer);
         /// <summary>Adds indexCount / 3 triangles.</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_ground_add_triangles(GroundHandle g, FixedVector3* vertices, int vertexCount, int* indices, int indexCount, int layer);
+        /// <summary>Sets the velocity (m/s) hits on the shape report; does not move it.</summary>
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mfp_ground_set_velocity(GroundHandle g, int shape, FixedVector3 velocity);
+        /// <summary>Moves the shape by delta.</summary>
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mfp_ground_move_shape(GroundHandle g, int shape, FixedVector3 delta);
         /// <summary>The ground's mfp_raycast_fn, called with the ground as its user pointer.</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_ground_raycast(GroundRay* rays, GroundHit* hits, int count, GroundHandle ground);
     }

@@ -4,9 +4,9 @@ namespace Mfp
     public static partial class Native
     {
         /// <summary>MFP_VERSION_MAJOR the binding was written for; checked against mfp_version().</summary>
-        public const int MFP_VERSION_MAJOR = 1;
+        public const int MFP_VERSION_MAJOR = 2;
         /// <summary>MFP_VERSION_MINOR the binding was written for.</summary>
-        public const int MFP_VERSION_MINOR = 1;
+        public const int MFP_VERSION_MINOR = 0;
         /// <summary>MFP_VERSION_PATCH the binding was written for.</summary>
         public const int MFP_VERSION_PATCH = 0;
 
@@ -114,6 +114,6 @@ namespace Mfp
         public const uint MFP_DEBUG_RGBA_TOE = 0x0000FFFFu;
 
         /// <summary>The largest saved state in bytes (a character with four limbs).</summary>
-        public const int MFP_STATE_MAX_SIZE = 1027;
+        public const int MFP_STATE_MAX_SIZE = 1211;
     }
 }

@@ -14,6 +14,10 @@ namespace Mfp
         public FixedVector3 Direction;
         /// <summary>Metres along Direction.</summary>
         public Fixed MaxDistance;
+        /// <summary>Metres. 0: a thin ray; above 0: a sphere of this radius, centred on Origin, swept
+        /// along Direction (the limb's FootRadius). The engine must honour it: a sphere cast, not a
+        /// ray cast, or the foot falls through gaps narrower than the sphere.</summary>
+        public Fixed Radius;
         /// <summary>The character's layer mask: ignore layers not in it.</summary>
         public uint LayerMask;
         /// <summary>Index in the StepMany batch (0 for Step).</summary>
@@ -32,24 +36,35 @@ namespace Mfp
     {
         /// <summary>0 miss, 1 hit.</summary>
         public int Hit;
-        /// <summary>Along the ray, 0..MaxDistance.</summary>
+        /// <summary>How far the ray (a sphere's centre) travelled, 0..MaxDistance.</summary>
         public Fixed Distance;
-        /// <summary>Origin + Direction * Distance (within 1/256 m).</summary>
+        /// <summary>The contact on the surface: within Radius + 1/256 m of Origin + Direction * Distance
+        /// (for a thin ray, that point itself).</summary>
         public FixedVector3 Point;
-        /// <summary>Surface normal facing the ray origin; any length but zero.</summary>
+        /// <summary>Surface normal at the contact, facing the ray origin; any length but zero.</summary>
         public FixedVector3 Normal;
+        /// <summary>Metres per second of the surface at Point (a moving platform); zero, the default,
+        /// for static ground. A planted foot moves with it.</summary>
+        public FixedVector3 SurfaceVelocity;
 
         /// <summary>A miss (every field zero).</summary>
         public static readonly GroundHit Miss = default(GroundHit);
 
-        /// <summary>A hit at distance with this point and normal.</summary>
+        /// <summary>A hit at distance with this point and normal, on static ground (SurfaceVelocity zero).</summary>
         public static GroundHit At(Fixed distance, FixedVector3 point, FixedVector3 normal)
+        {
+            return At(distance, point, normal, default(FixedVector3));
+        }
+
+        /// <summary>A hit at distance with this point and normal, on a surface moving at surfaceVelocity (m/s).</summary>
+        public static GroundHit At(Fixed distance, FixedVector3 point, FixedVector3 normal, FixedVector3 surfaceVelocity)
         {
             GroundHit h;
             h.Hit = 1;
             h.Distance = distance;
             h.Point = point;
             h.Normal = normal;
+            h.SurfaceVelocity = surfaceVelocity;
             return h;
         }
     }

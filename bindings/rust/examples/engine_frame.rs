@@ -54,44 +54,70 @@ fn to_mfp_quat(q: Q) -> Quat {
     Quat::from_f64(q[0], q[1], q[2], q[3])
 }
 
-// The engine's physics: horizontal surfaces (the tops of things), each on a layer.
+// The engine's physics: horizontal surfaces (the tops of things), each on a layer, each with a
+// velocity (m/s: a moving platform's; zero for static things).
 struct Surface {
     x: (f64, f64),
     z: (f64, f64),
     y: f64,
     layer: u32,
+    velocity: V,
 }
 
 const WORLD: [Surface; 3] = [
-    Surface { x: (0.0, 2.0), z: (-2.0, 2.0), y: 0.0, layer: GROUND_LAYER },    // the floor
-    Surface { x: (-2.0, 0.0), z: (-2.0, 2.0), y: 0.1, layer: GROUND_LAYER },   // the step
-    Surface { x: (0.05, 0.3), z: (-0.3, 0.4), y: 0.05, layer: DEBRIS_LAYER }, // a crate lid
+    Surface { x: (0.0, 2.0), z: (-2.0, 2.0), y: 0.0, layer: GROUND_LAYER, velocity: [0.0; 3] }, // the floor
+    Surface { x: (-2.0, 0.0), z: (-2.0, 2.0), y: 0.1, layer: GROUND_LAYER, velocity: [0.0; 3] }, // the step
+    Surface { x: (0.05, 0.3), z: (-0.3, 0.4), y: 0.05, layer: DEBRIS_LAYER, velocity: [0.0; 3] }, // a crate lid
 ];
 
-/// The engine's ray query: how far along the ray the nearest surface within `max_distance` on a
-/// layer in `layer_mask` is.
-fn physics_raycast(origin: V, direction: V, max_distance: f64, layer_mask: u32) -> Option<f64> {
-    let mut nearest: Option<f64> = None;
+/// What the engine's cast found: how far the centre travelled, the contact on the surface, the
+/// normal from the contact toward the centre, the surface's velocity.
+struct Contact {
+    distance: f64,
+    point: V,
+    normal: V,
+    velocity: V,
+}
+
+/// The engine's sphere cast (a ray cast when `radius` is 0): the nearest surface within
+/// `max_distance` on a layer in `layer_mask` that a sphere of `radius`, swept from `origin` along
+/// `direction`, touches, on a top's face or, centred past its rim, on the rim. Exact for this
+/// engine's casts, which go straight down or up.
+fn physics_cast(origin: V, direction: V, max_distance: f64, radius: f64, layer_mask: u32) -> Option<Contact> {
+    let mut nearest: Option<Contact> = None;
     for s in WORLD.iter().filter(|s| layer_mask & (1 << s.layer) != 0 && direction[1] != 0.0) {
-        let t = (s.y - origin[1]) / direction[1];
-        let p = add(origin, scale(direction, t));
-        let inside = p[0] >= s.x.0 && p[0] <= s.x.1 && p[2] >= s.z.0 && p[2] <= s.z.1;
-        if inside && (0.0..=max_distance).contains(&t) && nearest.map_or(true, |n| t < n) {
-            nearest = Some(t);
+        let through = (s.y - origin[1]) / direction[1]; // where the centre crosses the top's plane
+        let centre = add(origin, scale(direction, through));
+        let rim = [centre[0].clamp(s.x.0, s.x.1), s.y, centre[2].clamp(s.z.0, s.z.1)];
+        let gap2 = (centre[0] - rim[0]).powi(2) + (centre[2] - rim[2]).powi(2);
+        if gap2 > radius * radius {
+            continue; // the sphere passes beside the top
         }
+        let t = through - (radius * radius - gap2).sqrt() / direction[1].abs();
+        if !(0.0..=max_distance).contains(&t) || nearest.as_ref().is_some_and(|n| t >= n.distance) {
+            continue;
+        }
+        let normal = if radius > 0.0 { sub(add(origin, scale(direction, t)), rim) } else { [0.0, -direction[1].signum(), 0.0] };
+        nearest = Some(Contact { distance: t, point: rim, normal, velocity: s.velocity });
     }
     nearest
 }
 
 // excerpt: raycast
-/// mfp's raycaster: every ray of the step in one call, each to the engine's query.
+/// mfp's raycaster: every ray of the step in one call, each to the engine's query as a sphere
+/// cast of the ray's radius (the limb's foot_radius; 0 is a plain ray cast).
 fn raycast(rays: &[Ray], hits: &mut [Hit]) -> Result<(), RaycastError> {
     for (ray, hit) in rays.iter().zip(hits.iter_mut()) {
-        let direction = ray.direction.to_f64();
-        let found = physics_raycast(ray.origin.to_f64(), direction, ray.max_distance.to_f64(), ray.layer_mask);
-        if let Some(distance) = found {
-            let normal = if direction[1] < 0.0 { Vec3::Y } else { -Vec3::Y }; // facing the ray's origin
-            *hit = Hit::on_ray(ray, Fixed::from_f64(distance), normal);
+        let (origin, direction) = (ray.origin.to_f64(), ray.direction.to_f64());
+        let found = physics_cast(origin, direction, ray.max_distance.to_f64(), ray.radius.to_f64(), ray.layer_mask);
+        if let Some(c) = found {
+            *hit = Hit {
+                hit: 1,
+                distance: Fixed::from_f64(c.distance), // how far the sphere's centre went
+                point: to_mfp(c.point),                // the contact, on the surface
+                normal: to_mfp(c.normal),              // facing the ray's origin; any length
+                surface_velocity: to_mfp(c.velocity),  // the hit body's: a planted foot rides along
+            };
         } // else: hits start as misses
     }
     Ok(()) // an Err fails the step (mfp::Error::Callback), and nothing changes
@@ -167,6 +193,7 @@ fn main() -> Result<(), mfp::Error> {
         foot_length: Fixed::from_f64(0.15),
         extra_ray_distance: Fixed::from_f64(0.25),
         solve_leg: true,
+        foot_radius: Fixed::from_f64(0.02), // cast 2 cm spheres: no falling through gaps
         ..LimbDef::new(limb) // forward +z, up +y
     });
     let pelvis = PelvisDef { adjust_vertically: true, max_leg_length: Fixed::from_f64(0.85), ..PelvisDef::default() };

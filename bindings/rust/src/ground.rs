@@ -7,7 +7,7 @@ use crate::sys;
 use crate::{Fixed, Quat, Vec3};
 
 /// Planes, boxes, heightfields and triangle meshes, each on a layer 0..31,
-/// ray cast in integer arithmetic: for tests, tools and engines without a
+/// ray cast (and sphere cast, for rays with a radius) in integer arithmetic: for tests, tools and engines without a
 /// physics engine. A ray sees the layers in its mask and reports the nearest
 /// hit. Use it as a context's raycaster: owned or borrowed through the
 /// trampoline ([`crate::Context::new`]), or borrowed as the native callback
@@ -98,6 +98,29 @@ impl Ground {
         check(unsafe {
             sys::mfp_ground_add_triangles(self.as_raw(), vertices.as_ptr().cast(), vc, indices.as_ptr(), ic, layer)
         })
+    }
+
+    /// Shapes are numbered in the order they were added, from 0, whatever
+    /// their kind. Sets the velocity (m/s, each component within
+    /// ±MFP_MAX_LENGTH) that hits on `shape` report as
+    /// [`Hit::surface_velocity`]: a moving platform. It does not move the
+    /// shape ([`Ground::move_shape`] does). Every shape starts at zero.
+    /// [`Error::InvalidArg`] for no such shape, [`Error::Range`] for a
+    /// velocity out of range; either way nothing changes.
+    pub fn set_velocity(&mut self, shape: usize, velocity: Vec3) -> Result<()> {
+        let shape = i32::try_from(shape).map_err(|_| Error::InvalidArg)?;
+        // SAFETY: live ground, mutated through &mut self.
+        check(unsafe { sys::mfp_ground_set_velocity(self.as_raw(), shape, velocity.into()) })
+    }
+
+    /// Moves `shape` (numbered as for [`Ground::set_velocity`]) by `delta`,
+    /// for tools and tests that animate a platform. [`Error::Range`], and the
+    /// shape unmoved, when any of its points would leave
+    /// ±MFP_MAX_COORDINATE; [`Error::InvalidArg`] for no such shape.
+    pub fn move_shape(&mut self, shape: usize, delta: Vec3) -> Result<()> {
+        let shape = i32::try_from(shape).map_err(|_| Error::InvalidArg)?;
+        // SAFETY: live ground, mutated through &mut self.
+        check(unsafe { sys::mfp_ground_move_shape(self.as_raw(), shape, delta.into()) })
     }
 
     /// Casts `rays`, writing `hits[i]` for `rays[i]` (the nearest hit, or a

@@ -71,7 +71,7 @@ pub use error::{status_name, Error, Result};
 pub use fixed::Fixed;
 pub use frame::{DebugRay, FrameInput, FrameOutput, LimbFlags, LimbOutput, LimbPose};
 pub use ground::Ground;
-pub use limb::{Limb, RayKind};
+pub use limb::{Limb, RayKind, TransitionCurve};
 pub use limb_def::LimbDef;
 pub use open_step::OpenStep;
 pub use raycast::{Hit, RaycastError, Raycaster, Ray};

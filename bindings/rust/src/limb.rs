@@ -1,4 +1,4 @@
-//! Limb ids and ray kinds.
+//! Limb ids, ray kinds and fade curves.
 use crate::error::Error;
 use crate::sys;
 
@@ -59,6 +59,29 @@ impl TryFrom<i32> for RayKind {
             sys::MFP_RAY_FOOT => Ok(RayKind::Foot),
             sys::MFP_RAY_TOE => Ok(RayKind::Toe),
             sys::MFP_RAY_SIDE => Ok(RayKind::Side),
+            _ => Err(Error::InvalidArg),
+        }
+    }
+}
+
+/// The shape of a limb's IK <-> FK fades (`LimbDef::transition_curve`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[repr(i32)]
+pub enum TransitionCurve {
+    /// 0, the default: the weight moves linearly over transition_time (Mec).
+    #[default]
+    Linear = 0,
+    /// 1: the same weight w eased by a smoothstep, 3w^2 - 2w^3.
+    Smoothstep = 1,
+}
+
+impl TryFrom<i32> for TransitionCurve {
+    type Error = Error;
+    /// [`Error::InvalidArg`] for anything but 0 or 1, as the library reports it.
+    fn try_from(id: i32) -> Result<TransitionCurve, Error> {
+        match id {
+            0 => Ok(TransitionCurve::Linear),
+            1 => Ok(TransitionCurve::Smoothstep),
             _ => Err(Error::InvalidArg),
         }
     }

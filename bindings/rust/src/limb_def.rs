@@ -1,6 +1,6 @@
 //! `LimbDef`, one limb's tuning, with the library's defaults.
 use crate::error::{Error, Result};
-use crate::limb::Limb;
+use crate::limb::{Limb, TransitionCurve};
 use crate::sys;
 use crate::{Fixed, Vec3};
 
@@ -58,6 +58,27 @@ pub struct LimbDef {
     pub solve_leg: bool,
     /// 0..1, default 0 (off): the leg solve's soften.
     pub leg_soften: Fixed,
+    /// Metres, 0..foot_height, default 0 (thin rays). Above 0, each of the
+    /// limb's rays is a sphere of this radius ([`crate::Ray::radius`]), so a
+    /// foot does not fall through a grate or snag on an edge; the ankle rests
+    /// foot_height above where the sphere stopped.
+    pub foot_radius: Fixed,
+    /// Seconds, 0..MFP_MAX_LENGTH, default 0 (off). The placed ankle's height
+    /// closes on this step's placement by min(1, dt / T) of the way each step,
+    /// so a step onto a stair lip eases in instead of popping.
+    pub height_smoothing_time: Fixed,
+    /// Seconds, 0..MFP_MAX_LENGTH, default 0 (off). The same for the placed
+    /// rotation (a normalised lerp by min(1, dt / T)).
+    pub rotation_smoothing_time: Fixed,
+    /// Default off (Mec: contact + up * foot_height, which sinks the heel on a
+    /// slope by foot_height * (1 - cos slope)). On: the tilted sole rests on
+    /// the ground, within 1 mm on a plane at any slope within foot_rotation_limit.
+    pub sole_on_slope: bool,
+    /// Metres per second, 0..MFP_MAX_LENGTH, default 0 (off). A plant also
+    /// ends when the FK ankle moves faster than this in the plane normal to up.
+    pub disable_plant_speed: Fixed,
+    /// Default [`TransitionCurve::Linear`]: the shape of the IK <-> FK fades.
+    pub transition_curve: TransitionCurve,
 }
 
 impl LimbDef {
@@ -94,6 +115,12 @@ impl LimbDef {
             debug_rays: self.debug_rays as i32,
             solve_leg: self.solve_leg as i32,
             leg_soften: self.leg_soften.raw(),
+            foot_radius: self.foot_radius.raw(),
+            height_smoothing_time: self.height_smoothing_time.raw(),
+            rotation_smoothing_time: self.rotation_smoothing_time.raw(),
+            sole_on_slope: self.sole_on_slope as i32,
+            disable_plant_speed: self.disable_plant_speed.raw(),
+            transition_curve: self.transition_curve as i32,
         }
     }
 }
@@ -116,8 +143,9 @@ pub(crate) fn flag(v: i32) -> Result<bool> {
 
 impl TryFrom<sys::mfp_limb_def> for LimbDef {
     type Error = Error;
-    /// [`Error::InvalidArg`] for an unknown limb id or a flag other than 0/1
-    /// (what the library would say); struct_size is ignored.
+    /// [`Error::InvalidArg`] for an unknown limb id, a flag other than 0/1 or
+    /// an unknown transition curve (what the library would say); struct_size
+    /// is ignored.
     fn try_from(d: sys::mfp_limb_def) -> Result<LimbDef> {
         Ok(LimbDef {
             limb: Limb::try_from(d.limb)?,
@@ -141,6 +169,12 @@ impl TryFrom<sys::mfp_limb_def> for LimbDef {
             debug_rays: flag(d.debug_rays)?,
             solve_leg: flag(d.solve_leg)?,
             leg_soften: Fixed::from_raw(d.leg_soften),
+            foot_radius: Fixed::from_raw(d.foot_radius),
+            height_smoothing_time: Fixed::from_raw(d.height_smoothing_time),
+            rotation_smoothing_time: Fixed::from_raw(d.rotation_smoothing_time),
+            sole_on_slope: flag(d.sole_on_slope)?,
+            disable_plant_speed: Fixed::from_raw(d.disable_plant_speed),
+            transition_curve: TransitionCurve::try_from(d.transition_curve)?,
         })
     }
 }

@@ -20,6 +20,11 @@ pub struct Ray {
     pub direction: Vec3,
     /// Metres along direction.
     pub max_distance: Fixed,
+    /// Metres. 0: a thin ray; above 0: a sphere of this radius, centred on
+    /// origin, swept along direction (the limb's `foot_radius`). The engine
+    /// must honour it with a sphere cast (a PhysX sweep, Unity's
+    /// SpherecastCommand), or the foot falls through gaps the sphere spans.
+    pub radius: Fixed,
     /// The character's layer mask: ignore layers not in it.
     pub layer_mask: u32,
     /// Index in the `step_many` batch (0 for a single step).
@@ -62,21 +67,32 @@ impl Ray {
 pub struct Hit {
     /// 0 miss, 1 hit.
     pub hit: i32,
-    /// Along the ray, 0..max_distance.
+    /// How far the ray (a sphere's centre) travelled, 0..max_distance.
     pub distance: Fixed,
-    /// origin + direction * distance (within 1/256 m).
+    /// The contact on the surface: within radius + 1/256 m of
+    /// origin + direction * distance (for a thin ray, that point itself).
     pub point: Vec3,
-    /// Surface normal facing the ray origin; any length but zero.
+    /// Surface normal at the contact, facing the ray origin; any length but zero.
     pub normal: Vec3,
+    /// Metres per second of the surface at `point` (a moving platform); zero,
+    /// the default, for static ground. A planted foot moves with it.
+    pub surface_velocity: Vec3,
 }
 
 impl Hit {
     /// A miss: every field 0.
-    pub const MISS: Hit = Hit { hit: 0, distance: Fixed::ZERO, point: Vec3::ZERO, normal: Vec3::ZERO };
+    pub const MISS: Hit =
+        Hit { hit: 0, distance: Fixed::ZERO, point: Vec3::ZERO, normal: Vec3::ZERO, surface_velocity: Vec3::ZERO };
 
-    /// A hit at `distance` along `ray`, its point computed by [`Ray::point_at`].
+    /// A hit on static ground at `distance` along a thin `ray`, its point
+    /// computed by [`Ray::point_at`].
     pub fn on_ray(ray: &Ray, distance: Fixed, normal: Vec3) -> Hit {
-        Hit { hit: 1, distance, point: ray.point_at(distance), normal }
+        Hit { hit: 1, distance, point: ray.point_at(distance), normal, surface_velocity: Vec3::ZERO }
+    }
+
+    /// The same hit on a surface moving at `velocity` (m/s).
+    pub fn with_surface_velocity(self, velocity: Vec3) -> Hit {
+        Hit { surface_velocity: velocity, ..self }
     }
 
     /// Whether it is a hit.

@@ -54,6 +54,11 @@ fn every_golden_trace_matches() {
 /// itself can notice.
 fn corrupted(mut data: Vec<u8>, at: usize) -> Vec<u8> {
     data[at] ^= 0x10;
+    sealed(data)
+}
+
+/// `data` with its trailing checksum recomputed.
+fn sealed(mut data: Vec<u8>) -> Vec<u8> {
     let body = data.len() - 8;
     let sum = xxh64(&data[..body], 0);
     data[body..].copy_from_slice(&sum.to_le_bytes());
@@ -67,7 +72,7 @@ fn corrupted_traces_are_reported() {
         let n = data.len();
         // The last character's expected state hash of the last frame ends
         // just before the 8-byte trailer; its output hash is the 8 before it.
-        let cases = [(n - 8 - 1, "state hash differs"), (n - 8 - 16, "output hash differs"), (0, "not a version 1 trace")];
+        let cases = [(n - 8 - 1, "state hash differs"), (n - 8 - 16, "output hash differs"), (0, "not a version 2 trace")];
         for how in PATHS {
             for (at, expected) in cases {
                 match replay(corrupted(data.clone(), at), how) {
@@ -75,6 +80,11 @@ fn corrupted_traces_are_reported() {
                     Err(why) => assert!(why.contains(expected), "{} ({how:?}): flip at {at}: {why}", name(&path)),
                 }
             }
+            // Bytes 4-5, the format version: a version 1 trace is refused by name.
+            let mut old = data.clone();
+            old[4..6].copy_from_slice(&1u16.to_le_bytes());
+            let why = replay(sealed(old), how).expect_err("a version 1 trace replayed");
+            assert!(why.contains("a version 1 trace"), "{} ({how:?}): version 1: {why}", name(&path));
             let mut unsealed = data.clone();
             unsealed[n / 2] ^= 1;
             assert_eq!(replay(unsealed, how), Err("file checksum mismatch".to_string()));

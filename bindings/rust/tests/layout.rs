@@ -43,12 +43,16 @@ fn every_sys_struct_has_the_library_size() {
 fn field_offsets_match_the_c_layout() {
     assert_eq!(offset_of!(mfp_ray, direction), 12);
     assert_eq!(offset_of!(mfp_ray, max_distance), 24);
-    assert_eq!(offset_of!(mfp_ray, layer_mask), 28);
-    assert_eq!(offset_of!(mfp_ray, character), 32);
-    assert_eq!(offset_of!(mfp_ray, from_plant), 44);
+    assert_eq!(offset_of!(mfp_ray, radius), 28);
+    assert_eq!(offset_of!(mfp_ray, layer_mask), 32);
+    assert_eq!(offset_of!(mfp_ray, character), 36);
+    assert_eq!(offset_of!(mfp_ray, from_plant), 48);
+    assert_eq!(size_of::<mfp_ray>(), 52);
     assert_eq!(offset_of!(mfp_hit, distance), 4);
     assert_eq!(offset_of!(mfp_hit, point), 8);
     assert_eq!(offset_of!(mfp_hit, normal), 20);
+    assert_eq!(offset_of!(mfp_hit, surface_velocity), 32);
+    assert_eq!(size_of::<mfp_hit>(), 44);
     assert_eq!(offset_of!(mfp_limb_def, disable_plant_distance), 12);
     assert_eq!(offset_of!(mfp_limb_def, forward), 20);
     assert_eq!(offset_of!(mfp_limb_def, up), 32);
@@ -59,6 +63,13 @@ fn field_offsets_match_the_c_layout() {
     assert_eq!(offset_of!(mfp_limb_def, extra_ray_distance_max), 96);
     assert_eq!(offset_of!(mfp_limb_def, debug_rays), 100);
     assert_eq!(offset_of!(mfp_limb_def, leg_soften), 108);
+    assert_eq!(offset_of!(mfp_limb_def, foot_radius), 112);
+    assert_eq!(offset_of!(mfp_limb_def, height_smoothing_time), 116);
+    assert_eq!(offset_of!(mfp_limb_def, rotation_smoothing_time), 120);
+    assert_eq!(offset_of!(mfp_limb_def, sole_on_slope), 124);
+    assert_eq!(offset_of!(mfp_limb_def, disable_plant_speed), 128);
+    assert_eq!(offset_of!(mfp_limb_def, transition_curve), 132);
+    assert_eq!(size_of::<mfp_limb_def>(), 136);
     assert_eq!(offset_of!(mfp_pelvis_def, max_leg_length), 12);
     assert_eq!(offset_of!(mfp_pelvis_def, adjust_speed), 20);
     assert_eq!(offset_of!(mfp_limb_pose, foot_rotation), 12);
@@ -120,8 +131,8 @@ macro_rules! same_layout {
 fn safe_types_have_the_layout_of_their_c_structs() {
     same_layout!(Vec3, mfp_vec3, [x, y, z]);
     same_layout!(Quat, mfp_quat, [x, y, z, w]);
-    same_layout!(Ray, mfp_ray, [origin, direction, max_distance, layer_mask, character, limb, kind, from_plant]);
-    same_layout!(Hit, mfp_hit, [hit, distance, point, normal]);
+    same_layout!(Ray, mfp_ray, [origin, direction, max_distance, radius, layer_mask, character, limb, kind, from_plant]);
+    same_layout!(Hit, mfp_hit, [hit, distance, point, normal, surface_velocity]);
     same_layout!(LimbPose, mfp_limb_pose, [foot_position, foot_rotation, knee_position, hip_position]);
     same_layout!(FrameInput, mfp_frame_input, [dt, root_position, root_rotation, limbs]);
     same_layout!(LimbOutput, mfp_limb_output, [ik_position, ik_rotation, hint_position, ik_weight, plant_weight,

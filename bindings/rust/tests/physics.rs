@@ -1,5 +1,6 @@
 //! Placement through the binding, checked against geometry: a foot rests
-//! foot_height above a flat floor, and takes a slope's pitch.
+//! foot_height above a flat floor (with thin rays or a sphere foot), and
+//! takes a slope's pitch.
 mod common;
 
 use common::{biped, floor, standing};
@@ -73,5 +74,38 @@ fn a_foot_takes_the_pitch_of_a_20_degree_slope() {
         assert!((pitch - 20.0).abs() < 0.1, "{limb:?}: pitch {pitch} degrees");
         let side = rotate(l.ik_rotation, [1.0, 0.0, 0.0]);
         assert!(side[1].abs() < 0.1f64.to_radians().sin(), "{limb:?}: no roll on a slope along z ({side:?})");
+    }
+}
+
+/// A limb's foot_radius reaches the ground as each ray's radius: the sphere's
+/// centre stops the radius above the floor, its contact straight below, and
+/// the ankle still rests foot_height above the floor.
+#[test]
+fn a_sphere_foot_stops_its_radius_above_the_floor() {
+    let floor_y = 0.25;
+    let ground = floor(floor_y);
+    let radius = Fixed::from_f64(0.03);
+    let mut seen = Vec::new();
+    let ctx = Context::new(|rays: &[mfp::Ray], hits: &mut [mfp::Hit]| {
+        ground.raycast(rays, hits);
+        seen.extend(rays.iter().zip(hits.iter()).map(|(r, h)| (*r, *h)));
+        Ok(())
+    })
+    .unwrap();
+    let legs = [Limb::LeftFoot, Limb::RightFoot].map(|limb| mfp::LimbDef { foot_radius: radius, ..mfp::LimbDef::new(limb) });
+    let mut ch = ctx.create_character(&mfp::CharacterDef::new(legs.to_vec())).unwrap();
+    let input = standing(floor_y + 0.04);
+    let out = settle(&mut ch, &input);
+    for limb in [Limb::LeftFoot, Limb::RightFoot] {
+        assert_eq!(out.limb(limb).ik_position.y, Fixed::from_f64(floor_y) + legs[0].foot_height, "{limb:?}");
+    }
+    drop(ch);
+    drop(ctx);
+    assert!(!seen.is_empty());
+    for (ray, hit) in seen {
+        assert_eq!(ray.radius, radius, "every ray carries the limb's foot_radius");
+        assert!(hit.is_hit());
+        assert_eq!(hit.distance, ray.origin.y - Fixed::from_f64(floor_y) - radius, "the centre stops r above the floor");
+        assert_eq!(hit.point, Vec3::new(ray.origin.x, Fixed::from_f64(floor_y), ray.origin.z), "the contact below it");
     }
 }

@@ -7,42 +7,15 @@ namespace Mfp.Unity
     /// <summary>
     /// Foot placement for a humanoid Animator. Each OnAnimatorIK it reads this frame's animated
     /// foot goals (Animator.GetIKPosition / GetIKRotation), steps mfp in two phases with the rays
-    /// cast as one RaycastCommand batch against <see cref="groundLayers"/>, then drives the foot IK
-    /// goals, knee hints and body position. Enable "IK Pass" on the Animator layer. Inspector
+    /// cast as one RaycastCommand batch (SpherecastCommands with a <see cref="footRadius"/>) against
+    /// <see cref="groundLayers"/>, then drives the foot IK goals, knee hints and body position. Enable "IK Pass" on the Animator layer. Inspector
     /// changes apply at the next OnAnimatorIK; a frame allocates nothing. A starting point, not a
     /// finished rig: the foot goal is taken as the ankle.
     /// </summary>
     [RequireComponent(typeof(Animator))]
-    public sealed class MfpFootPlacer : MonoBehaviour
+    public sealed partial class MfpFootPlacer : MonoBehaviour
     {
-        // The defaults below are mfp_limb_def_default's (FootPlacerTests hold them to it); field
-        // initialisers cannot ask the native library, as Unity runs them while deserialising.
-
-        /// <summary>Layers the feet stand on: the layer mask of every RaycastCommand.</summary>
-        [Tooltip("Layers the feet stand on: the layer mask of every ground ray.")]
-        public int groundLayers = ~0;
-
-        /// <summary>Ankle (foot IK goal) height above the ground contact, metres.</summary>
-        [Tooltip("Height of the ankle (the foot IK goal) above the ground it stands on, in metres. mfp's default 0.1.")]
-        public float footHeight = 0.1f;
-
-        /// <summary>Where the toes point when the foot goal's rotation is the identity.</summary>
-        [Tooltip("Where the toes point when the foot IK goal's rotation (Animator.GetIKRotation) is the identity. " +
-                 "A Humanoid avatar's goal rotations are normalised so that this is its forward, +z (mfp's default).")]
-        public Vector3 footForward = new Vector3(0, 0, 1);
-
-        /// <summary>The legs' up, world space: the rays are cast along minus this.</summary>
-        [Tooltip("The legs' up in world space: the ground rays are cast along minus this, from above the foot. " +
-                 "+y, Unity's up (mfp's default).")]
-        public Vector3 footUp = new Vector3(0, 1, 0);
-
-        /// <summary>Lower (or raise) the hips so both feet reach the ground.</summary>
-        [Tooltip("Lower or raise the hips (Animator.bodyPosition) so that both feet reach the ground.")]
-        public bool adjustPelvis = true;
-
-        /// <summary>Draw the last step's rays in the Scene view.</summary>
-        [Tooltip("Draw each step's ground rays in the Scene view (Debug.DrawLine).")]
-        public bool drawDebugRays;
+        // The Inspector settings and how they become limb and pelvis definitions: MfpFootPlacerSettings.cs.
 
         private static readonly AvatarIKGoal[] Goals = { AvatarIKGoal.LeftFoot, AvatarIKGoal.RightFoot };
         private static readonly AvatarIKHint[] Hints = { AvatarIKHint.LeftKnee, AvatarIKHint.RightKnee };
@@ -149,22 +122,6 @@ namespace Mfp.Unity
             for (int i = 0; i < Limbs.Length; ++i) character.SetLimbDef(WithInspectorSettings(character.GetLimbDef(Limbs[i])));
             character.SetPelvisDef(WithInspectorSettings(character.GetPelvisDef()));
             character.LayerMask = unchecked((uint)groundLayers);
-        }
-
-        private LimbDef WithInspectorSettings(LimbDef def)
-        {
-            def.FootHeight = Fixed.FromFloat(footHeight);
-            def.Forward = UnityFixed.ToFixed(footForward);
-            def.Up = UnityFixed.ToFixed(footUp);
-            def.DebugRays = drawDebugRays ? 1 : 0;
-            return def;
-        }
-
-        private PelvisDef WithInspectorSettings(PelvisDef def)
-        {
-            def.AdjustVertically = adjustPelvis ? 1 : 0;
-            def.Damp = 1;
-            return def;
         }
 
         private void DrawDebugRays(Character character)

@@ -58,13 +58,15 @@ public static class EngineFrame
         return new Rot(q.X.ToDouble(), q.Y.ToDouble(), q.Z.ToDouble(), q.W.ToDouble());
     }
 
-    // The engine's physics: horizontal surfaces (the tops of things), each on a layer.
+    // The engine's physics: horizontal surfaces (the tops of things), each on a layer, each with a
+    // velocity (m/s: a moving platform's; zero for static things).
     private sealed class Physics : IRaycaster
     {
         private struct Surface
         {
             public double MinX, MaxX, MinZ, MaxZ, Y;
             public int Layer;
+            public Vec Velocity;
         }
 
         private static readonly Surface[] World =
@@ -74,35 +76,55 @@ public static class EngineFrame
             new Surface { MinX = 0.05, MaxX = 0.3, MinZ = -0.3, MaxZ = 0.4, Y = 0.05, Layer = DebrisLayer }, // a crate
         };
 
-        // The engine's ray query: the nearest surface within maxDistance on a layer in layerMask.
-        private static bool Query(Vec origin, Vec direction, double maxDistance, uint layerMask, out double distance)
+        // What the engine's cast found: how far the centre travelled, the contact on the surface, the
+        // normal from the contact toward the centre, the surface's velocity.
+        private struct Contact
+        {
+            public double Distance;
+            public Vec Point, Normal, Velocity;
+        }
+
+        // The engine's sphere cast (a ray cast when radius is 0): the nearest surface within maxDistance
+        // on a layer in layerMask that a sphere of radius, swept from origin along direction, touches, on a
+        // top's face or, centred past its rim, on the rim. Exact for this engine's casts, which go
+        // straight down or up.
+        private static bool Cast(Vec origin, Vec direction, double maxDistance, double radius, uint layerMask, out Contact c)
         {
             bool found = false;
-            distance = 0;
+            c = default(Contact);
             foreach (Surface s in World)
             {
                 if ((layerMask & (1u << s.Layer)) == 0 || direction.Y == 0) continue;
-                double t = (s.Y - origin.Y) / direction.Y;
-                Vec p = origin + direction * t;
-                if (t < 0 || t > maxDistance || (found && t >= distance)) continue;
-                if (p.X < s.MinX || p.X > s.MaxX || p.Z < s.MinZ || p.Z > s.MaxZ) continue;
+                double through = (s.Y - origin.Y) / direction.Y; // where the centre crosses the top's plane
+                Vec centre = origin + direction * through;
+                Vec rim = new Vec(Math.Min(Math.Max(centre.X, s.MinX), s.MaxX), s.Y, Math.Min(Math.Max(centre.Z, s.MinZ), s.MaxZ));
+                double gap2 = (centre.X - rim.X) * (centre.X - rim.X) + (centre.Z - rim.Z) * (centre.Z - rim.Z);
+                if (gap2 > radius * radius) continue; // the sphere passes beside the top
+                double t = through - Math.Sqrt(radius * radius - gap2) / Math.Abs(direction.Y);
+                if (t < 0 || t > maxDistance || (found && t >= c.Distance)) continue;
                 found = true;
-                distance = t;
+                c.Distance = t;
+                c.Point = rim;
+                c.Normal = radius > 0 ? origin + direction * t - rim : new Vec(0, direction.Y < 0 ? 1 : -1, 0);
+                c.Velocity = s.Velocity;
             }
             return found;
         }
 
         // excerpt: raycast
+        // Each ray goes to the engine's query as a sphere cast of its Radius (the limb's FootRadius;
+        // 0 is a plain ray cast).
         public bool Raycast(GroundRay[] rays, GroundHit[] hits, int count)
         {
             for (int i = 0; i < count; ++i)
             {
-                Vec origin = ToVec(rays[i].Origin), direction = ToVec(rays[i].Direction);
-                double distance;
-                if (!Query(origin, direction, rays[i].MaxDistance.ToDouble(), rays[i].LayerMask, out distance))
+                Contact c;
+                if (!Cast(ToVec(rays[i].Origin), ToVec(rays[i].Direction), rays[i].MaxDistance.ToDouble(), rays[i].Radius.ToDouble(),
+                          rays[i].LayerMask, out c))
                     continue; // hits[i] arrives as a miss
-                Vec normal = new Vec(0, direction.Y < 0 ? 1 : -1, 0); // facing the ray's origin
-                hits[i] = GroundHit.At(Fixed.FromDouble(distance), ToFixed(origin + direction * distance), ToFixed(normal));
+                // distance: how far the sphere's centre went; the contact, on the surface; the normal,
+                // facing the ray's origin; the hit body's velocity, which a planted foot rides along.
+                hits[i] = GroundHit.At(Fixed.FromDouble(c.Distance), ToFixed(c.Point), ToFixed(c.Normal), ToFixed(c.Velocity));
             }
             return true; // false fails the step (MfpException MFP_ERR_CALLBACK), and nothing changes
         }
@@ -215,6 +237,7 @@ public static class EngineFrame
                     legs[i].FootHeight = Fixed.FromDouble(0.1);
                     legs[i].FootLength = Fixed.FromDouble(0.15);
                     legs[i].ExtraRayDistance = Fixed.FromDouble(0.25);
+                    legs[i].FootRadius = Fixed.FromDouble(0.02); // cast 2 cm spheres: no falling through gaps
                 }
                 PelvisDef pelvis = PelvisDef.Default();
                 pelvis.AdjustVertically = 1;

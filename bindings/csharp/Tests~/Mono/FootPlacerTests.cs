@@ -111,7 +111,7 @@ namespace Mfp.Tests
             int liveArrays = StubNativeMemory.Live;
             FootPlacerRig.Run(0f, 0.05f, p => p.drawDebugRays = true, rig =>
             {
-                Assert.AreEqual(liveArrays + 2, StubNativeMemory.Live, "the caster's two persistent NativeArrays");
+                Assert.AreEqual(liveArrays + 4, StubNativeMemory.Live, "the caster's four persistent NativeArrays (rays and spheres, commands and results)");
                 rig.Frames(3); // the binding's reused step arrays grow in the first steps
                 int lines = Debug.StubLinesDrawn;
                 long bytes = GC.GetAllocatedBytesForCurrentThread();

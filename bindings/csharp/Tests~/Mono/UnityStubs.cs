@@ -2,8 +2,8 @@
 // (UnityNameClashTests.cs) use, with their Unity signatures, so the adapter compiles here without
 // Unity. Nothing in this file is Unity. Where a test drives the adapter, a stub has the least
 // behaviour Unity's type has for it: an Animator keeps the IK goals set on it (as Unity's does
-// within a frame), a batch of RaycastCommands is answered by StubScene.Cast when its JobHandle is
-// completed, and a GameObject finds its components. Members only tests use are marked "stub:".
+// within a frame), a batch of RaycastCommands (SpherecastCommands) is answered by StubScene.Cast
+// (StubScene.SphereCast) when its JobHandle is completed, a hit's rigidbody reports a velocity, and a GameObject finds its components. Members only tests use are marked "stub:".
 using System;
 using UnityEngine;
 
@@ -80,24 +80,38 @@ namespace Unity.Jobs
     public struct JobHandle
     {
         internal NativeArray<RaycastCommand> Commands;
+        internal NativeArray<SpherecastCommand> SphereCommands;
         internal NativeArray<RaycastHit> Results;
 
         public void Complete()
         {
-            if (!Commands.IsCreated) return;
-            for (int i = 0; i < Commands.Length; ++i)
+            RaycastHit hit;
+            for (int i = 0; Commands.IsCreated && i < Commands.Length; ++i)
+                Results[i] = StubScene.Cast != null && StubScene.Cast(Commands[i], out hit) ? hit : Miss(Commands[i].from, Commands[i].direction);
+            for (int i = 0; SphereCommands.IsCreated && i < SphereCommands.Length; ++i)
             {
-                RaycastHit hit;
-                Results[i] = StubScene.Cast != null && StubScene.Cast(Commands[i], out hit) ? hit : Miss(Commands[i]);
+                SpherecastCommand c = SphereCommands[i];
+                Results[i] = StubScene.SphereCast != null && StubScene.SphereCast(c, out hit) ? hit : Miss(c.origin, c.direction);
             }
             Commands = default(NativeArray<RaycastCommand>);
+            SphereCommands = default(NativeArray<SpherecastCommand>);
+        }
+
+        // A batch of count commands into results, once dependsOn has run (its commands set by the caller).
+        internal static JobHandle StubScheduled(int count, NativeArray<RaycastHit> results, JobHandle dependsOn)
+        {
+            if (results.Length < count) throw new ArgumentException("results is shorter than commands");
+            dependsOn.Complete();
+            JobHandle job = default(JobHandle);
+            job.Results = results;
+            return job;
         }
 
         // Unity defines only a miss's collider (null): the rest here looks like a hit 0.3 m along
         // the ray, so that a caster reading a miss as a hit shows.
-        private static RaycastHit Miss(RaycastCommand c)
+        private static RaycastHit Miss(Vector3 from, Vector3 direction)
         {
-            Vector3 point = new Vector3(c.from.x + 0.3f * c.direction.x, c.from.y + 0.3f * c.direction.y, c.from.z + 0.3f * c.direction.z);
+            Vector3 point = new Vector3(from.x + 0.3f * direction.x, from.y + 0.3f * direction.y, from.z + 0.3f * direction.z);
             return RaycastHit.StubHit(null, 0.3f, point, new Vector3(0, 1, 0));
         }
     }
@@ -135,13 +149,28 @@ namespace UnityEngine
         public Vector3 origin, direction;
     }
 
-    public class Collider : Component { }
+    public class Collider : Component
+    {
+        /// <summary>The Rigidbody the collider is attached to, or null (static geometry).</summary>
+        public Rigidbody attachedRigidbody { get; set; }
+    }
+
+    /// <summary>A physics body; the stub moves at one linear velocity, without spin.</summary>
+    public class Rigidbody : Component
+    {
+        /// <summary>stub: the body's velocity, m/s.</summary>
+        public Vector3 StubVelocity;
+        /// <summary>The velocity of the body at worldPoint (with no spin, its velocity).</summary>
+        public Vector3 GetPointVelocity(Vector3 worldPoint) { return StubVelocity; }
+    }
 
     /// <summary>One raycast result; collider null means no hit.</summary>
     public struct RaycastHit
     {
         private Collider hitCollider;
         public Collider collider { get { return hitCollider; } }
+        /// <summary>The Rigidbody of the collider hit, or null.</summary>
+        public Rigidbody rigidbody { get { return hitCollider != null ? hitCollider.attachedRigidbody : null; } }
         public float distance { get; set; }
         public Vector3 point { get; set; }
         public Vector3 normal { get; set; }
@@ -180,12 +209,38 @@ namespace UnityEngine
         public static JobHandle ScheduleBatch(NativeArray<RaycastCommand> commands, NativeArray<RaycastHit> results,
                                               int minCommandsPerJob, JobHandle dependsOn = default(JobHandle))
         {
-            if (results.Length < commands.Length) throw new ArgumentException("results is shorter than commands");
-            dependsOn.Complete();
             StubScene.Batches++;
-            JobHandle job;
+            JobHandle job = JobHandle.StubScheduled(commands.Length, results, dependsOn);
             job.Commands = commands;
-            job.Results = results;
+            return job;
+        }
+    }
+
+    /// <summary>One sphere cast of a batch (Unity 2019.3 - 2022.1's constructor with a layer mask).</summary>
+    public struct SpherecastCommand
+    {
+        public Vector3 origin { get; set; }
+        public float radius { get; set; }
+        public Vector3 direction { get; set; }
+        public float distance { get; set; }
+        public int layerMask { get; set; }
+
+        public SpherecastCommand(Vector3 origin, float radius, Vector3 direction, float distance = float.MaxValue, int layerMask = -5)
+        {
+            this.origin = origin;
+            this.radius = radius;
+            this.direction = direction;
+            this.distance = distance;
+            this.layerMask = layerMask;
+        }
+
+        /// <summary>Casts commands into results (results[i] answers commands[i]).</summary>
+        public static JobHandle ScheduleBatch(NativeArray<SpherecastCommand> commands, NativeArray<RaycastHit> results,
+                                              int minCommandsPerJob, JobHandle dependsOn = default(JobHandle))
+        {
+            StubScene.SphereBatches++;
+            JobHandle job = JobHandle.StubScheduled(commands.Length, results, dependsOn);
+            job.SphereCommands = commands;
             return job;
         }
     }
@@ -196,6 +251,11 @@ namespace UnityEngine
         /// <summary>Answers one command: true and the hit, or false for a miss.</summary>
         public delegate bool Caster(RaycastCommand command, out RaycastHit hit);
         public static Caster Cast;
+        /// <summary>Answers one sphere command: true and the hit, or false for a miss.</summary>
+        public delegate bool SphereCaster(SpherecastCommand command, out RaycastHit hit);
+        public static SphereCaster SphereCast;
+        /// <summary>How many sphere batches were scheduled.</summary>
+        public static int SphereBatches;
         /// <summary>How many batches were scheduled.</summary>
         public static int Batches;
     }

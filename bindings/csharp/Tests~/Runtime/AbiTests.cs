@@ -43,11 +43,13 @@ namespace Mfp.Tests
         public static void TheVersionCheckCatchesAnotherMajor()
         {
             uint v = Native.mfp_version();
-            Assert.AreEqual(1u, v >> 16, "library major version");
+            Assert.AreEqual(2u, v >> 16, "library major version");
             Native.CheckVersion(v);
-            Native.CheckVersion(1u << 16 | 7u << 8 | 3u);
-            MfpAbiException e = Assert.Throws<MfpAbiException>(() => Native.CheckVersion(2u << 16), "major 2");
-            Assert.IsTrue(e.Message.Contains("2.0.0"), "message names the version: " + e.Message);
+            Native.CheckVersion(2u << 16 | 7u << 8 | 3u);
+            MfpAbiException e = Assert.Throws<MfpAbiException>(() => Native.CheckVersion(1u << 16 | 1u << 8), "major 1");
+            Assert.IsTrue(e.Message.Contains("1.1.0"), "message names the version: " + e.Message);
+            e = Assert.Throws<MfpAbiException>(() => Native.CheckVersion(3u << 16), "major 3");
+            Assert.IsTrue(e.Message.Contains("3.0.0"), "message names the version: " + e.Message);
             Assert.Throws<MfpAbiException>(() => Native.CheckVersion(0), "major 0");
         }
 

@@ -37,7 +37,7 @@ namespace Mfp.Tests
         public FixedVector3 Vec() { Fixed x = Fx(), y = Fx(); return new FixedVector3(x, y, Fx()); }
         public FixedQuaternion Quat() { Fixed x = Fx(), y = Fx(), z = Fx(); return new FixedQuaternion(x, y, z, Fx()); }
 
-        /// <summary>The 27 fields of a limb definition after struct_size, over the defaults.</summary>
+        /// <summary>The 33 fields of a limb definition after struct_size (trace format 2), over the defaults.</summary>
         public LimbDef LimbDef()
         {
             LimbDef d = Mfp.LimbDef.Default(Limb.LeftFoot);
@@ -62,6 +62,12 @@ namespace Mfp.Tests
             d.DebugRays = I32();
             d.SolveLeg = I32();
             d.LegSoften = Fx();
+            d.FootRadius = Fx();
+            d.HeightSmoothingTime = Fx();
+            d.RotationSmoothingTime = Fx();
+            d.SoleOnSlope = I32();
+            d.DisablePlantSpeed = Fx();
+            d.TransitionCurve = I32();
             return d;
         }
 
@@ -97,7 +103,8 @@ namespace Mfp.Tests
             return f;
         }
 
-        /// <summary>One hit record for ray r; false for an unknown kind.</summary>
+        /// <summary>One hit record for ray r: 0 a miss, 1 a canonical hit (distance, normal; static
+        /// ground), 2 every field raw; false for an unknown kind.</summary>
         public bool GroundHit(ref GroundRay r, out GroundHit h)
         {
             h = default(GroundHit);
@@ -115,6 +122,7 @@ namespace Mfp.Tests
                     h.Distance = Fx();
                     h.Point = Vec();
                     h.Normal = Vec();
+                    h.SurfaceVelocity = Vec();
                     return true;
                 default: return false;
             }
@@ -158,6 +166,7 @@ namespace Mfp.Tests
                 w.Vec(rays[i].Origin);
                 w.Vec(rays[i].Direction);
                 w.Fx(rays[i].MaxDistance);
+                w.Fx(rays[i].Radius);
                 w.U32(rays[i].LayerMask);
                 w.I32(rays[i].Character);
                 w.I32((int)rays[i].Limb);

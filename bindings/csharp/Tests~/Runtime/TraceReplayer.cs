@@ -15,6 +15,8 @@ namespace Mfp.Tests
     public sealed class TraceReplayer : IRaycaster
     {
         private const uint Magic = 0x5450464D;
+        /// <summary>Trace format 2: ABI 2.0's limb definitions, rays and hits.</summary>
+        private const uint Version = 2;
         private const int MaxCharacters = 64;
 
         private readonly bool twoPhase;
@@ -141,7 +143,10 @@ namespace Mfp.Tests
             tail.Position = data.Length - 8;
             if (tail.U64() != Xxh64.Hash(data, data.Length - 8)) { Fail("file checksum mismatch", -1); return 0; }
             input = new TraceReader(data, data.Length - 8);
-            if (input.U32() != Magic || input.U16() != 1 || input.U16() != 0) { Fail("not a version 1 trace", -1); return 0; }
+            if (input.U32() != Magic) { Fail("not a version 2 trace (no trace magic)", -1); return 0; }
+            uint major = input.U16(), minor = input.U16();
+            if (major == 1) { Fail("a version 1 trace: this replayer reads version 2 (ABI 2.0's rays and hits)", -1); return 0; }
+            if (major != Version || minor != 0) { Fail("not a version 2 trace (version " + major + ")", -1); return 0; }
             uint count = input.U32(), frames = input.U32();
             if (count == 0 || count > MaxCharacters) { Fail("bad character count", -1); return 0; }
 

@@ -70,7 +70,7 @@ namespace Mfp.Tests
             {
                 byte[] data = File.ReadAllBytes(path);
                 int[] at = { 0, data.Length - 8 - 16, data.Length - 8 - 1 };
-                string[] expected = { "not a version 1 trace", "output hash differs", "state hash differs" };
+                string[] expected = { "not a version 2 trace", "output hash differs", "state hash differs" };
                 for (int k = 0; k < at.Length; ++k)
                 {
                     byte[] copy = (byte[])data.Clone();
@@ -79,6 +79,13 @@ namespace Mfp.Tests
                     Exception e = Assert.Throws<Exception>(() => TraceReplayer.Replay(copy, twoPhase), Path.GetFileName(path) + " corrupted at " + at[k]);
                     Assert.IsTrue(e.Message.Contains(expected[k]), Path.GetFileName(path) + ": '" + expected[k] + "' in '" + e.Message + "'");
                 }
+                // Bytes 4-5, the format version: a version 1 trace is refused by name.
+                byte[] old = (byte[])data.Clone();
+                old[4] = 1;
+                old[5] = 0;
+                Reseal(old);
+                Exception v1 = Assert.Throws<Exception>(() => TraceReplayer.Replay(old, twoPhase), "a version 1 trace");
+                Assert.IsTrue(v1.Message.Contains("a version 1 trace"), "version 1 refused by name: " + v1.Message);
                 byte[] unsealed = (byte[])data.Clone();
                 unsealed[data.Length - 8 - 1] ^= 0x10;
                 Exception bad = Assert.Throws<Exception>(() => TraceReplayer.Replay(unsealed, twoPhase), "a flip without re-sealing");

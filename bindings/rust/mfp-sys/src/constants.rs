@@ -2,9 +2,9 @@
 use super::{mfp_fixed, mfp_status};
 
 /// Major version of the header this binding was written against.
-pub const MFP_VERSION_MAJOR: u32 = 1;
+pub const MFP_VERSION_MAJOR: u32 = 2;
 /// Minor version of the header.
-pub const MFP_VERSION_MINOR: u32 = 1;
+pub const MFP_VERSION_MINOR: u32 = 0;
 /// Patch version of the header.
 pub const MFP_VERSION_PATCH: u32 = 0;
 
@@ -112,4 +112,4 @@ pub const MFP_DEBUG_RGBA_SIDE: u32 = 0x00FF_00FF;
 pub const MFP_DEBUG_RGBA_TOE: u32 = 0x0000_FFFF;
 
 /// Bytes of a saved state for a character with four limbs (the most).
-pub const MFP_STATE_MAX_SIZE: usize = 1027;
+pub const MFP_STATE_MAX_SIZE: usize = 1211;

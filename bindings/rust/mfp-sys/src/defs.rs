@@ -49,6 +49,18 @@ pub struct mfp_limb_def {
     pub solve_leg: i32,
     /// 0..1: the leg solve's soften.
     pub leg_soften: mfp_fixed,
+    /// 2.0. Metres, 0..foot_height: each ray is a sphere of this radius (0: rays).
+    pub foot_radius: mfp_fixed,
+    /// 2.0. Seconds, 0 off: the placed ankle's height eases in over this time.
+    pub height_smoothing_time: mfp_fixed,
+    /// 2.0. Seconds, 0 off: the placed rotation eases in over this time.
+    pub rotation_smoothing_time: mfp_fixed,
+    /// 2.0. 0/1: 1 rests the tilted sole on the ground (0: Mec's contact + up * foot_height).
+    pub sole_on_slope: i32,
+    /// 2.0. m/s, 0 off: a plant also ends when the FK ankle moves faster than this.
+    pub disable_plant_speed: mfp_fixed,
+    /// 2.0. 0: linear IK/FK fades; 1: smoothstep.
+    pub transition_curve: i32,
 }
 
 /// The pelvis adjustment's definition.

@@ -153,6 +153,10 @@ extern "C" {
         index_count: i32,
         layer: i32,
     ) -> mfp_status;
+    /// 2.0. The velocity (m/s) hits on shape report as surface_velocity; does not move it.
+    pub fn mfp_ground_set_velocity(g: *mut mfp_ground, shape: i32, velocity: mfp_vec3) -> mfp_status;
+    /// 2.0. Moves shape by delta.
+    pub fn mfp_ground_move_shape(g: *mut mfp_ground, shape: i32, delta: mfp_vec3) -> mfp_status;
     /// An mfp_raycast_fn over the ground passed as user pointer.
     pub fn mfp_ground_raycast(rays: *const mfp_ray, hits: *mut mfp_hit, count: i32, ground: *mut c_void) -> i32;
 }

@@ -42,6 +42,8 @@ pub struct mfp_ray {
     pub direction: mfp_vec3,
     /// Metres along direction.
     pub max_distance: mfp_fixed,
+    /// 2.0. 0: a ray; > 0: a sphere of this radius swept along direction (the limb's foot_radius).
+    pub radius: mfp_fixed,
     /// The character's mask.
     pub layer_mask: u32,
     /// Index in the mfp_step_many batch (0 for mfp_step).
@@ -60,12 +62,14 @@ pub struct mfp_ray {
 pub struct mfp_hit {
     /// 0 miss, 1 hit.
     pub hit: i32,
-    /// Along the ray, 0..max_distance.
+    /// How far the ray (a sphere's centre) travelled, 0..max_distance.
     pub distance: mfp_fixed,
-    /// origin + direction * distance.
+    /// The contact on the surface: within radius + 1/256 m of origin + direction * distance.
     pub point: mfp_vec3,
-    /// Surface normal facing the ray origin.
+    /// Surface normal at the contact, facing the ray origin.
     pub normal: mfp_vec3,
+    /// 2.0. m/s of the surface at point (a moving platform); 0 for static ground.
+    pub surface_velocity: mfp_vec3,
 }
 
 /// The raycast callback: fills `hits[i]` for `rays[i]`; non-zero fails the step.

@@ -9,7 +9,7 @@ fn the_linked_library_is_the_declared_version() {
     let declared = MFP_VERSION_MAJOR << 16 | MFP_VERSION_MINOR << 8 | MFP_VERSION_PATCH;
     // SAFETY: no arguments, no state.
     assert_eq!(unsafe { mfp_version() }, declared);
-    assert_eq!(declared, 0x01_01_00, "1.1.0, as Cargo.toml says");
+    assert_eq!(declared, 0x02_00_00, "2.0.0, as Cargo.toml says");
 }
 
 #[test]

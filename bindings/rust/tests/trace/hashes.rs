@@ -25,6 +25,7 @@ pub fn rays_hash(rays: &[Ray]) -> u64 {
         b.vec3(r.origin);
         b.vec3(r.direction);
         b.i32(r.max_distance.raw());
+        b.i32(r.radius.raw());
         b.i32(r.layer_mask as i32);
         [r.character, r.limb, r.kind, r.from_plant].iter().for_each(|&v| b.i32(v));
     }

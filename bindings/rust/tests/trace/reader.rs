@@ -52,7 +52,7 @@ impl Reader {
         Quat::new(self.fixed(), self.fixed(), self.fixed(), self.fixed())
     }
 
-    /// 27 i32: every field of mfp_limb_def after struct_size, in order.
+    /// 33 i32 (trace format 2): every field of mfp_limb_def after struct_size, in order.
     pub fn limb_def(&mut self) -> Option<LimbDef> {
         let mut d = LimbDef::new(mfp::Limb::LeftFoot).to_raw();
         d.limb = self.i32();
@@ -77,6 +77,12 @@ impl Reader {
             &mut d.debug_rays,
             &mut d.solve_leg,
             &mut d.leg_soften,
+            &mut d.foot_radius,
+            &mut d.height_smoothing_time,
+            &mut d.rotation_smoothing_time,
+            &mut d.sole_on_slope,
+            &mut d.disable_plant_speed,
+            &mut d.transition_curve,
         ] {
             *field = self.i32();
         }

@@ -30,6 +30,8 @@ pub enum Path {
 pub const PATHS: [Path; 3] = [Path::Callback, Path::TwoPhase, Path::StepWith];
 
 const MAGIC: u32 = 0x5450_464D;
+/// Trace format 2: ABI 2.0's limb definitions, rays and hits.
+const VERSION: u32 = 2;
 const MAX_CHARACTERS: u32 = 64;
 
 /// The stream and the callback record being replayed, shared by the
@@ -58,16 +60,25 @@ impl Replay {
         self.called = 0;
     }
 
-    /// One recorded hit for `ray` (trace_get_hit); None for an unknown kind.
+    /// One recorded hit for `ray` (trace_get_hit): 0 a miss, 1 a canonical
+    /// hit (distance, normal; static ground), 2 every field raw; None for an
+    /// unknown kind.
     fn hit(&mut self, ray: &Ray) -> Option<Hit> {
         let r = &mut self.input;
         Some(match r.u8() {
             0 => Hit::MISS,
             1 => {
                 let distance = r.fixed();
-                Hit { hit: 1, distance, point: canonical_point(ray, distance.raw()), normal: r.vec3() }
+                let point = canonical_point(ray, distance.raw());
+                Hit { hit: 1, distance, point, normal: r.vec3(), surface_velocity: mfp::Vec3::ZERO }
             }
-            2 => Hit { hit: r.i32(), distance: r.fixed(), point: r.vec3(), normal: r.vec3() },
+            2 => Hit {
+                hit: r.i32(),
+                distance: r.fixed(),
+                point: r.vec3(),
+                normal: r.vec3(),
+                surface_velocity: r.vec3(),
+            },
             _ => return None,
         })
     }
@@ -212,8 +223,13 @@ pub fn replay(data: Vec<u8>, path: Path) -> Result<u32, String> {
     }
     let mut input = Reader::new(data);
     input.end = body;
-    if input.u32() != MAGIC || input.u16() != 1 || input.u16() != 0 {
-        return Err("not a version 1 trace".into());
+    if input.u32() != MAGIC {
+        return Err("not a version 2 trace (no trace magic)".into());
+    }
+    match (input.u16(), input.u16()) {
+        (VERSION, 0) => {}
+        (1, _) => return Err("a version 1 trace: this replayer reads version 2 (ABI 2.0's rays and hits)".into()),
+        (v, _) => return Err(format!("not a version 2 trace (version {v})")),
     }
     let (count, frames) = (input.u32(), input.u32());
     if count == 0 || count > MAX_CHARACTERS {
