@@ -145,7 +145,7 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
     plant.held = place_foot(c, s.plant_frames[id], frame, fk_rotation, planted.foot, planted.toe, planted.side).target;
     carry_plant(planted.foot.surface_velocity, in.dt, &plant);  // for the next step's rays
   } else {
-    touch_down_if_due(c, st.active, grounded, frame, unplanted.target, &plant);
+    touch_down_if_due(c, st.active, grounded, frame, motion, unplanted.target, &plant);
     if (plant.planted) carry_plant(fk.foot.surface_velocity, in.dt, &plant);
   }
   // The weights' step is a division: worked out only when one of them moves.

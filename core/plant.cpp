@@ -47,16 +47,18 @@ void end_plant_if_due(const LimbConfig &config, const HeadingFrame &fk_frame, co
     plant->planted = false;
     plant->awaiting_liftoff = false;
   } else if (plant->planted && (!config.settings.plant_foot || !plant_foot_hit ||
-                                plant_slipped(config, *plant, fk_frame, planted, fk_foot) ||
-                                plant_outrun(config, motion))) {
+                                plant_slipped(config, *plant, fk_frame, planted, fk_foot))) {
     plant->planted = false;  // released on the ground: no new plant until lift-off
     plant->awaiting_liftoff = true;
+  } else if (plant->planted && plant_outrun(config, motion)) {
+    plant->planted = false;  // the foot is moving: it may plant again once it slows down
   }
 }
 
 void touch_down_if_due(const LimbConfig &config, bool active, bool grounded, const HeadingFrame &fk_frame,
-                       const FootTarget &placed, PlantState *plant) {
+                       const FootMotion &motion, const FootTarget &placed, PlantState *plant) {
   if (plant->planted || !grounded || !active || !config.settings.plant_foot || plant->awaiting_liftoff) return;
+  if (plant_outrun(config, motion)) return;  // too fast to plant
   plant->planted = true;
   plant->point = placed.position;
   plant->carry_remainder = kZero3;

@@ -40,15 +40,17 @@ struct FootMotion {
 
 // Release and lift-off, first thing once the hits are in. grounded: the FK foot ray hit;
 // plant_foot_hit: the foot ray cast from the plant hit; planted: plant_frame(*plant, U).
-// With disable_plant_speed on, a plant is also released when the FK ankle moved faster than it
-// in the plane normal to U.
+// With disable_plant_speed on, a plant also ends when the FK ankle moved faster than it in the
+// plane normal to U; that is no release (no wait for lift-off): the foot plants again once it is
+// slower, as it would at touch-down.
 void end_plant_if_due(const LimbConfig &config, const HeadingFrame &fk_frame, const HeadingFrame &planted,
                       vec3 fk_foot, const FootMotion &motion, bool grounded, bool plant_foot_hit,
                       PlantState *plant);
 
-// Touch-down, for a limb that is not planted: the plant is this step's unplanted placement.
+// Touch-down, for a limb that is not planted: the plant is this step's unplanted placement. With
+// disable_plant_speed on, not while the FK ankle moves faster than it.
 void touch_down_if_due(const LimbConfig &config, bool active, bool grounded, const HeadingFrame &fk_frame,
-                       const FootTarget &placed, PlantState *plant);
+                       const FootMotion &motion, const FootTarget &placed, PlantState *plant);
 
 // A plant on moving ground moves with it: by the surface velocity under it times dt. The
 // products' sub-ulp parts are kept (carry_remainder), so over any number of steps the plant is

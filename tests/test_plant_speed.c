@@ -67,6 +67,33 @@ static void motion_along_up_does_not_count(void **state) {
     scene_close(&s);
 }
 
+/* The foot the animation swings away, then sets down again on the same stance: it lets go while
+   fast (no wait for lift-off, unlike a release by distance) and plants again, where it is, once
+   it is slower. A foot that is still sliding fast when it touches down does not plant until it
+   slows. Frame by frame: 10 steps at 2 m/s, then 10 still. */
+static void a_foot_plants_again_once_it_slows(void **state) {
+    (void)state;
+    g_speed = 1.5;
+    scene s;
+    scene_open(&s, LEFT, 1, tune);
+    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
+    double z = 1.0;
+    mfp_frame_input in = test_frame(DT, v3(0, 0.1, z), quat_axis_angle(0, 1, 0, 0));
+    /* Touching down while sliding fast: grounded from the first step, but no plant. */
+    for (int k = 0; k < 10; ++k) {
+        z += 2.0 * DT;
+        in = test_frame(DT, v3(0, 0.1, z), quat_axis_angle(0, 1, 0, 0));
+        const mfp_limb_output o = step(&s, &in).limbs[0];
+        assert_true(o.flags & MFP_FLAG_GROUNDED);
+        if (k > 0) assert_false(o.flags & MFP_FLAG_PLANTED); /* the first step knows no speed yet */
+    }
+    /* Still: it plants at once, where the foot is now. */
+    mfp_frame_output out = step(&s, &in);
+    assert_true(out.limbs[0].flags & MFP_FLAG_PLANTED);
+    assert_near(dbl(out.limbs[0].contact_point.z), z, 2 * ULP);
+    scene_close(&s);
+}
+
 /* Off (0, the default), no speed releases it. */
 static void off_it_never_releases(void **state) {
     (void)state;
@@ -78,6 +105,7 @@ int main(void) {
         cmocka_unit_test(a_fast_foot_releases_its_plant_at_once),
         cmocka_unit_test(a_slow_foot_keeps_it),
         cmocka_unit_test(motion_along_up_does_not_count),
+        cmocka_unit_test(a_foot_plants_again_once_it_slows),
         cmocka_unit_test(off_it_never_releases),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -277,8 +277,9 @@ typedef struct mfp_limb_def {
                                         side). Within foot_rotation_limit the whole sole then rests on
                                         the plane; past it, its lowest corner. On ground that is not one
                                         plane (a stair lip) the placement is Mec's */
-    mfp_fixed disable_plant_speed;   /* m/s, default 0 (off): 0..MFP_MAX_LENGTH. A plant also ends when
-                                        the FK ankle moves faster than this in the plane normal to up */
+    mfp_fixed disable_plant_speed;   /* m/s, default 0 (off): 0..MFP_MAX_LENGTH. A plant also ends, and
+                                        none starts, while the FK ankle moves faster than this in the
+                                        plane normal to up (see "Planting") */
     int32_t transition_curve;        /* default 0: the IK/FK fades are linear (Mec); 1: they follow a
                                         smoothstep of the same weight, 3w^2 - 2w^3 */
 } mfp_limb_def;
@@ -343,8 +344,10 @@ MFP_API void mfp_character_destroy(mfp_character *ch); /* NULL is a no-op */
      FK foot ray hits, and it is neither planted nor waiting. The plant is
      that step's placement (the ankle's position in the plane normal to up,
      and the heading).
-   - (2.0) a plant also ENDS when disable_plant_speed is on and the FK ankle
-     moved faster than it, in the plane normal to up, since the last step.
+   - (2.0) with disable_plant_speed on, a plant also ENDS when the FK ankle
+     moved faster than it, in the plane normal to up, since the last step, and
+     none STARTS while it does; the limb does not wait for lift-off, so it
+     plants again once the ankle is slower.
    - (2.0) on moving ground a plant moves with the surface: each step, after
      placing the foot, the plant moves by the surface_velocity of the foot ray
      cast from it (at touch-down, of the FK foot ray) times dt, summed exactly
