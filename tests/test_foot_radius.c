@@ -21,9 +21,8 @@ static void tune(mfp_limb_def *d) { d->foot_radius = fx(RADIUS); }
 static void the_rays_are_spheres_of_the_foot_radius(void **state) {
     (void)state;
     scene s;
-    scene_open(&s, LEFT, 1, tune);
-    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
-    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    scene_open_on_floor(&s, LEFT, 1, tune);
+    mfp_frame_input in = standing_at(0, 0.1, 1.0);
     settle(&s, &in);
     assert_true(s.world.last_count == 6); /* planted: three from the foot, three from the plant */
     for (int i = 0; i < s.world.last_count; ++i) assert_int_equal(s.world.last_rays[i].radius, fx(RADIUS));
@@ -41,7 +40,7 @@ static void on_a_slope_the_ankle_rests_above_the_spheres_centre(void **state) {
     const double a = 20 * PI / 180, t = tan(a);
     test_world_add_plane(&s.world, 0, 0, 0, 0, 1 / sqrt(1 + t * t), -t / sqrt(1 + t * t), 0);
     const double z0 = 1.0, ground = z0 * t;
-    mfp_frame_input in = test_frame(DT, v3(0, ground + 0.1, z0), quat_axis_angle(0, 1, 0, 0));
+    mfp_frame_input in = standing_at(0, ground + 0.1, z0);
     mfp_frame_output out = settle(&s, &in);
     const mfp_limb_output *l = &out.limbs[0];
     assert_true(l->flags & MFP_FLAG_GROUNDED);
@@ -78,7 +77,7 @@ static int32_t grounded_with(mfp_raycast_fn raycast) {
     mfp_context *ctx = NULL;
     assert_int_equal(mfp_context_create(&def, &ctx), MFP_OK);
     mfp_character *ch = test_character(ctx, LEFT, 1, tune);
-    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    mfp_frame_input in = standing_at(0, 0.1, 1.0);
     mfp_frame_output out = test_output();
     assert_int_equal(mfp_step(ch, &in, &out), MFP_OK);
     mfp_context_destroy(ctx);

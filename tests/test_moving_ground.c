@@ -31,8 +31,7 @@ typedef struct ride_result {
 
 static ride_result ride(double vx, double vz, double slide, double tick, double seconds) {
     scene s;
-    scene_open(&s, LEFT, 1, tune);
-    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
+    scene_open_on_floor(&s, LEFT, 1, tune);
     s.world.planes[0].velocity[0] = vx;
     s.world.planes[0].velocity[2] = vz;
     ride_result r = {0, 0, (int)(seconds / tick + 0.5)};
@@ -104,14 +103,13 @@ static void on_static_ground_the_plant_stays_put(void **state) {
     (void)state;
     scene s;
     g_release_distance = 0.3;
-    scene_open(&s, LEFT, 1, tune);
-    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
-    mfp_frame_input in = test_frame(DT, v3(0.2, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    scene_open_on_floor(&s, LEFT, 1, tune);
+    mfp_frame_input in = standing_at(0.2, 0.1, 1.0);
     mfp_frame_output out = settle(&s, &in);
     const mfp_fixed plant_x = out.limbs[0].ik_position.x;
     int released_at = -1;
     for (int k = 1; k < 60 && released_at < 0; ++k) {
-        in = test_frame(DT, v3(0.2 + 1.1 * DT * k, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+        in = standing_at(0.2 + 1.1 * DT * k, 0.1, 1.0);
         out = step(&s, &in);
         if (!(out.limbs[0].flags & MFP_FLAG_PLANTED)) released_at = k;
         else assert_int_equal(out.limbs[0].ik_position.x, plant_x);
@@ -143,7 +141,7 @@ static void a_hostile_velocity_keeps_the_state_sound(void **state) {
     assert_int_equal(mfp_context_create(&def, &ctx), MFP_OK);
     g_release_distance = 64; /* so the plant is kept however far it runs */
     mfp_character *ch = test_character(ctx, LEFT, 1, tune);
-    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    mfp_frame_input in = standing_at(0, 0.1, 1.0);
     mfp_frame_output out = test_output();
     for (int k = 0; k < 200; ++k) assert_int_equal(mfp_step(ch, &in, &out), MFP_OK);
     unsigned char saved[MFP_STATE_MAX_SIZE];

@@ -23,15 +23,14 @@ static void tune(mfp_limb_def *d) {
 static int released_at(double limit, double speed, double dx, double dy, double dz) {
     g_speed = limit;
     scene s;
-    scene_open(&s, LEFT, 1, tune);
-    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
-    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    scene_open_on_floor(&s, LEFT, 1, tune);
+    mfp_frame_input in = standing_at(0, 0.1, 1.0);
     mfp_frame_output out = settle(&s, &in);
     assert_true(out.limbs[0].flags & MFP_FLAG_PLANTED);
     int released = -1;
     for (int k = 1; k <= 30 && released < 0; ++k) {
         const double d = speed * DT * k;
-        in = test_frame(DT, v3(dx * d, 0.1 + dy * d, 1.0 + dz * d), quat_axis_angle(0, 1, 0, 0));
+        in = standing_at(dx * d, 0.1 + dy * d, 1.0 + dz * d);
         out = step(&s, &in);
         if (!(out.limbs[0].flags & MFP_FLAG_PLANTED)) released = k;
     }
@@ -57,11 +56,10 @@ static void motion_along_up_does_not_count(void **state) {
     (void)state;
     g_speed = 1.5;
     scene s;
-    scene_open(&s, LEFT, 1, tune);
-    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
-    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    scene_open_on_floor(&s, LEFT, 1, tune);
+    mfp_frame_input in = standing_at(0, 0.1, 1.0);
     settle(&s, &in);
-    in = test_frame(DT, v3(0, 0.05, 1.0), quat_axis_angle(0, 1, 0, 0)); /* 3 m/s down for one step */
+    in = standing_at(0, 0.05, 1.0); /* 3 m/s down for one step */
     mfp_frame_output out = step(&s, &in);
     assert_true(out.limbs[0].flags & MFP_FLAG_PLANTED);
     scene_close(&s);
@@ -75,14 +73,13 @@ static void a_foot_plants_again_once_it_slows(void **state) {
     (void)state;
     g_speed = 1.5;
     scene s;
-    scene_open(&s, LEFT, 1, tune);
-    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
+    scene_open_on_floor(&s, LEFT, 1, tune);
     double z = 1.0;
-    mfp_frame_input in = test_frame(DT, v3(0, 0.1, z), quat_axis_angle(0, 1, 0, 0));
+    mfp_frame_input in = standing_at(0, 0.1, z);
     /* Touching down while sliding fast: grounded from the first step, but no plant. */
     for (int k = 0; k < 10; ++k) {
         z += 2.0 * DT;
-        in = test_frame(DT, v3(0, 0.1, z), quat_axis_angle(0, 1, 0, 0));
+        in = standing_at(0, 0.1, z);
         const mfp_limb_output o = step(&s, &in).limbs[0];
         assert_true(o.flags & MFP_FLAG_GROUNDED);
         if (k > 0) assert_false(o.flags & MFP_FLAG_PLANTED); /* the first step knows no speed yet */

@@ -26,8 +26,7 @@ static void tune(mfp_limb_def *d) {
 
 static void open_on_floor(scene *s, double height_time, double rotation_time, int plant) {
     g_height_time = height_time, g_rotation_time = rotation_time, g_plant = plant;
-    scene_open(s, LEFT, 1, tune);
-    test_world_add_plane(&s->world, 0, 0, 0, 0, 1, 0, 0);
+    scene_open_on_floor(s, LEFT, 1, tune);
 }
 
 /* The fraction of the way closed per step: dt / T as the library's Q16.16 division gives it
@@ -43,7 +42,7 @@ static void a_rising_floor_eases_in_and_settles(void **state) {
     for (int plant = 0; plant < 2; ++plant) {
         scene s;
         open_on_floor(&s, 0.1, 0, plant);
-        mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+        mfp_frame_input in = standing_at(0, 0.1, 1.0);
         mfp_frame_output out = settle(&s, &in);
         assert_near(dbl(out.limbs[0].ik_position.y), 0.1, 2 * ULP);
         s.world.planes[0].point[1] = RISE;
@@ -67,7 +66,7 @@ static void without_smoothing_the_ankle_pops(void **state) {
     (void)state;
     scene s;
     open_on_floor(&s, 0, 0, 0);
-    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    mfp_frame_input in = standing_at(0, 0.1, 1.0);
     settle(&s, &in);
     s.world.planes[0].point[1] = RISE;
     mfp_frame_output out = step(&s, &in);
@@ -81,7 +80,7 @@ static void the_foot_follows_the_animation_across_the_ground_at_once(void **stat
     (void)state;
     scene s;
     open_on_floor(&s, 0.1, 0.1, 0);
-    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    mfp_frame_input in = standing_at(0, 0.1, 1.0);
     settle(&s, &in);
     test_frame_set_limb(&in, 0, v3(0, 0.1, 1.05), quat_axis_angle(0, 1, 0, 0));
     mfp_frame_output out = step(&s, &in);
@@ -97,7 +96,7 @@ static void a_tilting_floor_turns_the_foot_gradually(void **state) {
     (void)state;
     scene s;
     open_on_floor(&s, 0, 0.1, 0);
-    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    mfp_frame_input in = standing_at(0, 0.1, 1.0);
     settle(&s, &in);
     const double t = tan(20 * PI / 180), len = sqrt(1 + t * t);
     s.world.planes[0].point[2] = 1.0; /* through the contact, so the height stays */
@@ -118,7 +117,7 @@ static void an_ease_survives_save_and_load(void **state) {
     scene a, b;
     open_on_floor(&a, 0.1, 0.1, 1);
     open_on_floor(&b, 0.1, 0.1, 1);
-    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    mfp_frame_input in = standing_at(0, 0.1, 1.0);
     settle(&a, &in);
     a.world.planes[0].point[1] = RISE;
     b.world.planes[0].point[1] = RISE;

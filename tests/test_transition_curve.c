@@ -22,9 +22,8 @@ static void tune(mfp_limb_def *d) {
 static void fade(int curve, mfp_fixed weights[26]) {
     g_curve = curve;
     scene s;
-    scene_open(&s, LEFT, 1, tune);
-    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
-    mfp_frame_input in = test_frame(DT, v3(0, 0.1, 1.0), quat_axis_angle(0, 1, 0, 0));
+    scene_open_on_floor(&s, LEFT, 1, tune);
+    mfp_frame_input in = standing_at(0, 0.1, 1.0);
     for (int k = 0; k < 13; ++k) weights[k] = step(&s, &in).limbs[0].ik_weight;
     s.world.plane_count = 0; /* the ground goes: the weight fades out */
     for (int k = 13; k < 26; ++k) weights[k] = step(&s, &in).limbs[0].ik_weight;
@@ -55,9 +54,8 @@ static void the_ankle_is_blended_by_the_eased_weight(void **state) {
     (void)state;
     g_curve = 1;
     scene s;
-    scene_open(&s, LEFT, 1, tune);
-    test_world_add_plane(&s.world, 0, 0, 0, 0, 1, 0, 0);
-    mfp_frame_input in = test_frame(DT, v3(0, 0.08, 1.0), quat_axis_angle(0, 1, 0, 0));
+    scene_open_on_floor(&s, LEFT, 1, tune);
+    mfp_frame_input in = standing_at(0, 0.08, 1.0);
     mfp_frame_output out;
     for (int k = 0; k < 4; ++k) out = step(&s, &in);
     const double w = dbl(out.limbs[0].ik_weight);

@@ -17,6 +17,15 @@ void scene_open(scene *s, const int32_t *ids, int count, limb_tuner tune) {
     assert_non_null(s->ch);
 }
 
+void scene_open_on_floor(scene *s, const int32_t *ids, int count, limb_tuner tune) {
+    scene_open(s, ids, count, tune);
+    test_world_add_plane(&s->world, 0, 0, 0, 0, 1, 0, 0);
+}
+
+mfp_frame_input standing_at(double x, double y, double z) {
+    return test_frame(DT, v3(x, y, z), quat_axis_angle(0, 1, 0, 0));
+}
+
 void scene_close(scene *s) { mfp_context_destroy(s->ctx); }
 
 mfp_frame_output step(scene *s, const mfp_frame_input *in) {

@@ -22,6 +22,10 @@ typedef struct scene {
 } scene;
 
 void scene_open(scene *s, const int32_t *ids, int count, limb_tuner tune);
+/* The same on the floor y = 0 (layer 0), the scene most tests stand on. */
+void scene_open_on_floor(scene *s, const int32_t *ids, int count, limb_tuner tune);
+/* A frame of DT with every ankle at (x, y, z), unturned. */
+mfp_frame_input standing_at(double x, double y, double z);
 void scene_close(scene *s);
 /* One mfp_step, asserting MFP_OK. */
 mfp_frame_output step(scene *s, const mfp_frame_input *in);
