@@ -182,7 +182,7 @@ TEST_BIN := $(patsubst tests/%.c,$(B)/tests/%$(EXE),$(TEST_C_SRC)) $(patsubst te
 
 SIM_SRC := $(sort $(wildcard tools/mfp-sim/*.cpp tools/mfp-sim/svg/*.cpp))
 SIM_OBJ := $(patsubst %.cpp,$(B)/obj/%.o,$(SIM_SRC))
-# The simulator without its main(): test_sim_output links its writers.
+# The simulator without its main(): test_sim_output and test_sim_measures link it.
 SIM_LIB_OBJ := $(filter-out $(B)/obj/tools/mfp-sim/main.o,$(SIM_OBJ))
 
 # Golden traces: the recorder (C++, runs the scenarios), the replayer (C,
@@ -285,8 +285,8 @@ $(B)/tests/%$(EXE): tests/%.cpp $(STATIC) $(TEST_SUPPORT_OBJ) $(filter %.o,$(CMO
 	@mkdir -p $(dir $@)
 	$(CXX) $(CPPFLAGS_ALL) -Itests/support -std=c++17 $(WARN) $(TEST_WARN) $(OPT) -o $@ $< $(TEST_LIBS)
 
-$(B)/tests/test_sim_output$(EXE): $(SIM_LIB_OBJ)
-$(B)/tests/test_sim_output$(EXE): TEST_LIBS := $(SIM_LIB_OBJ) $(TEST_LIBS)
+$(B)/tests/test_sim_output$(EXE) $(B)/tests/test_sim_measures$(EXE): $(SIM_LIB_OBJ)
+$(B)/tests/test_sim_output$(EXE) $(B)/tests/test_sim_measures$(EXE): TEST_LIBS := $(SIM_LIB_OBJ) $(TEST_LIBS)
 
 $(SIM): $(SIM_OBJ) $(STATIC)
 	$(CXX) $(OPT) -o $@ $(SIM_OBJ) $(STATIC) $(FIXMATH_LIB) -lm $(LINK_EXTRA)

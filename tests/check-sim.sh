@@ -1,7 +1,7 @@
 #!/bin/sh
 # mfp-sim on its built-in course and on every example scenario: each must
-# run and meet the stated bounds (--check: ankle error and planted drift at
-# most 1 mm, gaps falling back to FK); the course's picture must be
+# run and meet its bounds (--check: sole, pop, stretch and skate within each
+# segment's bounds, gaps falling back to FK); the course's picture must be
 # well-formed XML with every layer. Usage: check-sim.sh SIM OUT_DIR
 set -e
 sim="$1"

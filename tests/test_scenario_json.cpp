@@ -857,6 +857,72 @@ void test_outputs(void **) {
   EXPECT_ERROR(with("", "\"outputs\": []"), "$.outputs", "");
 }
 
+// The 2.0 limb settings, moving shapes, a carried gait and --check's bounds.
+void test_moving_ground_new_settings_and_bounds(void **) {
+  Scenario s = load_ok(with(R"("limb_defaults": {"foot_radius": 0.03, "height_smoothing_time": 0.1,
+                                                  "rotation_smoothing_time": 0.12, "sole_on_slope": true,
+                                                  "disable_plant_speed": 2.5, "transition_curve": "smoothstep"},
+                               "limbs": [{"limb": "left_foot"}, {"limb": "right_foot", "transition_curve": 0,
+                                          "sole_on_slope": 0}],
+                               "gait": {"carry": [0, 0, 1]})",
+                            R"("ground": [{"box": {"center": [0, -0.5, 0], "half_extents": [1, 0.5, 1]},
+                                           "velocity": [0, 0, 1]}, {"plane": {"point": [0, 0, 0], "normal": [0, 1, 0]}}],
+                               "bounds": {"sole": 0.001, "pop": 2},
+                               "segments": [{"from": 0, "to": 1}, {"from": 0, "to": 1, "bounds": {"pop": 9, "stretch": 3,
+                                                                                           "skate": 0.002}}])"));
+  const mfp_limb_def &left = s.characters[0].limbs[0], &right = s.characters[0].limbs[1];
+  assert_int_equal(left.foot_radius, fx(0.03));
+  assert_int_equal(left.height_smoothing_time, fx(0.1));
+  assert_int_equal(left.rotation_smoothing_time, fx(0.12));
+  assert_int_equal(left.sole_on_slope, 1);
+  assert_int_equal(left.disable_plant_speed, fx(2.5));
+  assert_int_equal(left.transition_curve, 1);
+  assert_int_equal(right.transition_curve, 0);
+  assert_int_equal(right.sole_on_slope, 0);
+  assert_int_equal(right.foot_radius, fx(0.03));
+  assert_vec(s.characters[0].gait.carry, 0, 0, 1);
+  assert_vec(s.ground[0].velocity, 0, 0, 1);
+  assert_vec(s.ground[1].velocity, 0, 0, 0);
+  assert_int_equal(s.bounds.sole, fx(0.001));
+  assert_int_equal(s.bounds.pop, fx(2));
+  assert_int_equal(s.bounds.skate, sim::Bounds().skate);  // default 1 mm
+  // A segment starts from the scenario's bounds, then its own.
+  assert_int_equal(s.segments[0].bounds.pop, fx(2));
+  assert_int_equal(s.segments[1].bounds.sole, fx(0.001));
+  assert_int_equal(s.segments[1].bounds.pop, fx(9));
+  assert_int_equal(s.segments[1].bounds.stretch, 3);
+  assert_int_equal(s.segments[1].bounds.skate, fx(0.002));
+  assert_accepted_by_mfp(s);
+  // Left out: unbounded sole and pop, no stretch, 1 mm of skate, nothing moving.
+  s = load_ok(with(""));
+  assert_int_equal(s.bounds.sole, sim::kUnbounded);
+  assert_int_equal(s.bounds.pop, sim::kUnbounded);
+  assert_int_equal(s.bounds.stretch, 0);
+  assert_int_equal(s.bounds.skate, fx(0.001));
+  assert_int_equal(s.characters[0].limbs[0].transition_curve, 0);
+  assert_int_equal(s.characters[0].limbs[0].foot_radius, 0);
+
+  EXPECT_ERROR(with(R"("limbs": [{"limb": "left_foot", "transition_curve": "ease"}])"),
+               "$.characters[0].limbs[0].transition_curve", "unknown curve \"ease\" (expected linear or smoothstep)");
+  EXPECT_ERROR(with(R"("limbs": [{"limb": "left_foot", "transition_curve": 2}])"),
+               "$.characters[0].limbs[0].transition_curve", "");
+  EXPECT_ERROR(with(R"("limbs": [{"limb": "left_foot", "foot_radius": 0.2}])"), "$.characters[0].limbs[0]",
+               "foot_radius (0.1999969482) must be <= foot_height (0.1000061035)");
+  EXPECT_ERROR(with(R"("limbs": [{"limb": "left_foot", "height_smoothing_time": -1}])"),
+               "$.characters[0].limbs[0].height_smoothing_time", "must be >= 0");
+  EXPECT_ERROR(with(R"("limbs": [{"limb": "left_foot", "sole_on_slope": 2}])"),
+               "$.characters[0].limbs[0].sole_on_slope", "");
+  EXPECT_ERROR(with(R"("limbs": [{"limb": "left_foot", "sole": 1}])"), "$.characters[0].limbs[0].sole",
+               "transition_curve");  // the unknown key's list names every field
+  EXPECT_ERROR(with("", R"("ground": [{"plane": {"point": [0, 0, 0], "normal": [0, 1, 0]}, "velocity": [0, 65, 0]}])"),
+               "$.ground[0].velocity[1]", "");
+  EXPECT_ERROR(with(R"("gait": {"carry": [0, 0]})"), "$.characters[0].gait.carry", "");
+  EXPECT_ERROR(with("", R"("bounds": {"sole": -0.001})"), "$.bounds.sole", "must be >= 0");
+  EXPECT_ERROR(with("", R"("bounds": {"drift": 1})"), "$.bounds.drift", "unknown key (expected one of: sole, pop");
+  EXPECT_ERROR(with("", R"("bounds": {"stretch": 1.5})"), "$.bounds.stretch", "");
+  EXPECT_ERROR(with("", R"("segments": [{"bounds": {"pop": "fast"}}])"), "$.segments[0].bounds.pop", "number");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_full_round_trip),
@@ -874,6 +940,7 @@ int main(void) {
       cmocka_unit_test(test_mangled),
       cmocka_unit_test(test_arguments_and_files),
       cmocka_unit_test(test_examples),
+      cmocka_unit_test(test_moving_ground_new_settings_and_bounds),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,4 +1,5 @@
-// mfp-sim's outputs: the picture (--svg) and the per-frame trace (--csv).
+// mfp-sim's outputs: the picture (--svg), the per-frame trace (--csv), and
+// the measures of what a player would see (measures.h) with --check's bounds.
 //
 // A synthetic scenario (a plane and a box step; a walking biped and an idle
 // character with three limbs) and a run record made by hand, so that every
@@ -6,7 +7,8 @@
 // XML (xmllint, from libxml2-utils) and hold every layer and the title; the
 // CSV must have its header, one row per frame per character per limb of the
 // character's definition, and read back the values put in. Writing to a
-// path that cannot be opened fails with a message.
+// path that cannot be opened fails with a message. The measures themselves are
+// tests/test_sim_measures.cpp's.
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -31,16 +33,18 @@ extern "C" {
 // The writers are part of the mfp-sim program, not of the library: this test
 // links the program's objects but main.o (the Makefile's SIM_LIB_OBJ).
 #include "../tools/mfp-sim/csv.h"
+#include "../tools/mfp-sim/measures.h"
+#include "../tools/mfp-sim/run.h"
 #include "../tools/mfp-sim/scenario.h"
+#include "../tools/mfp-sim/summary.h"
 #include "../tools/mfp-sim/svg/svg.h"
+#include "sim_test_helpers.hpp"
 
 namespace {
 
 constexpr int kFrames = 200;
 constexpr double kBoxZ0 = 1.5, kBoxZ1 = 2.5, kBoxTop = 0.2;
 
-mfp_fixed fx(double v) { return mfp_fixed_from_double(v); }
-mfp_vec3 v3(double x, double y, double z) { return {fx(x), fx(y), fx(z)}; }
 
 std::string g_dir;  // the test's temp folder
 
@@ -72,6 +76,8 @@ std::vector<std::string> split(const std::string &s, char sep) {
 // The synthetic ground: y = 0, and a box step 0.2 m high across z 1.5..2.5.
 double ground_y(double x, double z) { return fabs(x) <= 1 && z >= kBoxZ0 && z <= kBoxZ1 ? kBoxTop : 0; }
 
+// A character with two feet at Mec's defaults.
+
 sim::Scenario make_scenario() {
   sim::Scenario s;
   s.name = "synthetic step";
@@ -88,16 +94,8 @@ sim::Scenario make_scenario() {
   box.vector = v3(1, kBoxTop / 2, (kBoxZ1 - kBoxZ0) / 2);
   s.ground.push_back(box);
 
-  sim::CharacterSpec walker;
-  walker.name = "walker";
-  walker.gait.kind = sim::GaitKind::kWalk;
+  sim::CharacterSpec walker = biped("walker", sim::GaitKind::kWalk);
   walker.gait.speed = fx(1.2);
-  mfp_pelvis_def_default(&walker.pelvis);
-  for (int l = 0; l < 2; ++l) {
-    mfp_limb_def def;
-    mfp_limb_def_default(&def, l);
-    walker.limbs.push_back(def);
-  }
   s.characters.push_back(walker);
 
   sim::CharacterSpec idler;
@@ -115,10 +113,10 @@ sim::Scenario make_scenario() {
   }
   s.characters.push_back(idler);
 
-  s.segments.push_back({"flat", 0, 0, 75, false});
-  s.segments.push_back({"box step", 0, 75, 150, false});
-  s.segments.push_back({"beyond", 0, 150, kFrames, false});
-  s.segments.push_back({"idle", 1, 0, kFrames, false});
+  s.segments.push_back({"flat", 0, 0, 75, false, {}});
+  s.segments.push_back({"box step", 0, 75, 150, false, {}});
+  s.segments.push_back({"beyond", 0, 150, kFrames, false, {}});
+  s.segments.push_back({"idle", 1, 0, kFrames, false, {}});
   return s;
 }
 
@@ -157,7 +155,12 @@ sim::RunRecord make_record(const sim::Scenario &s) {
       const bool planted = stance && f > 0 && prev_p < 0.5;
       l.plant_weight = planted ? MFP_FIXED_ONE : 0;
       l.flags = MFP_FLAG_ACTIVE | (stance ? MFP_FLAG_GROUNDED : 0) | (planted ? MFP_FLAG_PLANTED : 0);
-      l.ground_error = stance ? fx(0.0001 * (f % 7)) : 0;
+      l.sole_measured = stance;
+      l.sole_sink = stance ? 0.0001 * (f % 7) : 0;
+      l.sole_gap = stance ? 0.00005 * (1 + f % 3) : 0;
+      l.pop = 0.25 * (f % 5);
+      l.skate = planted ? 0.00001 * (f % 11) : 0;
+      l.stretched = f % 2 == 1;
     }
     sim::CharacterFrame &i = frame[1];
     i.root = v3(3, 0, 1);
@@ -250,10 +253,10 @@ void test_csv_rows_and_values(void **) {
   std::vector<std::string> lines = split(csv.substr(0, csv.size() - 1), '\n');
   assert_string_equal(lines[0].c_str(),
                       "frame,time,character,limb,fk_x,fk_y,fk_z,ik_x,ik_y,ik_z,contact_x,contact_y,contact_z,"
-                      "ik_weight,plant_weight,grounded,planted,pelvis_offset_y,ground_error,flags");
+                      "ik_weight,plant_weight,grounded,planted,pelvis_offset_y,sole_sink,sole_gap,pop,stretched,skate,flags");
   // Two limbs for the walker, three for the idler, every frame.
   assert_int_equal((int)lines.size(), 1 + kFrames * (2 + 3));
-  for (size_t i = 1; i < lines.size(); ++i) assert_int_equal((int)split(lines[i], ',').size(), 20);
+  for (size_t i = 1; i < lines.size(); ++i) assert_int_equal((int)split(lines[i], ',').size(), 24);
 
   // Frame 57: the walker's right foot, then the idler's feet and hand by id.
   const int f = 57;
@@ -277,11 +280,17 @@ void test_csv_rows_and_values(void **) {
   assert_int_equal(atoi(cells[15].c_str()), (l.flags & MFP_FLAG_GROUNDED) ? 1 : 0);
   assert_int_equal(atoi(cells[16].c_str()), (l.flags & MFP_FLAG_PLANTED) ? 1 : 0);
   assert_int_equal(fixed_at(17), r.frames[f][0].pelvis_offset.y);
-  assert_int_equal(fixed_at(18), l.ground_error);
-  assert_int_equal(atoi(cells[19].c_str()), l.flags);
-  // This frame was chosen to be a planted stance frame with a ground error.
+  auto number_at = [&](int k) { return strtod(cells[(size_t)k].c_str(), nullptr); };
+  const double measures[] = {l.sole_sink, l.sole_gap, l.pop, l.stretched ? 1.0 : 0.0, l.skate};
+  for (int k = 0; k < 5; ++k) assert_true(fabs(number_at(18 + k) - measures[k]) <= 0.5e-6);
+  assert_int_equal(atoi(cells[23].c_str()), l.flags);
+  // This frame was chosen to be a planted stance frame with every measure non-zero.
   assert_int_equal(l.flags, MFP_FLAG_ACTIVE | MFP_FLAG_GROUNDED | MFP_FLAG_PLANTED);
-  assert_true(l.ground_error != 0);
+  for (double m : measures) assert_true(m != 0);
+  // A swing frame's sole is not measured: empty cells.
+  const std::vector<std::string> swing = split(lines[1 + (size_t)40 * 5], ',');
+  assert_false(r.frames[40][0].limbs[0].sole_measured);
+  assert_true(swing[18].empty() && swing[19].empty());
   // And the idler's pelvis offset, on its rows.
   assert_int_equal(mfp_fixed_from_double(strtod(split(lines[base + 2], ',')[17].c_str(), nullptr)),
                    r.frames[f][1].pelvis_offset.y);
@@ -351,10 +360,10 @@ void test_crowd_names_and_empty_runs(void **) {
   assert_true(sim::write_svg(s, r, path.c_str(), &error));
   assert_well_formed_xml(path);
   const std::string svg = read_all(path);
-  assert_true(svg.find("showing the first 6 of 10 characters") != std::string::npos);
+  assert_true(svg.find("showing the first 9 of 10 characters") != std::string::npos);
   assert_true(svg.find("crowd &lt;of&gt; &quot;ten&quot; &amp; &apos;more&apos; ? ?? caf\xc3\xa9") != std::string::npos);
-  assert_true(svg.find("Character 5: w&lt;5&gt;") != std::string::npos);
-  assert_true(svg.find("Character 6:") == std::string::npos);
+  assert_true(svg.find("Character 8: w&lt;8&gt;") != std::string::npos);
+  assert_true(svg.find("Character 9:") == std::string::npos);
   assert_true(sim::write_csv(s, r, temp_path("crowd.csv").c_str(), &error));
   const std::string csv = read_all(temp_path("crowd.csv"));
   assert_int_equal((int)split(csv, '\n').size() - 1, 1 + kFrames * (2 + 3 + 8 * 2));
@@ -386,6 +395,7 @@ void test_bad_ground_is_a_note(void **) {
   assert_well_formed_xml(path);
   assert_true(read_all(path).find("terrain not drawn: ground shape 2") != std::string::npos);
 }
+
 
 int make_temp_dir(void **) {
   g_dir = make_temporary_folder("mfp-sim-output-");

@@ -44,7 +44,7 @@ bool write_csv(const Scenario &s, const RunRecord &r, const char *path, std::str
   if (!file) return false;
   static const char kHeader[] =
       "frame,time,character,limb,fk_x,fk_y,fk_z,ik_x,ik_y,ik_z,contact_x,contact_y,contact_z,"
-      "ik_weight,plant_weight,grounded,planted,pelvis_offset_y,ground_error,flags\n";
+      "ik_weight,plant_weight,grounded,planted,pelvis_offset_y,sole_sink,sole_gap,pop,stretched,skate,flags\n";
   bool ok = fputs(kHeader, file) >= 0;
 
   std::vector<std::vector<bool>> present(s.characters.size(), std::vector<bool>(MFP_LIMB_COUNT));
@@ -54,8 +54,8 @@ bool write_csv(const Scenario &s, const RunRecord &r, const char *path, std::str
     for (int l = 0; l < MFP_LIMB_COUNT; ++l) present[c][l] = p[l];
   }
   const double dt = mfp_fixed_to_double(s.dt);
-  // A row is at most 20 fields of under 24 characters each.
-  char row[640];
+  // A row is at most 24 fields of under 24 characters each.
+  char row[768];
   for (size_t f = 0; ok && f < r.frames.size(); ++f) {
     const double time = (double)f * dt;
     for (size_t c = 0; ok && c < s.characters.size(); ++c) {
@@ -72,7 +72,9 @@ bool write_csv(const Scenario &s, const RunRecord &r, const char *path, std::str
         p = put_fixed(p, lf.plant_weight);
         p += sprintf(p, ",%d,%d", (lf.flags & MFP_FLAG_GROUNDED) ? 1 : 0, (lf.flags & MFP_FLAG_PLANTED) ? 1 : 0);
         p = put_fixed(p, cf.pelvis_offset.y);
-        p = put_fixed(p, lf.ground_error);
+        if (lf.sole_measured) p += sprintf(p, ",%.6f,%.6f", lf.sole_sink, lf.sole_gap);
+        else p += sprintf(p, ",,");
+        p += sprintf(p, ",%.6f,%d,%.6f", lf.pop, lf.stretched ? 1 : 0, lf.skate);
         p += sprintf(p, ",%d\n", (int)lf.flags);
         ok = fwrite(row, 1, (size_t)(p - row), file) == (size_t)(p - row);
       }

@@ -5,7 +5,7 @@
 //
 //   frame,time,character,limb,fk_x,fk_y,fk_z,ik_x,ik_y,ik_z,
 //   contact_x,contact_y,contact_z,ik_weight,plant_weight,grounded,planted,
-//   pelvis_offset_y,ground_error,flags
+//   pelvis_offset_y,sole_sink,sole_gap,pop,stretched,skate,flags
 //
 // - frame: 0-based step; time: frame * dt in seconds (the gait's time);
 // - character: index in the scenario; limb: left_foot, right_foot,
@@ -14,7 +14,8 @@
 //   Q16.16 value to read back exactly (mfp_fixed_from_double);
 // - grounded, planted: 0/1 (MFP_FLAG_GROUNDED, MFP_FLAG_PLANTED); flags: all
 //   of the limb's MFP_FLAG_* bits;
-// - ground_error: LimbFrame::ground_error in metres.
+// - sole_sink, sole_gap (m, empty when not measured), pop (m/s), stretched
+//   (0/1), skate (m): the limb-frame's measures (measures.h).
 #pragma once
 
 #include <string>

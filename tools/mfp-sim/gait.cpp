@@ -6,10 +6,14 @@ namespace sim {
 namespace {
 
 const mfp_vec3 kUp = {0, MFP_FIXED_ONE, 0};
+const mfp_fixed kRootClimbSpeed = 39322;  // 0.6 m/s: the root's vertical speed at most
 
-// The ground's height under (x, z), or fallback over a gap.
+// The ground's height under (x, z), or fallback over a gap: where a 0.1 m
+// sphere swept down comes to rest (a controller's capsule, which does not
+// fall through a grate).
 mfp_fixed ground_height(mfp_ground *g, mfp_fixed x, mfp_fixed z, mfp_fixed fallback, mfp_fixed from) {
   mfp_ray ray = {};
+  ray.radius = 6554;  // 0.1 m
   ray.origin = {x, from + (4 << 16), z};
   ray.direction = {0, -MFP_FIXED_ONE, 0};
   ray.max_distance = 12 << 16;
@@ -27,6 +31,12 @@ mfp_quat yaw_rotation(mfp_fixed degrees) {
 mfp_fixed phase(int64_t t, mfp_fixed period, mfp_fixed offset) {
   int64_t p = ((t << 16) / period + offset) % MFP_FIXED_ONE;
   return (mfp_fixed)(p < 0 ? p + MFP_FIXED_ONE : p);
+}
+
+// frame steps of step, saturated to the fixed-point range (the library rejects what is out of its own).
+mfp_fixed carried_by(mfp_fixed step, int32_t frame) {
+  const int64_t v = (int64_t)step * frame;
+  return (mfp_fixed)(v > INT32_MAX ? INT32_MAX : v < -INT32_MAX ? -INT32_MAX : v);
 }
 
 }  // namespace
@@ -52,10 +62,18 @@ void pose(const CharacterSpec &c, mfp_ground *ground, int32_t frame, mfp_fixed d
   if (climbing) forward = {0, MFP_FIXED_ONE, 0}, right = {0, 0, MFP_FIXED_ONE};  // up the wall, along it
 
   const mfp_fixed travelled = moving ? (mfp_fixed)((t * g.speed) >> 16) : 0;
-  mfp_vec3 root = add(g.start, scale(forward, travelled));
+  // Carried as the run moves a platform: frame * (carry * dt), so a rider keeps its spot on one.
+  const mfp_vec3 step = scale(g.carry, dt);
+  const mfp_vec3 carried = {carried_by(step.x, frame), carried_by(step.y, frame), carried_by(step.z, frame)};
+  mfp_vec3 root = add(add(g.start, scale(forward, travelled)), carried);
   if (!climbing) {
     if (!state->started) state->root_height = g.start.y;
-    state->root_height = ground_height(ground, root.x, root.z, state->root_height, state->root_height);
+    const mfp_fixed target = ground_height(ground, root.x, root.z, state->root_height, state->root_height);
+    // A controller's step-up speed: the root reaches a new height at most kRootClimbSpeed * dt a
+    // frame (at once on the first), so that the animation itself does not jump up a stair.
+    const mfp_fixed most = state->started ? fmul(kRootClimbSpeed, dt) : INT32_MAX;
+    const int64_t change = (int64_t)target - state->root_height;
+    state->root_height += (mfp_fixed)(change > most ? most : change < -most ? -most : change);
     root.y = state->root_height;
   }
   state->started = true;

@@ -1,7 +1,8 @@
 // The procedural FK animation of each gait (walk, run, idle, turn in place,
 // quadruped walk, climb), in integer arithmetic. The animation knows nothing
 // of the terrain beyond the height of the ground under the root, as a
-// character controller would give it.
+// character controller would give it: followed at up to 0.6 m/s vertically,
+// so that a stair is climbed over a few frames, not in one.
 #pragma once
 
 #include "mfp.h"

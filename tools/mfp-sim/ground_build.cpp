@@ -22,6 +22,8 @@ mfp_ground *build_ground(const std::vector<Shape> &shapes, std::string *error) {
                                       (int32_t)s.indices.size(), s.layer);
         break;
     }
+    const bool moving = s.velocity.x != 0 || s.velocity.y != 0 || s.velocity.z != 0;
+    if (st == MFP_OK && moving) st = mfp_ground_set_velocity(g, (int32_t)i, s.velocity);
     if (st != MFP_OK) {
       *error = "ground[" + std::to_string(i) + "]: " + mfp_status_name(st);
       mfp_ground_destroy(g);

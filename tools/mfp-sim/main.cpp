@@ -32,7 +32,8 @@ int usage() {
           "  --record FILE  a golden trace (tools/trace/TRACE_FORMAT.md)\n"
           "  --frames N     stop after N frames\n"
           "  --quiet        print nothing but errors and --check's verdict\n"
-          "  --check        exit 1 unless ankle error and planted drift are within 1 mm and gaps fall back to FK\n");
+          "  --check        exit 1 unless every segment is within its bounds (sole, pop, stretch, skate;\n"
+          "                 SCENARIO_FORMAT.md, \"bounds\") and gaps fall back to FK\n");
   return 2;
 }
 

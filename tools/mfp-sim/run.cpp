@@ -7,6 +7,7 @@
 #include "angles.h"
 #include "gait.h"
 #include "ground_build.h"
+#include "measures.h"
 #include "output_file.h"
 #include "trace_recorder.h"
 
@@ -33,21 +34,6 @@ uint32_t limb_mask(const CharacterSpec &c) {
   uint32_t m = 0;
   for (const mfp_limb_def &d : c.limbs) m |= 1u << d.limb;
   return m;
-}
-
-// How far a placed ankle is from resting foot_height above the ground along
-// up: a ray from half a metre above it.
-mfp_fixed ground_error(mfp_ground *g, mfp_vec3 ankle, mfp_vec3 up, mfp_fixed foot_height) {
-  const mfp_fixed lift = MFP_FIXED_ONE / 2;
-  mfp_ray ray = {};
-  ray.origin = add(ankle, scale(up, lift));
-  ray.direction = {-up.x, -up.y, -up.z};
-  ray.max_distance = 2 << 16;
-  ray.layer_mask = 0xFFFFFFFFu;
-  mfp_hit hit = {};
-  if (mfp_ground_raycast(&ray, &hit, 1, g) != 0 || !hit.hit) return INT32_MAX;
-  const mfp_fixed e = hit.distance - (lift + foot_height);
-  return e < 0 ? -e : e;
 }
 
 mfp_vec3 unit(mfp_vec3 v) {
@@ -107,6 +93,17 @@ bool apply(const Event &e, const CharacterSpec &spec, int i, mfp_character *ch, 
     if (s != MFP_OK) return fail("set_pelvis_def", s);
     if (calls) trace::write_call(calls, TRACE_OP_SET_PELVIS_DEF, i, 0, 0, nullptr, &p);
     ++*call_count;
+  }
+  return true;
+}
+
+// Every shape with a velocity moves by velocity * dt: one frame of a moving platform.
+bool move_platforms(const Scenario &s, mfp_ground *g, std::string *error) {
+  for (size_t k = 0; k < s.ground.size(); ++k) {
+    const mfp_vec3 v = s.ground[k].velocity;
+    if (v.x == 0 && v.y == 0 && v.z == 0) continue;
+    const mfp_status st = mfp_ground_move_shape(g, (int32_t)k, scale(v, s.dt));
+    if (st != MFP_OK) return *error = "ground[" + std::to_string(k) + "]: moving it: " + mfp_status_name(st), false;
   }
   return true;
 }
@@ -179,6 +176,7 @@ bool run_scenario(const Scenario &s, const RunOptions &options, RunRecord *out, 
           ok = apply(e, s.characters[i], (int)i, chars[i], &ups[i], options.record_path ? &calls : nullptr,
                      &call_count, error);
     if (!ok) break;
+    if (f > 0 && !(ok = move_platforms(s, engine.ground, error))) break;
     for (size_t i = 0; i < n; ++i) {
       memset(&inputs[i], 0, sizeof inputs[i]);
       inputs[i].struct_size = sizeof inputs[i];
@@ -215,20 +213,25 @@ bool run_scenario(const Scenario &s, const RunOptions &options, RunRecord *out, 
         const mfp_limb_output &o = outputs[i].limbs[d.limb];
         LimbFrame &lf = cf.limbs[d.limb];
         lf.fk = inputs[i].limbs[d.limb].foot_position;
+        lf.fk_rotation = inputs[i].limbs[d.limb].foot_rotation;
         lf.ik = o.ik_position;
+        lf.ik_rotation = o.ik_rotation;
         lf.contact = o.contact_point;
+        lf.up = ups[i][d.limb];
         lf.ik_weight = o.ik_weight;
         lf.plant_weight = o.plant_weight;
         lf.flags = o.flags;
-        // Measured only where the ankle should rest on the ground: fully
-        // placed, and not halfway through a plant's blend.
-        const bool settled = o.plant_weight == 0 || o.plant_weight == MFP_FIXED_ONE;
-        if ((o.flags & MFP_FLAG_GROUNDED) && o.ik_weight == MFP_FIXED_ONE && settled) {
-          mfp_limb_def current;
-          mfp_limb_def_default(&current, d.limb);
-          mfp_get_limb_def(chars[i], d.limb, &current);
-          lf.ground_error = ground_error(engine.ground, o.ik_position, ups[i][d.limb], current.foot_height);
-          lf.measured = true;
+        lf.solve_leg = d.solve_leg != 0;
+        // Since the last frame the surface under the foot moved by its velocity times dt
+        // (move_platforms, from frame 1).
+        if (f > 0)
+          lf.surface_shift = add(out->frames[f - 1][i].limbs[d.limb].surface_shift,
+                                 scale(surface_velocity_under(engine.ground, lf.ik, lf.up), s.dt));
+        if ((o.flags & MFP_FLAG_GROUNDED) && o.ik_weight == MFP_FIXED_ONE) {
+          const SoleMeasure sole = measure_sole(engine.ground, lf, d, inputs[i].root_rotation);
+          lf.sole_measured = sole.measured;
+          lf.sole_sink = sole.sink;
+          lf.sole_gap = sole.gap;
         }
       }
       out->rays_per_character[f][i] = engine.rays[i];
@@ -244,6 +247,7 @@ bool run_scenario(const Scenario &s, const RunOptions &options, RunRecord *out, 
   }
 
   if (ok) {
+    measure_motion(s, out);
     out->final_state_hash.assign(n, 0);
     for (size_t i = 0; i < n; ++i) mfp_state_hash(chars[i], &out->final_state_hash[i]);
     out->output_hash = XXH64(hashes.data, hashes.size, 0);

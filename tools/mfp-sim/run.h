@@ -13,15 +13,25 @@
 namespace sim {
 
 struct LimbFrame {
-  mfp_vec3 fk;       // the animation's ankle
-  mfp_vec3 ik;       // mfp's ankle
-  mfp_vec3 contact;  // the last foot-ray contact
+  mfp_vec3 fk{};                                  // the animation's ankle
+  mfp_quat fk_rotation{0, 0, 0, MFP_FIXED_ONE};   // the animation's foot rotation
+  mfp_vec3 ik{};                                  // mfp's ankle
+  mfp_quat ik_rotation{0, 0, 0, MFP_FIXED_ONE};   // mfp's foot rotation
+  mfp_vec3 contact{};                             // the last foot-ray contact
+  mfp_vec3 up{0, MFP_FIXED_ONE, 0};               // the limb's up this frame, unit length
   mfp_fixed ik_weight = 0, plant_weight = 0;
-  int32_t flags = 0;  // MFP_FLAG_*
-  // |ankle - (ground + foot height)| along up, when measured: grounded, fully
-  // placed and not halfway through a plant's blend.
-  mfp_fixed ground_error = 0;
-  bool measured = false;
+  int32_t flags = 0;        // MFP_FLAG_*
+  bool solve_leg = false;   // the limb's solve_leg this frame
+  // How far the surface under the placed ankle has moved since frame 0: the
+  // sum of its velocity times dt, frame by frame (zero on static ground).
+  mfp_vec3 surface_shift{};
+
+  // What a player would see (measures.h), in metres and m/s.
+  bool sole_measured = false;  // grounded at full IK weight, with ground under the sole
+  double sole_sink = 0, sole_gap = 0;
+  double pop = 0;              // |change of ik along up - change of fk along up| / dt since the last frame
+  bool stretched = false;      // solve_leg on, IK weight above 0, and MFP_FLAG_REACHED absent
+  double skate = 0;            // a holding plant's drift over the surface since it began, normal to up
 };
 
 struct CharacterFrame {

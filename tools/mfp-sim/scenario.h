@@ -27,6 +27,10 @@ struct Shape {
   std::vector<mfp_fixed> heights;  // heightfield, rows * columns
   std::vector<mfp_vec3> vertices;  // mesh
   std::vector<int32_t> indices;    // mesh, triples
+  // m/s: a moving platform. Each frame after the first the run moves the
+  // shape by velocity * dt (mfp_ground_move_shape), and its hits report it
+  // (mfp_ground_set_velocity).
+  mfp_vec3 velocity{};
 };
 
 enum class GaitKind { kWalk, kRun, kIdle, kTurn, kQuadrupedWalk, kClimb };
@@ -41,6 +45,7 @@ struct Gait {
   mfp_fixed lift = 7864;          // m, swing apex
   mfp_fixed slide = 0;            // 0..1 of a stride the stance foot skates (tests planting)
   mfp_fixed turn_rate = 0;        // degrees per second (turn in place)
+  mfp_vec3 carry{};               // m/s: the whole pose moves at this velocity too (riding a platform)
 };
 
 // Body proportions of the FK rig.
@@ -73,12 +78,26 @@ struct CharacterSpec {
   std::vector<Event> events;         // by frame
 };
 
+// What mfp-sim --check holds a segment to, on the measures of measures.h.
+// kUnbounded leaves a measure unchecked: by default the sole and the pop,
+// since Mec's own placement (every 2.0 limb setting at its default) sinks a
+// heel on a slope and pops over a stair lip by design; a scenario bounds
+// them where its settings should do better. A plant must always hold.
+constexpr mfp_fixed kUnbounded = INT32_MAX;
+struct Bounds {
+  mfp_fixed sole = kUnbounded;  // m: the deepest sole corner under, and the lowest one over, the ground
+  mfp_fixed pop = kUnbounded;   // m/s: the placed ankle's speed along up beyond the animation's
+  int32_t stretch = 0;          // limb-frames where a solved leg fell short of its target
+  mfp_fixed skate = 66;         // 0.001 m: a holding plant's drift over the surface under it
+};
+
 // A stretch of the run the summary reports on: one character, a frame range.
 struct Segment {
   std::string name;
   int32_t character = 0;
   int32_t first_frame = 0, end_frame = 0;  // [first, end)
   bool expect_fk = false;                  // a gap: the feet should fall back to FK
+  Bounds bounds;
 };
 
 // Files a run writes unless the command line names others; empty: none.
@@ -94,6 +113,7 @@ struct Scenario {
   std::vector<Shape> ground;
   std::vector<CharacterSpec> characters;
   std::vector<Segment> segments;  // empty: one per character, whole run
+  Bounds bounds;                  // segments start from these (and the implicit ones keep them)
 };
 
 }  // namespace sim

@@ -257,13 +257,20 @@ const LimbFixedField kLimbFixed[] = {
     {"extra_ray_distance_min", &mfp_limb_def::extra_ray_distance_min, kLength},
     {"extra_ray_distance_max", &mfp_limb_def::extra_ray_distance_max, kLength},
     {"leg_soften", &mfp_limb_def::leg_soften, kUnit},
+    {"foot_radius", &mfp_limb_def::foot_radius, kLength},
+    {"height_smoothing_time", &mfp_limb_def::height_smoothing_time, kLength},
+    {"rotation_smoothing_time", &mfp_limb_def::rotation_smoothing_time, kLength},
+    {"disable_plant_speed", &mfp_limb_def::disable_plant_speed, kLength},
 };
 const LimbFlagField kLimbFlags[] = {
     {"plant_foot", &mfp_limb_def::plant_foot},
     {"auto_extra_ray_distance", &mfp_limb_def::auto_extra_ray_distance},
     {"debug_rays", &mfp_limb_def::debug_rays},
     {"solve_leg", &mfp_limb_def::solve_leg},
+    {"sole_on_slope", &mfp_limb_def::sole_on_slope},
 };
+// transition_curve's values by name; its integer is accepted too.
+const NamedKind kTransitionCurves[] = {{"linear", 0}, {"smoothstep", 1}};
 const LimbVecField kLimbVecs[] = {
     {"forward", &mfp_limb_def::forward, VecKind::kDirection},
     {"up", &mfp_limb_def::up, VecKind::kDirection},
@@ -454,6 +461,8 @@ class Loader {
   bool pelvis(const json &v, const std::string &path, mfp_pelvis_def *out);
   bool limb_fields(const json &v, const std::string &path, bool with_limb, mfp_limb_def *d);
   bool limb_pair_check(const mfp_limb_def &d, const std::string &path);
+  bool transition_curve(const json &v, const std::string &path, int32_t *out);
+  bool bounds(const json &v, const std::string &path, Bounds *out);
   bool layer_mask(const json &v, const std::string &path, uint32_t *out);
   bool event(const json &v, const std::string &path, const CharacterSpec &c, Event *out);
   bool character(const json &v, const std::string &path, std::vector<CharacterSpec> *out);
@@ -626,12 +635,14 @@ bool Loader::mesh(const json &v, const std::string &path, Shape *out) {
 }
 
 bool Loader::shape(const json &v, const std::string &path, Shape *out) {
-  if (!object(v, path, {"plane", "box", "heightfield", "mesh", "layer"})) return false;
+  if (!object(v, path, {"plane", "box", "heightfield", "mesh", "layer", "velocity"})) return false;
   int kinds = 0;
   for (const char *k : {"plane", "box", "heightfield", "mesh"}) kinds += find(v, k) ? 1 : 0;
   if (kinds != 1) return reject(path, "needs exactly one of \"plane\", \"box\", \"heightfield\" or \"mesh\"");
   if (const json *layer = find(v, "layer"))
     if (!int32(*layer, key_path(path, "layer"), 0, 31, &out->layer)) return false;
+  if (const json *velocity = find(v, "velocity"))
+    if (!vec3(*velocity, key_path(path, "velocity"), VecKind::kOffset, &out->velocity)) return false;
   if (const json *p = find(v, "plane")) return plane(*p, key_path(path, "plane"), out);
   if (const json *b = find(v, "box")) return box(*b, key_path(path, "box"), out);
   if (const json *h = find(v, "heightfield")) return heightfield(*h, key_path(path, "heightfield"), out);
@@ -661,7 +672,10 @@ bool Loader::rig(const json &v, const std::string &path, Rig *out) {
 }
 
 bool Loader::gait(const json &v, const std::string &path, Gait *out) {
-  if (!object(v, path, {"kind", "start", "heading", "speed", "period", "lift", "slide", "turn_rate"})) return false;
+  if (!object(v, path, {"kind", "start", "heading", "speed", "period", "lift", "slide", "turn_rate", "carry"}))
+    return false;
+  if (const json *c = find(v, "carry"))
+    if (!vec3(*c, key_path(path, "carry"), VecKind::kOffset, &out->carry)) return false;
   if (const json *k = find(v, "kind")) {
     int kind = 0;
     if (!named(*k, key_path(path, "kind"), kGaitKinds, sizeof kGaitKinds / sizeof kGaitKinds[0], &kind)) return false;
@@ -714,6 +728,10 @@ bool Loader::limb_fields(const json &v, const std::string &path, bool with_limb,
     const std::string kp = key_path(path, k);
     bool done = false;
     if (k == "limb" && with_limb) continue;  // read by the caller
+    if (k == "transition_curve") {
+      if (!transition_curve(it.value(), kp, &d->transition_curve)) return false;
+      continue;
+    }
     for (const LimbFixedField &f : kLimbFixed)
       if (k == f.name) {
         if (!fixed(it.value(), kp, f.bound, &(d->*f.member))) return false;
@@ -734,13 +752,26 @@ bool Loader::limb_fields(const json &v, const std::string &path, bool with_limb,
       for (const LimbFlagField &f : kLimbFlags) list += (list.empty() ? "" : ", ") + std::string(f.name);
       for (const LimbFixedField &f : kLimbFixed) list += ", " + std::string(f.name);
       for (const LimbVecField &f : kLimbVecs) list += ", " + std::string(f.name);
+      list += ", transition_curve";
       return reject(kp, "unknown key (expected one of: " + list + ")");
     }
   }
   return true;
 }
 
+bool Loader::transition_curve(const json &v, const std::string &path, int32_t *out) {
+  if (v.is_string()) {
+    for (const NamedKind &c : kTransitionCurves)
+      if (v.get<std::string>() == c.name) return *out = c.kind, true;
+    return reject(path, "unknown curve \"" + v.get<std::string>() + "\" (expected linear or smoothstep)");
+  }
+  return int32(v, path, 0, 1, out);
+}
+
 bool Loader::limb_pair_check(const mfp_limb_def &d, const std::string &path) {
+  if (d.foot_radius > d.foot_height)
+    return reject(path, "foot_radius (" + fixed_text(d.foot_radius) + ") must be <= foot_height (" +
+                          fixed_text(d.foot_height) + ")");
   if (d.extra_ray_distance_min > d.extra_ray_distance_max)
     return reject(path, "extra_ray_distance_min (" + fixed_text(d.extra_ray_distance_min) +
                           ") must be <= extra_ray_distance_max (" + fixed_text(d.extra_ray_distance_max) + ")");
@@ -914,8 +945,25 @@ bool Loader::character(const json &v, const std::string &path, std::vector<Chara
   return true;
 }
 
+// The bounds present in v onto *out: sole and skate in metres, pop in m/s,
+// stretch in limb-frames, each >= 0.
+bool Loader::bounds(const json &v, const std::string &path, Bounds *out) {
+  if (!object(v, path, {"sole", "pop", "stretch", "skate"})) return false;
+  constexpr Bound kNonNegative = {true, 0, false, false, 0, false};
+  const struct {
+    const char *name;
+    mfp_fixed Bounds::*member;
+  } fields[] = {{"sole", &Bounds::sole}, {"pop", &Bounds::pop}, {"skate", &Bounds::skate}};
+  for (const auto &f : fields)
+    if (const json *x = find(v, f.name))
+      if (!fixed(*x, key_path(path, f.name), kNonNegative, &(out->*f.member))) return false;
+  if (const json *x = find(v, "stretch"))
+    if (!int32(*x, key_path(path, "stretch"), 0, INT32_MAX, &out->stretch)) return false;
+  return true;
+}
+
 bool Loader::segment(const json &v, const std::string &path, const std::vector<CharacterSpec> &chars, Segment *out) {
-  if (!object(v, path, {"name", "character", "from", "to", "expect_fk"})) return false;
+  if (!object(v, path, {"name", "character", "from", "to", "expect_fk", "bounds"})) return false;
   out->character = 0;
   if (const json *c = find(v, "character")) {
     const std::string cp = key_path(path, "character");
@@ -957,13 +1005,16 @@ bool Loader::segment(const json &v, const std::string &path, const std::vector<C
     if (!flag(*e, key_path(path, "expect_fk"), &f)) return false;
     out->expect_fk = f != 0;
   }
+  if (const json *b = find(v, "bounds"))
+    if (!bounds(*b, key_path(path, "bounds"), &out->bounds)) return false;
   return true;
 }
 
 bool Loader::load(const json &doc, Scenario *s) {
   const std::string root = "$";
   if (!object(doc, root,
-              {"name", "description", "dt", "duration", "frames", "ground", "characters", "segments", "outputs"}))
+              {"name", "description", "dt", "duration", "frames", "ground", "characters", "segments", "outputs",
+               "bounds"}))
     return false;
   if (const json *x = find(doc, "name"))
     if (!text(*x, key_path(root, "name"), &s->name)) return false;
@@ -1022,11 +1073,14 @@ bool Loader::load(const json &doc, Scenario *s) {
       if (!text(*x, key_path(op, "record"), &s->outputs.record)) return false;
   }
 
+  if (const json *b = find(doc, "bounds"))
+    if (!bounds(*b, key_path(root, "bounds"), &s->bounds)) return false;
   if (const json *segs = find(doc, "segments")) {
     const std::string sp = key_path(root, "segments");
     if (!array(*segs, sp, 0, kMaxSegments)) return false;
     for (size_t i = 0; i < segs->size(); ++i) {
       Segment seg;
+      seg.bounds = s->bounds;
       if (!segment((*segs)[i], index_path(sp, i), s->characters, &seg)) return false;
       s->segments.push_back(std::move(seg));
     }

@@ -21,33 +21,21 @@ SegmentSummary summarize_segment(const Scenario &s, const RunRecord &r, const Se
   long active = 0, grounded = 0;
   double rays = 0, seconds = 0;
   out.pelvis_min = out.pelvis_max = d(r.frames[first][seg.character].pelvis_offset.y);
+  out.bounds = seg.bounds;
   for (const mfp_limb_def &def : c.limbs) {
-    const int l = def.limb;
-    bool in_plant = false;
-    mfp_vec3 anchor{};
     for (int32_t f = first; f < end; ++f) {
-      const LimbFrame &lf = r.frames[f][seg.character].limbs[l];
+      const LimbFrame &lf = r.frames[f][seg.character].limbs[def.limb];
       if (!(lf.flags & MFP_FLAG_ACTIVE)) continue;
       active++;
       grounded += (lf.flags & MFP_FLAG_GROUNDED) != 0;
       if (lf.ik_weight == 0) out.fk_limb_frames++;
-      if (lf.measured && d(lf.ground_error) > out.worst_ankle_error) out.worst_ankle_error = d(lf.ground_error);
-      // A plant episode: planted and fully placed frame after frame.
-      const bool holding = (lf.flags & MFP_FLAG_PLANTED) && lf.ik_weight == MFP_FIXED_ONE &&
-                           lf.plant_weight == MFP_FIXED_ONE;
-      if (holding && !in_plant) anchor = lf.ik;
-      if (holding) {
-        // Drift in the ground's plane: the part not along the limb's up
-        // (ground height changes under a plant are allowed).
-        const double up[3] = {d(def.up.x), d(def.up.y), d(def.up.z)};
-        const double n = sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
-        double m[3] = {d(lf.ik.x) - d(anchor.x), d(lf.ik.y) - d(anchor.y), d(lf.ik.z) - d(anchor.z)};
-        const double along = (m[0] * up[0] + m[1] * up[1] + m[2] * up[2]) / n;
-        for (int k = 0; k < 3; ++k) m[k] -= along * up[k] / n;
-        const double drift = sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
-        if (drift > out.planted_drift) out.planted_drift = drift;
+      if (lf.sole_measured) {
+        out.sole_sink = fmax(out.sole_sink, lf.sole_sink);
+        out.sole_gap = fmax(out.sole_gap, lf.sole_gap);
       }
-      in_plant = holding;
+      out.pop = fmax(out.pop, lf.pop);
+      out.stretch_frames += lf.stretched;
+      out.skate = fmax(out.skate, lf.skate);
     }
   }
   for (int32_t f = first; f < end; ++f) {
@@ -72,7 +60,7 @@ std::vector<SegmentSummary> summarize(const Scenario &s, const RunRecord &r) {
   for (size_t c = 0; c < s.characters.size(); ++c) {
     bool named = false;
     for (const Segment &seg : s.segments) named |= seg.character == (int32_t)c;
-    if (!named) segments.push_back(Segment{s.characters[c].name, (int32_t)c, 0, (int32_t)r.frames.size(), false});
+    if (!named) segments.push_back(Segment{s.characters[c].name, (int32_t)c, 0, (int32_t)r.frames.size(), false, s.bounds});
   }
   for (const Segment &seg : segments) rows.push_back(summarize_segment(s, r, seg));
   return rows;
@@ -81,12 +69,13 @@ std::vector<SegmentSummary> summarize(const Scenario &s, const RunRecord &r) {
 void print_summary(FILE *out, const Scenario &s, const RunRecord &r, const std::vector<SegmentSummary> &rows) {
   fprintf(out, "%s: %zu characters, %zu frames of %.4f s\n\n", s.name.c_str(), s.characters.size(), r.frames.size(),
           d(s.dt));
-  fprintf(out, "%-11s %-13s %6s %9s %12s %12s %17s %6s %8s\n", "character", "segment", "frames", "grounded",
-          "ankle err", "plant drift", "pelvis range", "rays", "us/step");
+  fprintf(out, "%-11s %-13s %6s %9s %10s %10s %10s %7s %10s %17s %6s %8s\n", "character", "segment", "frames",
+          "grounded", "sole sink", "sole gap", "pop", "stretch", "skate", "pelvis range", "rays", "us/step");
   for (const SegmentSummary &row : rows) {
-    fprintf(out, "%-11s %-13s %6d %8.1f%% %9.3f mm %9.3f mm %+7.3f..%+6.3f m %6.1f %8.1f%s\n", row.character.c_str(),
-            row.name.c_str(), row.frames, row.grounded_percent, 1000 * row.worst_ankle_error, 1000 * row.planted_drift,
-            row.pelvis_min, row.pelvis_max, row.rays_per_step, row.microseconds_per_step,
+    fprintf(out, "%-11s %-13s %6d %8.1f%% %7.3f mm %7.3f mm %6.3f m/s %7d %7.3f mm %+7.3f..%+6.3f m %6.1f %8.1f%s\n",
+            row.character.c_str(), row.name.c_str(), row.frames, row.grounded_percent, 1000 * row.sole_sink,
+            1000 * row.sole_gap, row.pop, row.stretch_frames, 1000 * row.skate, row.pelvis_min, row.pelvis_max,
+            row.rays_per_step, row.microseconds_per_step,
             row.expect_fk ? (row.fk_limb_frames > 0 ? "  (falls back to FK)" : "  (NO FK FALLBACK)") : "");
   }
   fprintf(out, "\nfinal state hashes:");
@@ -99,14 +88,23 @@ bool check_bounds(FILE *out, const std::vector<SegmentSummary> &rows) {
   bool ok = true;
   for (const SegmentSummary &row : rows) {
     const char *who = row.character.c_str(), *where = row.name.c_str();
-    if (row.worst_ankle_error > kAnkleErrorBound)
-      fprintf(out, "check: %s, %s: ankle error %.3f mm > 1 mm\n", who, where, 1000 * row.worst_ankle_error), ok = false;
-    if (row.planted_drift > kPlantedDriftBound)
-      fprintf(out, "check: %s, %s: planted drift %.3f mm > 1 mm\n", who, where, 1000 * row.planted_drift), ok = false;
+    const Bounds &b = row.bounds;
+    auto over = [&](const char *what, double value, mfp_fixed bound, double unit, const char *unit_name) {
+      if (bound == kUnbounded || value <= d(bound)) return;
+      fprintf(out, "check: %s, %s: %s %.3f %s > %.3f %s\n", who, where, what, unit * value, unit_name,
+              unit * d(bound), unit_name);
+      ok = false;
+    };
+    over("sole sink", row.sole_sink, b.sole, 1000, "mm");
+    over("sole gap", row.sole_gap, b.sole, 1000, "mm");
+    over("pop", row.pop, b.pop, 1, "m/s");
+    over("skate", row.skate, b.skate, 1000, "mm");
+    if (row.stretch_frames > b.stretch)
+      fprintf(out, "check: %s, %s: %d stretched frames > %d\n", who, where, row.stretch_frames, b.stretch), ok = false;
     if (row.expect_fk && row.fk_limb_frames == 0)
       fprintf(out, "check: %s, %s: no foot fell back to FK\n", who, where), ok = false;
   }
-  if (ok) fprintf(out, "check: every segment within bounds (ankle error and planted drift <= 1 mm, gaps in FK)\n");
+  if (ok) fprintf(out, "check: every segment within its bounds (sole, pop, stretch, skate; gaps in FK)\n");
   return ok;
 }
 

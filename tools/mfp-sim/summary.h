@@ -16,13 +16,18 @@ struct SegmentSummary {
   std::string character;
   int32_t frames = 0;
   double grounded_percent = 0;  // of active limb-frames
-  double worst_ankle_error = 0; // m, over measured frames
-  double planted_drift = 0;     // m: the farthest a planted, fully placed foot moved from where it planted
+  // What a player would see (measures.h), the worst over the segment's limb-frames:
+  double sole_sink = 0;         // m: the deepest sole corner under the ground
+  double sole_gap = 0;          // m: the lowest sole corner over the ground
+  double pop = 0;               // m/s: the placed ankle's speed along up beyond the animation's
+  int32_t stretch_frames = 0;   // limb-frames where a solved leg did not reach its target
+  double skate = 0;             // m: a holding plant's drift over the surface under it
   double pelvis_min = 0, pelvis_max = 0;  // m, the pelvis offset's y
   double rays_per_step = 0;     // the character's, mean
   double microseconds_per_step = 0;  // the whole batch's mean wall time
   int32_t fk_limb_frames = 0;   // active limb-frames at IK weight 0
   bool expect_fk = false;
+  Bounds bounds;                // the segment's, for --check
 };
 
 // One summary per segment (one per character when the scenario names none).
@@ -30,12 +35,9 @@ std::vector<SegmentSummary> summarize(const Scenario &s, const RunRecord &r);
 
 void print_summary(FILE *out, const Scenario &s, const RunRecord &r, const std::vector<SegmentSummary> &rows);
 
-// The stated bounds (README, "Reading the demo"): ankle error and planted
-// drift at most 1 mm; a segment expecting FK (a gap) has feet at IK weight 0.
+// Each row within its segment's bounds (sole sink and gap, pop, stretch,
+// skate), and a segment expecting FK (a gap) with feet at IK weight 0.
 // Prints each violation; true when there are none.
 bool check_bounds(FILE *out, const std::vector<SegmentSummary> &rows);
-
-constexpr double kAnkleErrorBound = 0.001;
-constexpr double kPlantedDriftBound = 0.001;
 
 }  // namespace sim

@@ -27,6 +27,22 @@ void draw_caption(const std::string &text, double y, std::string *labels) {
           xml(text).c_str());
 }
 
+// The 2.0 limb settings the first limb turns on ("" for Mec's defaults), so
+// that two runs of one walk can be told apart.
+std::string settings_note(const CharacterSpec &spec) {
+  if (spec.limbs.empty()) return "";
+  const mfp_limb_def &l = spec.limbs[0];
+  std::string note;
+  auto add = [&](const std::string &what) { note += (note.empty() ? "; " : ", ") + what; };
+  if (l.sole_on_slope) add("sole on slope");
+  if (l.height_smoothing_time || l.rotation_smoothing_time)
+    add("smoothing " + num(d(l.height_smoothing_time), 2) + " s / " + num(d(l.rotation_smoothing_time), 2) + " s");
+  if (l.foot_radius) add("foot radius " + num(d(l.foot_radius), 3) + " m");
+  if (l.disable_plant_speed) add("plant release " + num(d(l.disable_plant_speed), 2) + " m/s");
+  if (l.transition_curve) add("smoothstep fades");
+  return note.empty() ? "; Mec's defaults" : note;
+}
+
 }  // namespace
 
 void draw_character_title(const Track &t, double y, std::string *labels) {
@@ -34,9 +50,9 @@ void draw_character_title(const Track &t, double y, std::string *labels) {
   std::string head = "Character " + std::to_string(t.character) + (spec.name.empty() ? "" : ": " + spec.name);
   char buf[256];
   const bool moves = spec.gait.kind != GaitKind::kIdle && spec.gait.kind != GaitKind::kTurn;
-  snprintf(buf, sizeof buf, "(%s%s%s, heading %s°, %d limb%s)", gait_name(spec.gait.kind), moves ? ", " : "",
+  snprintf(buf, sizeof buf, "(%s%s%s, heading %s°, %d limb%s%s)", gait_name(spec.gait.kind), moves ? ", " : "",
            moves ? (num(d(spec.gait.speed), 2) + " m/s").c_str() : "", num(d(spec.gait.heading), 0).c_str(),
-           (int)spec.limbs.size(), spec.limbs.size() == 1 ? "" : "s");
+           (int)spec.limbs.size(), spec.limbs.size() == 1 ? "" : "s", settings_note(spec).c_str());
   appendf(labels, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"14\" font-weight=\"bold\" fill=\"%s\">%s<tspan dx=\"10\" font-weight=\"normal\" font-size=\"12\">%s</tspan></text>\n",
           kLeft - 60, y + 14, kText, xml(head).c_str(), xml(buf).c_str());
 }
@@ -67,9 +83,10 @@ double draw_limb_figures(const Track &t, const View &view, const Extents &e, dou
   for (int l = 0; l < MFP_LIMB_COUNT; ++l) {
     if (!view.present[l]) continue;
     const LimbStats &st = e.stats[l];
-    snprintf(buf, sizeof buf, "%s: %d plant%s, grounded %s%% of frames, worst ground error %s mm", kLimbName[l],
-             st.plants, st.plants == 1 ? "" : "s", num(100.0 * st.grounded / std::max(1, t.frames), 0).c_str(),
-             num(st.worst_error * 1000, 2).c_str());
+    snprintf(buf, sizeof buf, "%s: %d plant%s, grounded %s%% of frames, worst sole %s mm, pop %s m/s",
+             kLimbName[l], st.plants, st.plants == 1 ? "" : "s",
+             num(100.0 * st.grounded / std::max(1, t.frames), 0).c_str(), num(st.worst_sole * 1000, 2).c_str(),
+             num(st.worst_pop, 2).c_str());
     const double w = text_width(buf, 10.5) + 24;
     if (x + w > kWidth - kRight && x > kLeft) {
       x = kLeft;

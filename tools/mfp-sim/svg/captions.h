@@ -21,7 +21,7 @@ void draw_side_caption(const Track &t, const View &view, const Extents &e, doubl
 // What the top view shows, and its scale across when that is not 1.
 void draw_top_caption(const View &view, double across_scale, double y, std::string *labels);
 
-// Each limb's plants, grounded share and worst ground error in its colour,
+// Each limb's plants, grounded share, worst sole (sink or gap) and pop in its colour,
 // packed into lines from y; returns the last line's y.
 double draw_limb_figures(const Track &t, const View &view, const Extents &e, double y, std::string *labels);
 

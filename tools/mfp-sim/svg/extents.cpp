@@ -26,8 +26,10 @@ Extents measure_extents(const Track &t, const View &view) {
         e.across.add(view.fv(lf.ik));
         e.along.add(view.fu(lf.ik));
         e.stats[l].grounded++;
-        e.stats[l].worst_error = std::max(e.stats[l].worst_error, fabs(d(lf.ground_error)));
+        if (lf.sole_measured)
+          e.stats[l].worst_sole = std::max(e.stats[l].worst_sole, std::max(lf.sole_sink, lf.sole_gap));
       }
+      e.stats[l].worst_pop = std::max(e.stats[l].worst_pop, lf.pop);
       if (t.plant_starts(f, l)) e.stats[l].plants++;
     }
   }

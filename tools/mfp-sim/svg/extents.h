@@ -10,7 +10,8 @@ namespace svg_detail {
 
 struct LimbStats {
   int grounded = 0, plants = 0;
-  double worst_error = 0;  // the largest |ground error| on grounded frames, m
+  double worst_sole = 0;  // m: the largest sole sink or gap (measures.h)
+  double worst_pop = 0;   // m/s: the largest pop
 };
 
 struct Extents {

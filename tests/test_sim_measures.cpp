@@ -1,0 +1,304 @@
+// mfp-sim's measures of what a player would see (tools/mfp-sim/measures.h) and --check's
+// bounds: taken on hand-placed feet over planes, and on hand-made records, whose answers come
+// from geometry; and once through real runs, on a 20° slope and a moving platform.
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+
+#include "temporary_folder.hpp"
+
+// This cmocka.h (1.1.x) has no extern "C" guard of its own.
+extern "C" {
+#include <cmocka.h>
+}
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <string>
+#include <vector>
+
+// The writers are part of the mfp-sim program, not of the library: this test
+// links the program's objects but main.o (the Makefile's SIM_LIB_OBJ).
+#include "../tools/mfp-sim/csv.h"
+#include "../tools/mfp-sim/measures.h"
+#include "../tools/mfp-sim/run.h"
+#include "../tools/mfp-sim/scenario.h"
+#include "../tools/mfp-sim/summary.h"
+#include "../tools/mfp-sim/svg/svg.h"
+#include "sim_test_helpers.hpp"
+
+namespace {
+
+// ------------------------------------------------------------- measures
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A limb-frame placed by hand: the ankle at (x, y, z), the FK foot at rest
+// facing +z, the placed foot turned by placed.
+sim::LimbFrame placed_foot(mfp_vec3 ankle, mfp_quat placed) {
+  sim::LimbFrame l;
+  l.fk = ankle;
+  l.ik = ankle;
+  l.ik_rotation = placed;
+  l.ik_weight = MFP_FIXED_ONE;
+  l.flags = MFP_FLAG_ACTIVE | MFP_FLAG_GROUNDED;
+  return l;
+}
+
+// A rotation of degrees about +x (positive turns +z toward -y).
+mfp_quat about_x(double degrees) {
+  const double h = degrees * kPi / 360;
+  return {fx(sin(h)), 0, 0, fx(cos(h))};
+}
+mfp_quat about_y(double degrees) {
+  const double h = degrees * kPi / 360;
+  return {0, fx(sin(h)), 0, fx(cos(h))};
+}
+
+mfp_ground *plane_ground(double nx, double ny, double nz) {
+  mfp_ground *g = nullptr;
+  assert_int_equal(mfp_ground_create(nullptr, &g), MFP_OK);
+  assert_int_equal(mfp_ground_add_plane(g, v3(0, 0, 0), v3(nx, ny, nz), 0), MFP_OK);
+  return g;
+}
+
+mfp_limb_def mec_foot() {
+  mfp_limb_def def;
+  mfp_limb_def_default(&def, MFP_LIMB_LEFT_FOOT);  // foot 0.1 high, 0.22 long, 0.05 half wide
+  return def;
+}
+
+const mfp_quat kIdentity = {0, 0, 0, MFP_FIXED_ONE};
+
+// On y = 0: a flat foot 3 mm low sinks 3 mm, 5 mm high floats 5 mm, at any yaw.
+void test_sole_on_flat_ground(void **) {
+  mfp_ground *g = plane_ground(0, 1, 0);
+  const mfp_limb_def def = mec_foot();
+  sim::SoleMeasure m = sim::measure_sole(g, placed_foot(v3(0.3, 0.1 - 0.003, 2), kIdentity), def, kIdentity);
+  assert_true(m.measured);
+  assert_true(fabs(m.sink - 0.003) < 2e-5);
+  assert_true(m.gap == 0);
+  m = sim::measure_sole(g, placed_foot(v3(0.3, 0.105, 2), kIdentity), def, kIdentity);
+  assert_true(fabs(m.gap - 0.005) < 2e-5);
+  assert_true(m.sink == 0);
+  // Yawed 30° by the animation, placed flat (placed = FK): the same sole.
+  sim::LimbFrame yawed = placed_foot(v3(-1, 0.097, 0), about_y(30));
+  yawed.fk_rotation = about_y(30);
+  m = sim::measure_sole(g, yawed, def, kIdentity);
+  assert_true(fabs(m.sink - 0.003) < 2e-5 && m.gap == 0);
+  // Nothing under the foot: not measured.
+  mfp_ground *empty = nullptr;
+  assert_int_equal(mfp_ground_create(nullptr, &empty), MFP_OK);
+  assert_false(sim::measure_sole(empty, yawed, def, kIdentity).measured);
+  mfp_ground_destroy(empty);
+  mfp_ground_destroy(g);
+}
+
+// On a ramp rising 20° along +z (normal n = (0, cos 20°, -sin 20°)), a foot
+// pitched 20° up to lie along it, with the contact C = 0 under the ankle:
+// - Mec's ankle C + up * h puts the sole h (1 - cos 20°) under the plane;
+// - the ankle C + n * h puts it on the plane;
+// - a foot left flat at C + up * h has its heel on the plane and its toe
+//   corners L sin 20° under it.
+void test_sole_on_a_ramp(void **) {
+  const double a = 20 * kPi / 180, h = 0.1, length = 0.22;
+  mfp_ground *g = plane_ground(0, cos(a), -sin(a));
+  const mfp_limb_def def = mec_foot();
+  sim::SoleMeasure m = sim::measure_sole(g, placed_foot(v3(0, h, 0), about_x(-20)), def, kIdentity);
+  assert_true(fabs(m.sink - h * (1 - cos(a))) < 5e-5);  // 6.03 mm
+  assert_true(m.gap == 0);
+  m = sim::measure_sole(g, placed_foot(v3(0, h * cos(a), -h * sin(a)), about_x(-20)), def, kIdentity);
+  assert_true(m.sink < 5e-5 && m.gap < 5e-5);
+  m = sim::measure_sole(g, placed_foot(v3(0, h, 0), kIdentity), def, kIdentity);
+  assert_true(fabs(m.sink - length * sin(a)) < 5e-5);  // 75.2 mm
+  assert_true(m.gap == 0);
+  mfp_ground_destroy(g);
+  // Falling 20° along +z, the same flat foot 1 cm high: its heel is the
+  // lowest corner, 1 cm cos 20° from the plane; its toe is higher.
+  g = plane_ground(0, cos(a), sin(a));
+  m = sim::measure_sole(g, placed_foot(v3(0, h + 0.01, 0), kIdentity), def, kIdentity);
+  assert_true(fabs(m.gap - 0.01 * cos(a)) < 5e-5);
+  assert_true(m.sink == 0);
+  mfp_ground_destroy(g);
+}
+
+// A one-limb scenario of n frames and its record, every frame the FK foot
+// at the origin, active, grounded, at full IK weight.
+sim::Scenario one_foot(int frames) {
+  sim::Scenario s;
+  s.name = "one foot";
+  s.frames = frames;
+  sim::CharacterSpec c;
+  c.name = "foot";
+  c.limbs.push_back(mec_foot());
+  s.characters.push_back(c);
+  s.segments.push_back({"all", 0, 0, frames, false, {}});
+  return s;
+}
+
+sim::RunRecord still_foot(int frames) {
+  sim::RunRecord r;
+  r.frames.assign((size_t)frames, std::vector<sim::CharacterFrame>(1));
+  for (auto &frame : r.frames) frame[0].limbs[0] = placed_foot(v3(0, 0.1, 0), kIdentity);
+  r.rays_per_step.assign((size_t)frames, 0);
+  r.rays_per_character.assign((size_t)frames, std::vector<int32_t>(1, 0));
+  r.step_seconds.assign((size_t)frames, 0);
+  r.final_state_hash = {0};
+  return r;
+}
+
+sim::SegmentSummary summarize_one(const sim::Scenario &s, sim::RunRecord *r) {
+  sim::measure_motion(s, r);
+  const std::vector<sim::SegmentSummary> rows = sim::summarize(s, *r);
+  assert_int_equal((int)rows.size(), 1);
+  return rows[0];
+}
+
+// The placed ankle drops 0.15 m in one frame of 1/60 s (Q16 dt 1092) while
+// the FK ankle stays: 0.15 / dt = 9.0 m/s. The FK ankle dropping with it is
+// no pop.
+void test_pop_is_the_ankle_speed_beyond_the_animation(void **) {
+  const sim::Scenario s = one_foot(4);
+  const double dt = 1092 / 65536.0;
+  sim::RunRecord r = still_foot(4);
+  r.frames[2][0].limbs[0].ik.y = fx(0.1 - 0.15);
+  r.frames[3][0].limbs[0].ik.y = fx(0.1 - 0.15);
+  const double expected = (mfp_fixed_to_double(fx(0.1)) - mfp_fixed_to_double(fx(0.1 - 0.15))) / dt;
+  assert_true(fabs(expected - 9.0) < 0.01);
+  assert_true(fabs(summarize_one(s, &r).pop - expected) < 1e-9);
+  assert_true(r.frames[3][0].limbs[0].pop == 0);
+  r.frames[2][0].limbs[0].fk.y = r.frames[3][0].limbs[0].fk.y = fx(0.1 - 0.15);
+  assert_true(summarize_one(s, &r).pop == 0);
+}
+
+// A plant on a platform moving 1 m/s along +z for 60 frames: the surface
+// under it moves by 1092/65536 m a frame; the placed ankle moves with it
+// and slides 4 mm more along +x by the last frame: skate 4 mm.
+void test_skate_is_drift_over_the_moving_surface(void **) {
+  const int n = 61;
+  const sim::Scenario s = one_foot(n);
+  sim::RunRecord r = still_foot(n);
+  for (int f = 0; f < n; ++f) {
+    sim::LimbFrame &l = r.frames[(size_t)f][0].limbs[0];
+    l.surface_shift = {0, 0, 1092 * f};
+    l.ik = {fx(0.004 * f / (n - 1)), fx(0.1 + 0.02 * f / n), fx(0.5) + 1092 * f};  // up and down is not skating
+    l.plant_weight = MFP_FIXED_ONE;
+    l.flags |= f > 0 ? MFP_FLAG_PLANTED : 0;
+  }
+  const double slid = mfp_fixed_to_double(fx(0.004)) - mfp_fixed_to_double(fx(0.004 / (n - 1)));  // from frame 1
+  assert_true(fabs(summarize_one(s, &r).skate - slid) < 1e-9);
+  assert_true(fabs(slid - 0.004) < 1e-4);
+  // The same motion on static ground is a skate of the whole 1 m/s.
+  for (auto &frame : r.frames) frame[0].limbs[0].surface_shift = {};
+  assert_true(summarize_one(s, &r).skate > 0.9);
+}
+
+// Stretched: solve_leg on, IK weight above 0, no MFP_FLAG_REACHED.
+void test_stretch_counts_unreached_solved_legs(void **) {
+  const sim::Scenario s = one_foot(6);
+  sim::RunRecord r = still_foot(6);
+  for (int f = 0; f < 6; ++f) r.frames[(size_t)f][0].limbs[0].solve_leg = true;
+  r.frames[1][0].limbs[0].flags |= MFP_FLAG_REACHED;
+  r.frames[2][0].limbs[0].ik_weight = 0;
+  r.frames[3][0].limbs[0].solve_leg = false;
+  assert_int_equal(summarize_one(s, &r).stretch_frames, 3);  // frames 0, 4, 5
+}
+
+// --check: each measure against its segment's bound; unbounded is unchecked.
+void test_check_holds_each_bound(void **) {
+  sim::SegmentSummary row;
+  row.name = "stairs";
+  row.character = "walker";
+  row.pop = 9;
+  row.sole_sink = 0.006;
+  FILE *out = tmpfile();
+  assert_non_null(out);
+  assert_true(sim::check_bounds(out, {row}));  // default: sole and pop unbounded
+  row.bounds.pop = fx(8.5);
+  assert_false(sim::check_bounds(out, {row}));
+  row.bounds.pop = fx(9.5);
+  row.bounds.sole = fx(0.001);
+  assert_false(sim::check_bounds(out, {row}));
+  row.bounds.sole = fx(0.0065);
+  row.skate = 0.0011;  // over the default 1 mm
+  assert_false(sim::check_bounds(out, {row}));
+  row.skate = 0.0009;
+  row.stretch_frames = 1;  // over the default 0
+  assert_false(sim::check_bounds(out, {row}));
+  row.stretch_frames = 0;
+  assert_true(sim::check_bounds(out, {row}));
+  fclose(out);
+}
+
+// A real run with Mec's defaults walking up a 20° plane: the heel sinks
+// foot_height (1 - cos 20°) = 6.03 mm, and no more.
+void test_mec_sinks_the_heel_on_a_20_degree_slope(void **) {
+  const double a = 20 * kPi / 180;
+  sim::Scenario s;
+  s.name = "20 deg";
+  s.frames = 240;
+  sim::Shape ramp;
+  ramp.kind = sim::ShapeKind::kPlane;
+  ramp.vector = v3(0, cos(a), -sin(a));
+  s.ground.push_back(ramp);
+  s.characters.push_back(biped("walker", sim::GaitKind::kWalk));
+  sim::RunOptions options;
+  sim::RunRecord r;
+  std::string error;
+  assert_true(sim::run_scenario(s, options, &r, &error));
+  const std::vector<sim::SegmentSummary> rows = sim::summarize(s, r);
+  print_message("Mec on 20 deg: sole sink %.3f mm, gap %.3f mm\n", 1000 * rows[0].sole_sink, 1000 * rows[0].sole_gap);
+  assert_true(fabs(rows[0].sole_sink - 0.1 * (1 - cos(a))) < 0.0002);
+  assert_true(rows[0].sole_gap < 0.0002);
+}
+
+// A box moving 1 m/s along +x with an idler carried on it: the run moves the
+// box by 1092/65536 m a frame and its hits report the velocity, so the
+// surface under each foot has moved f * 1092 (Q16) by frame f.
+void test_a_platform_moves_under_its_rider(void **) {
+  sim::Scenario s;
+  s.name = "platform";
+  s.frames = 60;
+  sim::Shape box;
+  box.kind = sim::ShapeKind::kBox;
+  box.point = v3(0, -0.5, 0);
+  box.vector = v3(0.3, 0.5, 1);  // narrow: a rider on an unmoved box walks off it in 11 frames
+  box.velocity = v3(1, 0, 0);
+  s.ground.push_back(box);
+  sim::CharacterSpec rider = biped("rider", sim::GaitKind::kIdle);
+  rider.gait.carry = v3(1, 0, 0);
+  s.characters.push_back(rider);
+  sim::RunOptions options;
+  sim::RunRecord r;
+  std::string error;
+  assert_true(sim::run_scenario(s, options, &r, &error));
+  for (int f = 0; f < 60; ++f)
+    for (int l = 0; l < 2; ++l) {
+      const sim::LimbFrame &lf = r.frames[(size_t)f][0].limbs[l];
+      assert_int_equal(lf.surface_shift.x, 1092 * f);
+      assert_int_equal(lf.surface_shift.z, 0);
+      assert_int_equal(lf.fk.x - r.frames[0][0].limbs[l].fk.x, 1092 * f);  // carried with it
+    }
+  print_message("rider on a 1 m/s platform: skate %.3f mm\n", 1000 * sim::summarize(s, r)[0].skate);
+}
+
+}  // namespace
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_sole_on_flat_ground),
+      cmocka_unit_test(test_sole_on_a_ramp),
+      cmocka_unit_test(test_pop_is_the_ankle_speed_beyond_the_animation),
+      cmocka_unit_test(test_skate_is_drift_over_the_moving_surface),
+      cmocka_unit_test(test_stretch_counts_unreached_solved_legs),
+      cmocka_unit_test(test_check_holds_each_bound),
+      cmocka_unit_test(test_mec_sinks_the_heel_on_a_20_degree_slope),
+      cmocka_unit_test(test_a_platform_moves_under_its_rider),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
