@@ -9,8 +9,11 @@
 // grounded, planted, toe and side hits, reached), the worst error of each
 // output against the double oracle must stay within the bounds:
 // placed foot 0.25 mm, foot rotation 0.05 degrees, knee hint and pelvis
-// 0.5 mm, solved knee and ankle 0.5 mm. The float oracle is measured the same
-// way against double and printed only, to show where plain float code stands.
+// 0.5 mm, solved knee and ankle 0.5 mm; the reported contact point and normal
+// are held to the placed foot's 0.25 mm and 0.05 degrees. The float oracle is
+// measured the same way against double and printed only, to show where plain
+// float code stands. The feet trace runs every 2.0 limb setting (spheres,
+// soles on slopes, smoothing, the speed release, moving ground, smoothstep fades).
 //
 // The hostile trace is not replayed: its hits are corrupt on purpose and
 // some of its steps fail by design, so it tests rejection and error paths,
@@ -55,7 +58,7 @@ struct Worst {
 
 // Every measured error of one oracle against the double oracle's reference.
 struct Errors {
-  Worst ik_position, ik_rotation, hint, pelvis, knee, ankle, ik_weight, plant_weight;
+  Worst ik_position, ik_rotation, hint, pelvis, knee, ankle, ik_weight, plant_weight, contact, contact_normal;
   long limb_frames = 0;     // compared
   long disagreements = 0;   // limb-frames whose flags differ (not measured)
   long skip_thresholds = 0; // limb-frames where only one skipped the leg solve (see measure): not
@@ -105,6 +108,8 @@ void measure(const oracle::LimbOutput<T> &got, const oracle::LimbOutput<double> 
   e->hint.add(oracle::distance(g.hint_position, want.hint_position), trace, frame, limb);
   e->ik_weight.add(std::abs(g.ik_weight - want.ik_weight), trace, frame, limb);
   e->plant_weight.add(std::abs(g.plant_weight - want.plant_weight), trace, frame, limb);
+  e->contact.add(oracle::distance(g.contact_point, want.contact_point), trace, frame, limb);
+  e->contact_normal.add(oracle::angle_between_degrees(g.contact_normal, want.contact_normal), trace, frame, limb);
   if (!skip_differs) {
     e->knee.add(oracle::distance(g.knee_solved, want.knee_solved), trace, frame, limb);
     e->ankle.add(oracle::distance(oracle::solved_ankle(g, pose), oracle::solved_ankle(want, pose)), trace, frame,
@@ -191,6 +196,8 @@ void print_errors(const char *who, const Errors &e) {
   print_worst(who, "solved ankle", e.ankle, 1e3, " mm");
   print_worst(who, "ik_weight", e.ik_weight, 1, "");
   print_worst(who, "plant_weight", e.plant_weight, 1, "");
+  print_worst(who, "contact_point", e.contact, 1e3, " mm");
+  print_worst(who, "contact_normal", e.contact_normal, 1, " degrees");
   print_message("%s: %ld limb-frames whose leg solve only one side skipped (solved joints and reached flag not compared)\n", who,
                 e.skip_thresholds);
   print_message("%s: %ld limb-frames compared, %ld with different flags%s%s\n", who, e.limb_frames, e.disagreements,
@@ -211,7 +218,7 @@ void every_trace_replays_exactly(void **state) {
   print_errors("float oracle", m.float_oracle);
   if (!m.failure.empty()) print_message("replay failed: %s\n", m.failure.c_str());
   assert_true(m.failure.empty());
-  assert_int_equal(m.traces, 8);  // the nine of tools/trace/TRACE_FORMAT.md but hostile
+  assert_int_equal(m.traces, 9);  // the ten of tools/trace/TRACE_FORMAT.md but hostile
 }
 
 void discrete_state_agrees(void **state) {
@@ -226,6 +233,13 @@ void placed_foot_within_a_quarter_millimetre(void **state) {
 
 void foot_rotation_within_five_hundredths_of_a_degree(void **state) {
   assert_true(measured(state).library.ik_rotation.value <= 0.05);
+}
+
+// The contact is the foot hit as reported (a sphere's too, not its resting point), held while
+// the ray misses: held to the placed foot's bounds.
+void contact_within_the_placed_foot_bounds(void **state) {
+  assert_true(measured(state).library.contact.value <= 0.25e-3);
+  assert_true(measured(state).library.contact_normal.value <= 0.05);
 }
 
 void hint_and_pelvis_within_half_a_millimetre(void **state) {
@@ -384,6 +398,7 @@ int main(void) {
       cmocka_unit_test(discrete_state_agrees),
       cmocka_unit_test(placed_foot_within_a_quarter_millimetre),
       cmocka_unit_test(foot_rotation_within_five_hundredths_of_a_degree),
+      cmocka_unit_test(contact_within_the_placed_foot_bounds),
       cmocka_unit_test(hint_and_pelvis_within_half_a_millimetre),
       cmocka_unit_test(solved_leg_within_half_a_millimetre),
       cmocka_unit_test(error_measures_are_right),

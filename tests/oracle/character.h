@@ -36,7 +36,11 @@ class Character {
     for (int id = 0; id < kLimbCount; ++id)
       if (present_[id])
         begin_limb(config_[id], state_[id], in.limbs[id], in, root_rotation, layer_mask_, &scratch_[id], rays_, &count);
-    if (count > 0) raycast(static_cast<const Ray<T> *>(rays_), hits_, count);
+    if (count > 0) {
+      // As the C layer does: every hit starts as a miss, so one the raycast leaves unwritten is one.
+      for (int i = 0; i < count; ++i) hits_[i] = miss<T>();
+      raycast(static_cast<const Ray<T> *>(rays_), hits_, count);
+    }
 
     *out = {};
     for (int id = 0; id < kLimbCount; ++id)

@@ -19,6 +19,14 @@ double angle_degrees(const Quat<T> &a, const Quat<T> &b) {
   return 4.0 * std::atan2(diff, sum) * 180.0 / 3.14159265358979323846;
 }
 
+/// The angle in degrees between two directions (0 when either is zero: no contact yet).
+template <class T>
+double angle_between_degrees(const Vec3<T> &a, const Vec3<T> &b) {
+  const glm::dvec3 p(a), q(b);
+  // atan2 of the sine and cosine parts stays accurate for tiny angles, where acos does not.
+  return std::atan2(glm::length(glm::cross(p, q)), glm::dot(p, q)) * 180.0 / 3.14159265358979323846;
+}
+
 /// The distance between two points, in metres, in double.
 template <class T>
 double distance(const Vec3<T> &a, const Vec3<T> &b) {

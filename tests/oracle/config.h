@@ -33,6 +33,13 @@ struct LimbConfig {
   T leg_soften;                ///< the solve's soften, 0..1
   T tan_rotation_limit;        ///< tan of foot_rotation_limit
   T cos_release_angle;         ///< cos of disable_plant_angle
+  // 2.0 (docs/DESIGN.md: "Rays", "Soles on slopes", "Smoothing", "Planting", "IK/FK transitions").
+  T foot_radius;               ///< 0: rays; > 0: spheres of this radius
+  T height_smoothing_time;     ///< s, 0: off
+  T rotation_smoothing_time;   ///< s, 0: off
+  bool sole_on_slope;          ///< raise the ankle until the sole's lowest corner rests on the plane
+  T disable_plant_speed;       ///< m/s, 0: off
+  bool smoothstep_fades;       ///< transition_curve 1: the blends use 3w^2 - 2w^3
 };
 
 /// The LimbConfig of a validated C definition.
@@ -61,6 +68,12 @@ LimbConfig<T> make_limb_config(const mfp_limb_def &d) {
   c.leg_soften = to_scalar<T>(d.leg_soften);
   c.tan_rotation_limit = std::tan(radians(to_scalar<T>(d.foot_rotation_limit)));
   c.cos_release_angle = std::cos(radians(to_scalar<T>(d.disable_plant_angle)));
+  c.foot_radius = to_scalar<T>(d.foot_radius);
+  c.height_smoothing_time = to_scalar<T>(d.height_smoothing_time);
+  c.rotation_smoothing_time = to_scalar<T>(d.rotation_smoothing_time);
+  c.sole_on_slope = d.sole_on_slope != 0;
+  c.disable_plant_speed = to_scalar<T>(d.disable_plant_speed);
+  c.smoothstep_fades = d.transition_curve == 1;
   return c;
 }
 

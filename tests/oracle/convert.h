@@ -29,7 +29,8 @@ Quat<T> to_quat(const mfp_quat &q) {
 /// An mfp_hit as a Hit<T>: hit is true only for hit == 1, as the library reads it.
 template <class T>
 Hit<T> to_hit(const mfp_hit &h) {
-  return Hit<T>{h.hit == 1, to_scalar<T>(h.distance), to_vec<T>(h.point), to_vec<T>(h.normal)};
+  return Hit<T>{h.hit == 1, to_scalar<T>(h.distance), to_vec<T>(h.point), to_vec<T>(h.normal),
+                to_vec<T>(h.surface_velocity)};
 }
 
 /// The frame input, every field converted as it is (rotations unnormalised,

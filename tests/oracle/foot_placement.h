@@ -1,9 +1,10 @@
-// docs/DESIGN.md, "Contact" and "Pitch and roll": where the foot goes on the ground and how it
-// tilts (core/foot_placement.cpp), and the target form every placement and
+// docs/DESIGN.md, "Contact", "Pitch and roll" and "Soles on slopes": where the foot goes on the
+// ground and how it tilts (core/foot_placement.cpp), and the target form every placement and
 // blend takes (core/foot_target.h).
 #pragma once
 
 #include "foot_rays.h"
+#include "sole.h"
 
 namespace oracle {
 
@@ -24,11 +25,10 @@ FootTarget<T> blend(const FootTarget<T> &a, const FootTarget<T> &b, T t) {
                        lerp(a.toe_point, b.toe_point, t)};
 }
 
-/// A placement: the target, and the foot ray's contact and unit normal.
+/// A placement: the target, and the foot hit's unit normal.
 template <class T>
 struct Placement {
-  FootTarget<T> target;  ///< position C + U h, rotation delta * R, toe_point C + toe
-  Vec3<T> contact;       ///< C
+  FootTarget<T> target;  ///< position C + U h (sole_on_slope: moved along U), rotation delta * R, toe_point C + toe
   Vec3<T> normal;        ///< the foot hit's normal
 };
 
@@ -43,7 +43,8 @@ Vec3<T> clamp_elevation(const Vec3<T> &v, const Vec3<T> &up, T tan_limit) {
   return v;
 }
 
-/// Needs a checked foot hit; a missed toe or side leaves that axis level with the heading.
+/// Needs a checked foot hit; a missed toe or side leaves that axis level with the heading. Each
+/// hit's point is where its ray or sphere came to rest (resting_point).
 /// frame is the one the rays were cast under; `of` the frame the given rotation is tilted from
 /// (the FK frame, for the planted placement too).
 template <class T>
@@ -69,8 +70,11 @@ Placement<T> place_foot(const LimbConfig<T> &c, const HeadingFrame<T> &frame, co
   // The rotation from the heading frame `of` onto the ground frame, applied to the given one.
   const Quat<T> tilt_rotation =
       rotation_between(of.right, of.up, of.forward, ground_right, ground_up, ground_forward);
-  return Placement<T>{{contact + frame.up * c.foot_height, mul(tilt_rotation, rotation), contact + to_toe},
-                      contact, foot.normal};
+  Vec3<T> ankle = contact + frame.up * c.foot_height;
+  GroundPlane<T> plane;
+  if (c.sole_on_slope && one_plane_under(c, foot, toe, side, &plane))
+    ankle = sole_resting_ankle(c, ground_right, ground_up, ground_forward, plane, ankle);
+  return Placement<T>{{ankle, mul(tilt_rotation, rotation), contact + to_toe}, foot.normal};
 }
 
 }  // namespace oracle

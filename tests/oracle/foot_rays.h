@@ -1,6 +1,6 @@
 // docs/DESIGN.md, "Extra ray distance" and "Rays", and the hit check: the extra ray distance, a
-// limb's three rays, and which reported hits count (core/foot_rays.cpp,
-// core/hit_check.h).
+// limb's three rays (spheres of foot_radius in 2.0), which reported hits count and where a
+// sphere came to rest (core/foot_rays.cpp, core/hit_check.h).
 #pragma once
 
 #include "config.h"
@@ -29,24 +29,31 @@ void foot_rays(const LimbConfig<T> &c, const HeadingFrame<T> &frame, const Vec3<
   const T lengths[kRaysPerLimb] = {base, base + c.foot_length * c.tan_rotation_limit,
                                    base + c.foot_half_width * c.tan_rotation_limit};
   for (int kind = 0; kind < kRaysPerLimb; ++kind)
-    out[kind] = Ray<T>{origins[kind], down, lengths[kind], 0, c.limb, kind, from_plant, layer_mask};
+    out[kind] = Ray<T>{origins[kind], down, lengths[kind], c.foot_radius, 0, c.limb, kind, from_plant, layer_mask};
 }
 
 /// The hit as the step uses it: a miss when the distance is outside
-/// 0..max_distance, the point is farther than 1/256 from the ray's point at
-/// that distance, or the normal is zero or faces away; else the hit with a
-/// unit normal.
+/// 0..max_distance, the point is farther than radius + 1/256 from the ray's
+/// (the sphere's centre's) point at that distance, or the normal is zero or
+/// faces away; else the hit with a unit normal.
 template <class T>
 Hit<T> checked_hit(const Ray<T> &ray, const Hit<T> &reported) {
-  const Hit<T> miss = {false, T(0), Vec3<T>(0), Vec3<T>(0)};
-  if (!reported.hit) return miss;
-  if (reported.distance < T(0) || reported.distance > ray.max_distance) return miss;
-  const Vec3<T> expected = ray.origin + ray.direction * reported.distance;
-  if (glm::distance(expected, reported.point) > T(1) / T(256)) return miss;
+  if (!reported.hit) return miss<T>();
+  if (reported.distance < T(0) || reported.distance > ray.max_distance) return miss<T>();
+  const Vec3<T> centre = ray.origin + ray.direction * reported.distance;
+  if (glm::distance(centre, reported.point) > ray.radius + T(1) / T(256)) return miss<T>();
   Hit<T> h = reported;
-  if (!normalize_to(reported.normal, &h.normal)) return miss;
-  if (glm::dot(h.normal, ray.direction) > T(0)) return miss;
+  if (!normalize_to(reported.normal, &h.normal)) return miss<T>();
+  if (glm::dot(h.normal, ray.direction) > T(0)) return miss<T>();
   return h;
+}
+
+/// Where the placement takes a checked hit to be: a ray's point as reported; for a sphere its
+/// lowest point along the ray when it stopped, origin + direction (distance + radius).
+template <class T>
+Vec3<T> resting_point(const Ray<T> &ray, const Hit<T> &checked) {
+  if (ray.radius == T(0) || !checked.hit) return checked.point;
+  return ray.origin + ray.direction * (checked.distance + ray.radius);
 }
 
 }  // namespace oracle

@@ -1,60 +1,32 @@
 // One limb's part of a step (core/limb_step.cpp): its rays, then the plant
-// rules, the placement, the IK/FK transition and the blended output.
+// rules, the placement, the smoothing, the IK/FK transition and the blended output.
 #pragma once
 
-#include "foot_placement.h"
-#include "plant.h"
+#include "limb_state.h"
+#include "smoothing.h"
 
 namespace oracle {
 
-/// What a limb carries from one step to the next (core/limb_state.h).
-template <class T>
-struct LimbState {
-  bool active = true;        ///< casts rays, fades in on ground
-  T ik_weight = 0;           ///< 0 FK .. 1 placed
-  T plant_blend_weight = 0;  ///< set or ramped by the run-time calls
-  T plant_blend_target = 0;  ///< where the ramp goes
-  T plant_blend_speed = 0;   ///< per second; 0: no ramp
-  bool has_target = false;   ///< a target has been placed
-  FootTarget<T> target = {Vec3<T>(0), Quat<T>(1, 0, 0, 0), Vec3<T>(0)};  ///< held while the weight fades out
-  Vec3<T> contact_point = Vec3<T>(0);   ///< last foot contact
-  Vec3<T> contact_normal = Vec3<T>(0);  ///< its normal
-  PlantState<T> plant = {false, false, T(0), Vec3<T>(0), Vec3<T>(0)};  ///< the plant
-  FootTarget<T> plant_held = {Vec3<T>(0), Quat<T>(1, 0, 0, 0), Vec3<T>(0)};  ///< last planted target
-};
-
-/// A new limb: active, in FK, unplanted, plant blend weight 1 if it plants.
-template <class T>
-LimbState<T> initial_limb_state(bool plant_foot) {
-  LimbState<T> s;
-  s.plant_blend_weight = s.plant_blend_target = plant_foot ? T(1) : T(0);
-  return s;
-}
-
-/// What begin_limb leaves for finish_limb.
-template <class T>
-struct LimbScratch {
-  HeadingFrame<T> frame;        ///< the animated heading frame
-  HeadingFrame<T> plant_frame;  ///< the plant's (planted limbs only)
-  Quat<T> fk_rotation;          ///< the FK foot rotation, normalised
-  int first_ray;                ///< -1: cast nothing
-  int first_plant_ray;          ///< -1: not planted
-};
-
-/// The three checked hits of a limb's rays.
+/// The three checked hits of a limb's rays, each point where its ray came to rest.
 template <class T>
 struct LimbHits {
   Hit<T> foot, toe, side;  ///< by kind
+  Vec3<T> foot_contact;    ///< the foot hit's point as reported (on the surface)
 };
 
 /// The checked hits of the rays starting at first (all misses for -1).
 template <class T>
 LimbHits<T> checked_hits(const Ray<T> *rays, const Hit<T> *hits, int first) {
-  const Hit<T> miss = {false, T(0), Vec3<T>(0), Vec3<T>(0)};
-  LimbHits<T> h = {miss, miss, miss};
+  LimbHits<T> h = {miss<T>(), miss<T>(), miss<T>(), Vec3<T>(0)};
   if (first < 0) return h;
   Hit<T> *slots[kRaysPerLimb] = {&h.foot, &h.toe, &h.side};
-  for (int k = 0; k < kRaysPerLimb; ++k) *slots[rays[first + k].kind] = checked_hit(rays[first + k], hits[first + k]);
+  for (int k = 0; k < kRaysPerLimb; ++k) {
+    const Ray<T> &ray = rays[first + k];
+    Hit<T> checked = checked_hit(ray, hits[first + k]);
+    if (ray.kind == MFP_RAY_FOOT) h.foot_contact = checked.point;
+    checked.point = resting_point(ray, checked);
+    *slots[ray.kind] = checked;
+  }
   return h;
 }
 
@@ -95,7 +67,7 @@ LimbOutput<T> blended_output(const LimbConfig<T> &c, const LimbState<T> &st, con
   const Vec3<T> placed_hint =
       st.has_target ? knee_hint(st.target.toe_point, pose, root_rotation, c.ik_hint_offset) : fk_hint;
   LimbOutput<T> o = {};
-  const T w = st.ik_weight;
+  const T w = eased_weight(c, st.ik_weight);
   if (w == T(0) || !st.has_target) {
     o.ik_position = pose.foot;
     o.ik_rotation = pose.foot_rotation;
@@ -119,10 +91,11 @@ template <class T>
 LimbOutput<T> finish_limb(const LimbConfig<T> &c, LimbState<T> *st, const LimbScratch<T> &s, const LimbPose<T> &pose,
                           const Quat<T> &root_rotation, T dt, const Ray<T> *rays, const Hit<T> *hits) {
   PlantState<T> &plant = st->plant;
-  const T step = c.transition_time <= dt ? T(1) : dt / c.transition_time;
+  const T step = step_fraction(dt, c.transition_time);
   const LimbHits<T> fk = checked_hits(rays, hits, s.first_ray);
   const LimbHits<T> planted = checked_hits(rays, hits, s.first_plant_ray);
   const bool grounded = fk.foot.hit;
+  const bool outrun = plant_outrun(c, st->has_last_fk_foot, st->last_fk_foot, pose.foot, dt);
 
   // Lift-off ends a plant and the wait; a release on the ground starts the wait.
   if (!grounded) {
@@ -132,6 +105,8 @@ LimbOutput<T> finish_limb(const LimbConfig<T> &c, LimbState<T> *st, const LimbSc
               plant_slipped(c.disable_plant_distance, c.cos_release_angle, plant, s.frame, s.plant_frame, pose.foot))) {
     plant.planted = false;
     plant.awaiting_liftoff = true;
+  } else if (plant.planted && outrun) {
+    plant.planted = false;  // the speed release: no wait, it plants again once slower
   }
   st->plant_blend_weight = move_toward(st->plant_blend_weight, st->plant_blend_target, st->plant_blend_speed * dt);
   // Planted at full blend weight, the unplanted target is replaced outright: of that placement
@@ -141,7 +116,6 @@ LimbOutput<T> finish_limb(const LimbConfig<T> &c, LimbState<T> *st, const LimbSc
   if (grounded && unplanted_target_used) {
     unplanted = place_foot(c, s.frame, s.frame, s.fk_rotation, fk.foot, fk.toe, fk.side);
   } else if (grounded) {
-    unplanted.contact = fk.foot.point;
     unplanted.normal = fk.foot.normal;
   }
   if (plant.planted) {
@@ -149,22 +123,28 @@ LimbOutput<T> finish_limb(const LimbConfig<T> &c, LimbState<T> *st, const LimbSc
     // frame onto the ground under it: together the tilt from the FK frame, as the library does.
     st->plant_held =
         place_foot(c, s.plant_frame, s.frame, s.fk_rotation, planted.foot, planted.toe, planted.side).target;
-  } else if (grounded && st->active && c.plant_foot && !plant.awaiting_liftoff) {
+    carry_plant(planted.foot.surface_velocity, dt, &plant);  // for the next step's rays
+  } else if (grounded && st->active && c.plant_foot && !plant.awaiting_liftoff && !outrun) {
     plant.planted = true;  // touch-down: the plant is this very placement
     plant.point = unplanted.target.position;
     plant.forward = s.frame.forward;
     st->plant_held = unplanted.target;
+    carry_plant(fk.foot.surface_velocity, dt, &plant);
   }
   plant.plantedness = plant.planted ? T(1) : move_toward(plant.plantedness, T(0), step);
   const T plant_weight = st->plant_blend_weight * plant.plantedness;
 
   if (grounded) {
+    const FootTarget<T> target = blend(unplanted.target, st->plant_held, plant_weight);
+    const bool eases = target_eases(c, st->has_target, st->ik_weight);
+    st->target = eases ? smoothed_target(c, st->target, target, dt) : target;
     st->has_target = true;
-    st->target = blend(unplanted.target, st->plant_held, plant_weight);
-    st->contact_point = unplanted.contact;
+    st->contact_point = fk.foot_contact;
     st->contact_normal = unplanted.normal;
   }
   st->ik_weight = move_toward(st->ik_weight, grounded ? T(1) : T(0), step);
+  st->has_last_fk_foot = true;
+  st->last_fk_foot = pose.foot;
 
   LimbOutput<T> o = blended_output(c, *st, s, pose, root_rotation);
   o.plant_weight = plant_weight;

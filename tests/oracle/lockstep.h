@@ -3,8 +3,10 @@
 // state hash checked) and, in lockstep, through Character<double> and
 // Character<float>. The oracles get the hits the library's own rays got,
 // matched by (character, limb, kind, from_plant); a ray the library did not
-// cast is a miss for them. Run-time calls go to all three; save and load
-// copy the oracles. For the accuracy test, and for benchmarks on real input.
+// cast is a miss for them (its surface_velocity included). Run-time calls go to
+// all three; save and load copy the oracles whole, so a load restores what the
+// library's state restores, the last FK ankle of the speed release among it.
+// For the accuracy test, and for benchmarks on real input.
 #pragma once
 
 #include <stdio.h>
@@ -76,7 +78,7 @@ struct RecordedRaycast {
   /// Fills hits[i] for rays[i].
   void operator()(const Ray<T> *rays, Hit<T> *hits, int count) const {
     for (int i = 0; i < count; ++i) {
-      hits[i] = Hit<T>{false, T(0), Vec3<T>(0), Vec3<T>(0)};
+      hits[i] = miss<T>();
       for (int k = 0; k < recorded->count; ++k) {
         const mfp_ray &r = recorded->rays[k];
         if (r.limb == rays[i].limb && r.kind == rays[i].kind && r.from_plant == rays[i].from_plant)

@@ -1,7 +1,9 @@
-// docs/DESIGN.md, "Planting": the geometry of a plant (core/plant.cpp). The rules of when a
-// plant starts and ends are in limb_step.h, with the rest of the limb's step.
+// docs/DESIGN.md, "Planting" and "Moving ground": the geometry of a plant, its release tests and
+// its carry by moving ground (core/plant.cpp). The rules of when a plant starts and ends are in
+// limb_step.h, with the rest of the limb's step.
 #pragma once
 
+#include "config.h"
 #include "heading.h"
 
 namespace oracle {
@@ -42,6 +44,21 @@ bool plant_slipped(T release_distance, T cos_release_angle, const PlantState<T> 
   return glm::dot(fk_frame.forward, planted.forward) < cos_release_angle;
 }
 
+/// The speed release (disable_plant_speed on): the FK ankle moved farther than
+/// disable_plant_speed * dt in the plane normal to U since the last step. Never on a step that
+/// knows no last FK ankle.
+template <class T>
+bool plant_outrun(const LimbConfig<T> &c, bool last_known, const Vec3<T> &last_fk_foot, const Vec3<T> &fk_foot,
+                  T dt) {
+  if (c.disable_plant_speed == T(0) || !last_known) return false;
+  return glm::length(reject(fk_foot - last_fk_foot, c.up)) > c.disable_plant_speed * dt;
+}
 
+/// A plant on moving ground moves with it: by the surface velocity under it times dt. (The
+/// library carries its roundings to keep the exact sum; here the sum is the plain one.)
+template <class T>
+void carry_plant(const Vec3<T> &surface_velocity, T dt, PlantState<T> *plant) {
+  plant->point += surface_velocity * dt;
+}
 
 }  // namespace oracle

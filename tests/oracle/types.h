@@ -30,6 +30,7 @@ struct Ray {
   Vec3<T> origin;     ///< world space
   Vec3<T> direction;  ///< unit: minus the limb's up
   T max_distance;     ///< along direction
+  T radius;           ///< 0: a ray; > 0: a sphere of this radius swept along direction (foot_radius)
   int32_t character;  ///< always 0: the oracle steps one character at a time
   int32_t limb;       ///< MFP_LIMB_*
   int32_t kind;       ///< MFP_RAY_*
@@ -40,11 +41,18 @@ struct Ray {
 /// The engine's answer to a Ray, as mfp_hit (checked by the oracle as the library checks it).
 template <class T>
 struct Hit {
-  bool hit;        ///< false: a miss, every other field ignored
-  T distance;      ///< along the ray
-  Vec3<T> point;   ///< the hit point
-  Vec3<T> normal;  ///< facing the ray origin, any non-zero length
+  bool hit;                  ///< false: a miss, every other field ignored
+  T distance;                ///< along the ray (a sphere's centre)
+  Vec3<T> point;             ///< the contact on the surface
+  Vec3<T> normal;            ///< facing the ray origin, any non-zero length
+  Vec3<T> surface_velocity;  ///< m/s of the surface at point (0: static ground)
 };
+
+/// A miss: every field zero.
+template <class T>
+Hit<T> miss() {
+  return Hit<T>{false, T(0), Vec3<T>(0), Vec3<T>(0), Vec3<T>(0)};
+}
 
 /// One limb's FK pose, as mfp_limb_pose.
 template <class T>
