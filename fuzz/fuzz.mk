@@ -11,9 +11,11 @@
 # fuzz/corpus/<name>/ holds the seeds, fuzz/<name>.dict the dictionaries, and
 # fuzz/regressions/<name>/ every input that once failed (each with its fix).
 
-FUZZ_NAMES        := api state scenario math two_bone
+FUZZ_NAMES        := api state scenario math two_bone ground
 FUZZ_SECONDS      ?= 60
 FUZZ_TEST_SECONDS ?= 60
+# make fuzz-run-<name> on its own; fuzz and test-fuzz set their own.
+FUZZ_RUN_SEED     ?= 0
 FUZZ_DIR          := $(B)/fuzz
 FUZZ_LIB_DIR      := $(FUZZ_DIR)/lib
 FUZZ_SANITIZE     := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer

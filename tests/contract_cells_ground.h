@@ -60,7 +60,14 @@ CELL(box_length) {
     return CELL_DONE;
 }
 CELL(box_vector) { SUB(0, mfp_ground_add_box(f->ground, kUp, kHalfMetre, kZeroQuat, 0)) return CELL_DONE; }
-CELL(box_range) { SUB(0, mfp_ground_add_box(f->ground, kFar, kHalfMetre, kIdentity, 0)) return CELL_DONE; }
+CELL(box_range) {
+    /* The centre beyond the world; the centre inside it but a corner 0.4 m beyond (the fuzzer's
+       case: such a box could be moved away and not back). */
+    const mfp_vec3 near_edge = {(MFP_MAX_COORDINATE - 0.1) * MFP_FIXED_ONE, 0, 0};
+    SUB(0, mfp_ground_add_box(f->ground, kFar, kHalfMetre, kIdentity, 0))
+    SUB(1, mfp_ground_add_box(f->ground, near_edge, kHalfMetre, kIdentity, 0))
+    return CELL_DONE;
+}
 static const mfp_fixed kHeights[9] = {0};
 CELL(field_null) {
     SUB(0, mfp_ground_add_heightfield(NULL, kZero3, MFP_FIXED_ONE, 3, 3, kHeights, 0))

@@ -169,7 +169,8 @@ typedef struct mfp_ray {
     mfp_fixed max_distance; /* metres along direction */
     mfp_fixed radius;      /* 2.0. 0: a ray; > 0: a sphere of this radius, centred on origin, swept
                               along direction (the limb's foot_radius). The reference ground reports
-                              a miss for a negative radius or one past MFP_MAX_LENGTH */
+                              a miss for a negative radius, one past MFP_MAX_LENGTH, or a sphere whose
+                              direction is not unit (within 1/64) */
     uint32_t layer_mask;   /* the character's mask: the engine must ignore layers not in it */
     int32_t character;     /* index in the mfp_step_many batch (0 for mfp_step) */
     int32_t limb;          /* MFP_LIMB_* */
@@ -632,7 +633,8 @@ MFP_API void mfp_ground_destroy(mfp_ground *g); /* NULL is a no-op */
 /* normal: any non-zero direction.
    Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_ground_add_plane(mfp_ground *g, mfp_vec3 point, mfp_vec3 normal, int32_t layer);
-/* half_extents > 0 on each axis; rotation as mfp_limb_pose.foot_rotation.
+/* half_extents > 0 on each axis; rotation as mfp_limb_pose.foot_rotation. A box with a corner
+   outside +-MFP_MAX_COORDINATE gives MFP_ERR_RANGE (so every box added can be moved back).
    Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE, MFP_ERR_NO_MEMORY. */
 MFP_API mfp_status mfp_ground_add_box(mfp_ground *g, mfp_vec3 center, mfp_vec3 half_extents, mfp_quat rotation,
                               int32_t layer);

@@ -69,6 +69,7 @@ MFP_EXPORT mfp_status mfp_ground_add_box(mfp_ground *g, mfp_vec3 center, mfp_vec
   mfp::core::Box b;
   if (!mfp::core::make_box(mfp::core::to_core(center), mfp::core::to_core(half_extents), mfp::core::to_core(rotation), &b))
     return MFP_ERR_INVALID_ARG;
+  if (!mfp::core::box_inside_world(b)) return MFP_ERR_RANGE;
   return mfp::core::ground_add(&g->core, b, layer) ? MFP_OK : MFP_ERR_NO_MEMORY;
 }
 

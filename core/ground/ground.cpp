@@ -25,6 +25,17 @@ int64_t scaled(int64_t v, int64_t t) {
   return (p + (p < 0 ? 0x7FFF : 0x8000)) >> 16;
 }
 
+// Whether a direction is unit within 1/64: a sphere is swept only along one, since rounding its
+// distance to Q16.16 moves the centre by half an ulp times the direction's length, which the hit
+// check's 1/256 m allows only for a direction near unit (every ray mfp casts is one).
+bool is_unit(vec3 d) {
+  const int64_t limit = (int64_t)1 << 17;
+  if (magnitude(d.x) > (uint64_t)limit || magnitude(d.y) > (uint64_t)limit || magnitude(d.z) > (uint64_t)limit)
+    return false;
+  const int64_t squared = (int64_t)d.x * d.x + (int64_t)d.y * d.y + (int64_t)d.z * d.z;
+  return squared >= (int64_t)64512 * 64512 && squared <= (int64_t)66560 * 66560;  // (1 -+ 1/64)^2 * 2^32
+}
+
 }  // namespace
 
 void ground_init(Ground *g, const Allocator &a) { *g = Ground{a, {}, {}, {}, {}, {}}; }
@@ -49,6 +60,7 @@ bool ground_add(Ground *g, const Mesh &m, int32_t layer) { return add_shape(g, &
 
 Hit ground_raycast(const Ground &g, const Ray &ray) {
   if (ray.radius < 0 || ray.radius > kMaxLength) return kMiss;
+  if (ray.radius > 0 && !is_unit(ray.direction)) return kMiss;
   SphereQuery s;
   if (!prepare_ray(ray, &s.q)) return kMiss;
   const RayQuery &q = s.q;

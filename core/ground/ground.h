@@ -52,6 +52,10 @@ inline int32_t ground_shape_count(const Ground &g) { return (int32_t)g.shapes.si
 // Sets the velocity that hits on shape `shape` (< ground_shape_count) report.
 void ground_set_velocity(Ground *g, int32_t shape, vec3 velocity);
 
+// Whether every corner of the box lies within +-kMaxCoordinate, as a move keeps it (so a box
+// that is added may also be moved and moved back).
+bool box_inside_world(const Box &b);
+
 // Moves shape `shape` (< ground_shape_count) by delta, its bounds with it.
 // False, with the shape unmoved, when any of its points would leave
 // +-kMaxCoordinate: a plane's point; a box's centre and corners (as rounded

@@ -32,13 +32,19 @@ bool point_fits(vec3 p, const int64_t d[3]) {
   return inside_world((int64_t)p.x + d[0]) && inside_world((int64_t)p.y + d[1]) && inside_world((int64_t)p.z + d[2]);
 }
 
-bool move_box(Box *b, const int64_t d[3]) {
-  if (!point_fits(b->center, d)) return false;
+// Whether the box's centre and every corner, moved by d, stay inside the world.
+bool box_fits(const Box &b, const int64_t d[3]) {
+  if (!point_fits(b.center, d)) return false;
   int64_t corners[8][3];
-  box_corners(*b, corners);
+  box_corners(b, corners);
   for (const int64_t *c : corners)
     for (int i = 0; i < 3; ++i)
       if (!inside_world(c[i] + d[i])) return false;
+  return true;
+}
+
+bool move_box(Box *b, const int64_t d[3]) {
+  if (!box_fits(*b, d)) return false;
   b->center = moved(b->center, d);
   return true;
 }
@@ -62,6 +68,11 @@ bool move_mesh(Mesh *m, const int64_t d[3]) {
 }  // namespace
 
 void ground_set_velocity(Ground *g, int32_t shape, vec3 velocity) { g->shapes.data[shape].velocity = velocity; }
+
+bool box_inside_world(const Box &b) {
+  static const int64_t kStill[3] = {0, 0, 0};
+  return box_fits(b, kStill);
+}
 
 bool ground_move_shape(Ground *g, int32_t shape, vec3 delta) {
   const ShapeRef &s = g->shapes.data[shape];

@@ -59,7 +59,7 @@ void sweep(const Box &b, const SphereQuery &s, Nearest *best) {
   Contact contact;
   if (entry == BoxEntry::kEnters && on_face(b, q, e)) {
     int64_t t;
-    if (!div_q16(e.enter.num, e.enter.den, search_limit(*best, q), &t)) return;
+    if (!div_q16(e.enter.num, e.enter.den, q.tmax, &t)) return;
     const wide3 &u = b.axis[e.face];
     const wide3 facing = e.face_sign > 0 ? u : wide3{-u.x, -u.y, -u.z};
     const int64_t f[3] = {facing.x, facing.y, facing.z};
@@ -71,13 +71,14 @@ void sweep(const Box &b, const SphereQuery &s, Nearest *best) {
   }
   int64_t corners[8][3];
   box_corners(b, corners);
-  // The twelve edges join corners that differ in one bit (one axis).
+  // The twelve edges join corners that differ in one bit (one axis). Each is solved over the
+  // ray's whole length, so that the box's answer does not depend on the shapes before it.
   for (int k = 0; k < 8; ++k)
     for (int a = 0; a < 3; ++a)
-      if (!((k >> a) & 1) && sweep_segment(s, corners[k], corners[k | (1 << a)], search_limit(*best, q), &contact))
+      if (!((k >> a) & 1) && sweep_segment(s, corners[k], corners[k | (1 << a)], q.tmax, &contact))
         offer_contact(best, q, contact.t, contact.normal, contact.point);
   for (int k = 0; k < 8; ++k)
-    if (sweep_point(s, corners[k], search_limit(*best, q), &contact))
+    if (sweep_point(s, corners[k], q.tmax, &contact))
       offer_contact(best, q, contact.t, contact.normal, contact.point);
 }
 

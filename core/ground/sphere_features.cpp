@@ -147,7 +147,10 @@ bool sweep_segment(const SphereQuery &s, const int64_t a[3], const int64_t b[3],
   // 2^-8 raw. The whole part's product is small when the sphere can reach the line at all.
   int64_t whole[3], fraction[3], m[3], u[3], g[3], f[3], h[3];
   fine_centre_at(q, t0, whole, fraction);
-  for (int i = 0; i < 3; ++i) m[i] = whole[i] - a[i];  // < 2^33
+  for (int i = 0; i < 3; ++i) m[i] = whole[i] - a[i];
+  // Within the world and a unit direction this is under 2^33, which keeps the cross below 2^62;
+  // farther (a miss anyway) it could overflow.
+  if (!within(m, (int64_t)1 << 33)) return false;
   to_array(edge, u);
   cross3(m, u, g);  // < 2^62
   // The estimate of t0 may be off: allow twice the radius.

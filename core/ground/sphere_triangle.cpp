@@ -10,6 +10,9 @@
 namespace mfp::core {
 namespace {
 
+// 2^32 raw: a face contact farther out than this is far outside Q16.16 (a miss).
+constexpr int64_t kFarOutside = (int64_t)1 << 32;
+
 struct Triangle {
   const int64_t *v[3];
   wide3 normal;    // (b - a) x (c - a), scaled to 28 bits; zero when degenerate
@@ -59,13 +62,20 @@ bool sweep_face(const Triangle &tri, const SphereQuery &s, int64_t limit, Contac
   const int64_t side = side_of(tri, q), reach = times_length(s.r, n);
   const int64_t approach = n.x * q.d[0] + n.y * q.d[1] + n.z * q.d[2];
   if (approach == 0 || (approach < 0) == (side < 0)) return false;
+  // A sphere that starts across the plane (outside the triangle: touches() ruled out the rest)
+  // meets an edge or a vertex first, not the face.
+  const int64_t gap = (side < 0 ? -side : side) - reach;
   int64_t t;
-  if (!div_q16((side < 0 ? -side : side) - reach, approach < 0 ? -approach : approach, limit, &t)) return false;
+  if (gap < 0 || !div_q16(gap, approach < 0 ? -approach : approach, limit, &t)) return false;
   const wide3 facing = side > 0 ? n : wide3{-n.x, -n.y, -n.z};
   const int64_t f[3] = {facing.x, facing.y, facing.z};
   int64_t centre[3];
   centre_at(q, t, centre);
-  for (int i = 0; i < 3; ++i) out->point[i] = centre[i] - div_round(f[i] * s.r, tri.length);
+  for (int i = 0; i < 3; ++i) {
+    out->point[i] = centre[i] - div_round(f[i] * s.r, tri.length);
+    // Far outside Q16.16 (a miss anyway) contains() would overflow.
+    if (out->point[i] > kFarOutside || out->point[i] < -kFarOutside) return false;
+  }
   if (!contains(tri, out->point)) return false;
   out->t = t;
   out->normal = facing;
@@ -96,16 +106,18 @@ bool sweep_triangle(const int64_t a[3], const int64_t b[3], const int64_t c[3], 
   if (touches(tri, s)) return false;
   const RayQuery &q = s.q;
   Contact contact;
-  if (sweep_face(tri, s, search_limit(*best, q), &contact)) {
+  // Each feature is solved over the ray's whole length, not up to the best hit so far, so that a
+  // shape's answer does not depend on the shapes tested before it.
+  if (sweep_face(tri, s, q.tmax, &contact)) {
     offer_contact(best, q, contact.t, contact.normal, contact.point);
     return true;
   }
   // Else the first contact, if any, is on an edge or at a vertex: the earliest of them.
   for (int k = 0; k < 3; ++k)
-    if (sweep_segment(s, tri.v[k], tri.v[(k + 1) % 3], search_limit(*best, q), &contact))
+    if (sweep_segment(s, tri.v[k], tri.v[(k + 1) % 3], q.tmax, &contact))
       offer_contact(best, q, contact.t, contact.normal, contact.point);
   for (int k = 0; k < 3; ++k)
-    if (sweep_point(s, tri.v[k], search_limit(*best, q), &contact))
+    if (sweep_point(s, tri.v[k], q.tmax, &contact))
       offer_contact(best, q, contact.t, contact.normal, contact.point);
   return true;
 }
