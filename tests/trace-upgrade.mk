@@ -3,11 +3,13 @@
 # - Every trace in tests/golden/traces-v1/ is converted by mfp-trace-upgrade, which replays it
 #   through this build and refuses any ray, status or output that differs from 1.x's; each
 #   result must be byte-identical to the golden of the same name in tests/golden/traces/.
-# - The same scenarios, and only those (the suite's later ones have no 1.x trace), are recorded
-#   afresh by mfp-trace-record; each must be byte-identical to the golden too.
+# - The same scenarios are recorded afresh by mfp-trace-record; each must be byte-identical to the
+#   golden too. So is 2.0's own scenario, feet (which has no 1.x trace): its sphere casts and
+#   moving platform come from the reference ground, so a change there shows here.
 # - A copy of each version-1 trace with one expected output hash wrong must be refused.
 
 TRACES_V1 := $(sort $(wildcard tests/golden/traces-v1/*.mfpt))
+TRACES_2_0 := feet
 TRACE_UPGRADE_DIR := $(B)/trace-upgrade
 
 .PHONY: test-trace-upgrade
@@ -18,12 +20,15 @@ test-trace-upgrade: $(B)/mfp-trace-upgrade$(EXE) $(B)/mfp-trace-record$(EXE)
 	done > $(TRACE_UPGRADE_DIR)/log 2>&1 || { cat $(TRACE_UPGRADE_DIR)/log; exit 1; }
 	@$(RUN) $(B)/mfp-trace-upgrade$(EXE) --corrupt $(TRACES_V1) >> $(TRACE_UPGRADE_DIR)/log 2>&1 \
 	  || { cat $(TRACE_UPGRADE_DIR)/log; exit 1; }
-	@$(RUN) $(B)/mfp-trace-record$(EXE) $(TRACE_UPGRADE_DIR)/recorded $(basename $(notdir $(TRACES_V1))) \
+	@$(RUN) $(B)/mfp-trace-record$(EXE) $(TRACE_UPGRADE_DIR)/recorded $(basename $(notdir $(TRACES_V1))) $(TRACES_2_0) \
 	  >> $(TRACE_UPGRADE_DIR)/log 2>&1 || { cat $(TRACE_UPGRADE_DIR)/log; exit 1; }
 	@for t in $(notdir $(TRACES_V1)); do \
 	  cmp tests/golden/traces/$$t $(TRACE_UPGRADE_DIR)/upgraded/$$t || { echo "test-trace-upgrade: $$t upgraded differs from the golden"; exit 1; }; \
 	  cmp tests/golden/traces/$$t $(TRACE_UPGRADE_DIR)/recorded/$$t || { echo "test-trace-upgrade: $$t recorded differs from the golden"; exit 1; }; \
 	done
-	@echo "test-trace-upgrade: $(words $(TRACES_V1)) version-1 traces replayed with every 1.x output matched; upgraded and re-recorded, each byte-identical to its version-2 golden; corrupted copies refused"
+	@for t in $(TRACES_2_0); do \
+	  cmp tests/golden/traces/$$t.mfpt $(TRACE_UPGRADE_DIR)/recorded/$$t.mfpt || { echo "test-trace-upgrade: $$t recorded differs from the golden"; exit 1; }; \
+	done
+	@echo "test-trace-upgrade: $(words $(TRACES_V1)) version-1 traces replayed with every 1.x output matched; upgraded and re-recorded, each byte-identical to its version-2 golden; corrupted copies refused; $(TRACES_2_0) re-recorded identically"
 
 TEST_EXTRA += test-trace-upgrade
