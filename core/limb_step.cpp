@@ -124,10 +124,10 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
   const LimbHits fk = checked_hits(s, hits, s.first_ray[id], 0, ch, id);
   const LimbHits planted = checked_hits(s, hits, s.first_plant_ray[id], 1, ch, id);
   const bool grounded = fk.foot.hit != 0;
-  const FootMotion motion = {st.has_last_fk_foot, sub(pose.foot, st.last_fk_foot), in.dt};
+  const bool too_fast = too_fast_to_plant(c, st, pose.foot, in.dt);
 
   // Plant: end it if due, start one at touch-down, place it while it lasts.
-  end_plant_if_due(c, frame, s.plant_frames[id], pose.foot, motion, grounded, planted.foot.hit != 0, &plant);
+  end_plant_if_due(c, frame, s.plant_frames[id], pose.foot, too_fast, grounded, planted.foot.hit != 0, &plant);
   st.plant_blend_weight =
       move_toward(st.plant_blend_weight, st.plant_blend_target, mul_sat(st.plant_blend_speed, in.dt));
   // A plant that goes on at full blend weight replaces the unplanted target outright (blend at
@@ -145,7 +145,7 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
     plant.held = place_foot(c, s.plant_frames[id], frame, fk_rotation, planted.foot, planted.toe, planted.side).target;
     carry_plant(planted.foot.surface_velocity, in.dt, &plant);  // for the next step's rays
   } else {
-    touch_down_if_due(c, st.active, grounded, frame, motion, unplanted.target, &plant);
+    touch_down_if_due(c, st.active, grounded, frame, too_fast, unplanted.target, &plant);
     if (plant.planted) carry_plant(fk.foot.surface_velocity, in.dt, &plant);
   }
   // The weights' step is a division: worked out only when one of them moves.
@@ -159,9 +159,8 @@ void finish_limb(Character *ch, int id, const FrameInput &in, const StepScratch 
   // held while the weight fades.
   if (grounded) {
     const FootTarget target = blend(unplanted.target, plant.held, plant_weight);
-    const bool eases = st.has_target && st.ik_weight > 0 &&
-                       (c.settings.height_smoothing_time > 0 || c.settings.rotation_smoothing_time > 0);
-    st.target = eases ? smoothed_target(c, st.target, target, in.dt) : target;
+    const bool was_placed = st.has_target && st.ik_weight > 0;
+    st.target = was_placed ? smoothed_target(c, st.target, target, in.dt) : target;
     st.has_target = true;
     st.contact_point = fk.foot_contact;
     normalize(unplanted.normal, &st.contact_normal);  // non-zero: hit_is_valid

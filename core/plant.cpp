@@ -16,15 +16,13 @@ bool plant_slipped(const LimbConfig &config, const PlantState &plant, const Head
   return dot(fk_frame.forward, planted.forward) < config.cos_release_angle;
 }
 
-// The speed release: the FK ankle moved farther than disable_plant_speed * dt in the plane
-// normal to U since the last step.
-bool plant_outrun(const LimbConfig &config, const FootMotion &motion) {
-  const fx speed = config.settings.disable_plant_speed;
-  if (speed == 0 || !motion.known) return false;
-  return length_exceeds(reject(motion.delta, config.up), mul_sat(speed, motion.dt));
-}
-
 }  // namespace
+
+bool too_fast_to_plant(const LimbConfig &config, const LimbState &state, vec3 fk_foot, fx dt) {
+  const fx speed = config.settings.disable_plant_speed;
+  if (speed == 0 || !state.has_last_fk_foot) return false;
+  return length_exceeds(reject(sub(fk_foot, state.last_fk_foot), config.up), mul_sat(speed, dt));
+}
 
 HeadingFrame plant_frame(const PlantState &plant, vec3 up) {
   HeadingFrame f;
@@ -41,8 +39,7 @@ vec3 plant_ray_base(const PlantState &plant, vec3 up, vec3 fk_foot) {
 }
 
 void end_plant_if_due(const LimbConfig &config, const HeadingFrame &fk_frame, const HeadingFrame &planted,
-                      vec3 fk_foot, const FootMotion &motion, bool grounded, bool plant_foot_hit,
-                      PlantState *plant) {
+                      vec3 fk_foot, bool too_fast, bool grounded, bool plant_foot_hit, PlantState *plant) {
   if (!grounded) {  // lift-off (inactive limbs cast nothing, so they lift too)
     plant->planted = false;
     plant->awaiting_liftoff = false;
@@ -50,15 +47,15 @@ void end_plant_if_due(const LimbConfig &config, const HeadingFrame &fk_frame, co
                                 plant_slipped(config, *plant, fk_frame, planted, fk_foot))) {
     plant->planted = false;  // released on the ground: no new plant until lift-off
     plant->awaiting_liftoff = true;
-  } else if (plant->planted && plant_outrun(config, motion)) {
+  } else if (plant->planted && too_fast) {
     plant->planted = false;  // the foot is moving: it may plant again once it slows down
   }
 }
 
 void touch_down_if_due(const LimbConfig &config, bool active, bool grounded, const HeadingFrame &fk_frame,
-                       const FootMotion &motion, const FootTarget &placed, PlantState *plant) {
-  if (plant->planted || !grounded || !active || !config.settings.plant_foot || plant->awaiting_liftoff) return;
-  if (plant_outrun(config, motion)) return;  // too fast to plant
+                       bool too_fast, const FootTarget &placed, PlantState *plant) {
+  if (plant->planted || !grounded || !active || !config.settings.plant_foot || plant->awaiting_liftoff || too_fast)
+    return;
   plant->planted = true;
   plant->point = placed.position;
   plant->carry_remainder = kZero3;

@@ -31,26 +31,22 @@ HeadingFrame plant_frame(const PlantState &plant, vec3 up);
 // from, like the FK foot's.
 vec3 plant_ray_base(const PlantState &plant, vec3 up, vec3 fk_foot);
 
-// How the FK ankle moved since the last step, for the speed release.
-struct FootMotion {
-  bool known;  // false on a character's first step, or the first after a load of a fresh state
-  vec3 delta;  // this step's FK ankle minus the last one
-  fx dt;
-};
+// The speed rule (disable_plant_speed): whether the FK ankle moved faster than it in the plane
+// normal to U since the last step. False when it is off, and on a limb's first step (no last FK
+// ankle: a new character, or a state saved before its first step).
+bool too_fast_to_plant(const LimbConfig &config, const LimbState &state, vec3 fk_foot, fx dt);
 
 // Release and lift-off, first thing once the hits are in. grounded: the FK foot ray hit;
-// plant_foot_hit: the foot ray cast from the plant hit; planted: plant_frame(*plant, U).
-// With disable_plant_speed on, a plant also ends when the FK ankle moved faster than it in the
-// plane normal to U; that is no release (no wait for lift-off): the foot plants again once it is
-// slower, as it would at touch-down.
+// plant_foot_hit: the foot ray cast from the plant hit; planted: plant_frame(*plant, U);
+// too_fast: too_fast_to_plant. A plant too fast ends too, without a release (no wait for
+// lift-off): the foot plants again once it is slower, as it would at touch-down.
 void end_plant_if_due(const LimbConfig &config, const HeadingFrame &fk_frame, const HeadingFrame &planted,
-                      vec3 fk_foot, const FootMotion &motion, bool grounded, bool plant_foot_hit,
-                      PlantState *plant);
+                      vec3 fk_foot, bool too_fast, bool grounded, bool plant_foot_hit, PlantState *plant);
 
-// Touch-down, for a limb that is not planted: the plant is this step's unplanted placement. With
-// disable_plant_speed on, not while the FK ankle moves faster than it.
+// Touch-down, for a limb that is not planted (nor too fast): the plant is this step's unplanted
+// placement.
 void touch_down_if_due(const LimbConfig &config, bool active, bool grounded, const HeadingFrame &fk_frame,
-                       const FootMotion &motion, const FootTarget &placed, PlantState *plant);
+                       bool too_fast, const FootTarget &placed, PlantState *plant);
 
 // A plant on moving ground moves with it: by the surface velocity under it times dt. The
 // products' sub-ulp parts are kept (carry_remainder), so over any number of steps the plant is

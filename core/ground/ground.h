@@ -68,7 +68,8 @@ bool ground_move_shape(Ground *g, int32_t shape, vec3 delta);
 // dot(normal, direction) < 0, and for a ray (radius 0) point = origin +
 // direction * distance rounded. A ray with radius > 0 sweeps a sphere
 // (sphere_sweep.h): point is the contact on the surface. A negative radius,
-// or one above kMaxLength, is a miss. A hit whose point does not fit in
+// one above kMaxLength, or a sphere whose direction is not unit within 1/64,
+// is a miss. A hit whose point does not fit in
 // Q16.16 is a miss.
 Hit ground_raycast(const Ground &g, const Ray &ray);
 
