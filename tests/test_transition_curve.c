@@ -37,6 +37,15 @@ static void the_fade_follows_smoothstep_of_the_linear_weight(void **state) {
     mfp_fixed linear[26], eased[26];
     fade(0, linear);
     fade(1, eased);
+    /* The linear weight itself is the fade's geometry: dt / 0.2 s a step (dt as the input's
+       Q16.16 1/60 s), up to 1, then down from 1 once the ground goes; each step's Q16.16
+       fraction within an ulp. */
+    const double per_step = dbl(fx(DT)) / 0.2;
+    for (int k = 0; k < 26; ++k) {
+        const int steps = k < 13 ? k + 1 : k - 12;
+        const double expected = k < 13 ? fmin(1, steps * per_step) : fmax(0, 1 - steps * per_step);
+        assert_near(dbl(linear[k]), expected, (steps + 1) * ULP);
+    }
     for (int k = 0; k < 26; ++k) {
         const double w = dbl(linear[k]);
         assert_near(dbl(eased[k]), smoothstep(w), 3 * ULP);
