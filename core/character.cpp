@@ -29,6 +29,7 @@ CharacterImage make_character(uint32_t layer_mask, const PelvisSettings &pelvis,
   CharacterImage image = {};
   image.layer_mask = layer_mask;
   image.pelvis = pelvis;
+  image.body_rotation = kIdentity;
   for (int i = 0; i < limb_count; ++i) {
     const int id = limbs[i].limb;
     image.present[id] = true;
@@ -44,8 +45,9 @@ size_t storage_bytes(const CharacterImage &image) {
 void place_character(const CharacterImage &image, void *storage, Character *out) {
   Character ch = {};
   ch.layer_mask = image.layer_mask;
-  ch.pelvis = image.pelvis;
+  set_pelvis(&ch, image.pelvis);
   ch.pelvis_offset = image.pelvis_offset;
+  ch.body_rotation = image.body_rotation;
   ch.limbs = static_cast<Limb *>(storage);
   for (int id = 0; id < kLimbCount; ++id) {
     ch.slot[id] = -1;
@@ -58,11 +60,17 @@ void place_character(const CharacterImage &image, void *storage, Character *out)
   *out = ch;
 }
 
+void set_pelvis(Character *ch, const PelvisSettings &pelvis) {
+  ch->pelvis = pelvis;
+  ch->align = make_body_align_limits(pelvis);
+}
+
 CharacterImage image_of(const Character &ch) {
   CharacterImage image = {};
   image.layer_mask = ch.layer_mask;
   image.pelvis = ch.pelvis;
   image.pelvis_offset = ch.pelvis_offset;
+  image.body_rotation = ch.body_rotation;
   for (int id = 0; id < kLimbCount; ++id) {
     if (!ch.present(id)) continue;
     image.present[id] = true;

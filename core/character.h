@@ -12,6 +12,7 @@
 
 #include <stddef.h>
 
+#include "body_align.h"
 #include "debug_rays.h"
 #include "limb_config.h"
 #include "limb_state.h"
@@ -32,6 +33,7 @@ struct CharacterImage {
   uint32_t layer_mask;
   PelvisSettings pelvis;
   vec3 pelvis_offset;        // applied, along the deciding leg's up
+  quat body_rotation;        // applied (body_align.h); the identity unless align_body
   bool present[kLimbCount];  // indexed by limb id
   Limb limbs[kLimbCount];    // indexed by limb id; only present ones are meaningful
 };
@@ -39,7 +41,9 @@ struct CharacterImage {
 struct Character {
   uint32_t layer_mask;
   PelvisSettings pelvis;
+  BodyAlignLimits align;       // derived from pelvis (set_pelvis keeps them together)
   vec3 pelvis_offset;          // applied, along the deciding leg's up
+  quat body_rotation;          // applied (body_align.h); the identity unless align_body
   int8_t slot[kLimbCount];     // limb id -> index in limbs; -1: absent
   int32_t limb_count;
   Limb *limbs;                 // limb_count of them, in id order
@@ -65,6 +69,9 @@ constexpr size_t kStorageAlign = alignof(Limb);
 // Makes *out the character of image over storage (storage_bytes(image) of them, or more),
 // with no debug rays yet.
 void place_character(const CharacterImage &image, void *storage, Character *out);
+
+// New pelvis settings (validated), with what is derived from them.
+void set_pelvis(Character *ch, const PelvisSettings &pelvis);
 
 // The character by value again.
 CharacterImage image_of(const Character &ch);

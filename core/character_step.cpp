@@ -1,10 +1,25 @@
 #include "character_step.h"
 
+#include "body_align.h"
 #include "leg_solve.h"
 #include "limb_step.h"
 #include "pelvis.h"
 
 namespace mfp::core {
+namespace {
+
+quat next_body_rotation(const Character &ch, const FrameOutput &out, fx dt) {
+  BodyLimb limbs[kLimbCount] = {};
+  for (int id = 0; id < kLimbCount; ++id) {
+    if (!ch.present(id)) continue;
+    const LimbOutput &o = out.limbs[id];
+    limbs[id] = BodyLimb{(o.flags & kFlagGrounded) != 0, o.contact_point, ch.config(id).up};
+  }
+  const quat target = limit_body_rotation(ch.align, body_target(limbs));
+  return limit_body_rotation(ch.align, turn_body(ch.align, ch.body_rotation, target, dt));
+}
+
+}  // namespace
 
 void begin_step(const Character &ch, const FrameInput &in, int32_t character_index, StepScratch *s, Ray *rays) {
   s->ray_count = 0;
@@ -21,22 +36,30 @@ void finish_step(Character *ch, const FrameInput &in, const StepScratch &s, cons
       out->limbs[id] = LimbOutput{};  // absent limbs are zeroed
   }
 
+  // The body turns to the ground under the grounded limbs, before the pelvis, whose hips it
+  // carries.
+  ch->body_rotation = ch->pelvis.align_body ? next_body_rotation(*ch, *out, in.dt) : kIdentity;
+  out->body_rotation = ch->body_rotation;
+
   // The pelvis considers the feet that are placed at all, where they go.
   PelvisLeg legs[2];
   int count = 0;
   for (int id = 0; id < 2; ++id) {
     if (!ch->present(id) || out->limbs[id].ik_weight == 0) continue;
-    legs[count++] = PelvisLeg{in.limbs[id].hip, out->limbs[id].ik_position, ch->config(id).up};
+    const vec3 hip = turn_about(ch->body_rotation, in.root, in.limbs[id].hip);
+    legs[count++] = PelvisLeg{hip, out->limbs[id].ik_position, ch->config(id).up};
   }
-  const vec3 target = ch->pelvis.adjust_vertically ? pelvis_target(ch->pelvis, legs, count) : kZero3;
-  ch->pelvis_offset = pelvis_approach(ch->pelvis, ch->pelvis_offset, target, in.dt);
+  const fx cap = ch->pelvis.max_offset;
+  const vec3 target = ch->pelvis.adjust_vertically ? cap_offset(pelvis_target(ch->pelvis, legs, count), cap) : kZero3;
+  ch->pelvis_offset = cap_offset(pelvis_approach(ch->pelvis, ch->pelvis_offset, target, in.dt), cap);
   out->pelvis_offset = ch->pelvis_offset;
 
-  // Legs last: their hips move with the pelvis (the feet's; hands' shoulders
-  // do not).
+  // Legs last: the body turns them about the root, and the pelvis moves the feet's hips with
+  // it (hands' shoulders do not move with the pelvis).
   for (int id = 0; id < kLimbCount; ++id) {
     if (!ch->present(id) || !ch->config(id).settings.solve_leg) continue;
-    solve_leg(ch->config(id), in.limbs[id], id < 2 ? ch->pelvis_offset : kZero3, &out->limbs[id]);
+    const LegCarry carry = {ch->body_rotation, in.root, id < 2 ? ch->pelvis_offset : kZero3};
+    solve_leg(ch->config(id), in.limbs[id], carry, &out->limbs[id]);
   }
 }
 

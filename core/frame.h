@@ -46,6 +46,7 @@ struct LimbOutput {
 struct FrameOutput {
   vec3 pelvis_offset;
   LimbOutput limbs[kLimbCount];
+  quat body_rotation;
 };
 
 }  // namespace mfp::core

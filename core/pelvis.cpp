@@ -71,7 +71,7 @@ vec3 pelvis_approach(const PelvisSettings &settings, vec3 current, vec3 target, 
   if (remaining == 0) return target;
   fx step = mul_sat(settings.adjust_speed, dt);
   if (settings.damp) {
-    const fx ease = dt >= kPelvisEaseTime ? kOne : fraction(dt, kPelvisEaseTime);
+    const fx ease = dt >= settings.damp_time ? kOne : fraction(dt, settings.damp_time);
     step = min(step, max(mul(remaining, ease), 1));
   }
   if (step >= remaining) return target;
@@ -79,6 +79,14 @@ vec3 pelvis_approach(const PelvisSettings &settings, vec3 current, vec3 target, 
   return add(current, vec3{(fx)div_round((int64_t)diff.x * step, remaining),
                            (fx)div_round((int64_t)diff.y * step, remaining),
                            (fx)div_round((int64_t)diff.z * step, remaining)});
+}
+
+vec3 cap_offset(vec3 offset, fx max_offset) {
+  if (max_offset == 0 || !length_exceeds(offset, max_offset)) return offset;
+  const fx length_now = length(offset);
+  // Truncated toward zero, so the shortened offset is never longer than the cap.
+  return vec3{(fx)((int64_t)offset.x * max_offset / length_now), (fx)((int64_t)offset.y * max_offset / length_now),
+              (fx)((int64_t)offset.z * max_offset / length_now)};
 }
 
 }  // namespace mfp::core

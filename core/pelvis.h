@@ -24,11 +24,11 @@ struct PelvisLeg {
 vec3 pelvis_target(const PelvisSettings &settings, const PelvisLeg *legs, int count);
 
 // The applied offset moved toward target by at most adjust_speed * dt; with
-// damp, by at most the remaining distance * dt / kPelvisEaseTime as well, so
-// it eases in and never overshoots.
+// damp, by at most the remaining distance * dt / damp_time as well, so it
+// eases in and never overshoots (damp_time 0: no ease).
 vec3 pelvis_approach(const PelvisSettings &settings, vec3 current, vec3 target, fx dt);
 
-// The damping's time constant: 0.15 s.
-constexpr fx kPelvisEaseTime = 9830;
+// offset shortened to length max_offset when longer; max_offset 0: no cap.
+vec3 cap_offset(vec3 offset, fx max_offset);
 
 }  // namespace mfp::core

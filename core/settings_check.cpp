@@ -30,7 +30,8 @@ SettingsCheck check_limb_settings(const LimbSettings &s) {
 
 SettingsCheck check_pelvis_settings(const PelvisSettings &s) {
   if (!in_range(s.max_leg_length, 1, kMaxLength) || !in_range(s.min_leg_length, 0, s.max_leg_length) ||
-      !is_length(s.adjust_speed))
+      !is_length(s.adjust_speed) || !is_length(s.max_offset) || !is_length(s.damp_time) ||
+      !in_range(s.align_speed, 0, kMaxAlignSpeed) || !in_range(s.align_limit, 0, kMaxAlignLimit))
     return SettingsCheck::kOutOfRange;
   return SettingsCheck::kOk;
 }

@@ -107,6 +107,11 @@ void visit(IO &io, PelvisSettings &p) {
   io.field(p.max_leg_length);
   io.field(p.min_leg_length);
   io.field(p.adjust_speed);
+  io.field(p.max_offset);
+  io.field(p.damp_time);
+  io.field(p.align_body);
+  io.field(p.align_speed);
+  io.field(p.align_limit);
 }
 
 template <class IO>
@@ -114,6 +119,7 @@ void visit(IO &io, CharacterImage &ch) {
   io.field(ch.layer_mask);
   visit(io, ch.pelvis);
   io.field(ch.pelvis_offset);
+  io.field(ch.body_rotation);
   io.presence(ch.present);
   for (int id = 0; id < kLimbCount; ++id) {
     if (!ch.present[id]) continue;
@@ -187,7 +193,9 @@ bool read_state(const uint8_t *data, size_t size, CharacterImage *out) {
   Load load{r};
   visit(load, ch);
   if (!r.at_end()) return false;
-  if (check_pelvis_settings(ch.pelvis) != SettingsCheck::kOk || !is_position(ch.pelvis_offset)) return false;
+  if (check_pelvis_settings(ch.pelvis) != SettingsCheck::kOk || !is_position(ch.pelvis_offset) ||
+      !is_rotation(ch.body_rotation))
+    return false;
   for (int id = 0; id < kLimbCount; ++id) {
     if (!ch.present[id]) continue;
     LimbSettings &s = ch.limbs[id].config.settings;

@@ -13,11 +13,11 @@
 namespace mfp::core {
 
 constexpr uint32_t kStateMagic = 0x5350464Du;  // "MFPS" in file order
-constexpr uint16_t kStateVersion = 2;  // 2.0: the 2.0 limb settings, the last FK ankle
+constexpr uint16_t kStateVersion = 2;  // 2.0: the 2.0 limb and pelvis settings, the last FK ankle, the body rotation
 constexpr size_t kStateHeaderSize = 12;        // magic, version, reserved, payload size
 constexpr size_t kStateChecksumSize = 8;
-// A four-limb character: 12 + 31 + 4 * 290 + 8 (tests check it).
-constexpr size_t kMaxStateSize = 1211;
+// A four-limb character: 12 + 64 + 4 * 290 + 8 (tests check it).
+constexpr size_t kMaxStateSize = 1244;
 
 size_t state_size(const Character &ch);
 

@@ -69,6 +69,11 @@ static void rig_open(rig *r, int limbs) {
     p.adjust_vertically = 1;
     p.damp = 1;
     p.max_leg_length = fx(0.8);
+    p.max_offset = fx(0.25);
+    p.damp_time = fx(0.3);
+    p.align_body = 1;
+    p.align_speed = fx(45);
+    p.align_limit = fx(20);
     assert_int_equal(mfp_set_pelvis_def(r->s.ch, &p), MFP_OK);
 }
 
@@ -86,7 +91,7 @@ static size_t save(mfp_character *ch, uint8_t *buf) {
 
 /* Offsets from capi/STATE_FORMAT.md. */
 #define PAYLOAD 12
-#define LIMB0 (PAYLOAD + 31) /* the first limb's settings */
+#define LIMB0 (PAYLOAD + 64) /* the first limb's settings */
 #define STATE0 (LIMB0 + 113) /* its run-time values */
 
 static uint32_t le32(const uint8_t *p) { return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24; }
@@ -101,7 +106,7 @@ static void the_bytes_are_as_documented(void **state) {
         assert_int_equal(mfp_set_layer_mask(r.s.ch, 0xA1B2C3D4u), MFP_OK);
         size_t needed = 0;
         assert_int_equal(mfp_save_state(r.s.ch, NULL, 0, &needed), MFP_OK);
-        assert_int_equal(needed, 12 + 31 + 290 * (size_t)limbs + 8);
+        assert_int_equal(needed, 12 + 64 + 290 * (size_t)limbs + 8);
         uint8_t buf[MFP_STATE_MAX_SIZE];
         size_t n = 0;
         assert_int_equal(mfp_save_state(r.s.ch, buf, needed - 1, &n), MFP_ERR_BUFFER_TOO_SMALL);
@@ -115,7 +120,13 @@ static void the_bytes_are_as_documented(void **state) {
         assert_int_equal(buf[16], 1);                        /* pelvis adjust */
         assert_int_equal(buf[17], 1);                        /* damp */
         assert_int_equal(le32(buf + 18), (uint32_t)fx(0.8)); /* max leg */
-        assert_int_equal(buf[PAYLOAD + 30], (1u << limbs) - 1); /* limb mask */
+        assert_int_equal(le32(buf + PAYLOAD + 18), (uint32_t)fx(0.25)); /* max_offset, the first 2.0 pelvis field */
+        assert_int_equal(le32(buf + PAYLOAD + 22), (uint32_t)fx(0.3));  /* damp_time */
+        assert_int_equal(buf[PAYLOAD + 26], 1);                         /* align_body */
+        assert_int_equal(le32(buf + PAYLOAD + 27), (uint32_t)fx(45));   /* align_speed */
+        assert_int_equal(le32(buf + PAYLOAD + 31), (uint32_t)fx(20));   /* align_limit */
+        assert_int_equal(le32(buf + PAYLOAD + 59), (uint32_t)fx(1));     /* body_rotation.w, after the pelvis offset */
+        assert_int_equal(buf[PAYLOAD + 63], (1u << limbs) - 1);        /* limb mask */
         /* The first limb's settings: plant_foot, the release distance, ... */
         assert_int_equal(buf[LIMB0], 1);
         assert_int_equal(le32(buf + LIMB0 + 1), (uint32_t)fx(0.30));
@@ -255,9 +266,15 @@ static void malformed_states_are_rejected_and_change_nothing(void **state) {
         {"pelvis flag 2", PAYLOAD + 4, 2, 1},
         {"min leg above max", PAYLOAD + 10, (uint32_t)fx(2), 4},
         {"pelvis speed -1", PAYLOAD + 14, (uint32_t)-1, 4},
-        {"limb mask 0", PAYLOAD + 30, 0, 1},
-        {"limb mask 16", PAYLOAD + 30, 16, 1},
-        {"limb mask naming 3 limbs", PAYLOAD + 30, 7, 1},
+        {"max_offset -1 raw", PAYLOAD + 18, (uint32_t)-1, 4},
+        {"damp_time beyond the longest length", PAYLOAD + 22, (uint32_t)fx(20000), 4},
+        {"align_body 2", PAYLOAD + 26, 2, 1},
+        {"align_speed 3601", PAYLOAD + 27, (uint32_t)fx(3601), 4},
+        {"align_limit 91", PAYLOAD + 31, (uint32_t)fx(91), 4},
+        {"body rotation zero", PAYLOAD + 47, 0, 16},
+        {"limb mask 0", PAYLOAD + 63, 0, 1},
+        {"limb mask 16", PAYLOAD + 63, 16, 1},
+        {"limb mask naming 3 limbs", PAYLOAD + 63, 7, 1},
         {"plant_foot 2", LIMB0, 2, 1},
         {"forward zero", LIMB0 + 9, 0, 0},
         {"foot_length 0", LIMB0 + 49, 0, 4},

@@ -11,10 +11,18 @@
  * - Every function that can fail returns mfp_status (0 ok, negative error);
  *   results come back through out-parameters. Nothing asserts or aborts, and
  *   a call that fails changes nothing.
- * - A struct with a struct_size field is checked against this header's sizeof:
- *   any other value gives MFP_ERR_STRUCT_SIZE, and nothing is read or written
- *   past it, so every caller passes sizeof of its own struct. Fill one with its *_default() function, which sets struct_size
- *   and every field to its documented default.
+ * - A struct with a struct_size field accepts any size from its 2.0 size
+ *   (MFP_SIZE_2_0_*) up to this library's sizeof, in multiples of 4, so a
+ *   caller built against an older 2.x header keeps working with a newer
+ *   library: an input struct's fields past struct_size take their defaults;
+ *   an output struct gets only its first struct_size bytes written. Any other
+ *   size gives MFP_ERR_STRUCT_SIZE, and nothing is ever read or written past
+ *   struct_size. An array of such structs (mfp_character_def.limbs, the
+ *   inputs and outputs of mfp_step_many) is strided by its first element's
+ *   struct_size, and every element must carry the same one. Every caller passes
+ *   sizeof of its own struct: fill one with its *_default() function, which sets
+ *   struct_size and every field to its documented default. From 2.0 on,
+ *   structs only grow at their end.
  * - Units: metres, seconds, degrees for user-facing angles.
  * - Coordinates: any right- or left-handed frame. mfp never assumes which way
  *   is up: each limb has its own up vector. The "side" ray goes along
@@ -300,8 +308,30 @@ MFP_API void mfp_limb_def_default(mfp_limb_def *def, int32_t limb);
    The applied offset moves toward that target at adjust_speed m/s (and back
    toward 0 when adjust_vertically is off); with damp it also covers at most
    the remaining distance * dt / 0.15 s per step, so it eases in and never
-   overshoots. A game typically turns it on for idle states and off for
-   locomotion (mfp_set_pelvis_def). */
+   overshoots (damp_time replaces the 0.15 s). With max_offset above 0, the
+   target and the applied offset are both shortened to at most max_offset.
+   A game typically turns it on for idle states and off for locomotion
+   (mfp_set_pelvis_def).
+
+   Body alignment (align_body). Each step, after the plants and before the
+   pelvis, the body's target rotation is the shortest rotation taking U (the
+   normalised mean of the grounded limbs' up vectors; grounded: MFP_FLAG_GROUNDED)
+   onto N, the normal of the ground under the limbs on U's side:
+   N = (H - F) x (L - R) normalised, where H, F, L and R are the midpoints of
+   the contact points of the grounded hands, feet, left limbs (left foot and
+   hand) and right limbs. The pitch comes from hands against feet, the roll
+   from left against right: a quadruped on a hill, a climber on a bulge. The
+   target is the identity when fewer than three limbs are grounded (a biped
+   stays upright), when H, F, L or R has no grounded limb, or when the four
+   points are in a line. It is shortened to align_limit degrees from the
+   identity. body_rotation turns toward it along the shortest arc by at most
+   align_speed * dt degrees a step (by an angle 4 atan(a / 4), a = align_speed
+   * dt in radians: within 0.1% of a at 60 Hz, never more), and snaps to it
+   when closer, so it settles exactly. With align_body off it is the identity
+   at once. It is saved in the state. The pivot is the root: with
+   solve_leg, each limb's FK chain (hip, knee and ankle) is first turned by
+   body_rotation about root_position, then moved by the pelvis offset (feet),
+   and solved from there; the pelvis targets use the turned hips as well. */
 typedef struct mfp_pelvis_def {
     uint32_t struct_size;            /* sizeof(mfp_pelvis_def) */
     int32_t adjust_vertically;       /* 0/1, default 0 */
@@ -309,6 +339,12 @@ typedef struct mfp_pelvis_def {
     mfp_fixed max_leg_length;        /* default 1.0: hip to ankle at full stretch; 0 < max <= MFP_MAX_LENGTH */
     mfp_fixed min_leg_length;        /* default 0.2; 0 <= min <= max */
     mfp_fixed adjust_speed;          /* m/s, default 1.0; 0..MFP_MAX_LENGTH */
+    /* 2.0: the defaults below reproduce 1.x exactly. */
+    mfp_fixed max_offset;            /* m, default 0 (no cap): the applied pelvis offset's length is at most this; 0..MFP_MAX_LENGTH */
+    mfp_fixed damp_time;             /* s, default 0.15: damp's ease time (1.x's fixed 0.15 s); 0 (no ease)..MFP_MAX_LENGTH */
+    int32_t align_body;              /* 0/1, default 0: compute mfp_frame_output.body_rotation (see "Body alignment") */
+    mfp_fixed align_speed;           /* deg/s, default 90: body_rotation turns toward its target at most this fast; 0..3600 */
+    mfp_fixed align_limit;           /* deg, default 30: body_rotation's largest angle from the identity; 0..90 */
 } mfp_pelvis_def;
 MFP_API void mfp_pelvis_def_default(mfp_pelvis_def *def);
 
@@ -443,21 +479,37 @@ typedef struct mfp_limb_output {
 } mfp_limb_output;
 
 /* The leg solve in a step (limb setting solve_leg). After the pelvis, each
-   such limb is solved as mfp_solve_two_bone would with the FK leg moved by
-   the pelvis, as the hips carry it: hip, knee and ankle = hip_position,
-   knee_position and foot_position + pelvis_offset (feet; a hand's chain is
-   not moved), target = ik_position, hint = that knee moved toward
+   such limb is solved as mfp_solve_two_bone would with the FK leg moved as
+   the body carries it: hip, knee and ankle each turned by body_rotation about
+   root_position (see "Body alignment"; nothing turns while it is the
+   identity), then + pelvis_offset (feet; a hand's chain is not offset),
+   target = ik_position, hint = that knee moved toward
    hint_position by ik_weight (so in FK the leg keeps its own plane), soften
    = leg_soften * ik_weight (softening fades with the IK, so a nearly straight
    leg does not pop back when the weight reaches 0). With ik_weight 0 and no
-   pelvis offset the leg is exactly the FK leg. A bone of zero length leaves
-   it unsolved (no MFP_FLAG_REACHED). */
+   pelvis offset the leg is exactly the FK leg. thigh_rotation and
+   calf_rotation stay deltas from the FK bones, so they include body_rotation:
+   an engine that turns the spine root by body_rotation and then sets each
+   bone's world rotation to delta * FK world gets the solved leg. A bone of
+   zero length leaves it unsolved (no MFP_FLAG_REACHED; both rotations are
+   body_rotation). */
 
 typedef struct mfp_frame_output {
     uint32_t struct_size;        /* sizeof(mfp_frame_output) */
     mfp_vec3 pelvis_offset;      /* add to the hips: along a foot's up vector (see mfp_pelvis_def) */
     mfp_limb_output limbs[MFP_LIMB_COUNT]; /* indexed by limb id; absent limbs are zeroed */
+    mfp_quat body_rotation;      /* 2.0: world-space delta to left-multiply onto the pelvis/spine root, turning
+                                    about root_position (see "Body alignment"); identity unless align_body */
 } mfp_frame_output;
+
+/* Each struct's 2.0 size: where its last 2.0 field ends. The smallest struct_size a 2.x
+   library accepts (see "Conventions"); later headers keep these values. */
+#define MFP_SIZE_2_0_CONTEXT_DEF ((uint32_t)(offsetof(mfp_context_def, allocator) + sizeof(void *)))
+#define MFP_SIZE_2_0_LIMB_DEF ((uint32_t)(offsetof(mfp_limb_def, transition_curve) + sizeof(int32_t)))
+#define MFP_SIZE_2_0_PELVIS_DEF ((uint32_t)(offsetof(mfp_pelvis_def, align_limit) + sizeof(mfp_fixed)))
+#define MFP_SIZE_2_0_CHARACTER_DEF ((uint32_t)(offsetof(mfp_character_def, limbs) + sizeof(void *)))
+#define MFP_SIZE_2_0_FRAME_INPUT ((uint32_t)(offsetof(mfp_frame_input, limbs) + MFP_LIMB_COUNT * sizeof(mfp_limb_pose)))
+#define MFP_SIZE_2_0_FRAME_OUTPUT ((uint32_t)(offsetof(mfp_frame_output, body_rotation) + sizeof(mfp_quat)))
 
 /* One step of dt seconds: casts every ray of the character in one raycast
    call, places each limb (then plants, the pelvis, and the leg solve for
@@ -551,7 +603,7 @@ MFP_API mfp_status mfp_get_debug_rays(const mfp_character *ch, mfp_debug_ray *ou
    an XXH64 checksum, and the same on every platform; capi/STATE_FORMAT.md
    describes them. Saving at frame k and loading later continues exactly as if
    the character had never stopped. */
-#define MFP_STATE_MAX_SIZE 1211 /* bytes, for a character with four limbs */
+#define MFP_STATE_MAX_SIZE 1244 /* bytes, for a character with four limbs */
 
 /* buffer NULL: *written = the size needed (at most MFP_STATE_MAX_SIZE).
    A capacity below it gives MFP_ERR_BUFFER_TOO_SMALL, with *written the size

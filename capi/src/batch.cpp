@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "frame_convert.h"
+#include "struct_size.h"
 
 namespace mfp::core {
 namespace {
@@ -78,7 +79,7 @@ int32_t begin_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_fra
   for (int32_t i = 0; i < count; ++i) {
     mfp_batch_slot &slot = ctx->slots[i];
     slot.character = chars[i];
-    to_core(chars[i]->core, inputs[i], &slot.input);
+    to_core(chars[i]->core, *element(inputs, i), &slot.input);
     Ray rays[kMaxRaysPerCharacter];
     slot.scratch.cast = ctx->cast + total;  // within ray_capacity: the batch's characters are distinct
     begin_step(chars[i]->core, slot.input, i, &slot.scratch, rays);
@@ -99,7 +100,7 @@ void finish_batch(mfp_context *ctx, const mfp_hit *hits, mfp_frame_output *outpu
     first += slot.scratch.ray_count;
     FrameOutput output;
     finish_step(&slot.character->core, slot.input, slot.scratch, checked, &output);
-    to_c(output, &outputs[i]);
+    to_c(output, element(outputs, i));
   }
 }
 

@@ -8,6 +8,7 @@
 #include "defs.h"
 #include "export.h"
 #include "handles.h"
+#include "struct_size.h"
 
 using namespace mfp::core;
 
@@ -20,21 +21,35 @@ MFP_EXPORT void mfp_character_def_default(mfp_character_def *def) {
 
 namespace {
 
-mfp_status check_character_def(const mfp_character_def *def) {
-  if (def->struct_size != sizeof(mfp_character_def)) return MFP_ERR_STRUCT_SIZE;
+// A character definition, checked, as this library's structs (the caller's may be shorter).
+struct FullCharacterDef {
+  mfp_character_def def;
+  mfp_pelvis_def pelvis;
+  mfp_limb_def limbs[MFP_LIMB_COUNT];
+};
+
+mfp_status check_character_def(const mfp_character_def *in, FullCharacterDef *full) {
+  if (!is_struct_size<mfp_character_def>(in->struct_size)) return MFP_ERR_STRUCT_SIZE;
+  mfp_character_def defaults, room;
+  mfp_character_def_default(&defaults);
+  const mfp_character_def *def = widened(in, &room, defaults);
   if (def->limb_count < 1 || def->limb_count > MFP_LIMB_COUNT) return MFP_ERR_RANGE;
   if (!def->limbs) return MFP_ERR_NULL;
+  mfp_pelvis_def_default(&full->pelvis);
   if (def->pelvis) {
-    mfp_status s = check_pelvis_def(def->pelvis);
+    mfp_status s = check_pelvis_def(def->pelvis, &full->pelvis);
     if (s != MFP_OK) return s;
   }
+  mfp_status s = check_struct_sizes(def->limbs, def->limb_count);
+  if (s != MFP_OK) return s;
   bool seen[MFP_LIMB_COUNT] = {};
   for (int32_t i = 0; i < def->limb_count; ++i) {
-    mfp_status s = check_limb_def(&def->limbs[i]);
+    s = check_limb_def(element(def->limbs, i), &full->limbs[i]);
     if (s != MFP_OK) return s;
-    if (seen[def->limbs[i].limb]) return MFP_ERR_INVALID_ARG;  // duplicate id
-    seen[def->limbs[i].limb] = true;
+    if (seen[full->limbs[i].limb]) return MFP_ERR_INVALID_ARG;  // duplicate id
+    seen[full->limbs[i].limb] = true;
   }
+  full->def = *def;
   return MFP_OK;
 }
 
@@ -43,14 +58,12 @@ mfp_status check_character_def(const mfp_character_def *def) {
 MFP_EXPORT mfp_status mfp_character_create(mfp_context *ctx, const mfp_character_def *def, mfp_character **out) {
   if (!ctx || !def || !out) return MFP_ERR_NULL;
   if (step_is_open(ctx)) return MFP_ERR_IN_STEP;
-  mfp_status s = check_character_def(def);
+  FullCharacterDef full;
+  mfp_status s = check_character_def(def, &full);
   if (s != MFP_OK) return s;
-
-  mfp_pelvis_def pelvis;
-  mfp_pelvis_def_default(&pelvis);
-  if (def->pelvis) pelvis = *def->pelvis;
+  const int32_t limb_count = full.def.limb_count;
   LimbSettings limbs[MFP_LIMB_COUNT];
-  for (int32_t i = 0; i < def->limb_count; ++i) limbs[i] = to_core(def->limbs[i]);
+  for (int32_t i = 0; i < limb_count; ++i) limbs[i] = to_core(full.limbs[i]);
 
   // Room to step every character of the context at once, so that stepping
   // never allocates; grown geometrically.
@@ -59,9 +72,9 @@ MFP_EXPORT mfp_status mfp_character_create(mfp_context *ctx, const mfp_character
                                                                                : ctx->character_count + 1;
     if (!reserve_batch(ctx, grown, ctx->ray_capacity)) return MFP_ERR_NO_MEMORY;
   }
-  const int32_t rays = kMaxRaysPerLimb * def->limb_count;
+  const int32_t rays = kMaxRaysPerLimb * limb_count;
   if (!reserve_for_rays(ctx, rays)) return MFP_ERR_NO_MEMORY;
-  mfp_character *ch = new_character(ctx, make_character(def->layer_mask, to_core(pelvis), limbs, def->limb_count));
+  mfp_character *ch = new_character(ctx, make_character(full.def.layer_mask, to_core(full.pelvis), limbs, limb_count));
   if (!ch) return MFP_ERR_NO_MEMORY;
   ch->next = ctx->characters;
   ctx->character_count++;

@@ -7,6 +7,7 @@
 #include "character_storage.h"
 #include "export.h"
 #include "handles.h"
+#include "struct_size.h"
 
 using namespace mfp::core;
 
@@ -16,9 +17,12 @@ MFP_EXPORT void mfp_context_def_default(mfp_context_def *def) {
   def->struct_size = sizeof(mfp_context_def);
 }
 
-MFP_EXPORT mfp_status mfp_context_create(const mfp_context_def *def, mfp_context **out) {
-  if (!def || !out) return MFP_ERR_NULL;
-  if (def->struct_size != sizeof(mfp_context_def)) return MFP_ERR_STRUCT_SIZE;
+MFP_EXPORT mfp_status mfp_context_create(const mfp_context_def *in, mfp_context **out) {
+  if (!in || !out) return MFP_ERR_NULL;
+  if (!is_struct_size<mfp_context_def>(in->struct_size)) return MFP_ERR_STRUCT_SIZE;
+  mfp_context_def defaults, room;
+  mfp_context_def_default(&defaults);
+  const mfp_context_def *def = widened(in, &room, defaults);
   Allocator allocator;
   if (!to_core(def->allocator, &allocator)) return MFP_ERR_NULL;
   void *memory = allocator.alloc(sizeof(mfp_context), alignof(mfp_context), allocator.user);

@@ -5,6 +5,7 @@
 #include "boundary.h"
 #include "export.h"
 #include "settings_check.h"
+#include "struct_size.h"
 
 namespace mfp::core {
 namespace {
@@ -23,21 +24,33 @@ mfp_status to_status(SettingsCheck c) {
   return c == SettingsCheck::kOk ? MFP_OK : c == SettingsCheck::kInvalid ? MFP_ERR_INVALID_ARG : MFP_ERR_RANGE;
 }
 
-mfp_status check_limb_def(const mfp_limb_def *d) {
-  if (!d) return MFP_ERR_NULL;
-  if (d->struct_size != sizeof(mfp_limb_def)) return MFP_ERR_STRUCT_SIZE;
+mfp_status check_limb_def(const mfp_limb_def *in, mfp_limb_def *full) {
+  if (!in) return MFP_ERR_NULL;
+  if (!is_struct_size<mfp_limb_def>(in->struct_size)) return MFP_ERR_STRUCT_SIZE;
+  mfp_limb_def defaults;
+  mfp_limb_def_default(&defaults, in->limb);
+  mfp_limb_def room;
+  const mfp_limb_def *d = widened(in, &room, defaults);
   if (!is_limb_id(d->limb)) return MFP_ERR_INVALID_ARG;
   if (!is_flag(d->plant_foot) || !is_flag(d->auto_extra_ray_distance) || !is_flag(d->debug_rays) ||
       !is_flag(d->solve_leg) || !is_flag(d->sole_on_slope))
     return MFP_ERR_INVALID_ARG;
-  return to_status(check_limb_settings(to_core(*d)));
+  const mfp_status s = to_status(check_limb_settings(to_core(*d)));
+  if (s == MFP_OK) *full = *d;
+  return s;
 }
 
-mfp_status check_pelvis_def(const mfp_pelvis_def *d) {
-  if (!d) return MFP_ERR_NULL;
-  if (d->struct_size != sizeof(mfp_pelvis_def)) return MFP_ERR_STRUCT_SIZE;
-  if (!is_flag(d->adjust_vertically) || !is_flag(d->damp)) return MFP_ERR_INVALID_ARG;
-  return to_status(check_pelvis_settings(to_core(*d)));
+mfp_status check_pelvis_def(const mfp_pelvis_def *in, mfp_pelvis_def *full) {
+  if (!in) return MFP_ERR_NULL;
+  if (!is_struct_size<mfp_pelvis_def>(in->struct_size)) return MFP_ERR_STRUCT_SIZE;
+  mfp_pelvis_def defaults;
+  mfp_pelvis_def_default(&defaults);
+  mfp_pelvis_def room;
+  const mfp_pelvis_def *d = widened(in, &room, defaults);
+  if (!is_flag(d->adjust_vertically) || !is_flag(d->damp) || !is_flag(d->align_body)) return MFP_ERR_INVALID_ARG;
+  const mfp_status s = to_status(check_pelvis_settings(to_core(*d)));
+  if (s == MFP_OK) *full = *d;
+  return s;
 }
 
 LimbSettings to_core(const mfp_limb_def &d) {
@@ -106,7 +119,8 @@ mfp_limb_def to_c(const LimbSettings &s) {
 
 PelvisSettings to_core(const mfp_pelvis_def &d) {
   return PelvisSettings{d.adjust_vertically != 0, d.damp != 0, d.max_leg_length, d.min_leg_length,
-                        d.adjust_speed};
+                        d.adjust_speed,           d.max_offset, d.damp_time,      d.align_body != 0,
+                        d.align_speed,            d.align_limit};
 }
 
 mfp_pelvis_def to_c(const PelvisSettings &s) {
@@ -118,6 +132,11 @@ mfp_pelvis_def to_c(const PelvisSettings &s) {
   d.max_leg_length = s.max_leg_length;
   d.min_leg_length = s.min_leg_length;
   d.adjust_speed = s.adjust_speed;
+  d.max_offset = s.max_offset;
+  d.damp_time = s.damp_time;
+  d.align_body = s.align_body;
+  d.align_speed = s.align_speed;
+  d.align_limit = s.align_limit;
   return d;
 }
 
@@ -152,4 +171,7 @@ MFP_EXPORT void mfp_pelvis_def_default(mfp_pelvis_def *def) {
   def->max_leg_length = kOne;
   def->min_leg_length = kFixed0_2;
   def->adjust_speed = kOne;
+  def->damp_time = kDefaultDampTime;
+  def->align_speed = kDefaultAlignSpeed;
+  def->align_limit = kDefaultAlignLimit;
 }

@@ -10,10 +10,11 @@
 
 namespace mfp::core {
 
-// MFP_OK when def is complete and in range (struct_size, ids, flags, ranges).
+// MFP_OK when def is complete and in range (struct_size, ids, flags, ranges); then *full is
+// def as this library's struct (the fields past its struct_size at their defaults).
 mfp_status to_status(SettingsCheck c);
-mfp_status check_limb_def(const mfp_limb_def *def);
-mfp_status check_pelvis_def(const mfp_pelvis_def *def);
+mfp_status check_limb_def(const mfp_limb_def *def, mfp_limb_def *full);
+mfp_status check_pelvis_def(const mfp_pelvis_def *def, mfp_pelvis_def *full);
 
 // def must have passed its check.
 LimbSettings to_core(const mfp_limb_def &def);

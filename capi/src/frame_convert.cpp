@@ -3,11 +3,23 @@
 #include <string.h>
 
 #include "boundary.h"
+#include "struct_size.h"
 
 namespace mfp::core {
 
-mfp_status check_frame_input(const Character &ch, const mfp_frame_input *in) {
-  if (in->struct_size != sizeof(mfp_frame_input)) return MFP_ERR_STRUCT_SIZE;
+namespace {
+
+// The caller's input as this library's struct; fields past a shorter struct_size are zero.
+const mfp_frame_input *full_input(const mfp_frame_input *in, mfp_frame_input *room) {
+  return widened(in, room, mfp_frame_input{});
+}
+
+}  // namespace
+
+mfp_status check_frame_input(const Character &ch, const mfp_frame_input *given) {
+  if (!is_struct_size<mfp_frame_input>(given->struct_size)) return MFP_ERR_STRUCT_SIZE;
+  mfp_frame_input room;
+  const mfp_frame_input *in = full_input(given, &room);
   if (in->dt <= 0 || in->dt > kOne) return MFP_ERR_RANGE;
   vec3 root = to_core(in->root_position);
   if (!is_position(root)) return MFP_ERR_RANGE;
@@ -25,7 +37,9 @@ mfp_status check_frame_input(const Character &ch, const mfp_frame_input *in) {
   return MFP_OK;
 }
 
-void to_core(const Character &ch, const mfp_frame_input &in, FrameInput *out) {
+void to_core(const Character &ch, const mfp_frame_input &given, FrameInput *out) {
+  mfp_frame_input room;
+  const mfp_frame_input &in = *full_input(&given, &room);
   out->dt = in.dt;
   out->root = to_core(in.root_position);
   out->root_rotation = kIdentity;
@@ -38,9 +52,22 @@ void to_core(const Character &ch, const mfp_frame_input &in, FrameInput *out) {
   }
 }
 
-void to_c(const FrameOutput &o, mfp_frame_output *out) {
+namespace {
+
+void fill(const FrameOutput &o, mfp_frame_output *out) {
   out->pelvis_offset = to_c(o.pelvis_offset);
   memcpy(out->limbs, o.limbs, sizeof out->limbs);
+  out->body_rotation = to_c(o.body_rotation);
+}
+
+}  // namespace
+
+void to_c(const FrameOutput &o, mfp_frame_output *out) {
+  if (out->struct_size == sizeof *out) return fill(o, out);
+  mfp_frame_output full;
+  full.struct_size = sizeof full;
+  fill(o, &full);
+  write_prefix(full, out);
 }
 
 }  // namespace mfp::core

@@ -13,7 +13,7 @@
 
 namespace mfp::core {
 
-// MFP_OK when in is complete and in range for ch's limbs.
+// MFP_OK when in is complete and in range for ch's limbs (its struct_size any valid size).
 mfp_status check_frame_input(const Character &ch, const mfp_frame_input *in);
 
 // in must have passed its check. The root rotation comes out normalised; the
@@ -62,7 +62,7 @@ inline void to_core(const mfp_hit *hits, int32_t count, Hit *out) { memcpy(out, 
 // The other way, for the reference ground's callback.
 inline void to_core(const mfp_ray *rays, int32_t count, Ray *out) { memcpy(out, rays, sizeof(Ray) * (size_t)count); }
 inline void to_c(const Hit *hits, int32_t count, mfp_hit *out) { memcpy(out, hits, sizeof(mfp_hit) * (size_t)count); }
-// Leaves out->struct_size alone.
+// Writes out's first struct_size bytes (a valid size) and leaves struct_size alone.
 void to_c(const FrameOutput &o, mfp_frame_output *out);
 
 }  // namespace mfp::core

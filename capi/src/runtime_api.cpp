@@ -5,6 +5,7 @@
 #include "defs.h"
 #include "export.h"
 #include "handles.h"
+#include "struct_size.h"
 
 using namespace mfp::core;
 
@@ -95,19 +96,20 @@ MFP_EXPORT mfp_status mfp_get_plant_blend_weight(const mfp_character *ch, int32_
 MFP_EXPORT mfp_status mfp_set_limb_def(mfp_character *ch, const mfp_limb_def *def) {
   mfp_status s = check_changeable(ch);
   if (s != MFP_OK) return s;
-  s = check_limb_def(def);
+  mfp_limb_def full;
+  s = check_limb_def(def, &full);
   if (s != MFP_OK) return s;
-  s = find_limb(ch, def->limb);
+  s = find_limb(ch, full.limb);
   if (s != MFP_OK) return s;
   // Only the definition changes: weights, the held target and activation stay.
-  const LimbConfig config = make_limb_config(to_core(*def));
+  const LimbConfig config = make_limb_config(to_core(full));
   if (config.settings.debug_rays && ch->core.debug_ray_capacity == 0) {
     // The first limb to draw debug rays: the character needs room for them (it had none to keep).
     CharacterImage image = image_of(ch->core);
-    image.limbs[def->limb].config = config;
+    image.limbs[full.limb].config = config;
     return replace_character(ch, image) ? MFP_OK : MFP_ERR_NO_MEMORY;
   }
-  ch->core.config(def->limb) = config;
+  ch->core.config(full.limb) = config;
   return MFP_OK;
 }
 
@@ -115,23 +117,24 @@ MFP_EXPORT mfp_status mfp_get_limb_def(const mfp_character *ch, int32_t limb, mf
   mfp_status s = find_limb(ch, limb);
   if (s != MFP_OK) return s;
   if (!out) return MFP_ERR_NULL;
-  if (out->struct_size != sizeof(mfp_limb_def)) return MFP_ERR_STRUCT_SIZE;
-  *out = to_c(ch->core.config(limb).settings);
+  if (!is_struct_size<mfp_limb_def>(out->struct_size)) return MFP_ERR_STRUCT_SIZE;
+  write_prefix(to_c(ch->core.config(limb).settings), out);
   return MFP_OK;
 }
 
 MFP_EXPORT mfp_status mfp_set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def) {
   mfp_status s = check_changeable(ch);
   if (s != MFP_OK) return s;
-  s = check_pelvis_def(def);
+  mfp_pelvis_def full;
+  s = check_pelvis_def(def, &full);
   if (s != MFP_OK) return s;
-  ch->core.pelvis = to_core(*def);
+  set_pelvis(&ch->core, to_core(full));
   return MFP_OK;
 }
 
 MFP_EXPORT mfp_status mfp_get_pelvis_def(const mfp_character *ch, mfp_pelvis_def *out) {
   if (!ch || !out) return MFP_ERR_NULL;
-  if (out->struct_size != sizeof(mfp_pelvis_def)) return MFP_ERR_STRUCT_SIZE;
-  *out = to_c(ch->core.pelvis);
+  if (!is_struct_size<mfp_pelvis_def>(out->struct_size)) return MFP_ERR_STRUCT_SIZE;
+  write_prefix(to_c(ch->core.pelvis), out);
   return MFP_OK;
 }

@@ -5,14 +5,12 @@
 #include "boundary.h"
 #include "export.h"
 #include "frame_convert.h"
+#include "struct_size.h"
 
 using namespace mfp::core;
 
 namespace {
 
-mfp_status check_output(const mfp_frame_output *out) {
-  return out->struct_size == sizeof(mfp_frame_output) ? MFP_OK : MFP_ERR_STRUCT_SIZE;
-}
 
 // MFP_ERR_INVALID_ARG when a character is not ctx's or appears twice.
 mfp_status check_membership(const mfp_context *ctx, mfp_character *const *chars, int32_t count) {
@@ -39,7 +37,9 @@ mfp_status check_inputs(const mfp_context *ctx, mfp_character *const *chars, con
   if (step_is_open(ctx)) return MFP_ERR_IN_STEP;
   for (int32_t i = 0; i < count; ++i) {
     if (!chars[i]) return MFP_ERR_NULL;
-    mfp_status s = check_frame_input(chars[i]->core, &inputs[i]);
+    // Strided by the first input's struct_size, which every input repeats.
+    if (i > 0 && element(inputs, i)->struct_size != inputs->struct_size) return MFP_ERR_STRUCT_SIZE;
+    mfp_status s = check_frame_input(chars[i]->core, element(inputs, i));
     if (s != MFP_OK) return s;
   }
   return MFP_OK;
@@ -55,11 +55,7 @@ mfp_status check_batch(const mfp_context *ctx, mfp_character *const *chars, cons
 
 mfp_status check_outputs(const mfp_frame_output *outputs, int32_t count) {
   if (count > 0 && !outputs) return MFP_ERR_NULL;
-  for (int32_t i = 0; i < count; ++i) {
-    mfp_status s = check_output(&outputs[i]);
-    if (s != MFP_OK) return s;
-  }
-  return MFP_OK;
+  return check_struct_sizes(outputs, count);
 }
 
 // Both phases with the context's callback between them. Nothing changes when it fails.
@@ -87,7 +83,7 @@ void close_step(mfp_context *ctx) {
 MFP_EXPORT mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp_frame_output *out) {
   if (!ch || !in || !out) return MFP_ERR_NULL;
   mfp_status s = check_inputs(ch->context, &ch, in, 1);
-  if (s == MFP_OK) s = check_output(out);
+  if (s == MFP_OK) s = check_outputs(out, 1);
   if (s == MFP_OK && !ch->context->raycast) s = MFP_ERR_NULL;  // a two-phase-only context
   if (s != MFP_OK) return s;
   return step_with_callback(ch->context, &ch, in, out, 1);
