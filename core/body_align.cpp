@@ -77,7 +77,8 @@ quat turn_body(const BodyAlignLimits &limits, quat current, quat target, fx dt) 
   if (t >= kOneQ30) return target;
   const int64_t t_sq = (t * t) >> 30;
   const int64_t denominator = kOneQ30 + t_sq;
-  const fx sine = (fx)div_round((2 * t) << 16, denominator);
+  // The sine rounded down, so that rounding never turns the body faster than align_speed.
+  const fx sine = (fx)(((2 * t) << 16) / denominator);
   const fx cosine = (fx)div_round((kOneQ30 - t_sq) << 16, denominator);
   const vec3 v = {d.x, d.y, d.z};
   if (!length_exceeds(v, sine)) return target;
