@@ -1,5 +1,6 @@
 #include "body_align.h"
 
+#include "math/isqrt.h"
 #include "math/trig.h"
 
 namespace mfp::core {
@@ -67,26 +68,62 @@ quat limit_body_rotation(const BodyAlignLimits &limits, quat q) {
   return quat{w.x, w.y, w.z, limits.cos_half_limit};
 }
 
+namespace {
+
+// How far a is from b: the axis part of a * b^-1 (the shorter way) and the sine of half the
+// angle between them, in Q30, from the exact product of their Q16.16 components.
+struct Relative {
+  int64_t axis[3];  // Q30, of length |a| |b| sin(angle / 2)
+  int64_t axis_length;
+  int64_t sine;
+};
+
+Relative relative(quat a, quat b) {
+  int64_t p[4];
+  mul_raw(a, conjugate(b), p);
+  const int64_t sign = p[3] < 0 ? -1 : 1;
+  Relative r;
+  int64_t axis_sq = 0;
+  for (int i = 0; i < 3; ++i) {
+    r.axis[i] = sign * (p[i] >> 2);  // Q32 to Q30: each within 2^30, so squares sum below 2^62
+    axis_sq += r.axis[i] * r.axis[i];
+  }
+  const int64_t w = p[3] >> 2;
+  r.axis_length = (int64_t)isqrt_round((uint64_t)axis_sq);
+  const int64_t length = (int64_t)isqrt_round((uint64_t)(axis_sq + w * w));
+  r.sine = length > 0 ? (r.axis_length << 30) / length : 0;
+  return r;
+}
+
+}  // namespace
+
 quat turn_body(const BodyAlignLimits &limits, quat current, quat target, fx dt) {
-  quat d = mul(target, conjugate(current));
-  if (d.w < 0) d = negated(d);
   // t = a / 4 in Q30; a turn of 4 atan(t) has half-angle cosine (1 - t^2) / (1 + t^2) and sine
-  // 2t / (1 + t^2): rational, so exact to the rounding. t >= 1 is a half turn or more, which
-  // reaches any target.
+  // 2t / (1 + t^2): rational, no trigonometry. t >= 1 is a half turn or more, which reaches any
+  // target.
   const int64_t t = (limits.speed * dt) >> 20;
   if (t >= kOneQ30) return target;
   const int64_t t_sq = (t * t) >> 30;
   const int64_t denominator = kOneQ30 + t_sq;
-  // The sine rounded down, so that rounding never turns the body faster than align_speed.
-  const fx sine = (fx)(((2 * t) << 16) / denominator);
-  const fx cosine = (fx)div_round((kOneQ30 - t_sq) << 16, denominator);
-  const vec3 v = {d.x, d.y, d.z};
-  if (!length_exceeds(v, sine)) return target;
+  const int64_t sine = ((2 * t) << 30) / denominator;
+  const int64_t cosine = ((kOneQ30 - t_sq) << 30) / denominator;
+  const Relative d = relative(target, current);
+  if (d.sine <= sine) return target;
   if (sine == 0) return current;  // align_speed 0: it never turns
-  vec3 axis;
-  if (!normalize(v, &axis)) return target;
-  const vec3 w = scale(axis, sine);
-  return mul(quat{w.x, w.y, w.z, cosine}, current);
+  // The turn is kept in Q30 and rounded once, into the new rotation. That rounding may lengthen
+  // the step by up to an ulp or so: measured between the two rotations as stored, a longer step
+  // is shortened by its excess and a growing margin (a quarter ulp of Q16.16, doubling) and taken
+  // again, so no step ever exceeds the speed.
+  int64_t step_sine = sine;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const int64_t turn[4] = {d.axis[0] * step_sine / d.axis_length, d.axis[1] * step_sine / d.axis_length,
+                             d.axis[2] * step_sine / d.axis_length, cosine};
+    const quat next = mul_wide(turn, current);
+    const int64_t taken = relative(next, current).sine;
+    if (taken <= sine) return next;
+    step_sine -= (taken - sine) + ((int64_t)1 << (12 + attempt));
+  }
+  return current;
 }
 
 vec3 turn_about(quat body, vec3 pivot, vec3 p) {

@@ -36,8 +36,8 @@ quat body_target(const BodyLimb limbs[kLimbCount]);
 quat limit_body_rotation(const BodyAlignLimits &limits, quat q);
 
 // current turned toward target along the shortest arc by 4 atan(a / 4) (a = speed * dt, in
-// radians; its half-angle sine rounded down: never more than a, and at most 0.002 degrees
-// less), or target when closer than that.
+// radians), or target when closer than that. Measured between current and the result as
+// stored, never more than a; at 90 deg/s and 60 Hz at most 0.2% less (0.06% on average).
 quat turn_body(const BodyAlignLimits &limits, quat current, quat target, fx dt);
 
 // p turned by body about pivot; p itself, exactly, while body is the identity.

@@ -327,9 +327,10 @@ MFP_API void mfp_limb_def_default(mfp_limb_def *def, int32_t limb);
    identity. body_rotation turns toward it along the shortest arc by at most
    align_speed * dt degrees a step (by an angle 4 atan(a / 4), a = align_speed
    * dt in radians, whose half-angle sine and cosine are rational in a: no
-   trigonometry in the step; its sine is rounded down, so a step is never
-   longer than a and at most 0.002 degrees shorter), and snaps to it when
-   closer, so it settles exactly. With align_body off it is the identity
+   trigonometry in the step). Measured between successive body_rotations as
+   output, a step is never longer than that; Q16.16 rounding makes it up to
+   0.2% shorter at 90 deg/s and 60 Hz (0.06% on average). It snaps to the
+   target when closer, so it settles exactly. With align_body off it is the identity
    at once. It is saved in the state. The pivot is the root: with
    solve_leg, each limb's FK chain (hip, knee and ankle) is first turned by
    body_rotation about root_position, then moved by the pelvis offset (feet),

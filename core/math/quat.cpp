@@ -39,6 +39,17 @@ quat mul(quat a, quat b) {
   return normalized(p[0], p[1], p[2], p[3]);
 }
 
+void mul_raw(quat a, quat b, int64_t out[4]) {
+  const fx pa[4] = {a.x, a.y, a.z, a.w};
+  product(pa, b, out);
+}
+
+quat mul_wide(const int64_t a[4], quat b) {
+  int64_t p[4];
+  product(a, b, p);
+  return normalized(p[0], p[1], p[2], p[3]);
+}
+
 vec3 rotate(quat q, vec3 v) {
   // v' = v + w t + u x t, with u = (x, y, z) and t = 2 u x v, in 64 bits.
   int64_t tx = round_q32_wide(2 * ((int64_t)q.y * v.z - (int64_t)q.z * v.y));

@@ -22,6 +22,13 @@ inline int64_t dot_raw(quat a, quat b) {
 // Product, renormalised so chains of products do not drift.
 quat mul(quat a, quat b);
 
+// a * b unrounded: Q32.32 components (x, y, z, w).
+void mul_raw(quat a, quat b, int64_t out[4]);
+
+// a * b for a wide a (x, y, z, w: any scale, components within +-2^35), normalised and rounded
+// once: a turn kept in more precision than Q16.16 until it is applied.
+quat mul_wide(const int64_t a[4], quat b);
+
 // Rotates v (any magnitude up to +-2^30 raw) by the unit quaternion q.
 vec3 rotate(quat q, vec3 v);
 
