@@ -188,7 +188,7 @@ SIM_LIB_OBJ := $(filter-out $(B)/obj/tools/mfp-sim/main.o,$(SIM_OBJ))
 # Golden traces: the recorder (C++, runs the scenarios), the replayer (C,
 # the C ABI only: what every build and platform checks itself with) and the
 # upgrade of 1.x's version-1 traces (tests/trace-upgrade.mk).
-RECORD_OBJ := $(patsubst %,$(B)/obj/tools/trace/%.o,record scenarios scenarios_feet scenario_kit)
+RECORD_OBJ := $(patsubst %,$(B)/obj/tools/trace/%.o,record scenarios scenarios_feet scenarios_body scenario_kit)
 REPLAY_OBJ := $(B)/obj/tools/trace/replay.o
 UPGRADE_OBJ := $(B)/obj/tools/trace/upgrade.o
 TRACES := $(sort $(wildcard tests/golden/traces/*.mfpt))

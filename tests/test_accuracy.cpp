@@ -10,10 +10,14 @@
 // output against the double oracle must stay within the issue's bounds:
 // placed foot 0.25 mm, foot rotation 0.05 degrees, knee hint and pelvis
 // 0.5 mm, solved knee and ankle 0.5 mm; the reported contact point and normal
-// are held to the placed foot's 0.25 mm and 0.05 degrees. The float oracle is
-// measured the same way against double and printed only, to show where plain
-// float code stands. The feet trace runs every 2.0 limb setting (spheres,
-// soles on slopes, smoothing, the speed release, moving ground, smoothstep fades).
+// are held to the placed foot's 0.25 mm and 0.05 degrees; the body rotation
+// (align_body) within 0.01 degrees beyond its turn's lag (see kTurnLagPerStep).
+// The float oracle is measured the same way against double and printed only,
+// to show where plain float code stands. The feet trace runs every 2.0 limb
+// setting (spheres, soles on slopes, smoothing, the speed release, moving
+// ground, smoothstep fades); the body trace 2.0's pelvis settings (body
+// alignment on a hill, a cross slope and a leaning wall, the offset cap, the
+// damping time).
 //
 // The hostile trace is not replayed: its hits are corrupt on purpose and
 // some of its steps fail by design, so it tests rejection and error paths,
@@ -59,6 +63,8 @@ struct Worst {
 // Every measured error of one oracle against the double oracle's reference.
 struct Errors {
   Worst ik_position, ik_rotation, hint, pelvis, knee, ankle, ik_weight, plant_weight, contact, contact_normal;
+  Worst body_rotation;      // degrees from the reference's
+  Worst body_beyond_lag;    // the same less the turn's allowed lag (kTurnLagPerStep)
   long limb_frames = 0;     // compared
   long disagreements = 0;   // limb-frames whose flags differ (not measured)
   long skip_thresholds = 0; // limb-frames where only one skipped the leg solve (see measure): not
@@ -67,10 +73,13 @@ struct Errors {
 };
 
 // Whether a step skipped the limb's leg solve: the leg is exactly FK (and
-// reached) at IK weight 0 with no hip offset (hands' shoulders never move).
+// reached) at IK weight 0 with no hip offset (hands' shoulders never move) and
+// the body unturned.
 template <class T>
-bool solve_skipped(const oracle::LimbOutput<T> &o, const oracle::Vec3<T> &pelvis_offset, int limb) {
-  return o.ik_weight == T(0) && (limb >= 2 || pelvis_offset == oracle::Vec3<T>(0));
+bool solve_skipped(const oracle::LimbOutput<T> &o, const oracle::Vec3<T> &pelvis_offset,
+                   const oracle::Quat<T> &body_rotation, int limb) {
+  return o.ik_weight == T(0) && (limb >= 2 || pelvis_offset == oracle::Vec3<T>(0)) &&
+         oracle::angle_degrees(body_rotation, oracle::identity_rotation<T>()) == 0;
 }
 
 // Adds one limb's errors of `got` against `want`; pose is the FK pose both
@@ -120,10 +129,20 @@ void measure(const oracle::LimbOutput<T> &got, const oracle::LimbOutput<double> 
 // Both oracles' errors: the library's against the double oracle, and the float oracle's.
 struct Measured {
   Errors library, float_oracle;
+  Worst body_turn;  // the double oracle's body rotation, degrees from the identity: what the traces turn
+  int turn_steps_before[oracle::kMaxTraceCharacters] = {};  // each character's body_turn_steps() a step ago
   int traces = 0;
   long frames = 0;
   std::string failure;  // the first replay failure
 };
+
+// The library never lets rounding turn the body faster than align_speed (mfp.h, "Body
+// alignment"), so a step that align_speed holds short of the target may come out shorter than the
+// exact turn: by up to two roundings of a Q16.16 rotation, 2^-15 rad each. Over a run of such
+// steps (the double oracle's body_turn_steps()) those shortfalls add up, and the library, behind,
+// may reach the target one step after the oracle: the allowance is this much per step of the
+// oracle's run, held one step past its end.
+constexpr double kTurnLagPerStep = 2 * 180 / 3.14159265358979323846 / 32768;  // degrees
 
 // Measures one character's step: the library and the float oracle against the double oracle.
 void measure_step(const oracle::LockstepStep &s, Measured *m) {
@@ -135,14 +154,25 @@ void measure_step(const oracle::LockstepStep &s, Measured *m) {
   const glm::dvec3 pelvis = oracle::to_vec<double>(s.library->pelvis_offset);
   m->library.pelvis.add(oracle::distance(pelvis, want.pelvis_offset), name, frame, -1);
   m->float_oracle.pelvis.add(oracle::distance(glm::dvec3(flt.pelvis_offset), want.pelvis_offset), name, frame, -1);
+  const glm::dquat body = oracle::to_quat<double>(s.library->body_rotation);
+  const double body_error = oracle::angle_degrees(body, want.body_rotation);
+  const int turn_steps = s.character->dbl.body_turn_steps();
+  const int lag_steps = std::max(turn_steps, m->turn_steps_before[s.index]);
+  m->turn_steps_before[s.index] = turn_steps;
+  m->library.body_rotation.add(body_error, name, frame, -1);
+  m->library.body_beyond_lag.add(body_error - lag_steps * kTurnLagPerStep, name, frame, -1);
+  m->float_oracle.body_rotation.add(oracle::angle_degrees(glm::dquat(flt.body_rotation), want.body_rotation), name,
+                                    frame, -1);
+  m->body_turn.add(oracle::angle_degrees(want.body_rotation, oracle::identity_rotation<double>()), name, frame, -1);
   for (int id = 0; id < MFP_LIMB_COUNT; ++id) {
     if (!(s.character->limbs >> id & 1)) continue;
     const oracle::LimbPose<double> &pose = in.limbs[id];
     const oracle::LimbOutput<double> lib = oracle::from_c<double>(s.library->limbs[id]);
-    const bool want_skipped = solve_skipped(want.limbs[id], want.pelvis_offset, id);
-    measure(lib, want.limbs[id], solve_skipped(lib, pelvis, id), want_skipped, pose, name, frame, id, &m->library);
-    measure(flt.limbs[id], want.limbs[id], solve_skipped(flt.limbs[id], flt.pelvis_offset, id), want_skipped, pose,
-            name, frame, id, &m->float_oracle);
+    const bool want_skipped = solve_skipped(want.limbs[id], want.pelvis_offset, want.body_rotation, id);
+    measure(lib, want.limbs[id], solve_skipped(lib, pelvis, body, id), want_skipped, pose, name, frame, id,
+            &m->library);
+    measure(flt.limbs[id], want.limbs[id], solve_skipped(flt.limbs[id], flt.pelvis_offset, flt.body_rotation, id),
+            want_skipped, pose, name, frame, id, &m->float_oracle);
   }
 }
 
@@ -159,6 +189,7 @@ int replay_all(void **state) {
   for (const std::string &path : paths) {
     const std::string name = path.substr(path.rfind('/') + 1, path.size() - path.rfind('/') - 6);
     if (name == "hostile") continue;  // corrupt hits: see the top of this file
+    std::fill(std::begin(measured.turn_steps_before), std::end(measured.turn_steps_before), 0);
     std::vector<uint8_t> data = oracle::read_trace_file(path.c_str());
     oracle::LockstepReplay *r = new oracle::LockstepReplay();  // large: not on the stack
     r->name = name;
@@ -198,6 +229,9 @@ void print_errors(const char *who, const Errors &e) {
   print_worst(who, "plant_weight", e.plant_weight, 1, "");
   print_worst(who, "contact_point", e.contact, 1e3, " mm");
   print_worst(who, "contact_normal", e.contact_normal, 1, " degrees");
+  print_worst(who, "body_rotation", e.body_rotation, 1, " degrees");
+  if (e.body_beyond_lag.frame >= 0)
+    print_worst(who, "body_rotation beyond its turn's lag", e.body_beyond_lag, 1, " degrees");
   print_message("%s: %ld limb-frames whose leg solve only one side skipped (solved joints and reached flag not compared)\n", who,
                 e.skip_thresholds);
   print_message("%s: %ld limb-frames compared, %ld with different flags%s%s\n", who, e.limb_frames, e.disagreements,
@@ -218,7 +252,7 @@ void every_trace_replays_exactly(void **state) {
   print_errors("float oracle", m.float_oracle);
   if (!m.failure.empty()) print_message("replay failed: %s\n", m.failure.c_str());
   assert_true(m.failure.empty());
-  assert_int_equal(m.traces, 9);  // the ten of tools/trace/TRACE_FORMAT.md but hostile
+  assert_int_equal(m.traces, 10);  // the eleven of tools/trace/TRACE_FORMAT.md but hostile
 }
 
 void discrete_state_agrees(void **state) {
@@ -250,6 +284,14 @@ void hint_and_pelvis_within_half_a_millimetre(void **state) {
 void solved_leg_within_half_a_millimetre(void **state) {
   assert_true(measured(state).library.knee.value <= 0.5e-3);
   assert_true(measured(state).library.ankle.value <= 0.5e-3);
+}
+
+// The body trace turns the body by 15 degrees (its hill) and more: the bound measures real turns.
+void body_rotation_within_a_hundredth_of_a_degree(void **state) {
+  const Measured &m = measured(state);
+  print_worst("accuracy", "double oracle's body turn", m.body_turn, 1, " degrees");
+  assert_true(m.body_turn.value >= 10);
+  assert_true(m.library.body_beyond_lag.value <= 0.01);
 }
 
 // The error measures themselves, on rotations and points of known distance.
@@ -401,6 +443,7 @@ int main(void) {
       cmocka_unit_test(contact_within_the_placed_foot_bounds),
       cmocka_unit_test(hint_and_pelvis_within_half_a_millimetre),
       cmocka_unit_test(solved_leg_within_half_a_millimetre),
+      cmocka_unit_test(body_rotation_within_a_hundredth_of_a_degree),
       cmocka_unit_test(error_measures_are_right),
       cmocka_unit_test(two_bone_solve_within_half_a_millimetre),
   };

@@ -4,12 +4,13 @@
 #   through this build and refuses any ray, status or output that differs from 1.x's; each
 #   result must be byte-identical to the golden of the same name in tests/golden/traces/.
 # - The same scenarios are recorded afresh by mfp-trace-record; each must be byte-identical to the
-#   golden too. So is 2.0's own scenario, feet (which has no 1.x trace): its sphere casts and
-#   moving platform come from the reference ground, so a change there shows here.
+#   golden too. So are 2.0's own scenarios, which have no 1.x trace: feet (its sphere casts and
+#   moving platform come from the reference ground, so a change there shows here) and body (body
+#   alignment, the pelvis's offset cap and damping time).
 # - A copy of each version-1 trace with one expected output hash wrong must be refused.
 
 TRACES_V1 := $(sort $(wildcard tests/golden/traces-v1/*.mfpt))
-TRACES_2_0 := feet
+TRACES_2_0 := feet body
 TRACE_UPGRADE_DIR := $(B)/trace-upgrade
 
 .PHONY: test-trace-upgrade

@@ -1,9 +1,10 @@
-// oracle::Character: mfp's algorithm (docs/DESIGN.md, "The algorithm"), step for step as the
-// fixed-point library runs it, in floating point. Character<double> is the
-// accuracy reference; Character<float> is what a user's float code would be.
-// A value type: copying it saves its whole state (rollback).
+// oracle::Character: mfp's algorithm (docs/DESIGN.md, "The algorithm"; mfp.h's "Body
+// alignment"), step for step as the fixed-point library runs it, in floating point.
+// Character<double> is the accuracy reference; Character<float> is what a user's float code
+// would be. A value type: copying it saves its whole state (rollback), the body rotation included.
 #pragma once
 
+#include "body_alignment.h"
 #include "leg_solve.h"
 #include "limb_step.h"
 #include "pelvis.h"
@@ -48,21 +49,39 @@ class Character {
         out->limbs[id] =
             finish_limb(config_[id], &state_[id], scratch_[id], in.limbs[id], root_rotation, in.dt, rays_, hits_);
 
-    // The pelvis considers the feet (not the hands) placed at all.
+    // The body turns to the ground under the grounded limbs (the identity without align_body).
+    BodyContact<T> contacts[kLimbCount] = {};
+    for (int id = 0; id < kLimbCount; ++id)
+      if (present_[id])
+        contacts[id] = {(out->limbs[id].flags & kFlagGrounded) != 0, out->limbs[id].contact_point, config_[id].up};
+    bool rate_limited = false;
+    body_ = pelvis_.align_body ? turn_body(pelvis_, body_, body_target(pelvis_, contacts), in.dt, &rate_limited)
+                               : identity_rotation<T>();
+    body_turn_steps_ = rate_limited ? body_turn_steps_ + 1 : 0;
+    out->body_rotation = body_;
+
+    // The pelvis considers the feet (not the hands) placed at all, their hips turned with the body.
     PelvisLeg<T> legs[2];
     int legs_count = 0;
     for (int id = 0; id < 2; ++id)
       if (present_[id] && out->limbs[id].ik_weight != T(0))
-        legs[legs_count++] = PelvisLeg<T>{in.limbs[id].hip, out->limbs[id].ik_position, config_[id].up};
-    const Vec3<T> target = pelvis_.adjust_vertically ? pelvis_target(pelvis_, legs, legs_count) : Vec3<T>(0);
-    pelvis_offset_ = pelvis_approach(pelvis_, pelvis_offset_, target, in.dt);
+        legs[legs_count++] = PelvisLeg<T>{turn_about(body_, in.root_position, in.limbs[id].hip),
+                                          out->limbs[id].ik_position, config_[id].up};
+    const Vec3<T> target =
+        pelvis_.adjust_vertically ? cap_offset(pelvis_, pelvis_target(pelvis_, legs, legs_count)) : Vec3<T>(0);
+    pelvis_offset_ = cap_offset(pelvis_, pelvis_approach(pelvis_, pelvis_offset_, target, in.dt));
     out->pelvis_offset = pelvis_offset_;
 
-    // Legs last: the feet's hips move with the pelvis, the hands' shoulders do not.
+    // Legs last, turned with the body: the feet's hips move with the pelvis, the hands' shoulders do not.
     for (int id = 0; id < kLimbCount; ++id)
       if (present_[id] && config_[id].solve_leg)
-        solve_leg(config_[id].leg_soften, in.limbs[id], id < 2 ? pelvis_offset_ : Vec3<T>(0), &out->limbs[id]);
+        solve_leg(config_[id].leg_soften, in.limbs[id],
+                  LegCarry<T>{body_, in.root_position, id < 2 ? pelvis_offset_ : Vec3<T>(0)}, &out->limbs[id]);
   }
+
+  /// How many steps in a row, up to the last, align_speed held the body short of its target (0:
+  /// the last step reached it).
+  int body_turn_steps() const { return body_turn_steps_; }
 
   /// mfp_set_limb_active (the limb must exist).
   void set_limb_active(int32_t limb, bool active) { state_[limb].active = active; }
@@ -92,6 +111,8 @@ class Character {
   uint32_t layer_mask_;
   PelvisConfig<T> pelvis_;
   Vec3<T> pelvis_offset_ = Vec3<T>(0);
+  Quat<T> body_ = identity_rotation<T>();  // the body rotation, carried from step to step
+  int body_turn_steps_ = 0;                // see body_turn_steps()
   bool present_[kLimbCount] = {};
   LimbConfig<T> config_[kLimbCount] = {};
   LimbState<T> state_[kLimbCount];

@@ -85,6 +85,12 @@ struct PelvisConfig {
   T max_leg_length;        ///< hip to ankle at full stretch
   T min_leg_length;        ///< shortest leg allowed
   T adjust_speed;          ///< m/s
+  // 2.0 (mfp.h's mfp_pelvis_def, "Body alignment").
+  T max_offset;            ///< m, the longest pelvis target and offset; 0: no cap
+  T damp_time;             ///< s, damp's ease time; 0: no ease
+  bool align_body;         ///< turn the body to the ground under the limbs
+  T align_speed;           ///< degrees per second
+  T align_limit;           ///< degrees from the identity
 };
 
 /// The PelvisConfig of a validated C definition (NULL: the defaults).
@@ -93,8 +99,11 @@ PelvisConfig<T> make_pelvis_config(const mfp_pelvis_def *def) {
   mfp_pelvis_def d;
   mfp_pelvis_def_default(&d);
   if (def) d = *def;
-  return PelvisConfig<T>{d.adjust_vertically != 0, d.damp != 0, to_scalar<T>(d.max_leg_length),
-                         to_scalar<T>(d.min_leg_length), to_scalar<T>(d.adjust_speed)};
+  return PelvisConfig<T>{d.adjust_vertically != 0,     d.damp != 0,
+                         to_scalar<T>(d.max_leg_length), to_scalar<T>(d.min_leg_length),
+                         to_scalar<T>(d.adjust_speed),   to_scalar<T>(d.max_offset),
+                         to_scalar<T>(d.damp_time),      d.align_body != 0,
+                         to_scalar<T>(d.align_speed),    to_scalar<T>(d.align_limit)};
 }
 
 }  // namespace oracle

@@ -1,4 +1,4 @@
-// docs/DESIGN.md, "Pelvis": the pelvis offset's closed form and its approach over time
+// docs/DESIGN.md, "Pelvis": the pelvis offset's closed form, its approach over time and its cap
 // (core/pelvis.cpp; mfp.h's mfp_pelvis_def documents the rules).
 #pragma once
 
@@ -77,14 +77,19 @@ Vec3<T> pelvis_target(const PelvisConfig<T> &p, const PelvisLeg<T> *legs, int co
   return direction * -lower_by;
 }
 
-/// The damping's time constant, s.
+/// v shortened to at most max_offset along itself (max_offset 0: no cap).
 template <class T>
-constexpr T kPelvisEaseTime = T(0.15);
+Vec3<T> cap_offset(const PelvisConfig<T> &p, const Vec3<T> &v) {
+  const T length = glm::length(v);
+  if (p.max_offset <= T(0) || length <= p.max_offset) return v;
+  return v * (p.max_offset / length);
+}
 
 /// current moved toward target by at most adjust_speed * dt; with damp, by at
-/// most remaining * dt / 0.15 s as well. Like the library, the damped step
-/// never drops below 2^-16 m, so the offset lands on its target in finite
-/// time (and a leg solve skipped at zero offset is skipped in both).
+/// most remaining * dt / damp_time as well (damp_time 0: no ease). Like the
+/// library, the damped step never drops below 2^-16 m, so the offset lands on
+/// its target in finite time (and a leg solve skipped at zero offset is
+/// skipped in both).
 template <class T>
 Vec3<T> pelvis_approach(const PelvisConfig<T> &p, const Vec3<T> &current, const Vec3<T> &target, T dt) {
   const Vec3<T> diff = target - current;
@@ -92,7 +97,7 @@ Vec3<T> pelvis_approach(const PelvisConfig<T> &p, const Vec3<T> &current, const 
   if (remaining == T(0)) return target;
   T step = p.adjust_speed * dt;
   if (p.damp) {
-    const T ease = dt >= kPelvisEaseTime<T> ? T(1) : dt / kPelvisEaseTime<T>;
+    const T ease = dt >= p.damp_time ? T(1) : dt / p.damp_time;
     step = std::min(step, std::max(remaining * ease, T(1) / T(65536)));
   }
   if (step >= remaining) return target;

@@ -103,6 +103,7 @@ template <class T>
 struct Output {
   Vec3<T> pelvis_offset;           ///< add to the hips
   LimbOutput<T> limbs[kLimbCount]; ///< by limb id; absent limbs zeroed
+  Quat<T> body_rotation;           ///< about the root: the identity unless align_body
 };
 
 }  // namespace oracle

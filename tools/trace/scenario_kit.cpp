@@ -20,6 +20,12 @@ void box(mfp_ground *g, double x0, double x1, double y0, double y1, double z0, d
                      kIdentity, layer);
 }
 
+bool quad(mfp_ground *g, mfp_vec3 a, mfp_vec3 b, mfp_vec3 c, mfp_vec3 d) {
+  const mfp_vec3 corners[4] = {a, b, c, d};
+  const int32_t triangles[6] = {0, 1, 2, 0, 2, 3};
+  return mfp_ground_add_triangles(g, corners, 4, triangles, 6, 0) == MFP_OK;
+}
+
 double ground_height(mfp_ground *g, double x, double z, double fallback) {
   mfp_ray ray = {};
   ray.origin = v3(x, 10, z);

@@ -1,5 +1,6 @@
-// The parts the golden scenarios share (scenarios.cpp, scenarios_feet.cpp): fixed-point literals,
-// boxes, characters with the suite's limb settings, and a procedural walk. The recorder computes
+// The parts the golden scenarios share (scenarios.cpp, scenarios_feet.cpp, scenarios_body.cpp):
+// fixed-point literals, boxes and quadrilaterals, characters with the suite's limb settings, and a
+// procedural walk. The recorder computes
 // these in floating point; a trace stores what they produced, so it is the reference.
 #pragma once
 
@@ -20,6 +21,9 @@ const mfp_quat kIdentity = {0, 0, 0, MFP_FIXED_ONE};
 
 // Adds the axis-aligned box x0..x1, y0..y1, z0..z1 to the ground, on layer.
 void box(mfp_ground *g, double x0, double x1, double y0, double y1, double z0, double z1, int layer = 0);
+// Adds the quadrilateral a, b, c, d (in order around it) as the triangles abc and acd, on layer 0;
+// false when the ground refuses them.
+bool quad(mfp_ground *g, mfp_vec3 a, mfp_vec3 b, mfp_vec3 c, mfp_vec3 d);
 
 // The height of layer 0 at (x, z) straight down from y = 10, or fallback where there is none.
 double ground_height(mfp_ground *g, double x, double z, double fallback);

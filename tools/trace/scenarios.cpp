@@ -14,9 +14,7 @@ mfp_ground *terrain_course() {
   mfp_ground_create(nullptr, &g);
   box(g, -2, 2, -1, 0, -3, 4);
   const double top = 3 * tan(15 * M_PI / 180);  // the ramp rises over z 4..7
-  const mfp_vec3 ramp[4] = {v3(-2, 0, 4), v3(2, 0, 4), v3(2, top, 7), v3(-2, top, 7)};
-  const int32_t tri[6] = {0, 1, 2, 0, 2, 3};
-  mfp_ground_add_triangles(g, ramp, 4, tri, 6, 0);
+  quad(g, v3(-2, 0, 4), v3(2, 0, 4), v3(2, top, 7), v3(-2, top, 7));
   box(g, -2, 2, top - 1, top, 7, 8);
   for (int s = 0; s < 4; ++s) box(g, -2, 2, top - 1, top + 0.15 * (s + 1), 8 + 0.3 * s, 8 + 0.3 * (s + 1));
   const double high = top + 0.6;
@@ -254,7 +252,7 @@ std::vector<GoldenScenario> golden_scenarios() {
   return {{"terrain", terrain},     {"planting", planting},   {"pelvis", pelvis},
           {"quadruped", quadruped}, {"wall_climb", wall_climb}, {"leg_solve", leg_solve},
           {"retune", retune},       {"crowd", crowd},         {"hostile", hostile},
-          feet_scenario()};
+          feet_scenario(),          body_scenario()};
 }
 
 }  // namespace trace

@@ -53,4 +53,7 @@ std::vector<GoldenScenario> golden_scenarios();
 // The tenth, "feet" (scenarios_feet.cpp): 2.0's limb settings, a grate and a moving platform.
 GoldenScenario feet_scenario();
 
+// The eleventh, "body" (scenarios_body.cpp): 2.0's pelvis settings, body alignment above all.
+GoldenScenario body_scenario();
+
 }  // namespace trace

@@ -33,9 +33,7 @@ bool feet_course(mfp_ground *g) {
   box(g, -30, 10, high - 0.3, high, 9.5, 11.5);
   bool ok = mfp_ground_set_velocity(g, 0, v3(kPlatformSpeed, 0, 0)) == MFP_OK;
   box(g, -2, 2, -1, 0, -3, 1);
-  const mfp_vec3 ramp[4] = {v3(-2, 0, 1), v3(2, 0, 1), v3(2, top, 4), v3(-2, top, 4)};
-  const int32_t tri[6] = {0, 1, 2, 0, 2, 3};
-  ok = ok && mfp_ground_add_triangles(g, ramp, 4, tri, 6, 0) == MFP_OK;
+  ok = ok && quad(g, v3(-2, 0, 1), v3(2, 0, 1), v3(2, top, 4), v3(-2, top, 4));
   box(g, -2, 2, top - 1, top, 4, 5);
   for (int s = 0; s < 4; ++s) box(g, -2, 2, top - 1, top + 0.15 * (s + 1), 5 + 0.3 * s, 5 + 0.3 * (s + 1));
   box(g, -2, 2, high - 1, high, 6.2, 7);

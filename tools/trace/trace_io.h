@@ -15,7 +15,7 @@
 #include "mfp.h"
 
 #define TRACE_MAGIC 0x5450464Du /* "MFPT" in file order */
-#define TRACE_VERSION 2 /* 2.0's ray, hit and limb definition layouts; version 1 was mfp 1.x's */
+#define TRACE_VERSION 2 /* 2.0's ray, hit, definition and output layouts; version 1 was mfp 1.x's */
 
 /* Run-time calls a frame may make before stepping. */
 enum trace_op {
@@ -123,8 +123,8 @@ static inline const char *trace_get_header(trace_in *in, uint32_t *version, uint
     *characters = trace_get_u32(in), *frames = trace_get_u32(in);
     if (in->failed || magic != TRACE_MAGIC || reserved != 0) return *version = 0, "not a trace (bad magic or header)";
     if (*version == 1)
-        return "a version 1 trace (mfp 1.x's ray, hit and limb layouts): this reader takes version 2 only; "
-               "convert it with mfp-trace-upgrade";
+        return "a version 1 trace (mfp 1.x's ray, hit, definition and output layouts): this reader takes "
+               "version 2 only; convert it with mfp-trace-upgrade";
     if (*version != TRACE_VERSION) return "not a version 2 trace";
     return NULL;
 }
@@ -146,8 +146,12 @@ static inline const char *trace_get_header(trace_in *in, uint32_t *version, uint
     X((d)->foot_rotation_limit) X((d)->transition_time) X((d)->extra_ray_distance)                       \
     X((d)->auto_extra_ray_distance) X((d)->foot_ground_threshold) X((d)->extra_ray_distance_min)         \
     X((d)->extra_ray_distance_max) X((d)->debug_rays) X((d)->solve_leg) X((d)->leg_soften)
-#define TRACE_PELVIS_DEF_FIELDS(X, d) \
+/* The same for an mfp_pelvis_def: 1.x's five, then 2.0's five. */
+#define TRACE_PELVIS_DEF_FIELDS(X, d) TRACE_PELVIS_DEF_FIELDS_1X(X, d) TRACE_PELVIS_DEF_FIELDS_2_0(X, d)
+#define TRACE_PELVIS_DEF_FIELDS_1X(X, d) \
     X((d)->adjust_vertically) X((d)->damp) X((d)->max_leg_length) X((d)->min_leg_length) X((d)->adjust_speed)
+#define TRACE_PELVIS_DEF_FIELDS_2_0(X, d) \
+    X((d)->max_offset) X((d)->damp_time) X((d)->align_body) X((d)->align_speed) X((d)->align_limit)
 
 #define TRACE_PUT_FIELD(f) trace_i32(o, (int32_t)(f));
 #define TRACE_GET_FIELD(f) (f) = trace_get_i32(in);
@@ -163,8 +167,12 @@ static inline void trace_get_pelvis_def(trace_in *in, mfp_pelvis_def *d) {
     TRACE_PELVIS_DEF_FIELDS(TRACE_GET_FIELD, d)
 }
 
-/* Reads one limb definition in some version's layout. */
-typedef void (*trace_limb_def_reader)(trace_in *in, mfp_limb_def *d);
+/* How one version stores the definitions: a reader of each, in its layout. */
+typedef struct trace_def_layout {
+    void (*get_limb_def)(trace_in *in, mfp_limb_def *d);
+    void (*get_pelvis_def)(trace_in *in, mfp_pelvis_def *d);
+} trace_def_layout;
+static const trace_def_layout trace_layout_2 = {trace_get_limb_def, trace_get_pelvis_def};
 
 /* ---------------------------------------------------------- characters */
 
@@ -178,22 +186,22 @@ typedef struct trace_character {
     uint32_t limbs_present;
 } trace_character;
 
-/* False for a limb count outside 1..4 (or a truncated trace). The limb
-   definitions are read by get_limb_def (a version's layout). */
-static inline int trace_get_character_with(trace_in *in, trace_character *c, trace_limb_def_reader get_limb_def) {
+/* False for a limb count outside 1..4 (or a truncated trace). The
+   definitions are read in layout (a version's). */
+static inline int trace_get_character_with(trace_in *in, trace_character *c, const trace_def_layout *layout) {
     memset(c, 0, sizeof *c);
     c->layer_mask = trace_get_u32(in);
-    trace_get_pelvis_def(in, &c->pelvis);
+    layout->get_pelvis_def(in, &c->pelvis);
     c->limb_count = (int32_t)trace_get_u8(in);
     if (c->limb_count < 1 || c->limb_count > MFP_LIMB_COUNT) return 0;
     for (int l = 0; l < c->limb_count; ++l) {
-        get_limb_def(in, &c->limbs[l]);
+        layout->get_limb_def(in, &c->limbs[l]);
         c->limbs_present |= 1u << (c->limbs[l].limb & 3);
     }
     return !in->failed;
 }
 static inline int trace_get_character(trace_in *in, trace_character *c) {
-    return trace_get_character_with(in, c, trace_get_limb_def);
+    return trace_get_character_with(in, c, &trace_layout_2);
 }
 
 /* The mfp_character_def of a decoded character; it points into *c. */
@@ -220,8 +228,8 @@ typedef struct trace_call {
 } trace_call;
 
 /* False for an unknown op (the call's arguments cannot be skipped then). A
-   limb definition is read by get_limb_def (a version's layout). */
-static inline int trace_get_call_with(trace_in *in, trace_call *c, trace_limb_def_reader get_limb_def) {
+   definition is read in layout (a version's). */
+static inline int trace_get_call_with(trace_in *in, trace_call *c, const trace_def_layout *layout) {
     memset(c, 0, sizeof *c);
     c->op = trace_get_u8(in), c->character = trace_get_u8(in);
     switch (c->op) {
@@ -230,14 +238,14 @@ static inline int trace_get_call_with(trace_in *in, trace_call *c, trace_limb_de
         case TRACE_OP_DISABLE_PLANT:
         case TRACE_OP_SET_PLANT_BLEND: c->limb = trace_get_i32(in), c->value = trace_get_i32(in); return 1;
         case TRACE_OP_SET_LAYER_MASK: c->value = trace_get_i32(in); return 1;
-        case TRACE_OP_SET_LIMB_DEF: get_limb_def(in, &c->limb_def); return 1;
-        case TRACE_OP_SET_PELVIS_DEF: trace_get_pelvis_def(in, &c->pelvis_def); return 1;
+        case TRACE_OP_SET_LIMB_DEF: layout->get_limb_def(in, &c->limb_def); return 1;
+        case TRACE_OP_SET_PELVIS_DEF: layout->get_pelvis_def(in, &c->pelvis_def); return 1;
         case TRACE_OP_SAVE_STATE:
         case TRACE_OP_LOAD_STATE: return 1;
         default: return 0;
     }
 }
-static inline int trace_get_call(trace_in *in, trace_call *c) { return trace_get_call_with(in, c, trace_get_limb_def); }
+static inline int trace_get_call(trace_in *in, trace_call *c) { return trace_get_call_with(in, c, &trace_layout_2); }
 
 /* Makes the call on the library's character; save and load use its one
    state slot. */
@@ -373,8 +381,9 @@ static inline uint64_t trace_rays_hash_with(const mfp_ray *rays, int32_t count, 
 }
 static inline uint64_t trace_rays_hash(const mfp_ray *rays, int32_t count) { return trace_rays_hash_with(rays, count, 1); }
 
-/* XXH64 of every field of a frame output after struct_size, little-endian. */
-static inline uint64_t trace_output_hash(const mfp_frame_output *f) {
+/* XXH64 of every field of a frame output after struct_size, little-endian, in
+   order; body_rotation (2.0's, after the limbs) only with_body (version 2 on). */
+static inline uint64_t trace_output_hash_with(const mfp_frame_output *f, int with_body) {
     trace_out o = {0, 0, 0, 0};
     trace_vec(&o, f->pelvis_offset);
     for (int l = 0; l < MFP_LIMB_COUNT; ++l) {
@@ -391,9 +400,11 @@ static inline uint64_t trace_output_hash(const mfp_frame_output *f) {
         trace_quat(&o, x->calf_rotation);
         trace_vec(&o, x->knee_solved);
     }
+    if (with_body) trace_quat(&o, f->body_rotation);
     uint64_t h = XXH64(o.data, o.size, 0);
     free(o.data);
     return h;
 }
+static inline uint64_t trace_output_hash(const mfp_frame_output *f) { return trace_output_hash_with(f, 1); }
 
 #endif

@@ -4,10 +4,12 @@
 // It replays the version-1 trace through the library (the recorded hits back through the raycast
 // callback, each with surface velocity 0) and requires, at every step: that the library casts the
 // recorded number of rays, each with radius 0 and, over 1.x's fields, the recorded rays hash; that
-// the step returns the recorded status; and that every output hash is the recorded one. Only then
-// does it write the version-2 trace: every call, input, hit and output hash as recorded, and only
-// what 2.0's layouts changed re-derived (limb definitions and raw hits in version 2's layout, the
-// rays hashes over radius too, the state hashes of 2.0's state format). On any mismatch it says
+// the step returns the recorded status; that every output hash over 1.x's fields is the recorded
+// one; and that body_rotation, which 1.x did not have, is the identity (after a failed step,
+// unwritten: zero like the rest of the output). Only then does it write the version-2 trace: every
+// call, input and hit as recorded, and only what 2.0's layouts changed re-derived (limb and pelvis
+// definitions and raw hits in version 2's layout, the rays hashes over radius too, the output
+// hashes over body_rotation too, the state hashes of 2.0's state format). On any mismatch it says
 // where and what, writes nothing, and exits 1.
 //
 //   mfp-trace-upgrade IN_V1.mfpt OUT_V2.mfpt
@@ -26,6 +28,13 @@
 namespace {
 
 using trace::Upgrade;
+
+// What body_rotation must be after a step of 1.x's: the identity, or after a failed step the
+// untouched zero of the rest of the output.
+bool body_rotation_is_1x(const mfp_quat &q, mfp_status step) {
+  const int32_t w = step == MFP_OK ? MFP_FIXED_ONE : 0;
+  return q.x == 0 && q.y == 0 && q.z == 0 && q.w == w;
+}
 
 constexpr uint32_t kMaxCharacters = 64;
 
@@ -58,6 +67,7 @@ void upgrade_frame(Upgrade &u, mfp_context *ctx, std::vector<mfp_character *> &c
   }
   std::vector<mfp_frame_input> inputs(n);
   std::vector<mfp_frame_output> outputs(n);
+  std::vector<mfp_status> status(n, MFP_OK);
   for (size_t i = 0; i < n; ++i) {
     const size_t from = u.in.pos;
     trace_get_frame_input(&u.in, &inputs[i], limbs[i]);
@@ -68,18 +78,23 @@ void upgrade_frame(Upgrade &u, mfp_context *ctx, std::vector<mfp_character *> &c
   }
   if (mode == TRACE_STEP_MANY) {
     u.begin_step(-1);
-    u.end_step(mfp_step_many(ctx, chars.data(), inputs.data(), outputs.data(), (int32_t)n), -1);
+    status.assign(n, mfp_step_many(ctx, chars.data(), inputs.data(), outputs.data(), (int32_t)n));
+    u.end_step(status[0], -1);
   } else {
     for (size_t i = 0; i < n && !u.failed(); ++i) {
       u.begin_step((int)i);
-      u.end_step(mfp_step(chars[i], &inputs[i], &outputs[i]), (int)i);
+      status[i] = mfp_step(chars[i], &inputs[i], &outputs[i]);
+      u.end_step(status[i], (int)i);
     }
   }
   for (size_t i = 0; i < n && !u.failed(); ++i) {
     const uint64_t want_output = trace_get_u64(&u.in);
     (void)trace_get_u64(&u.in);  // 1.x's state hash: 2.0's state bytes differ, so it is re-derived
-    if (trace_output_hash(&outputs[i]) != want_output) return (void)u.fail((int)i, "the output hash differs from 1.x's");
-    trace::write_hashes(&u.out, outputs[i], chars[i]);
+    if (trace_v1_output_hash(&outputs[i]) != want_output)
+      return (void)u.fail((int)i, "the output hash differs from 1.x's");
+    if (!body_rotation_is_1x(outputs[i].body_rotation, status[i]))
+      return (void)u.fail((int)i, "body_rotation is not the identity (1.x turns no body)");
+    trace::write_hashes(&u.out, outputs[i], chars[i]);  // the output hash over body_rotation too
   }
 }
 
