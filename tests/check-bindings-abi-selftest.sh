@@ -69,8 +69,16 @@ expect reordered-field mfp.h '/^typedef struct mfp_hit {/,/} mfp_hit;/{/^ *int32
 expect parameter-type mfp.h 's/mfp_set_layer_mask(mfp_character \*ch, uint32_t mask)/mfp_set_layer_mask(mfp_character *ch, int32_t mask)/' \
   'Rust .*rust/functions\.rs: mfp_set_layer_mask parameter 2 is u32, mfp\.h.s i32 wants i32' \
   'C# .*cs/Native\.cs: mfp_set_layer_mask parameter 2 is uint, mfp\.h.s i32 wants int'
+# A struct size written as where a field ends (MFP_SIZE_2_0_*): another field, a size that is not
+# the field's.
+expect layout-field mfp.h 's/offsetof(mfp_pelvis_def, align_limit)/offsetof(mfp_pelvis_def, align_speed)/' \
+  'Rust .*rust/constants\.rs: MFP_SIZE_2_0_PELVIS_DEF is where mfp_pelvis_def\.align_limit ends, mfp\.h.s where mfp_pelvis_def\.align_speed ends' \
+  'C# .*cs/NativeConstants\.cs: MFP_SIZE_2_0_PELVIS_DEF is where PelvisDef\.AlignLimit ends, mfp\.h.s where mfp_pelvis_def\.align_speed ends (PelvisDef\.AlignSpeed)'
+expect layout-size mfp.h 's/offsetof(mfp_frame_output, body_rotation) + sizeof(mfp_quat)/offsetof(mfp_frame_output, body_rotation) + sizeof(mfp_vec3)/' \
+  'mfp\.h .*: MFP_SIZE_2_0_FRAME_OUTPUT: .sizeof(mfp_vec3). is not the size of mfp_frame_output\.body_rotation (mfp_quat)'
 
-# The bindings' side: a wrong type, an extra item, a wrong pointer form, a changed callback.
+# The bindings' side: a wrong type, an extra item, a wrong pointer form, a changed callback, a
+# struct size of the wrong field or size, or as a number.
 expect field-type cs/Definitions.cs 's/public int PlantFoot;/public uint PlantFoot;/' \
   'C# .*cs/Definitions\.cs: mfp_limb_def (LimbDef): field plant_foot (PlantFoot) is uint'
 expect extra-constant cs/NativeConstants.cs 's/public const int MFP_OK = 0;/&\n        public const int MFP_EXTRA = 1;/' \
@@ -87,6 +95,12 @@ expect enum-member cs/Enums.cs '/Reached = Native.MFP_FLAG_REACHED,/d' \
   'C# .*cs/Enums\.cs: enum LimbFlags lacks MFP_FLAG_REACHED'
 expect function-pointer cs/RaycastTrampoline.cs 's/unmanaged\[Cdecl\]<GroundRay\*, GroundHit\*, int,/unmanaged[Cdecl]<GroundRay*, GroundHit*, uint,/' \
   'C# .*cs/RaycastTrampoline\.cs: delegate\* unmanaged<GroundRay\*, GroundHit\*, uint, IntPtr, int> is none of mfp\.h.s function-pointer typedefs'
+expect layout-type rust/constants.rs 's/size_of::<mfp_fixed>()) as u32;/size_of::<mfp_vec3>()) as u32;/' \
+  'Rust .*rust/constants\.rs: MFP_SIZE_2_0_PELVIS_DEF adds the size of mfp_vec3, mfp\.h.s field align_limit is mfp_fixed'
+expect layout-array-part cs/NativeConstants.cs 's/EndOf(typeof(FrameInput), "RightHand")/EndOf(typeof(FrameInput), "LeftHand")/' \
+  'C# .*cs/NativeConstants\.cs: MFP_SIZE_2_0_FRAME_INPUT is where FrameInput\.LeftHand ends, mfp\.h.s where mfp_frame_input\.limbs ends (FrameInput\.RightHand)'
+expect layout-number cs/NativeConstants.cs 's/public static readonly uint MFP_SIZE_2_0_LIMB_DEF = EndOf(typeof(LimbDef), "TransitionCurve");/public const uint MFP_SIZE_2_0_LIMB_DEF = 136;/' \
+  'C# .*cs/NativeConstants\.cs: MFP_SIZE_2_0_LIMB_DEF is a number, mfp\.h.s is where mfp_limb_def\.transition_curve ends'
 
 if [ "$failed" -ne 0 ]; then
   echo "check-bindings-abi self-test: $failed failure(s)"

@@ -2,13 +2,15 @@
 # Holds the Rust and C# bindings' hand-written copies of the C ABI to capi/include/mfp.h.
 #   perl tests/check-bindings-abi.pl HEADER RUST_SYS_DIR CSHARP_RUNTIME_DIR
 # From the header (tests/bindings-abi/Header.pm) it takes every #define MFP_* with a value (and
-# enum values), every struct's fields in order with their types, every function's return and
+# enum values; a struct size written as where a field ends, offsetof + sizeof, as that field),
+# every struct's fields in order with their types, every function's return and
 # parameter types, the opaque structs and the typedefs. It skips only function-like macros,
 # MFP_API (the dllexport/dllimport/visibility attribute, not a value) and the valueless include
 # guard, and says so. Then:
 #   Rust (bindings/rust/mfp-sys/src, RustSys.pm) keeps the C names and spells each C type one way
 #     (int32_t i32, const T * *const T, T x[N] [T; N], ... see Header.pm): constants must have
-#     the header's values, #[repr(C)] structs the same fields in the same order with the same
+#     the header's values (a struct size, the end of the same field, offset_of! + size_of of its
+#     type), #[repr(C)] structs the same fields in the same order with the same
 #     types, extern "C" fns the same types, pub types the same as the typedefs.
 #   C# (bindings/csharp/Runtime, CSharpRuntime.pm) is held to the same items through the
 #     fixed name and type rules of tests/bindings-abi/CSharpMapping.pm.
@@ -52,7 +54,7 @@ my %cs_view = (
 my @problems = map { "mfp.h ($header_path): $_" } @{ $h->{errors} };
 for my $v (\%rust_view, \%cs_view) {
     push @problems, map { "$v->{label}: $_" } @{ $v->{model}{errors} };
-    push @problems, check_constants($v), check_structs($v), check_functions($v);
+    push @problems, check_constants($v), check_layouts($v), check_structs($v), check_functions($v);
 }
 push @problems, check_rust_types(), check_csharp_types(), check_csharp_enums(), check_csharp_fn_pointers();
 
@@ -63,9 +65,9 @@ if (@problems) {
 }
 my $fields = 0;
 $fields += @{ $h->{structs}{$_} } for keys %{ $h->{structs} };
-printf "check-bindings-abi: the Rust and C# bindings agree with %s: %d constants, %d structs (%d fields), " .
+printf "check-bindings-abi: the Rust and C# bindings agree with %s: %d constants, %d struct sizes, %d structs (%d fields), " .
        "%d functions, %d typedefs, %d opaque types (skipped %s)\n",
-       $header_path, scalar(keys %{ $h->{consts} }), scalar(keys %{ $h->{structs} }), $fields,
+       $header_path, scalar(keys %{ $h->{consts} }), scalar(keys %{ $h->{layouts} }), scalar(keys %{ $h->{structs} }), $fields,
        scalar(keys %{ $h->{funcs} }), scalar(keys %{ $h->{typedefs} }), scalar(keys %{ $h->{opaque} }),
        join('; ', @{ $h->{skipped} });
 
@@ -79,7 +81,32 @@ sub check_constants {
         next if !defined $have->{$name} || $have->{$name} == $h->{consts}{$name};
         push @out, where($v, $name) . ": $name is $have->{$name}, mfp.h says $h->{consts}{$name}";
     }
-    push @out, map { where($v, $_) . ": $_ is not in mfp.h" } grep { !exists $h->{consts}{$_} } sort keys %$have;
+    push @out, map { where($v, $_) . ": $_ is not in mfp.h" } grep { !exists $h->{consts}{$_} && !$h->{layouts}{$_} } sort keys %$have;
+    return @out;
+}
+
+# A struct size written as where a field ends: the binding's constant ends the same field of the
+# same struct (its name for them: the last C# field of a C array), and a Rust one adds that
+# field's type's size.
+sub check_layouts {
+    my ($v) = @_;
+    my ($have, @out) = ($v->{model}{layouts});
+    for my $name (sort keys %{ $h->{layouts} }) {
+        my $want = $h->{layouts}{$name};
+        my $got = $have->{$name};
+        my $ends = "where $want->{struct}.$want->{field} ends";
+        if (!$got && exists $v->{model}{consts}{$name}) { push @out, where($v, $name) . ": $name is a number, mfp.h's is $ends"; next }
+        if (!$got) { push @out, where($v, $name) . ": $name is missing (mfp.h: $ends)"; next }
+        my $struct = $v->{name_of}->($want->{struct});
+        my @parts = grep { $_->[2] eq $want->{field} || $_->[2] =~ /^\Q$want->{field}\E\[/ } $v->{expected_fields}->($want->{struct});
+        my $field = @parts ? $parts[-1][0] : $want->{field};
+        push @out, where($v, $name) . ": $name is where $got->{struct}.$got->{field} ends, mfp.h's $ends ($struct.$field)"
+            if $got->{struct} ne $struct || $got->{field} ne $field;
+        push @out, where($v, $name) . ": $name adds the size of $got->{type}, mfp.h's field $want->{field} is " .
+                   join(' or ', $v->{accepts}->($want->{type}, 'field'))
+            if defined $got->{type} && !grep { $_ eq $got->{type} } $v->{accepts}->($want->{type}, 'field');
+    }
+    push @out, map { where($v, $_) . ": $_ is not in mfp.h" } grep { !$h->{layouts}{$_} } sort keys %$have;
     return @out;
 }
 

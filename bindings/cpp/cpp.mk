@@ -32,8 +32,9 @@ $(CPP_BINDING_DIR)/sanitize/%: bindings/cpp/tests/%.cpp $(CPP_BINDING_HDR) tools
 	@mkdir -p $(dir $@)
 	clang++ -std=c++17 $(WARN) $(SAN_OPT) -Ibindings/cpp -Icapi/include -Itools/trace -o $@ $< $(STATIC) -lcmocka $(FIXMATH_LIB) -lm
 
-# test_abi2: ABI 2.0's limb settings and moving ground through the binding (also under ASan + UBSan).
-CPP_ABI2_SUITES := $(addprefix $(CPP_BINDING_DIR)/,test_abi2 sanitize/test_abi2)
+# test_abi2: ABI 2.0's limb settings and moving ground through the binding; test_pelvis_body: its
+# pelvis settings and body rotation (each also under ASan + UBSan).
+CPP_ABI2_SUITES := $(addprefix $(CPP_BINDING_DIR)/,test_abi2 test_pelvis_body sanitize/test_abi2 sanitize/test_pelvis_body)
 test-cpp: $(CPP_BINDING_DIR)/test_binding $(CPP_BINDING_DIR)/replay $(CPP_BINDING_DIR)/sanitize/test_binding $(CPP_RESULTS_SUITES) $(CPP_ABI2_SUITES)
 	@$(CPP_BINDING_DIR)/test_binding > $(CPP_BINDING_DIR)/test.log 2>&1 || { cat $(CPP_BINDING_DIR)/test.log; exit 1; }
 	@$(CPP_BINDING_DIR)/sanitize/test_binding > $(CPP_BINDING_DIR)/sanitize.log 2>&1 || { cat $(CPP_BINDING_DIR)/sanitize.log; exit 1; }
@@ -45,7 +46,7 @@ test-cpp: $(CPP_BINDING_DIR)/test_binding $(CPP_BINDING_DIR)/replay $(CPP_BINDIN
 	@$(CPP_BINDING_DIR)/replay --corrupt $(TRACES) >> $(CPP_BINDING_DIR)/replay.log 2>&1 || { cat $(CPP_BINDING_DIR)/replay.log; exit 1; }
 	@$(CPP_BINDING_DIR)/replay --two-phase $(TRACES) >> $(CPP_BINDING_DIR)/replay.log 2>&1 || { cat $(CPP_BINDING_DIR)/replay.log; exit 1; }
 	@$(CPP_BINDING_DIR)/replay --two-phase --corrupt $(TRACES) >> $(CPP_BINDING_DIR)/replay.log 2>&1 || { cat $(CPP_BINDING_DIR)/replay.log; exit 1; }
-	@echo "test-cpp: $$(grep 'traces match' $(CPP_BINDING_DIR)/replay.log | paste -sd ';' | sed 's/;/; /'), $$(grep 'corrupted' $(CPP_BINDING_DIR)/replay.log | paste -sd ';' | sed 's/;/; /'); $$(grep -o '[0-9]* test(s)' $(CPP_BINDING_DIR)/test.log | tail -n 1) passed (also under ASan + UBSan); ABI 2.0 additions: $$(grep -o '[0-9]* test(s)' $(CPP_BINDING_DIR)/abi2.log | tail -n 1) passed (also under ASan + UBSan); results API: $$(grep PASSED $(CPP_BINDING_DIR)/results.log | grep -o '[0-9]*' | paste -sd '+' | sed 's/+/ + /g') test(s) passed (with exceptions; without exceptions and RTTI, also under ASan + UBSan)"
+	@echo "test-cpp: $$(grep 'traces match' $(CPP_BINDING_DIR)/replay.log | paste -sd ';' | sed 's/;/; /'), $$(grep 'corrupted' $(CPP_BINDING_DIR)/replay.log | paste -sd ';' | sed 's/;/; /'); $$(grep -o '[0-9]* test(s)' $(CPP_BINDING_DIR)/test.log | tail -n 1) passed (also under ASan + UBSan); ABI 2.0 additions: $$(grep PASSED $(CPP_BINDING_DIR)/abi2.log | head -n 2 | grep -o '[0-9]*' | paste -sd '+' | sed 's/+/ + /g') test(s) passed (also under ASan + UBSan); results API: $$(grep PASSED $(CPP_BINDING_DIR)/results.log | grep -o '[0-9]*' | paste -sd '+' | sed 's/+/ + /g') test(s) passed (with exceptions; without exceptions and RTTI, also under ASan + UBSan)"
 
 BINDING_TESTS += test-cpp
 

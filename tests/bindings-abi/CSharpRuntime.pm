@@ -1,6 +1,9 @@
 # Reads the C# binding, bindings/csharp/Runtime/*.cs, as it is written (CSharpMapping.pm says
 # how its names and types stand for mfp.h's):
 #   consts    { MFP_X => value }       public const T MFP_X = V; (the C names, in class Native)
+#   layouts   { MFP_X => { struct, field } }   public static readonly uint MFP_X = EndOf(typeof(S),
+#             "F"); a struct size as where a field ends (a pointer's size is the process's, so
+#             such a size cannot be a const)
 #   funcs     { mfp_x => { ret, params => [type, ...] } }   [DllImport] static extern
 #   structs   { Name => { fields => [ [field, type], ... ], sequential => 0/1 } }, instance
 #             fields in order (static and const members are not fields)
@@ -16,7 +19,7 @@ use Text;
 
 sub read {
     my ($dir) = @_;
-    my $m = { dir => $dir, consts => {}, funcs => {}, structs => {}, delegates => {}, enums => {},
+    my $m = { dir => $dir, consts => {}, layouts => {}, funcs => {}, structs => {}, delegates => {}, enums => {},
               enum_refs => {}, fn_pointers => [], abi_names => {}, file => {}, errors => [] };
     for my $file (sort glob("$dir/*.cs")) {
         my $t = Text::strip_comments(Text::slurp($file));
@@ -25,6 +28,15 @@ sub read {
             $m->{consts}{$1} = Text::int_value($2);
             $m->{file}{$1} = $file;
             push @{ $m->{errors} }, "$file: $1 = '$2' is not an integer literal" unless defined $m->{consts}{$1};
+        }
+        while ($t =~ /\bstatic\s+readonly\s+\w+\s+(MFP_\w+)\s*=\s*([^;]+);/g) {
+            my ($name, $value) = ($1, $2);
+            $m->{file}{$name} = $file;
+            if ($value =~ /^EndOf\(\s*typeof\(\s*(\w+)\s*\)\s*,\s*"(\w+)"\s*\)\s*$/) {
+                $m->{layouts}{$name} = { struct => $1, field => $2 };
+            } else {
+                push @{ $m->{errors} }, "$file: $name = '$value' is not EndOf(typeof(Struct), \"Field\")";
+            }
         }
         while ($t =~ /\[DllImport\b[^\]]*\]\s*(?:(?:public|internal|private|static|extern|unsafe)\s+)*([\w.*]+)\s+(\w+)\s*\(([^)]*)\)\s*;/g) {
             my ($ret, $name, $params) = ($1, $2, $3);

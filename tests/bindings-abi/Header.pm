@@ -6,6 +6,10 @@
 #   opaque   { mfp_x => 1 }       typedef struct mfp_x mfp_x; without a body
 #   typedefs { mfp_x => type }    of a scalar, an enum (i32) or a function pointer
 #   funcs    { mfp_x => { ret => type, params => [type, ...] } }
+#   layouts  { MFP_X => { struct, field, type } }   a struct size written as where a field ends,
+#                                 ((uint32_t)(offsetof(S, F) + sizeof(T))) (the MFP_SIZE_2_0_*):
+#                                 T must be F's type (any pointer: void *; an array [E; N]:
+#                                 N * sizeof(E)), type is F's type
 # Types are spelt one way, Rust's spelling of the C type, which the binding checks compare with:
 #   int32_t i32, uint32_t u32, uint64_t u64, size_t usize, float f32, double f64, char c_char,
 #   void void; typedef and struct names as they are; T * -> *mut T and const T * -> *const T
@@ -23,7 +27,7 @@ sub read {
     my ($path) = @_;
     my $raw = Text::slurp($path);
     my $h = { path => $path, consts => {}, skipped => [], structs => {}, struct_order => [],
-              opaque => {}, typedefs => {}, funcs => {}, func_order => [], errors => [] };
+              opaque => {}, typedefs => {}, funcs => {}, func_order => [], layouts => {}, errors => [] };
     read_defines($h, $raw);
     my $text = Text::strip_comments($raw);
     $text =~ s/^\s*#[^\n]*//mg;
@@ -32,6 +36,7 @@ sub read {
         $h->{structs}{$3} = [map { declarators($h, $_) } Text::split_top($2, ';')];
         push @{ $h->{struct_order} }, $3;
     }
+    check_layouts($h);
     $h->{opaque}{$2} = 1 while $text =~ s/typedef\s+struct\s+(\w+)\s+(\w+)\s*;//;
     while ($text =~ s/typedef\s+([^;]*?\(\s*\*\s*\w+\s*\)\s*\([^;]*\))\s*;//) {
         my ($name, $type) = declaration($h, $1);
@@ -60,12 +65,38 @@ sub read_defines {
         if ($paren) { push @{ $h->{skipped} }, "$name: a function-like macro, not a value"; next }
         if ($name eq 'MFP_API') { next }
         if ($value eq '') { push @{ $h->{skipped} }, "$name: no value (the include guard)"; next }
+        if ($value =~ /^\(\(uint32_t\)\(offsetof\((\w+),\s*(\w+)\)\s*\+\s*(.+?)\)\)$/) {
+            $h->{layouts}{$name} = { struct => $1, field => $2, size => $3 };
+            next;
+        }
         my $v = Text::int_value($value);
         if (!defined $v) { push @{ $h->{errors} }, "$name: its value '$value' is not an integer literal"; next }
         $h->{consts}{$name} = $v;
     }
     push @{ $h->{skipped} }, "MFP_API: the export attribute (dllexport/dllimport/visibility), not a value"
         if $raw =~ /#\s*define\s+MFP_API\b/;
+}
+
+# Each layout constant's size term is the size of its field: sizeof(the field's type), sizeof(void *)
+# for any pointer, N * sizeof(E) for an array [E; N].
+sub check_layouts {
+    my ($h) = @_;
+    for my $name (sort keys %{ $h->{layouts} }) {
+        my $l = $h->{layouts}{$name};
+        my ($field) = grep { $_->[0] eq $l->{field} } @{ $h->{structs}{ $l->{struct} } // [] };
+        if (!$field) { push @{ $h->{errors} }, "$name: $l->{struct} has no field $l->{field}"; next }
+        $l->{type} = $field->[1];
+        my $size;
+        if ($l->{size} =~ /^(\w+)\s*\*\s*sizeof\((.+)\)$/) {
+            my $n = $h->{consts}{$1} // Text::int_value($1);
+            $size = '[' . c_type($h, tokens($2)) . '; ' . ($n // $1) . ']';
+        } elsif ($l->{size} =~ /^sizeof\((.+)\)$/) {
+            $size = c_type($h, tokens($1));
+            $size = $l->{type} if $size =~ /^\*\w+ void$/ && $l->{type} =~ /^\*/;
+        }
+        push @{ $h->{errors} }, "$name: '$l->{size}' is not the size of $l->{struct}.$l->{field} ($l->{type})"
+            unless defined $size && $size eq $l->{type};
+    }
 }
 
 # enum [tag] { A = 1, B, ... } [name]; each value becomes a constant, the enum type an i32.

@@ -1,5 +1,7 @@
 # Reads the Rust binding's raw layer, bindings/rust/mfp-sys/src/*.rs, into Header.pm's model (the
-# Rust names are the C names): pub const MFP_*: T = V; every #[repr(C)] pub struct with its
+# Rust names are the C names): pub const MFP_*: T = V; (a struct size written as where a field
+# ends, (offset_of!(S, F) + size_of::<T>()) as u32, into layouts { MFP_X => { struct, field,
+# type } }, as Header.pm reads mfp.h's offsetof + sizeof); every #[repr(C)] pub struct with its
 # fields in order (one whose fields all start with _ is an opaque handle); pub type X = T; the
 # fns of its extern "C" blocks. Each item remembers its file, for the checker's messages.
 # Types are brought to Header.pm's spelling: paths (core::ffi::, super::) dropped, c_void ->
@@ -13,16 +15,26 @@ use Text;
 sub read {
     my ($dir) = @_;
     my $m = { dir => $dir, consts => {}, structs => {}, opaque => {}, typedefs => {}, funcs => {},
-              file => {}, errors => [] };
+              layouts => {}, file => {}, errors => [] };
     my @files = sort glob("$dir/*.rs");
     my %text = map { $_ => Text::strip_comments(Text::slurp($_)) } @files;
+    my @layouts;
     for my $file (@files) {
-        while ($text{$file} =~ /pub\s+const\s+(MFP_\w+)\s*:\s*[^=]+=\s*([^;]+);/g) {
-            $m->{consts}{$1} = Text::int_value($2);
-            $m->{file}{$1} = $file;
-            push @{ $m->{errors} }, "$file: $1 = '$2' is not an integer literal" unless defined $m->{consts}{$1};
+        my $t = $text{$file};
+        while ($t =~ /pub\s+const\s+(MFP_\w+)\s*:\s*[^=]+=\s*/g) {
+            my ($name, $start) = ($1, pos($t));
+            my $value = substr($t, $start, Text::top_level_index($t, ';', $start) - $start) =~ s/\s+/ /gr;
+            $m->{file}{$name} = $file;
+            if ($value =~ /^\( ?offset_of! ?\( ?(\w+) ?, ?(\w+) ?\) ?\+ ?(?:(?:core|std)::mem::)?size_of::<(.+)> ?\( ?\) ?\) ?as u32$/) {
+                push @layouts, [$name, $1, $2, $3];
+                next;
+            }
+            $m->{consts}{$name} = Text::int_value($value);
+            push @{ $m->{errors} }, "$file: $name = '$value' is not an integer literal" unless defined $m->{consts}{$name};
         }
     }
+    # After every constant: an array's length may be one.
+    $m->{layouts}{ $_->[0] } = { struct => $_->[1], field => $_->[2], type => rust_type($m, $_->[3]) } for @layouts;
     for my $file (@files) {
         my $t = $text{$file};
         while ($t =~ /pub\s+type\s+(\w+)\s*=\s*([^;]+);/g) {

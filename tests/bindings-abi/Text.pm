@@ -36,6 +36,20 @@ sub block_end {
     die "check-bindings-abi: unbalanced '$opener'\n";
 }
 
+# The index of the first $char at or after $from outside (), [] and {} (a statement's end: the
+# ';' that is not an array length's).
+sub top_level_index {
+    my ($text, $char, $from) = @_;
+    my $depth = 0;
+    for (my $i = $from; $i < length $text; $i++) {
+        my $ch = substr($text, $i, 1);
+        $depth++ if $ch =~ /[(\[{]/;
+        $depth-- if $ch =~ /[)\]}]/;
+        return $i if $ch eq $char && $depth == 0;
+    }
+    die "check-bindings-abi: no '$char' after offset $from\n";
+}
+
 # "a, f(b, c), d" -> ("a", "f(b, c)", "d"): split at $sep outside brackets; empty parts dropped.
 sub split_top {
     my ($text, $sep) = @_;

@@ -51,7 +51,10 @@ struct LimbDef : mfp_limb_def {
     LimbDef(const mfp_limb_def &def) noexcept : mfp_limb_def(def) {}
 };
 
-// A pelvis definition at its defaults (mfp_pelvis_def_default).
+// A pelvis definition at its defaults (mfp_pelvis_def_default); 2.0's max_offset (0: no cap),
+// damp_time (0.15 s), align_body (off), align_speed (90 deg/s) and align_limit (30 deg) keep 1.x's
+// pelvis. With align_body on, mfp_frame_output.body_rotation turns the body toward the ground under
+// the grounded limbs (see mfp.h, "Body alignment").
 struct PelvisDef : mfp_pelvis_def {
     PelvisDef() noexcept { mfp_pelvis_def_default(this); }
     PelvisDef(const mfp_pelvis_def &def) noexcept : mfp_pelvis_def(def) {}
@@ -76,7 +79,10 @@ struct FrameInput : mfp_frame_input {
 using Ray = mfp_ray;
 using Hit = mfp_hit;
 
-// One frame's result: all zero but struct_size until a step writes it.
+// One frame's result: all zero but struct_size until a step writes it. body_rotation (2.0) is the
+// world-space delta to left-multiply onto the pelvis/spine root, turning it about the input's
+// root_position: the identity unless the pelvis definition's align_body; the leg solve's thigh and
+// calf rotations already include it.
 struct FrameOutput : mfp_frame_output {
     FrameOutput() noexcept {
         std::memset(static_cast<mfp_frame_output *>(this), 0, sizeof(mfp_frame_output));
@@ -87,6 +93,11 @@ struct FrameOutput : mfp_frame_output {
 static_assert(sizeof(Vec3) == sizeof(mfp_vec3) && sizeof(Quat) == sizeof(mfp_quat), "layout kept");
 static_assert(sizeof(FrameInput) == sizeof(mfp_frame_input) && sizeof(FrameOutput) == sizeof(mfp_frame_output),
               "layout kept");
+static_assert(sizeof(LimbDef) == sizeof(mfp_limb_def) && sizeof(PelvisDef) == sizeof(mfp_pelvis_def), "layout kept");
+// The struct_size each type carries (its sizeof) is one a 2.x library accepts: at least the 2.0 size.
+static_assert(sizeof(LimbDef) >= MFP_SIZE_2_0_LIMB_DEF && sizeof(PelvisDef) >= MFP_SIZE_2_0_PELVIS_DEF &&
+                  sizeof(FrameInput) >= MFP_SIZE_2_0_FRAME_INPUT && sizeof(FrameOutput) >= MFP_SIZE_2_0_FRAME_OUTPUT,
+              "struct_size accepted");
 
 }  // namespace mfp
 

@@ -82,7 +82,8 @@ namespace Mfp
         }
     }
 
-    /// <summary>The pelvis adjustment: the raw <c>mfp_pelvis_def</c>. Start from <see cref="Default"/>.</summary>
+    /// <summary>The pelvis adjustment and the body alignment: the raw <c>mfp_pelvis_def</c>. Start from
+    /// <see cref="Default"/>; the 2.0 fields' defaults (MaxOffset .. AlignLimit) keep 1.x's pelvis.</summary>
     [Serializable, StructLayout(LayoutKind.Sequential)]
     public struct PelvisDef
     {
@@ -98,6 +99,22 @@ namespace Mfp
         public Fixed MinLegLength;
         /// <summary>m/s, default 1.0.</summary>
         public Fixed AdjustSpeed;
+        /// <summary>Metres, 0..MFP_MAX_LENGTH, default 0 (no cap). Above 0, the pelvis target and the applied
+        /// offset are both shortened to at most this length.</summary>
+        public Fixed MaxOffset;
+        /// <summary>Seconds, 0..MFP_MAX_LENGTH, default 0.15 (1.x's fixed ease time): with Damp, each step covers
+        /// at most the remaining distance * dt / DampTime; 0: no ease.</summary>
+        public Fixed DampTime;
+        /// <summary>0/1, default 0: compute FrameOutput.BodyRotation, the shortest turn of the grounded limbs'
+        /// mean up onto the normal of the ground under them (the identity unless at least three limbs are
+        /// grounded, among them a hand, a foot, a left and a right limb: a biped stays upright). 0: the
+        /// identity at once.</summary>
+        public int AlignBody;
+        /// <summary>Degrees per second, 0..3600, default 90: BodyRotation turns toward its target by at most
+        /// AlignSpeed * dt a step, and snaps to it when closer.</summary>
+        public Fixed AlignSpeed;
+        /// <summary>Degrees, 0..90, default 30: BodyRotation's largest angle from the identity.</summary>
+        public Fixed AlignLimit;
 
         /// <summary>Every field at its documented default (mfp_pelvis_def_default).</summary>
         public static PelvisDef Default()

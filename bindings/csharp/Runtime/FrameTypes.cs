@@ -123,6 +123,11 @@ namespace Mfp
         public LimbOutput LeftHand;
         /// <summary>limbs[MFP_LIMB_RIGHT_HAND].</summary>
         public LimbOutput RightHand;
+        /// <summary>2.0. The body's turn toward the ground under its grounded limbs (PelvisDef.AlignBody): a
+        /// world-space delta to left-multiply onto the pelvis/spine root, turning it about the input's
+        /// RootPosition. The identity unless AlignBody. The leg solve's ThighRotation and CalfRotation
+        /// already include it.</summary>
+        public FixedQuaternion BodyRotation;
 
         /// <summary>An all-zero output with StructSize set.</summary>
         public static FrameOutput Create()

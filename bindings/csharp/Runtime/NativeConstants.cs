@@ -1,3 +1,6 @@
+using System;
+using System.Runtime.InteropServices;
+
 namespace Mfp
 {
     // Every #define of mfp.h, with its C name, so the raw layer reads like the header.
@@ -114,6 +117,29 @@ namespace Mfp
         public const uint MFP_DEBUG_RGBA_TOE = 0x0000FFFFu;
 
         /// <summary>The largest saved state in bytes (a character with four limbs).</summary>
-        public const int MFP_STATE_MAX_SIZE = 1211;
+        public const int MFP_STATE_MAX_SIZE = 1244;
+
+        // Each struct's 2.0 size: where its last 2.0 field ends, as mfp.h writes it (the field's offset
+        // plus its size). Read-only fields, not consts: two hold pointers, whose size is the process's
+        // (4 bytes in a 32-bit player such as WebGL's).
+        /// <summary>2.0 size of mfp_context_def (ContextDef): the smallest StructSize a 2.x library
+        /// accepts for it.</summary>
+        public static readonly uint MFP_SIZE_2_0_CONTEXT_DEF = EndOf(typeof(ContextDef), "Allocator");
+        /// <summary>2.0 size of mfp_limb_def (LimbDef).</summary>
+        public static readonly uint MFP_SIZE_2_0_LIMB_DEF = EndOf(typeof(LimbDef), "TransitionCurve");
+        /// <summary>2.0 size of mfp_pelvis_def (PelvisDef).</summary>
+        public static readonly uint MFP_SIZE_2_0_PELVIS_DEF = EndOf(typeof(PelvisDef), "AlignLimit");
+        /// <summary>2.0 size of mfp_character_def (CharacterDef).</summary>
+        public static readonly uint MFP_SIZE_2_0_CHARACTER_DEF = EndOf(typeof(CharacterDef), "Limbs");
+        /// <summary>2.0 size of mfp_frame_input (FrameInput): its limbs[4] ends with RightHand.</summary>
+        public static readonly uint MFP_SIZE_2_0_FRAME_INPUT = EndOf(typeof(FrameInput), "RightHand");
+        /// <summary>2.0 size of mfp_frame_output (FrameOutput).</summary>
+        public static readonly uint MFP_SIZE_2_0_FRAME_OUTPUT = EndOf(typeof(FrameOutput), "BodyRotation");
+
+        // Where a field of a sequential struct ends: its marshalled offset plus its type's size.
+        private static uint EndOf(Type type, string field)
+        {
+            return (uint)((int)Marshal.OffsetOf(type, field) + Marshal.SizeOf(type.GetField(field).FieldType));
+        }
     }
 }

@@ -4,8 +4,9 @@ use crate::limb_def::{flag, LimbDef};
 use crate::sys;
 use crate::Fixed;
 
-/// The pelvis adjustment (mfp.h: `mfp_pelvis_def`, whose comment gives the rule). `Default` is the library's
-/// (`mfp_pelvis_def_default`): off, max 1.0, min 0.2, 1 m/s.
+/// The pelvis adjustment and the body alignment (mfp.h: `mfp_pelvis_def`, whose comments give
+/// the rules). `Default` is the library's (`mfp_pelvis_def_default`): off, max 1.0, min 0.2,
+/// 1 m/s, no offset cap, a 0.15 s damp, no body alignment (90 deg/s, 30 deg when on): 1.x's pelvis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PelvisDef {
     /// Move the pelvis along up to keep the feet reachable (default off).
@@ -18,6 +19,22 @@ pub struct PelvisDef {
     pub min_leg_length: Fixed,
     /// m/s, default 1.0.
     pub adjust_speed: Fixed,
+    /// Metres, 0..MFP_MAX_LENGTH, default 0 (no cap). Above 0, the pelvis target and the applied
+    /// offset are both shortened to at most this length.
+    pub max_offset: Fixed,
+    /// Seconds, 0..MFP_MAX_LENGTH, default 0.15 (1.x's fixed ease time): with `damp`, each step
+    /// covers at most the remaining distance * dt / damp_time; 0: no ease.
+    pub damp_time: Fixed,
+    /// Default off: compute [`crate::FrameOutput::body_rotation`], the shortest turn of the
+    /// grounded limbs' mean up onto the normal of the ground under them (the identity unless at
+    /// least three limbs are grounded, among them a hand, a foot, a left and a right limb: a
+    /// biped stays upright). Off: the identity at once.
+    pub align_body: bool,
+    /// Degrees per second, 0..3600, default 90: the body rotation turns toward its target by at
+    /// most align_speed * dt a step, and snaps to it when closer.
+    pub align_speed: Fixed,
+    /// Degrees, 0..90, default 30: the body rotation's largest angle from the identity.
+    pub align_limit: Fixed,
 }
 
 impl PelvisDef {
@@ -30,6 +47,11 @@ impl PelvisDef {
             max_leg_length: self.max_leg_length.raw(),
             min_leg_length: self.min_leg_length.raw(),
             adjust_speed: self.adjust_speed.raw(),
+            max_offset: self.max_offset.raw(),
+            damp_time: self.damp_time.raw(),
+            align_body: self.align_body as i32,
+            align_speed: self.align_speed.raw(),
+            align_limit: self.align_limit.raw(),
         }
     }
 }
@@ -53,6 +75,11 @@ impl TryFrom<sys::mfp_pelvis_def> for PelvisDef {
             max_leg_length: Fixed::from_raw(d.max_leg_length),
             min_leg_length: Fixed::from_raw(d.min_leg_length),
             adjust_speed: Fixed::from_raw(d.adjust_speed),
+            max_offset: Fixed::from_raw(d.max_offset),
+            damp_time: Fixed::from_raw(d.damp_time),
+            align_body: flag(d.align_body)?,
+            align_speed: Fixed::from_raw(d.align_speed),
+            align_limit: Fixed::from_raw(d.align_limit),
         })
     }
 }

@@ -148,6 +148,11 @@ pub struct FrameOutput {
     pub pelvis_offset: Vec3,
     /// Indexed by limb id.
     pub limbs: [LimbOutput; 4],
+    /// 2.0. The body's turn toward the ground under its grounded limbs
+    /// ([`crate::PelvisDef::align_body`]): a world-space delta to left-multiply onto the
+    /// pelvis/spine root, turning it about the input's root_position. The identity unless
+    /// align_body. The leg solve's thigh and calf rotations already include it.
+    pub body_rotation: Quat,
 }
 
 impl FrameOutput {
@@ -158,6 +163,7 @@ impl FrameOutput {
             struct_size: core::mem::size_of::<FrameOutput>() as u32,
             pelvis_offset: Vec3::ZERO,
             limbs: [LimbOutput::ZERO; 4],
+            body_rotation: Quat::ZERO,
         }
     }
 

@@ -72,6 +72,12 @@ fn field_offsets_match_the_c_layout() {
     assert_eq!(size_of::<mfp_limb_def>(), 136);
     assert_eq!(offset_of!(mfp_pelvis_def, max_leg_length), 12);
     assert_eq!(offset_of!(mfp_pelvis_def, adjust_speed), 20);
+    assert_eq!(offset_of!(mfp_pelvis_def, max_offset), 24);
+    assert_eq!(offset_of!(mfp_pelvis_def, damp_time), 28);
+    assert_eq!(offset_of!(mfp_pelvis_def, align_body), 32);
+    assert_eq!(offset_of!(mfp_pelvis_def, align_speed), 36);
+    assert_eq!(offset_of!(mfp_pelvis_def, align_limit), 40);
+    assert_eq!(size_of::<mfp_pelvis_def>(), 44);
     assert_eq!(offset_of!(mfp_limb_pose, foot_rotation), 12);
     assert_eq!(offset_of!(mfp_limb_pose, knee_position), 28);
     assert_eq!(offset_of!(mfp_limb_pose, hip_position), 40);
@@ -90,6 +96,8 @@ fn field_offsets_match_the_c_layout() {
     assert_eq!(offset_of!(mfp_limb_output, knee_solved), 108);
     assert_eq!(offset_of!(mfp_frame_output, pelvis_offset), 4);
     assert_eq!(offset_of!(mfp_frame_output, limbs), 16);
+    assert_eq!(offset_of!(mfp_frame_output, body_rotation), 496);
+    assert_eq!(size_of::<mfp_frame_output>(), 512);
     assert_eq!(offset_of!(mfp_debug_ray, to), 12);
     assert_eq!(offset_of!(mfp_debug_ray, hit_point), 24);
     assert_eq!(offset_of!(mfp_debug_ray, hit), 36);
@@ -137,7 +145,7 @@ fn safe_types_have_the_layout_of_their_c_structs() {
     same_layout!(FrameInput, mfp_frame_input, [dt, root_position, root_rotation, limbs]);
     same_layout!(LimbOutput, mfp_limb_output, [ik_position, ik_rotation, hint_position, ik_weight, plant_weight,
         flags, contact_point, contact_normal, thigh_rotation, calf_rotation, knee_solved]);
-    same_layout!(FrameOutput, mfp_frame_output, [pelvis_offset, limbs]);
+    same_layout!(FrameOutput, mfp_frame_output, [pelvis_offset, limbs, body_rotation]);
     same_layout!(DebugRay, mfp_debug_ray, [from, to, hit_point, hit, limb, kind, rgba]);
     same_layout!(TwoBoneInput, mfp_two_bone_input, [hip, knee, ankle, target, hint, soften]);
 }

@@ -3,7 +3,7 @@
 //! takes a slope's pitch.
 mod common;
 
-use common::{biped, floor, standing};
+use common::{biped, floor, rotate, standing};
 use mfp::{Context, Fixed, FrameOutput, Ground, Limb, LimbFlags, Quat, Vec3};
 
 /// Steps until the feet are fully placed (ik_weight 1) and returns that output.
@@ -41,19 +41,6 @@ fn a_foot_rests_foot_height_above_a_flat_floor() {
     let mut ch2 = ctx2.create_character(&biped()).unwrap();
     assert_eq!(settle(&mut ch2, &input), out);
     assert_eq!(ch2.state_hash(), ch.state_hash());
-}
-
-/// v rotated by the unit quaternion q, in doubles.
-fn rotate(q: Quat, v: [f64; 3]) -> [f64; 3] {
-    let [x, y, z, w] = q.to_f64();
-    let n = (x * x + y * y + z * z + w * w).sqrt();
-    let (x, y, z, w) = (x / n, y / n, z / n, w / n);
-    let t = [2.0 * (y * v[2] - z * v[1]), 2.0 * (z * v[0] - x * v[2]), 2.0 * (x * v[1] - y * v[0])];
-    [
-        v[0] + w * t[0] + (y * t[2] - z * t[1]),
-        v[1] + w * t[1] + (z * t[0] - x * t[2]),
-        v[2] + w * t[2] + (x * t[1] - y * t[0]),
-    ]
 }
 
 #[test]

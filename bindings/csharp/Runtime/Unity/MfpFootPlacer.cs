@@ -8,9 +8,10 @@ namespace Mfp.Unity
     /// Foot placement for a humanoid Animator. Each OnAnimatorIK it reads this frame's animated
     /// foot goals (Animator.GetIKPosition / GetIKRotation), steps mfp in two phases with the rays
     /// cast as one RaycastCommand batch (SpherecastCommands with a <see cref="footRadius"/>) against
-    /// <see cref="groundLayers"/>, then drives the foot IK goals, knee hints and body position. Enable "IK Pass" on the Animator layer. Inspector
-    /// changes apply at the next OnAnimatorIK; a frame allocates nothing. A starting point, not a
-    /// finished rig: the foot goal is taken as the ankle.
+    /// <see cref="groundLayers"/>, then drives the foot IK goals, knee hints and body position (and, with
+    /// <see cref="alignBody"/>, turns the body about the root by mfp's body rotation). Enable "IK Pass"
+    /// on the Animator layer. Inspector changes apply at the next OnAnimatorIK; a frame allocates
+    /// nothing. A starting point, not a finished rig: the foot goal is taken as the ankle.
     /// </summary>
     [RequireComponent(typeof(Animator))]
     public sealed partial class MfpFootPlacer : MonoBehaviour
@@ -112,7 +113,22 @@ namespace Mfp.Unity
                 animator.SetIKHintPositionWeight(Hints[i], weight);
                 animator.SetIKHintPosition(Hints[i], UnityFixed.ToUnity(limb.HintPosition));
             }
-            animator.bodyPosition = animator.bodyPosition + UnityFixed.ToUnity(output.PelvisOffset);
+            // mfp solved the legs from the hips turned by BodyRotation about the root and then moved by
+            // PelvisOffset: the body goes there too. BodyRotation is the identity unless alignBody.
+            Vector3 body = animator.bodyPosition;
+            if (alignBody)
+            {
+                Quaternion turn = UnityFixed.ToUnity(output.BodyRotation);
+                body = TurnedAbout(transform.position, turn, body);
+                animator.bodyRotation = turn * animator.bodyRotation;
+            }
+            animator.bodyPosition = body + UnityFixed.ToUnity(output.PelvisOffset);
+        }
+
+        /// <summary>point turned by turn about pivot.</summary>
+        internal static Vector3 TurnedAbout(Vector3 pivot, Quaternion turn, Vector3 point)
+        {
+            return pivot + turn * (point - pivot);
         }
 
         // Re-tunes the running character (mfp_set_limb_def keeps its run-time state).

@@ -6,8 +6,9 @@ namespace Mfp.Unity
     // MfpFootPlacer's Inspector settings, and the limb and pelvis definitions they make.
     public sealed partial class MfpFootPlacer
     {
-        // The defaults below are mfp_limb_def_default's (FootPlacerTests hold them to it); field
-        // initialisers cannot ask the native library, as Unity runs them while deserialising.
+        // The defaults below are mfp_limb_def_default's and mfp_pelvis_def_default's (FootPlacerTests
+        // hold them to it); field initialisers cannot ask the native library, as Unity runs them while
+        // deserialising.
 
         /// <summary>Layers the feet stand on: the layer mask of every RaycastCommand.</summary>
         [Tooltip("Layers the feet stand on: the layer mask of every ground ray.")]
@@ -63,6 +64,30 @@ namespace Mfp.Unity
         [Tooltip("Ease the fades between animation and IK with a smoothstep. Off (mfp's default): linear fades.")]
         public bool smoothTransitions;
 
+        /// <summary>Longest pelvis offset, metres (0: no cap).</summary>
+        [Tooltip("The longest the hips are moved to keep the feet on the ground, in metres. 0 (mfp's default): no cap.")]
+        public float maxPelvisOffset;
+
+        /// <summary>Seconds over which the hips ease in near their target (0: no ease).</summary>
+        [Tooltip("Seconds over which the hips ease into their target: each frame they cover at most the remaining " +
+                 "distance times the frame time divided by this. mfp's default 0.15; 0: no easing.")]
+        public float pelvisDampTime = 0.15f;
+
+        /// <summary>Turn the body toward the ground under the grounded limbs (mfp's body rotation).</summary>
+        [Tooltip("Turn the body (Animator.bodyRotation, about the character's root) toward the slope under the grounded " +
+                 "limbs. It takes three grounded limbs with a hand among them: this component places the two feet only, " +
+                 "so the body stays upright. Off (mfp's default).")]
+        public bool alignBody;
+
+        /// <summary>Degrees per second the body turns at most when aligning.</summary>
+        [Tooltip("How fast the body turns toward the ground when Align Body is on, in degrees per second, 0 to 3600. " +
+                 "mfp's default 90.")]
+        public float alignSpeed = 90f;
+
+        /// <summary>The largest angle the body turns from upright when aligning, degrees.</summary>
+        [Tooltip("The most the body turns from upright when Align Body is on, in degrees, 0 to 90. mfp's default 30.")]
+        public float alignLimit = 30f;
+
         private LimbDef WithInspectorSettings(LimbDef def)
         {
             def.FootHeight = Fixed.FromFloat(footHeight);
@@ -82,6 +107,11 @@ namespace Mfp.Unity
         {
             def.AdjustVertically = adjustPelvis ? 1 : 0;
             def.Damp = 1;
+            def.MaxOffset = Fixed.FromFloat(maxPelvisOffset);
+            def.DampTime = Fixed.FromFloat(pelvisDampTime);
+            def.AlignBody = alignBody ? 1 : 0;
+            def.AlignSpeed = Fixed.FromFloat(alignSpeed);
+            def.AlignLimit = Fixed.FromFloat(alignLimit);
             return def;
         }
     }

@@ -1,4 +1,5 @@
 using System;
+using System.Reflection;
 using Unity.Collections;
 using UnityEngine;
 using Mfp.Unity;
@@ -91,9 +92,10 @@ namespace Mfp.Tests
             });
         }
 
-        /// <summary>The Inspector's defaults are mfp_limb_def_default's and its layer mask's.</summary>
+        /// <summary>The Inspector's defaults are mfp_limb_def_default's, mfp_pelvis_def_default's and its
+        /// layer mask's.</summary>
         [Test]
-        public static void InspectorDefaultsAreTheLimbDefaults()
+        public static void InspectorDefaultsAreTheLibraryDefaults()
         {
             MfpFootPlacer placer = new GameObject().AddComponent<MfpFootPlacer>();
             LimbDef d = LimbDef.Default(Limb.LeftFoot);
@@ -101,6 +103,68 @@ namespace Mfp.Tests
             Assert.AreEqual(d.Forward, FixedVector3.FromFloats(placer.footForward.x, placer.footForward.y, placer.footForward.z), "footForward");
             Assert.AreEqual(d.Up, FixedVector3.FromFloats(placer.footUp.x, placer.footUp.y, placer.footUp.z), "footUp");
             Assert.AreEqual(-1, placer.groundLayers, "every layer");
+            PelvisDef p = PelvisDef.Default();
+            Assert.AreEqual(p.MaxOffset, Fixed.FromFloat(placer.maxPelvisOffset), "maxPelvisOffset");
+            Assert.AreEqual(p.DampTime, Fixed.FromFloat(placer.pelvisDampTime), "pelvisDampTime");
+            Assert.AreEqual(p.AlignBody != 0, placer.alignBody, "alignBody");
+            Assert.AreEqual(p.AlignSpeed, Fixed.FromFloat(placer.alignSpeed), "alignSpeed");
+            Assert.AreEqual(p.AlignLimit, Fixed.FromFloat(placer.alignLimit), "alignLimit");
+        }
+
+        private static PelvisDef CharacterPelvis(FootPlacerRig rig)
+        {
+            FieldInfo field = typeof(MfpFootPlacer).GetField("characters", BindingFlags.Instance | BindingFlags.NonPublic);
+            return ((Character[])field.GetValue(rig.Placer))[0].GetPelvisDef();
+        }
+
+        /// <summary>The pelvis settings reach the character at Awake and after an Inspector edit.</summary>
+        [Test]
+        public static void PelvisSettingsReachTheCharacter()
+        {
+            FootPlacerRig.Run(0f, 0.05f, p => { p.maxPelvisOffset = 0.03f; p.pelvisDampTime = 0.3f; p.alignBody = true; p.alignSpeed = 45; p.alignLimit = 10; }, rig =>
+            {
+                PelvisDef d = CharacterPelvis(rig);
+                Assert.AreEqual(TestScene.F(0.03), d.MaxOffset, "maxPelvisOffset");
+                Assert.AreEqual(TestScene.F(0.3), d.DampTime, "pelvisDampTime");
+                Assert.AreEqual(1, d.AlignBody, "alignBody");
+                Assert.AreEqual(TestScene.F(45), d.AlignSpeed, "alignSpeed");
+                Assert.AreEqual(TestScene.F(10), d.AlignLimit, "alignLimit");
+                rig.Placer.alignBody = false;
+                rig.Placer.alignLimit = 20;
+                rig.Send("OnValidate");
+                rig.Frames(1);
+                d = CharacterPelvis(rig);
+                Assert.AreEqual(0, d.AlignBody, "alignBody turned off in play mode");
+                Assert.AreEqual(TestScene.F(20), d.AlignLimit, "alignLimit set in play mode");
+            });
+        }
+
+        /// <summary>On two feet the body stays upright with alignBody on: mfp's body rotation needs a
+        /// grounded hand, so the body rotation the animation set is kept.</summary>
+        [Test]
+        public static void TwoFeetKeepTheBodyUpright()
+        {
+            FootPlacerRig.Run(0f, 0.05f, p => p.alignBody = true, rig =>
+            {
+                Quaternion animated = FootPlacerRig.Yaw(30);
+                rig.Animator.bodyRotation = animated;
+                rig.Frames(30);
+                Quaternion q = rig.Animator.bodyRotation;
+                Assert.AreEqual(new[] { animated.x, animated.y, animated.z, animated.w }, new[] { q.x, q.y, q.z, q.w }, "bodyRotation");
+            });
+        }
+
+        /// <summary>How the body is turned about the root: a quarter turn about +x takes a point 1 m ahead
+        /// of the pivot to 1 m below it, a half turn about +y one to the right to the left.</summary>
+        [Test]
+        public static void TheBodyTurnsAboutTheRoot()
+        {
+            float h = (float)Math.Sqrt(0.5);
+            Vector3 pivot = new Vector3(0, 1, 0);
+            Vector3 a = MfpFootPlacer.TurnedAbout(pivot, new Quaternion(h, 0, 0, h), new Vector3(0, 1, 1));
+            Vector3 b = MfpFootPlacer.TurnedAbout(pivot, new Quaternion(0, 1, 0, 0), new Vector3(1, 1, 0));
+            float[] expected = { 0, 0, 0, -1, 1, 0 }, got = { a.x, a.y, a.z, b.x, b.y, b.z };
+            for (int i = 0; i < expected.Length; ++i) CheckNear(expected[i], got[i], "component " + i);
         }
 
         /// <summary>Once running, a frame allocates no managed memory, debug rays drawn included,

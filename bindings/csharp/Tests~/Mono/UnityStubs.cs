@@ -127,6 +127,7 @@ namespace UnityEngine
         public float x, y, z;
         public Vector3(float x, float y, float z) { this.x = x; this.y = y; this.z = z; }
         public static Vector3 operator +(Vector3 a, Vector3 b) { return new Vector3(a.x + b.x, a.y + b.y, a.z + b.z); }
+        public static Vector3 operator -(Vector3 a, Vector3 b) { return new Vector3(a.x - b.x, a.y - b.y, a.z - b.z); }
     }
 
     public struct Quaternion
@@ -134,6 +135,20 @@ namespace UnityEngine
         public float x, y, z, w;
         public Quaternion(float x, float y, float z, float w) { this.x = x; this.y = y; this.z = z; this.w = w; }
         public static Quaternion identity { get { return new Quaternion(0, 0, 0, 1); } }
+
+        /// <summary>The rotation b, then a (the Hamilton product a b).</summary>
+        public static Quaternion operator *(Quaternion a, Quaternion b)
+        {
+            return new Quaternion(a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+                                  a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z);
+        }
+
+        /// <summary>v rotated by the unit quaternion q: q v conj(q).</summary>
+        public static Vector3 operator *(Quaternion q, Vector3 v)
+        {
+            Quaternion r = q * new Quaternion(v.x, v.y, v.z, 0) * new Quaternion(-q.x, -q.y, -q.z, q.w);
+            return new Vector3(r.x, r.y, r.z);
+        }
     }
 
     public struct Color
@@ -317,6 +332,7 @@ namespace UnityEngine
         private readonly Transform[] bones = new Transform[7];
 
         public Vector3 bodyPosition { get; set; }
+        public Quaternion bodyRotation { get; set; }
         public Transform GetBoneTransform(HumanBodyBones bone) { return bones[(int)bone]; }
         public Vector3 GetIKPosition(AvatarIKGoal goal) { return goalPositions[(int)goal]; }
         public Quaternion GetIKRotation(AvatarIKGoal goal) { return goalRotations[(int)goal]; }

@@ -26,6 +26,40 @@ namespace Mfp.Tests
             Assert.AreEqual(-1, Native.mfp_abi_sizeof(17), "unknown type id 17");
         }
 
+        /// <summary>ABI 2.0's last fields sit where a C program compiled against mfp.h on x86_64 Linux
+        /// (gcc 12) printed offsetof of them, and the MFP_SIZE_2_0_* are the sizes it printed (the
+        /// pointer-holding two where pointers are 8 bytes).</summary>
+        [Test]
+        public static void The2_0FieldsAndSizesAreTheCOnes()
+        {
+            string[] pelvis = { "MaxOffset", "DampTime", "AlignBody", "AlignSpeed", "AlignLimit" };
+            for (int i = 0; i < pelvis.Length; ++i)
+                Assert.AreEqual(24 + 4 * i, (int)Marshal.OffsetOf(typeof(PelvisDef), pelvis[i]), "PelvisDef." + pelvis[i]);
+            Assert.AreEqual(496, (int)Marshal.OffsetOf(typeof(FrameOutput), "BodyRotation"), "FrameOutput.BodyRotation");
+            Assert.AreEqual(136u, Native.MFP_SIZE_2_0_LIMB_DEF, "MFP_SIZE_2_0_LIMB_DEF");
+            Assert.AreEqual(44u, Native.MFP_SIZE_2_0_PELVIS_DEF, "MFP_SIZE_2_0_PELVIS_DEF");
+            Assert.AreEqual(244u, Native.MFP_SIZE_2_0_FRAME_INPUT, "MFP_SIZE_2_0_FRAME_INPUT");
+            Assert.AreEqual(512u, Native.MFP_SIZE_2_0_FRAME_OUTPUT, "MFP_SIZE_2_0_FRAME_OUTPUT");
+            if (IntPtr.Size != 8) return;
+            Assert.AreEqual(32u, Native.MFP_SIZE_2_0_CONTEXT_DEF, "MFP_SIZE_2_0_CONTEXT_DEF");
+            Assert.AreEqual(32u, Native.MFP_SIZE_2_0_CHARACTER_DEF, "MFP_SIZE_2_0_CHARACTER_DEF");
+        }
+
+        /// <summary>The library takes a context definition of its 2.0 size and refuses one 4 bytes short
+        /// (mfp.h's "Conventions"): MFP_SIZE_2_0_CONTEXT_DEF is the smallest it accepts.</summary>
+        [Test]
+        public static void TheLibraryAcceptsThe2_0SizeAndNothingShorter()
+        {
+            ContextDef def;
+            Native.mfp_context_def_default(out def);
+            IntPtr context;
+            def.StructSize = Native.MFP_SIZE_2_0_CONTEXT_DEF - 4;
+            Assert.AreEqual(Native.MFP_ERR_STRUCT_SIZE, Native.mfp_context_create(ref def, out context), "4 bytes short");
+            def.StructSize = Native.MFP_SIZE_2_0_CONTEXT_DEF;
+            Assert.AreEqual(Native.MFP_OK, Native.mfp_context_create(ref def, out context), "the 2.0 size");
+            Native.mfp_context_destroy(context);
+        }
+
         /// <summary>The checker catches a wrong size, in either of its two measures.</summary>
         [Test]
         public static void TheSizeCheckCatchesAMismatch()

@@ -71,7 +71,8 @@ namespace Mfp.Tests
             return d;
         }
 
-        /// <summary>The 5 fields of a pelvis definition after struct_size, over the defaults.</summary>
+        /// <summary>The 10 fields of a pelvis definition after struct_size (1.x's five, then 2.0's MaxOffset
+        /// .. AlignLimit), over the defaults.</summary>
         public PelvisDef PelvisDef()
         {
             PelvisDef d = Mfp.PelvisDef.Default();
@@ -80,6 +81,11 @@ namespace Mfp.Tests
             d.MaxLegLength = Fx();
             d.MinLegLength = Fx();
             d.AdjustSpeed = Fx();
+            d.MaxOffset = Fx();
+            d.DampTime = Fx();
+            d.AlignBody = I32();
+            d.AlignSpeed = Fx();
+            d.AlignLimit = Fx();
             return d;
         }
 
@@ -196,6 +202,7 @@ namespace Mfp.Tests
                 w.Quat(x.CalfRotation);
                 w.Vec(x.KneeSolved);
             }
+            w.Quat(f.BodyRotation);
             return w.Hash();
         }
     }

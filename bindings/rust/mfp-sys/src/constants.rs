@@ -1,5 +1,10 @@
 //! Every `#define` of mfp.h.
-use super::{mfp_fixed, mfp_status};
+use core::mem::{offset_of, size_of};
+
+use super::{
+    mfp_allocator, mfp_character_def, mfp_context_def, mfp_fixed, mfp_frame_input, mfp_frame_output, mfp_limb_def,
+    mfp_limb_pose, mfp_pelvis_def, mfp_quat, mfp_status,
+};
 
 /// Major version of the header this binding was written against.
 pub const MFP_VERSION_MAJOR: u32 = 2;
@@ -112,4 +117,22 @@ pub const MFP_DEBUG_RGBA_SIDE: u32 = 0x00FF_00FF;
 pub const MFP_DEBUG_RGBA_TOE: u32 = 0x0000_FFFF;
 
 /// Bytes of a saved state for a character with four limbs (the most).
-pub const MFP_STATE_MAX_SIZE: usize = 1211;
+pub const MFP_STATE_MAX_SIZE: usize = 1244;
+
+// Each struct's 2.0 size: where its last 2.0 field ends, written as mfp.h writes it (offsetof the
+// field + its size), so that the pointer-holding ones follow the target's pointer width.
+/// 2.0 size of `mfp_context_def`: the smallest struct_size a 2.x library accepts for it.
+pub const MFP_SIZE_2_0_CONTEXT_DEF: u32 =
+    (offset_of!(mfp_context_def, allocator) + size_of::<*const mfp_allocator>()) as u32;
+/// 2.0 size of `mfp_limb_def`.
+pub const MFP_SIZE_2_0_LIMB_DEF: u32 = (offset_of!(mfp_limb_def, transition_curve) + size_of::<i32>()) as u32;
+/// 2.0 size of `mfp_pelvis_def`.
+pub const MFP_SIZE_2_0_PELVIS_DEF: u32 = (offset_of!(mfp_pelvis_def, align_limit) + size_of::<mfp_fixed>()) as u32;
+/// 2.0 size of `mfp_character_def`.
+pub const MFP_SIZE_2_0_CHARACTER_DEF: u32 =
+    (offset_of!(mfp_character_def, limbs) + size_of::<*const mfp_limb_def>()) as u32;
+/// 2.0 size of `mfp_frame_input`.
+pub const MFP_SIZE_2_0_FRAME_INPUT: u32 =
+    (offset_of!(mfp_frame_input, limbs) + size_of::<[mfp_limb_pose; MFP_LIMB_COUNT]>()) as u32;
+/// 2.0 size of `mfp_frame_output`.
+pub const MFP_SIZE_2_0_FRAME_OUTPUT: u32 = (offset_of!(mfp_frame_output, body_rotation) + size_of::<mfp_quat>()) as u32;

@@ -79,6 +79,16 @@ pub struct mfp_pelvis_def {
     pub min_leg_length: mfp_fixed,
     /// m/s.
     pub adjust_speed: mfp_fixed,
+    /// 2.0. Metres, default 0 (no cap): the applied pelvis offset's length is at most this.
+    pub max_offset: mfp_fixed,
+    /// 2.0. Seconds, default 0.15: damp's ease time (1.x's fixed 0.15 s); 0: no ease.
+    pub damp_time: mfp_fixed,
+    /// 2.0. 0/1, default 0: compute mfp_frame_output.body_rotation.
+    pub align_body: i32,
+    /// 2.0. Degrees per second, default 90, 0..3600: how fast body_rotation turns toward its target.
+    pub align_speed: mfp_fixed,
+    /// 2.0. Degrees, default 30, 0..90: body_rotation's largest angle from the identity.
+    pub align_limit: mfp_fixed,
 }
 
 /// What mfp_character_create needs.
@@ -166,6 +176,9 @@ pub struct mfp_frame_output {
     pub pelvis_offset: mfp_vec3,
     /// Indexed by limb id.
     pub limbs: [mfp_limb_output; super::MFP_LIMB_COUNT],
+    /// 2.0. World-space delta to left-multiply onto the pelvis/spine root, turning about
+    /// root_position; the identity unless align_body.
+    pub body_rotation: mfp_quat,
 }
 
 /// A ray of the last step, for drawing.

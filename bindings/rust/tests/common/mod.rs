@@ -1,4 +1,4 @@
-//! A biped standing still, shared by the behaviour tests.
+//! A biped standing still, and a rotation in doubles, shared by the behaviour tests.
 #![allow(dead_code)]
 use mfp::{Character, CharacterDef, Fixed, FrameInput, Limb, LimbDef, Quat, Vec3};
 
@@ -35,4 +35,17 @@ pub fn warm(ch: &mut Character<'_>) {
     for _ in 0..5 {
         ch.step(&standing(0.05)).unwrap();
     }
+}
+
+/// v rotated by the unit quaternion q, in doubles.
+pub fn rotate(q: Quat, v: [f64; 3]) -> [f64; 3] {
+    let [x, y, z, w] = q.to_f64();
+    let n = (x * x + y * y + z * z + w * w).sqrt();
+    let (x, y, z, w) = (x / n, y / n, z / n, w / n);
+    let t = [2.0 * (y * v[2] - z * v[1]), 2.0 * (z * v[0] - x * v[2]), 2.0 * (x * v[1] - y * v[0])];
+    [
+        v[0] + w * t[0] + (y * t[2] - z * t[1]),
+        v[1] + w * t[1] + (z * t[0] - x * t[2]),
+        v[2] + w * t[2] + (x * t[1] - y * t[0]),
+    ]
 }

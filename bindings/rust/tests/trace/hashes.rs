@@ -48,6 +48,7 @@ pub fn output_hash(f: &FrameOutput) -> u64 {
         b.quat(x.calf_rotation);
         b.vec3(x.knee_solved);
     }
+    b.quat(f.body_rotation);
     xxh64(&b.0, 0)
 }
 

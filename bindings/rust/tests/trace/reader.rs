@@ -93,14 +93,24 @@ impl Reader {
         sys::mfp_vec3 { x: self.i32(), y: self.i32(), z: self.i32() }
     }
 
-    /// 5 i32: adjust_vertically, damp, max, min, speed.
+    /// 10 i32: 1.x's adjust_vertically, damp, max, min, speed, then 2.0's max_offset,
+    /// damp_time, align_body, align_speed, align_limit.
     pub fn pelvis_def(&mut self) -> Option<PelvisDef> {
         let mut d = PelvisDef::default().to_raw();
-        d.adjust_vertically = self.i32();
-        d.damp = self.i32();
-        d.max_leg_length = self.i32();
-        d.min_leg_length = self.i32();
-        d.adjust_speed = self.i32();
+        for field in [
+            &mut d.adjust_vertically,
+            &mut d.damp,
+            &mut d.max_leg_length,
+            &mut d.min_leg_length,
+            &mut d.adjust_speed,
+            &mut d.max_offset,
+            &mut d.damp_time,
+            &mut d.align_body,
+            &mut d.align_speed,
+            &mut d.align_limit,
+        ] {
+            *field = self.i32();
+        }
         PelvisDef::try_from(d).ok()
     }
 }
