@@ -1,8 +1,9 @@
 #!/bin/sh
 # mfp-sim on its built-in course and on every example scenario: each must
-# run and meet its bounds (--check: sole, pop, stretch and skate within each
-# segment's bounds, gaps falling back to FK); the course's picture must be
-# well-formed XML with every layer. Usage: check-sim.sh SIM OUT_DIR
+# run and meet its bounds (--check: sole, pop, stretch, skate and body within
+# each segment's bounds, gaps falling back to FK); the course's picture must be
+# well-formed XML with every layer, and draw the backs of the characters with
+# align_body (the second quadruped, 4, and the climber, 5). Usage: check-sim.sh SIM OUT_DIR
 set -e
 sim="$1"
 out="$2"
@@ -23,9 +24,12 @@ if $RUN "$sim" "$out/bad.json" > "$out/bad.out" 2>&1; then echo "check-sim: a ba
 grep -q 'characters\[0\].gait.sped: unknown key' "$out/bad.out" \
   || { cat "$out/bad.out"; echo "check-sim: the bad file's message names no JSON path"; exit 1; }
 xmllint --noout "$out/course.svg" || { echo "check-sim: the course's SVG is not well-formed"; exit 1; }
-for layer in terrain fk-paths ik-paths contacts plants pelvis footprints legend; do
+for layer in terrain fk-paths ik-paths contacts plants pelvis body footprints legend; do
   grep -q "id=\"$layer\"" "$out/course.svg" || { echo "check-sim: the SVG lacks layer $layer"; exit 1; }
 done
+# The body layer's groups: exactly the aligned characters'.
+backs=$(sed -n '/^<g id="body"/,/^<g id="ik-paths"/p' "$out/course.svg" | sed -n 's/^<g clip-path="[^"]*" data-character="\([0-9]*\)">$/\1/p' | tr '\n' ' ')
+[ "$backs" = "4 5 " ] || { echo "check-sim: the SVG draws backs for characters '$backs', not '4 5 '"; exit 1; }
 rows=$(wc -l < "$out/course.csv")
 [ "$rows" -gt 1000 ] || { echo "check-sim: the CSV has only $rows lines"; exit 1; }
-echo "check-sim: the built-in course and $count examples within bounds; SVG well-formed with every layer; CSV $rows lines; a bad file rejected by JSON path"
+echo "check-sim: the built-in course and $count examples within bounds; SVG well-formed with every layer, backs drawn for the aligned characters; CSV $rows lines; a bad file rejected by JSON path"

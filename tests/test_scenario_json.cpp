@@ -923,6 +923,58 @@ void test_moving_ground_new_settings_and_bounds(void **) {
   EXPECT_ERROR(with("", R"("segments": [{"bounds": {"pop": "fast"}}])"), "$.segments[0].bounds.pop", "number");
 }
 
+// The 2.0 pelvis fields and the body bound: read by their C names, the
+// documented defaults when left out, each range's ends accepted by the
+// loader and by mfp, and a step past either end refused with its path.
+void test_pelvis_2_0_fields_and_body_bound(void **) {
+  Scenario s = load_ok(with(R"("gait": {"kind": "quadruped_walk"},
+                               "pelvis": {"max_offset": 0.25, "damp_time": 0.3, "align_body": true,
+                                          "align_speed": 120, "align_limit": 20})",
+                            R"("bounds": {"body": 2.5}, "segments": [{"bounds": {"body": 0.5}}, {}])"));
+  const mfp_pelvis_def &p = s.characters[0].pelvis;
+  assert_int_equal(p.max_offset, fx(0.25));
+  assert_int_equal(p.damp_time, 19661);  // 0.3 * 65536 = 19660.8
+  assert_int_equal(p.align_body, 1);
+  assert_int_equal(p.align_speed, 120 * MFP_FIXED_ONE);
+  assert_int_equal(p.align_limit, 20 * MFP_FIXED_ONE);
+  assert_int_equal(s.bounds.body, fx(2.5));
+  assert_int_equal(s.segments[0].bounds.body, fx(0.5));
+  assert_int_equal(s.segments[1].bounds.body, fx(2.5));  // from the scenario's
+  assert_accepted_by_mfp(s);
+
+  // Left out: mfp.h's defaults (no cap, 0.15 s, off, 90 deg/s, 30 deg), the body unbounded.
+  s = load_ok(with(""));
+  const mfp_pelvis_def &q = s.characters[0].pelvis;
+  assert_int_equal(q.max_offset, 0);
+  assert_int_equal(q.damp_time, 9830);  // 0.15 * 65536 = 9830.4
+  assert_int_equal(q.align_body, 0);
+  assert_int_equal(q.align_speed, 90 * MFP_FIXED_ONE);
+  assert_int_equal(q.align_limit, 30 * MFP_FIXED_ONE);
+  assert_int_equal(s.bounds.body, sim::kUnbounded);
+
+  // Each range's ends: 0..64 m, 0..64 s, 0..3600 deg/s, 0..90 deg.
+  assert_accepted_by_mfp(load_ok(with(R"("pelvis": {"max_offset": 64, "damp_time": 0, "align_body": 1,
+                                                    "align_speed": 3600, "align_limit": 90})")));
+  assert_accepted_by_mfp(load_ok(with(R"("pelvis": {"max_offset": 0, "damp_time": 64, "align_body": false,
+                                                    "align_speed": 0, "align_limit": 0})")));
+  EXPECT_ERROR(with(R"("pelvis": {"max_offset": -0.01})"), "$.characters[0].pelvis.max_offset", "must be >= 0");
+  EXPECT_ERROR(with(R"("pelvis": {"max_offset": 64.01})"), "$.characters[0].pelvis.max_offset", "must be <= 64");
+  EXPECT_ERROR(with(R"("pelvis": {"damp_time": -1})"), "$.characters[0].pelvis.damp_time", "must be >= 0");
+  EXPECT_ERROR(with(R"("pelvis": {"damp_time": 65})"), "$.characters[0].pelvis.damp_time", "must be <= 64");
+  EXPECT_ERROR(with(R"("pelvis": {"align_body": 2})"), "$.characters[0].pelvis.align_body", "must be true or false");
+  EXPECT_ERROR(with(R"("pelvis": {"align_body": "yes"})"), "$.characters[0].pelvis.align_body", "must be true or false");
+  EXPECT_ERROR(with(R"("pelvis": {"align_speed": 3600.5})"), "$.characters[0].pelvis.align_speed", "must be <= 3600");
+  EXPECT_ERROR(with(R"("pelvis": {"align_speed": -1})"), "$.characters[0].pelvis.align_speed", "must be >= 0");
+  EXPECT_ERROR(with(R"("pelvis": {"align_limit": 90.5})"), "$.characters[0].pelvis.align_limit", "must be <= 90");
+  EXPECT_ERROR(with(R"("pelvis": {"align_limit": -5})"), "$.characters[0].pelvis.align_limit", "must be >= 0");
+  EXPECT_ERROR(with(R"("pelvis": {"align_limit": "30"})"), "$.characters[0].pelvis.align_limit", "must be a number");
+  EXPECT_ERROR(with(R"("pelvis": {"align": true})"), "$.characters[0].pelvis.align",
+               "unknown key (expected one of: adjust_vertically, damp, max_leg_length, min_leg_length, adjust_speed, "
+               "max_offset, damp_time, align_body, align_speed, align_limit)");
+  EXPECT_ERROR(with("", R"("bounds": {"body": -1})"), "$.bounds.body", "must be >= 0");
+  EXPECT_ERROR(with("", R"("segments": [{"bounds": {"body": true}}])"), "$.segments[0].bounds.body", "number");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_full_round_trip),
@@ -941,6 +993,7 @@ int main(void) {
       cmocka_unit_test(test_arguments_and_files),
       cmocka_unit_test(test_examples),
       cmocka_unit_test(test_moving_ground_new_settings_and_bounds),
+      cmocka_unit_test(test_pelvis_2_0_fields_and_body_bound),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,6 +1,7 @@
-// mfp-sim's measures of what a player would see (tools/mfp-sim/measures.h) and --check's
-// bounds: taken on hand-placed feet over planes, and on hand-made records, whose answers come
-// from geometry; and once through real runs, on a 20° slope and a moving platform.
+// mfp-sim's measures of what a player would see (tools/mfp-sim/measures.h, body_tilt.h) and
+// --check's bounds: taken on hand-placed feet over planes, and on hand-made records, whose answers
+// come from geometry; and once through real runs, on a 20° slope, a moving platform and a 12° ramp
+// under a quadruped.
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -24,6 +25,7 @@ extern "C" {
 
 // The writers are part of the mfp-sim program, not of the library: this test
 // links the program's objects but main.o (the Makefile's SIM_LIB_OBJ).
+#include "../tools/mfp-sim/body_tilt.h"
 #include "../tools/mfp-sim/csv.h"
 #include "../tools/mfp-sim/measures.h"
 #include "../tools/mfp-sim/run.h"
@@ -58,6 +60,11 @@ mfp_quat about_x(double degrees) {
 mfp_quat about_y(double degrees) {
   const double h = degrees * kPi / 360;
   return {0, fx(sin(h)), 0, fx(cos(h))};
+}
+
+mfp_quat about_z(double degrees) {
+  const double h = degrees * kPi / 360;
+  return {0, 0, fx(sin(h)), fx(cos(h))};
 }
 
 mfp_ground *plane_ground(double nx, double ny, double nz) {
@@ -235,6 +242,152 @@ void test_check_holds_each_bound(void **) {
   fclose(out);
 }
 
+// ------------------------------------------------------------- the body
+
+// Four limbs at their defaults (up +y, forward +z).
+sim::CharacterSpec four_limbs() { return character("four", sim::GaitKind::kQuadrupedWalk, 4); }
+
+// A frame with the four placed ankles 0.1 m over the plane through the
+// origin whose height is y = z tan(pitch) + x tan(roll): feet at z = 0, hands
+// 0.6 m ahead along `ahead` (the root turned by yaw), 0.12 m to either side.
+sim::CharacterFrame on_plane(double pitch, double roll, double yaw) {
+  sim::CharacterFrame cf{};
+  cf.root_rotation = about_y(yaw);
+  const double a = yaw * kPi / 180;
+  const double fx_ = sin(a), fz = cos(a);  // forward
+  for (int l = 0; l < 4; ++l) {
+    const double side = l % 2 ? 0.12 : -0.12, ahead = l >= 2 ? 0.6 : 0;
+    // right = (cos yaw, 0, -sin yaw): up x forward's side, as the gait has it.
+    const double x = ahead * fx_ + side * fz, z = ahead * fz - side * fx_;
+    const double y = z * tan(pitch * kPi / 180) + x * tan(roll * kPi / 180);
+    cf.limbs[l] = placed_foot(v3(x, y + 0.1, z), kIdentity);
+  }
+  return cf;
+}
+
+mfp_ground *tilted_plane(double pitch, double roll) {  // y = z tan(pitch) + x tan(roll)
+  return plane_ground(-tan(roll * kPi / 180), 1, -tan(pitch * kPi / 180));
+}
+
+// How far the body's pitch and roll are from the ground's: the larger, degrees.
+double off_ground(const sim::BodyTilt &t) {
+  return fmax(fabs(t.body_pitch - t.ground_pitch), fabs(t.body_roll - t.ground_roll));
+}
+
+// On a plane rising 12° along the spine: the ground's pitch is 12° and its
+// roll 0, whatever the body; a body left as animated is 12° off it, one
+// turned by the rotation taking up onto the plane's normal (12° about +x,
+// turning +y toward -z) is on it. The same across: 7° about -z, along +x.
+void test_body_tilt_against_a_plane(void **) {
+  mfp_ground *g = tilted_plane(12, 0);
+  sim::CharacterFrame cf = on_plane(12, 0, 0);
+  sim::BodyTilt t = sim::measure_body_tilt(g, cf, four_limbs());
+  assert_true(t.measured);
+  assert_true(fabs(t.ground_pitch - 12) < 0.01 && fabs(t.ground_roll) < 0.01);
+  assert_true(t.body_pitch == 0 && t.body_roll == 0);
+  assert_true(fabs(off_ground(t) - 12) < 0.01);
+  cf.body_rotation = about_x(-12);  // y -> (0, cos 12°, -sin 12°), the plane's normal
+  t = sim::measure_body_tilt(g, cf, four_limbs());
+  assert_true(fabs(t.body_pitch - 12) < 0.01 && fabs(t.body_roll) < 0.01);
+  assert_true(off_ground(t) < 0.01);
+  cf.body_rotation = about_x(12);  // the wrong way: 24° off
+  assert_true(fabs(off_ground(sim::measure_body_tilt(g, cf, four_limbs())) - 24) < 0.01);
+  mfp_ground_destroy(g);
+
+  // Rising 7° to the right (+x, the side axis up x forward): roll 7°, taken
+  // up by 7° about +z (y -> (-sin 7°, cos 7°, 0)).
+  g = tilted_plane(0, 7);
+  cf = on_plane(0, 7, 0);
+  t = sim::measure_body_tilt(g, cf, four_limbs());
+  assert_true(fabs(t.ground_roll - 7) < 0.01 && fabs(t.ground_pitch) < 0.01);
+  cf.body_rotation = about_z(7);
+  t = sim::measure_body_tilt(g, cf, four_limbs());
+  assert_true(fabs(t.body_roll - 7) < 0.01 && off_ground(t) < 0.01);
+  mfp_ground_destroy(g);
+
+  // Facing +x (yawed 90°) on the plane rising 10° along +x: the pitch is the spine's.
+  g = tilted_plane(0, 10);
+  t = sim::measure_body_tilt(g, on_plane(0, 10, 90), four_limbs());
+  assert_true(fabs(t.ground_pitch - 10) < 0.01 && fabs(t.ground_roll) < 0.01);
+  mfp_ground_destroy(g);
+}
+
+// Three limbs are enough; two, three in a line, or no ground under them are not.
+void test_body_tilt_needs_three_limbs_on_ground(void **) {
+  mfp_ground *g = tilted_plane(12, 0);
+  sim::CharacterFrame cf = on_plane(12, 0, 0);
+  cf.limbs[3].flags = 0;  // the right hand inactive
+  sim::BodyTilt t = sim::measure_body_tilt(g, cf, four_limbs());
+  assert_true(t.measured && fabs(t.ground_pitch - 12) < 0.01);
+  cf.limbs[2].flags = 0;
+  assert_false(sim::measure_body_tilt(g, cf, four_limbs()).measured);
+  cf = on_plane(12, 0, 0);
+  for (int l = 0; l < 4; ++l) cf.limbs[l].ik.x = 0;  // all on the spine's line
+  assert_false(sim::measure_body_tilt(g, cf, four_limbs()).measured);
+  mfp_ground *empty = nullptr;
+  assert_int_equal(mfp_ground_create(nullptr, &empty), MFP_OK);
+  assert_false(sim::measure_body_tilt(empty, on_plane(12, 0, 0), four_limbs()).measured);
+  mfp_ground_destroy(empty);
+  mfp_ground_destroy(g);
+}
+
+// --check on the body: over its bound fails, within passes, and a bounded
+// body that was never measured (fewer than three limbs) fails too.
+void test_check_holds_the_body(void **) {
+  sim::SegmentSummary row;
+  row.name = "hill";
+  row.character = "quadruped";
+  row.body_measured = true;
+  row.body_off = 2.0;
+  FILE *out = tmpfile();
+  assert_non_null(out);
+  assert_true(sim::check_bounds(out, {row}));  // unbounded by default
+  row.bounds.body = fx(1);
+  assert_false(sim::check_bounds(out, {row}));
+  row.bounds.body = fx(2.5);
+  assert_true(sim::check_bounds(out, {row}));
+  row.body_measured = false;
+  row.body_off = 0;
+  assert_false(sim::check_bounds(out, {row}));
+  fclose(out);
+}
+
+// A real run: a quadruped walking up a 12° plane. With align_body its body
+// settles onto the plane (its pitch within 0.1° of 12° once turned, 12° at
+// 90°/s in well under the first second); as animated it stays 12° off.
+void test_a_quadruped_aligns_its_body_on_a_ramp(void **) {
+  const double pitch = 12;
+  sim::Scenario s;
+  s.name = "ramp";
+  s.frames = 180;
+  sim::Shape ramp;
+  ramp.kind = sim::ShapeKind::kPlane;
+  ramp.vector = v3(0, 1, -tan(pitch * kPi / 180));
+  s.ground.push_back(ramp);
+  for (int aligned = 0; aligned < 2; ++aligned) {
+    sim::CharacterSpec q = four_limbs();
+    q.name = aligned ? "aligned" : "animated";
+    q.gait.speed = fx(0.6);
+    q.pelvis.align_body = aligned;
+    for (mfp_limb_def &d : q.limbs) d.auto_extra_ray_distance = 1, d.extra_ray_distance_max = fx(0.4);
+    s.characters.push_back(q);
+    s.segments.push_back({q.name, aligned, 60, s.frames, false, {}});
+  }
+  sim::RunOptions options;
+  sim::RunRecord r;
+  std::string error;
+  assert_true(sim::run_scenario(s, options, &r, &error));
+  const std::vector<sim::SegmentSummary> rows = sim::summarize(s, r);
+  print_message("on a %.0f deg ramp: ground %.3f/%.3f deg; body off it %.3f deg as animated, %.3f deg aligned\n",
+                pitch, rows[1].ground_pitch, rows[1].ground_roll, rows[0].body_off, rows[1].body_off);
+  for (const sim::SegmentSummary &row : rows) {
+    assert_true(row.body_measured);
+    assert_true(fabs(row.ground_pitch - pitch) < 0.05 && row.ground_roll < 0.05);
+  }
+  assert_true(fabs(rows[0].body_off - pitch) < 0.05);
+  assert_true(rows[1].body_off < 0.1);
+}
+
 // A real run with Mec's defaults walking up a 20° plane: the heel sinks
 // foot_height (1 - cos 20°) = 6.03 mm, and no more.
 void test_mec_sinks_the_heel_on_a_20_degree_slope(void **) {
@@ -299,6 +452,10 @@ int main(void) {
       cmocka_unit_test(test_check_holds_each_bound),
       cmocka_unit_test(test_mec_sinks_the_heel_on_a_20_degree_slope),
       cmocka_unit_test(test_a_platform_moves_under_its_rider),
+      cmocka_unit_test(test_body_tilt_against_a_plane),
+      cmocka_unit_test(test_body_tilt_needs_three_limbs_on_ground),
+      cmocka_unit_test(test_check_holds_the_body),
+      cmocka_unit_test(test_a_quadruped_aligns_its_body_on_a_ramp),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -339,16 +339,16 @@ void test_crowd_names_and_empty_runs(void **) {
   require_xmllint();
   sim::Scenario s = make_scenario();
   sim::RunRecord r = make_record(s);
-  s.name = "crowd <of> \"ten\" & 'more' \x01 \xff\xfe caf\xc3\xa9";
+  s.name = "crowd <of> \"eleven\" & 'more' \x01 \xff\xfe caf\xc3\xa9";
   const sim::CharacterSpec walker = s.characters[0];
-  for (int c = 2; c < 10; ++c) {
+  for (int c = 2; c < 11; ++c) {
     sim::CharacterSpec ch = walker;
     ch.name = "w<" + std::to_string(c) + ">";
     s.characters.push_back(ch);
   }
   for (auto &frame : r.frames) {
     const sim::CharacterFrame first = frame[0];
-    for (int c = 2; c < 10; ++c) {
+    for (int c = 2; c < 11; ++c) {
       sim::CharacterFrame cf = first;
       cf.root.x += fx(0.5 * c);
       for (auto &l : cf.limbs) l.ik.x += fx(0.5 * c), l.fk.x += fx(0.5 * c), l.contact.x += fx(0.5 * c);
@@ -360,13 +360,13 @@ void test_crowd_names_and_empty_runs(void **) {
   assert_true(sim::write_svg(s, r, path.c_str(), &error));
   assert_well_formed_xml(path);
   const std::string svg = read_all(path);
-  assert_true(svg.find("showing the first 9 of 10 characters") != std::string::npos);
-  assert_true(svg.find("crowd &lt;of&gt; &quot;ten&quot; &amp; &apos;more&apos; ? ?? caf\xc3\xa9") != std::string::npos);
-  assert_true(svg.find("Character 8: w&lt;8&gt;") != std::string::npos);
-  assert_true(svg.find("Character 9:") == std::string::npos);
+  assert_true(svg.find("showing the first 10 of 11 characters") != std::string::npos);
+  assert_true(svg.find("crowd &lt;of&gt; &quot;eleven&quot; &amp; &apos;more&apos; ? ?? caf\xc3\xa9") != std::string::npos);
+  assert_true(svg.find("Character 9: w&lt;9&gt;") != std::string::npos);
+  assert_true(svg.find("Character 10:") == std::string::npos);
   assert_true(sim::write_csv(s, r, temp_path("crowd.csv").c_str(), &error));
   const std::string csv = read_all(temp_path("crowd.csv"));
-  assert_int_equal((int)split(csv, '\n').size() - 1, 1 + kFrames * (2 + 3 + 8 * 2));
+  assert_int_equal((int)split(csv, '\n').size() - 1, 1 + kFrames * (2 + 3 + 9 * 2));
 
   sim::RunRecord empty;
   const std::string epath = temp_path("empty.svg");

@@ -6,6 +6,21 @@ namespace sim {
 
 using namespace course_detail;
 
+namespace {
+
+constexpr int32_t kSettled = 60;  // frames: the limbs faded in, the body turned
+
+// The last character's segment [first, end); with align_body, its body's
+// pitch and roll held to within `degrees` of the ground's under its limbs.
+void body_segment(Scenario *s, const char *name, int32_t first, int32_t end, double degrees) {
+  const int32_t c = (int32_t)s->characters.size() - 1;
+  Segment seg{name, c, first, end, false, s->bounds};
+  if (s->characters.back().pelvis.align_body) seg.bounds.body = m(degrees);
+  s->segments.push_back(seg);
+}
+
+}  // namespace
+
 Scenario builtin_course() {
   Scenario s;
   s.name = "built-in course";
@@ -53,7 +68,20 @@ Scenario builtin_course() {
   quadruped.gait.kind = GaitKind::kQuadrupedWalk;
   quadruped.gait.start = v3(8, 0, -1);
   quadruped.gait.speed = m(0.6);
-  s.characters.push_back(quadruped);
+  quadruped.rig.hip_width = m(0.2);  // a 0.4 m track under a 0.6 m body
+  // Twice: as animated, then with the body turned to the hill (align_body).
+  // The hands reach the hill's foot (z = 8) at 14 s. On the hill the body
+  // follows the plane of the three or four grounded contacts, which on the
+  // curved hill (and with the feet staggered by the gait) is within 5° of
+  // the plane fitted through the ground under all four limbs.
+  const int32_t hill = 13 * 60;
+  for (int aligned = 0; aligned < 2; ++aligned) {
+    quadruped.name = aligned ? "quadruped 2.0" : "quadruped";
+    quadruped.pelvis.align_body = aligned;
+    s.characters.push_back(quadruped);
+    body_segment(&s, "flat", kSettled, hill, 0.01);
+    body_segment(&s, "hill", hill, s.frames, 5);
+  }
 
   CharacterSpec climber = character("climber", 4);
   for (mfp_limb_def &d : climber.limbs) {
@@ -69,7 +97,11 @@ Scenario builtin_course() {
   Event tilt;  // halfway up, the wall leans: a new up vector for every limb
   tilt.frame = s.frames / 2, tilt.kind = EventKind::kSetUp, tilt.up = v3(1, 0.08, 0);
   climber.events.push_back(tilt);
+  climber.pelvis.align_body = 1;  // the body follows the wall, not the limbs' up vector
   s.characters.push_back(climber);
+  // On the flat wall every plane of contacts is the wall's: the body on it exactly.
+  body_segment(&s, "wall", kSettled, tilt.frame, 0.01);
+  body_segment(&s, "leaning wall", tilt.frame + kSettled / 2, s.frames, 0.01);  // half a second after the lean
 
   CharacterSpec idler = character("idler", 2);
   idler.gait.kind = GaitKind::kIdle;

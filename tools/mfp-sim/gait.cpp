@@ -50,7 +50,11 @@ void pose(const CharacterSpec &c, mfp_ground *ground, int32_t frame, mfp_fixed d
   const bool climbing = g.kind == GaitKind::kClimb;
   const bool moving = g.kind == GaitKind::kWalk || g.kind == GaitKind::kRun || g.kind == GaitKind::kQuadrupedWalk ||
                       climbing;
-  const mfp_fixed duty = g.kind == GaitKind::kRun ? 22938 /* 0.35 */ : MFP_FIXED_ONE / 2;
+  // The share of a cycle each foot is on the ground. Four limbs move one at
+  // a time (0.75, phases a quarter apart), as a walking quadruped or a
+  // climber does, so three are on the ground at every moment.
+  const bool four_limbed = g.kind == GaitKind::kQuadrupedWalk || climbing;
+  const mfp_fixed duty = g.kind == GaitKind::kRun ? 22938 /* 0.35 */ : four_limbed ? 3 * MFP_FIXED_ONE / 4 : MFP_FIXED_ONE / 2;
 
   // The frame the gait moves in: up, forward (the heading, or up the wall),
   // right.

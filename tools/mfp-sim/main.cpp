@@ -26,13 +26,14 @@ int usage() {
   fprintf(stderr,
           "usage: mfp-sim [SCENARIO.json] [--svg FILE] [--csv FILE] [--record FILE] [--frames N] [--quiet] [--check]\n"
           "  no scenario: the built-in course\n"
-          "  --svg FILE     a picture: side view (terrain, FK and placed foot paths, contacts, plants, pelvis)\n"
+          "  --svg FILE     a picture: side view (terrain, FK and placed foot paths, contacts, plants, pelvis,\n"
+          "                 backs turned by align_body)\n"
           "                 and top view (footprints)\n"
           "  --csv FILE     a per-frame trace\n"
           "  --record FILE  a golden trace (tools/trace/TRACE_FORMAT.md)\n"
           "  --frames N     stop after N frames\n"
           "  --quiet        print nothing but errors and --check's verdict\n"
-          "  --check        exit 1 unless every segment is within its bounds (sole, pop, stretch, skate;\n"
+          "  --check        exit 1 unless every segment is within its bounds (sole, pop, stretch, skate, body;\n"
           "                 SCENARIO_FORMAT.md, \"bounds\") and gaps fall back to FK\n");
   return 2;
 }

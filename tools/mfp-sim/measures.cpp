@@ -1,5 +1,6 @@
 #include "measures.h"
 
+#include "probe.h"
 #include "svg/geometry.h"
 
 namespace sim {
@@ -7,24 +8,6 @@ namespace {
 
 using svg_detail::Quat;
 using svg_detail::V3;
-
-constexpr double kProbeLift = 0.5;   // m: probes start this far above the point along up
-constexpr double kProbeReach = 1.0;  // m: and find ground this far below it
-
-mfp_vec3 fixed_vec(const V3 &v) {
-  return {mfp_fixed_from_double(v.x), mfp_fixed_from_double(v.y), mfp_fixed_from_double(v.z)};
-}
-
-// One ray straight down along the unit up from kProbeLift above point.
-bool probe_down(mfp_ground *ground, const V3 &point, const V3 &up, mfp_hit *hit) {
-  mfp_ray ray = {};
-  ray.origin = fixed_vec(svg_detail::add(point, svg_detail::mul(up, kProbeLift)));
-  ray.direction = fixed_vec(svg_detail::mul(up, -1));
-  ray.max_distance = mfp_fixed_from_double(kProbeLift + kProbeReach);
-  ray.layer_mask = 0xFFFFFFFFu;
-  *hit = mfp_hit{};
-  return mfp_ground_raycast(&ray, hit, 1, ground) == 0 && hit->hit == 1;
-}
 
 // The FK heading frame's forward: R * forward flattened onto the plane
 // normal to up; the root's Q * forward when that is degenerate; else any

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "angles.h"
+#include "body_tilt.h"
 #include "gait.h"
 #include "ground_build.h"
 #include "measures.h"
@@ -208,7 +209,9 @@ bool run_scenario(const Scenario &s, const RunOptions &options, RunRecord *out, 
     for (size_t i = 0; i < n; ++i) {
       CharacterFrame &cf = out->frames[f][i];
       cf.root = inputs[i].root_position;
+      cf.root_rotation = inputs[i].root_rotation;
       cf.pelvis_offset = outputs[i].pelvis_offset;
+      cf.body_rotation = outputs[i].body_rotation;
       for (const mfp_limb_def &d : s.characters[i].limbs) {
         const mfp_limb_output &o = outputs[i].limbs[d.limb];
         LimbFrame &lf = cf.limbs[d.limb];
@@ -234,6 +237,7 @@ bool run_scenario(const Scenario &s, const RunOptions &options, RunRecord *out, 
           lf.sole_gap = sole.gap;
         }
       }
+      cf.body = measure_body_tilt(engine.ground, cf, s.characters[i]);
       out->rays_per_character[f][i] = engine.rays[i];
       out->rays_per_step[f] += engine.rays[i];
       trace_u64(&hashes, trace_output_hash(&outputs[i]));

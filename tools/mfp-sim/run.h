@@ -34,10 +34,22 @@ struct LimbFrame {
   double skate = 0;            // a holding plant's drift over the surface since it began, normal to up
 };
 
+// The body against the ground under the limbs (body_tilt.h), in degrees:
+// slopes along the spine (pitch) and across it (roll), in the frame of the
+// limbs' mean up vector.
+struct BodyTilt {
+  bool measured = false;      // three limbs or more found ground under them, not in a line
+  double ground_pitch = 0, ground_roll = 0;  // the ground plane fitted through the points under the limbs
+  double body_pitch = 0, body_roll = 0;      // the plane body_rotation turns "level" (normal to up) onto
+};
+
 struct CharacterFrame {
   mfp_vec3 root;
+  mfp_quat root_rotation{0, 0, 0, MFP_FIXED_ONE};  // the animation's
   mfp_vec3 pelvis_offset;
+  mfp_quat body_rotation{0, 0, 0, MFP_FIXED_ONE};  // mfp's (mfp_frame_output.body_rotation)
   LimbFrame limbs[MFP_LIMB_COUNT];
+  BodyTilt body;
 };
 
 struct RunRecord {

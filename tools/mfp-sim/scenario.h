@@ -78,17 +78,19 @@ struct CharacterSpec {
   std::vector<Event> events;         // by frame
 };
 
-// What mfp-sim --check holds a segment to, on the measures of measures.h.
-// kUnbounded leaves a measure unchecked: by default the sole and the pop,
-// since Mec's own placement (every 2.0 limb setting at its default) sinks a
-// heel on a slope and pops over a stair lip by design; a scenario bounds
-// them where its settings should do better. A plant must always hold.
+// What mfp-sim --check holds a segment to, on the measures of measures.h
+// and body_tilt.h. kUnbounded leaves a measure unchecked: by default the
+// sole, the pop and the body, since Mec's own placement (every 2.0 setting at
+// its default) sinks a heel on a slope, pops over a stair lip and keeps the
+// body as animated by design; a scenario bounds them where its settings
+// should do better. A plant must always hold.
 constexpr mfp_fixed kUnbounded = INT32_MAX;
 struct Bounds {
   mfp_fixed sole = kUnbounded;  // m: the deepest sole corner under, and the lowest one over, the ground
   mfp_fixed pop = kUnbounded;   // m/s: the placed ankle's speed along up beyond the animation's
   int32_t stretch = 0;          // limb-frames where a solved leg fell short of its target
   mfp_fixed skate = 66;         // 0.001 m: a holding plant's drift over the surface under it
+  mfp_fixed body = kUnbounded;  // degrees: the body's pitch and roll from the ground's under the limbs
 };
 
 // A stretch of the run the summary reports on: one character, a frame range.

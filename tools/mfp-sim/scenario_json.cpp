@@ -201,6 +201,8 @@ constexpr Bound kUnit = {true, 0, false, true, MFP_FIXED_ONE, false};
 constexpr Bound kDt = {true, 0, true, true, MFP_FIXED_ONE, false};
 constexpr Bound kAngle180 = {true, 0, false, true, M(180), false};
 constexpr Bound kAngle89 = {true, 0, false, true, M(89), false};
+constexpr Bound kAngle90 = {true, 0, false, true, M(90), false};
+constexpr Bound kTurnRate3600 = {true, 0, false, true, M(3600), false};  // deg/s
 
 enum class VecKind { kPosition, kOffset, kDirection, kAny };
 
@@ -700,18 +702,33 @@ bool Loader::gait(const json &v, const std::string &path, Gait *out) {
 }
 
 bool Loader::pelvis(const json &v, const std::string &path, mfp_pelvis_def *out) {
-  if (!object(v, path, {"adjust_vertically", "damp", "max_leg_length", "min_leg_length", "adjust_speed"}))
+  if (!object(v, path, {"adjust_vertically", "damp", "max_leg_length", "min_leg_length", "adjust_speed", "max_offset",
+                        "damp_time", "align_body", "align_speed", "align_limit"}))
     return false;
-  if (const json *x = find(v, "adjust_vertically"))
-    if (!flag(*x, key_path(path, "adjust_vertically"), &out->adjust_vertically)) return false;
-  if (const json *x = find(v, "damp"))
-    if (!flag(*x, key_path(path, "damp"), &out->damp)) return false;
-  if (const json *x = find(v, "max_leg_length"))
-    if (!fixed(*x, key_path(path, "max_leg_length"), kPositiveLength, &out->max_leg_length)) return false;
-  if (const json *x = find(v, "min_leg_length"))
-    if (!fixed(*x, key_path(path, "min_leg_length"), kLength, &out->min_leg_length)) return false;
-  if (const json *x = find(v, "adjust_speed"))
-    if (!fixed(*x, key_path(path, "adjust_speed"), kLength, &out->adjust_speed)) return false;
+  // The ranges mfp_pelvis_def documents (capi/include/mfp.h).
+  const struct {
+    const char *name;
+    int32_t mfp_pelvis_def::*member;
+  } flags[] = {{"adjust_vertically", &mfp_pelvis_def::adjust_vertically},
+               {"damp", &mfp_pelvis_def::damp},
+               {"align_body", &mfp_pelvis_def::align_body}};
+  const struct {
+    const char *name;
+    mfp_fixed mfp_pelvis_def::*member;
+    Bound bound;
+  } fields[] = {{"max_leg_length", &mfp_pelvis_def::max_leg_length, kPositiveLength},
+                {"min_leg_length", &mfp_pelvis_def::min_leg_length, kLength},
+                {"adjust_speed", &mfp_pelvis_def::adjust_speed, kLength},
+                {"max_offset", &mfp_pelvis_def::max_offset, kLength},
+                {"damp_time", &mfp_pelvis_def::damp_time, kLength},
+                {"align_speed", &mfp_pelvis_def::align_speed, kTurnRate3600},
+                {"align_limit", &mfp_pelvis_def::align_limit, kAngle90}};
+  for (const auto &f : flags)
+    if (const json *x = find(v, f.name))
+      if (!flag(*x, key_path(path, f.name), &(out->*f.member))) return false;
+  for (const auto &f : fields)
+    if (const json *x = find(v, f.name))
+      if (!fixed(*x, key_path(path, f.name), f.bound, &(out->*f.member))) return false;
   if (out->min_leg_length > out->max_leg_length)
     return reject(key_path(path, find(v, "min_leg_length") ? "min_leg_length" : "max_leg_length"),
                 "min_leg_length (" + fixed_text(out->min_leg_length) + ") must be <= max_leg_length (" +
@@ -946,14 +963,14 @@ bool Loader::character(const json &v, const std::string &path, std::vector<Chara
 }
 
 // The bounds present in v onto *out: sole and skate in metres, pop in m/s,
-// stretch in limb-frames, each >= 0.
+// body in degrees, stretch in limb-frames, each >= 0.
 bool Loader::bounds(const json &v, const std::string &path, Bounds *out) {
-  if (!object(v, path, {"sole", "pop", "stretch", "skate"})) return false;
+  if (!object(v, path, {"sole", "pop", "stretch", "skate", "body"})) return false;
   constexpr Bound kNonNegative = {true, 0, false, false, 0, false};
   const struct {
     const char *name;
     mfp_fixed Bounds::*member;
-  } fields[] = {{"sole", &Bounds::sole}, {"pop", &Bounds::pop}, {"skate", &Bounds::skate}};
+  } fields[] = {{"sole", &Bounds::sole}, {"pop", &Bounds::pop}, {"skate", &Bounds::skate}, {"body", &Bounds::body}};
   for (const auto &f : fields)
     if (const json *x = find(v, f.name))
       if (!fixed(*x, key_path(path, f.name), kNonNegative, &(out->*f.member))) return false;

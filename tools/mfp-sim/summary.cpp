@@ -2,6 +2,8 @@
 
 #include <math.h>
 
+#include "body_tilt.h"
+
 namespace sim {
 namespace {
 
@@ -39,6 +41,16 @@ SegmentSummary summarize_segment(const Scenario &s, const RunRecord &r, const Se
     }
   }
   for (int32_t f = first; f < end; ++f) {
+    const BodyTilt &body = r.frames[f][seg.character].body;
+    if (!body.measured) continue;
+    out.body_measured = true;
+    out.ground_pitch = fmax(out.ground_pitch, fabs(body.ground_pitch));
+    out.ground_roll = fmax(out.ground_roll, fabs(body.ground_roll));
+    out.pitch_off = fmax(out.pitch_off, fabs(body.body_pitch - body.ground_pitch));
+    out.roll_off = fmax(out.roll_off, fabs(body.body_roll - body.ground_roll));
+  }
+  out.body_off = fmax(out.pitch_off, out.roll_off);
+  for (int32_t f = first; f < end; ++f) {
     const double y = d(r.frames[f][seg.character].pelvis_offset.y);
     if (y < out.pelvis_min) out.pelvis_min = y;
     if (y > out.pelvis_max) out.pelvis_max = y;
@@ -69,13 +81,20 @@ std::vector<SegmentSummary> summarize(const Scenario &s, const RunRecord &r) {
 void print_summary(FILE *out, const Scenario &s, const RunRecord &r, const std::vector<SegmentSummary> &rows) {
   fprintf(out, "%s: %zu characters, %zu frames of %.4f s\n\n", s.name.c_str(), s.characters.size(), r.frames.size(),
           d(s.dt));
-  fprintf(out, "%-11s %-13s %6s %9s %10s %10s %10s %7s %10s %17s %6s %8s\n", "character", "segment", "frames",
-          "grounded", "sole sink", "sole gap", "pop", "stretch", "skate", "pelvis range", "rays", "us/step");
+  fprintf(out, "%-14s %-13s %6s %9s %10s %10s %10s %7s %10s %15s %15s %17s %6s %8s\n", "character", "segment",
+          "frames", "grounded", "sole sink", "sole gap", "pop", "stretch", "skate", "ground tilt", "body off",
+          "pelvis range", "rays", "us/step");
   for (const SegmentSummary &row : rows) {
-    fprintf(out, "%-11s %-13s %6d %8.1f%% %7.3f mm %7.3f mm %6.3f m/s %7d %7.3f mm %+7.3f..%+6.3f m %6.1f %8.1f%s\n",
+    // Pitch/roll, degrees; "-" when no frame had three limbs or more on ground.
+    char tilt[48] = "-", off[48] = "-";
+    if (row.body_measured) {
+      snprintf(tilt, sizeof tilt, "%.2f/%.2f deg", row.ground_pitch, row.ground_roll);
+      snprintf(off, sizeof off, "%.2f/%.2f deg", row.pitch_off, row.roll_off);
+    }
+    fprintf(out, "%-14s %-13s %6d %8.1f%% %7.3f mm %7.3f mm %6.3f m/s %7d %7.3f mm %15s %15s %+7.3f..%+6.3f m %6.1f %8.1f%s\n",
             row.character.c_str(), row.name.c_str(), row.frames, row.grounded_percent, 1000 * row.sole_sink,
-            1000 * row.sole_gap, row.pop, row.stretch_frames, 1000 * row.skate, row.pelvis_min, row.pelvis_max,
-            row.rays_per_step, row.microseconds_per_step,
+            1000 * row.sole_gap, row.pop, row.stretch_frames, 1000 * row.skate, tilt, off, row.pelvis_min,
+            row.pelvis_max, row.rays_per_step, row.microseconds_per_step,
             row.expect_fk ? (row.fk_limb_frames > 0 ? "  (falls back to FK)" : "  (NO FK FALLBACK)") : "");
   }
   fprintf(out, "\nfinal state hashes:");
@@ -99,12 +118,15 @@ bool check_bounds(FILE *out, const std::vector<SegmentSummary> &rows) {
     over("sole gap", row.sole_gap, b.sole, 1000, "mm");
     over("pop", row.pop, b.pop, 1, "m/s");
     over("skate", row.skate, b.skate, 1000, "mm");
+    over("body off the ground", row.body_off, b.body, 1, "deg");
+    if (b.body != kUnbounded && !row.body_measured)
+      fprintf(out, "check: %s, %s: the body is bounded but never measured\n", who, where), ok = false;
     if (row.stretch_frames > b.stretch)
       fprintf(out, "check: %s, %s: %d stretched frames > %d\n", who, where, row.stretch_frames, b.stretch), ok = false;
     if (row.expect_fk && row.fk_limb_frames == 0)
       fprintf(out, "check: %s, %s: no foot fell back to FK\n", who, where), ok = false;
   }
-  if (ok) fprintf(out, "check: every segment within its bounds (sole, pop, stretch, skate; gaps in FK)\n");
+  if (ok) fprintf(out, "check: every segment within its bounds (sole, pop, stretch, skate, body; gaps in FK)\n");
   return ok;
 }
 

@@ -22,6 +22,11 @@ struct SegmentSummary {
   double pop = 0;               // m/s: the placed ankle's speed along up beyond the animation's
   int32_t stretch_frames = 0;   // limb-frames where a solved leg did not reach its target
   double skate = 0;             // m: a holding plant's drift over the surface under it
+  // The body against the ground under the limbs (body_tilt.h), the worst over the segment's frames:
+  bool body_measured = false;   // on some frame (three limbs or more found ground)
+  double ground_pitch = 0, ground_roll = 0;  // degrees: the ground's steepest slopes, along and across
+  double pitch_off = 0, roll_off = 0;        // degrees: the body's pitch and roll furthest from the ground's
+  double body_off = 0;          // degrees: the larger of pitch_off and roll_off (what the body bound holds)
   double pelvis_min = 0, pelvis_max = 0;  // m, the pelvis offset's y
   double rays_per_step = 0;     // the character's, mean
   double microseconds_per_step = 0;  // the whole batch's mean wall time
@@ -36,7 +41,7 @@ std::vector<SegmentSummary> summarize(const Scenario &s, const RunRecord &r);
 void print_summary(FILE *out, const Scenario &s, const RunRecord &r, const std::vector<SegmentSummary> &rows);
 
 // Each row within its segment's bounds (sole sink and gap, pop, stretch,
-// skate), and a segment expecting FK (a gap) with feet at IK weight 0.
+// skate, body), and a segment expecting FK (a gap) with feet at IK weight 0.
 // Prints each violation; true when there are none.
 bool check_bounds(FILE *out, const std::vector<SegmentSummary> &rows);
 

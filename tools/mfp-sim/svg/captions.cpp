@@ -27,8 +27,8 @@ void draw_caption(const std::string &text, double y, std::string *labels) {
           xml(text).c_str());
 }
 
-// The 2.0 limb settings the first limb turns on ("" for Mec's defaults), so
-// that two runs of one walk can be told apart.
+// The 2.0 settings the first limb and the pelvis turn on ("; Mec's
+// defaults" for none), so that two runs of one walk can be told apart.
 std::string settings_note(const CharacterSpec &spec) {
   if (spec.limbs.empty()) return "";
   const mfp_limb_def &l = spec.limbs[0];
@@ -40,6 +40,9 @@ std::string settings_note(const CharacterSpec &spec) {
   if (l.foot_radius) add("foot radius " + num(d(l.foot_radius), 3) + " m");
   if (l.disable_plant_speed) add("plant release " + num(d(l.disable_plant_speed), 2) + " m/s");
   if (l.transition_curve) add("smoothstep fades");
+  const mfp_pelvis_def &p = spec.pelvis;
+  if (p.align_body)
+    add("body aligned at " + num(d(p.align_speed), 0) + "°/s up to " + num(d(p.align_limit), 0) + "°");
   return note.empty() ? "; Mec's defaults" : note;
 }
 

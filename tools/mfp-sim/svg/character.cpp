@@ -1,11 +1,12 @@
 // One character's block (character.h): the two plots' layout, and the
 // layers drawn in order (svg_segments, svg_terrain, svg_limb_paths,
-// svg_footprints, svg_captions).
+// svg_body_line, svg_footprints, svg_captions).
 #include "character.h"
 
 #include <algorithm>
 #include <vector>
 
+#include "body_line.h"
 #include "captions.h"
 #include "extents.h"
 #include "footprints.h"
@@ -91,6 +92,7 @@ void draw_character(const Scenario &s, const RunRecord &r, int c, mfp_ground *gr
   draw_terrain(t, view, e, side.plot, ground, &panel->side[kTerrain]);
   draw_limb_paths(t, view, side.plot, panel);
   draw_pelvis(t, view, e, side.plot, panel);
+  draw_body_lines(t, view, side.plot, panel);
   y += side.plot.h + 32;
   draw_side_caption(t, view, e, side.scale, y, &labels);
   y += 24;

@@ -1,6 +1,10 @@
 // A character's data ranges and per-limb figures (extents.h).
 #include "extents.h"
 
+#include <initializer_list>
+
+#include "body_line.h"
+
 namespace sim {
 namespace svg_detail {
 
@@ -14,6 +18,8 @@ Extents measure_extents(const Track &t, const View &view) {
     e.across.add(view.fv(cf.root));
     e.along.add(view.fu(cf.root));
     e.pelvis_offset.add(d(cf.pelvis_offset.y));
+    if (draws_body(t) && !view.by_time)  // over time the backs are drawn to their own scale
+      for (bool turned : {false, true}) e.side_y.add(back_at(t, f, turned).shoulders.y);
     for (int l = 0; l < MFP_LIMB_COUNT; ++l) {
       if (!view.present[l]) continue;
       const LimbFrame &lf = cf.limbs[l];

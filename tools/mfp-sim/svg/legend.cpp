@@ -11,7 +11,7 @@
 namespace sim {
 namespace svg_detail {
 
-double draw_legend(const bool limbs[MFP_LIMB_COUNT], double y, std::string *out) {
+double draw_legend(const bool limbs[MFP_LIMB_COUNT], bool body, double y, std::string *out) {
   struct Item {
     std::string symbol;  // drawn with (0, 0) at the symbol's centre-left
     std::string text;
@@ -32,6 +32,13 @@ double draw_legend(const bool limbs[MFP_LIMB_COUNT], double y, std::string *out)
   items.push_back({"<path d=\"M5 4l-4.5 -8h9z\" fill=\"#555555\"/>", "plant starts"});
   snprintf(buf, sizeof buf, "<path d=\"M0 0H22\" stroke=\"%s\" stroke-width=\"1.6\"/>", kPelvisColour);
   items.push_back({buf, "pelvis height"});
+  if (body) {
+    snprintf(buf, sizeof buf, "<path d=\"M0 0H22\" stroke=\"%s\" stroke-width=\"2.4\"/><circle cx=\"0\" cy=\"0\" r=\"2.2\" fill=\"%s\"/>",
+             kBodyColour, kBodyColour);
+    items.push_back({buf, "back, hips to shoulders, turned by body_rotation"});
+    snprintf(buf, sizeof buf, "<path d=\"M0 0H22\" stroke=\"%s\" stroke-width=\"1.4\" stroke-dasharray=\"3,2\"/>", kFkColour);
+    items.push_back({buf, "back as animated"});
+  }
   items.push_back({"<rect x=\"0\" y=\"-4\" width=\"14\" height=\"8\" rx=\"2\" fill=\"#555555\" fill-opacity=\"0.22\" stroke=\"#555555\"/>",
                    "footprint (top view)"});
   items.push_back({"<path d=\"M6 -7V7\" stroke=\"#5555aa\" stroke-dasharray=\"3,2\"/>", "segment boundary"});

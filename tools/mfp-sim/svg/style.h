@@ -15,7 +15,7 @@ constexpr double kWidth = 1200;
 constexpr double kLeft = 78;   // plot area's left edge
 constexpr double kRight = 24;  // and the margin after it
 constexpr double kPlotW = kWidth - kLeft - kRight;
-constexpr int kMaxPanels = 9;          // characters drawn; a crowd shows its first few
+constexpr int kMaxPanels = 10;         // characters drawn; a crowd shows its first few
 constexpr double kMinStepPx = 0.8;     // polyline decimation: drop points closer than this
 constexpr double kDotSpacingPx = 3.0;  // contacts and footprint dots: at most one per this
 constexpr int kTerrainSamples = 550;   // rays per terrain profile
@@ -25,6 +25,7 @@ constexpr double kFontSize = 11;
 constexpr const char *kLimbName[MFP_LIMB_COUNT] = {"left foot", "right foot", "left hand", "right hand"};
 constexpr const char *kLimbColour[MFP_LIMB_COUNT] = {"#1f6fb4", "#d62728", "#2ca02c", "#e07b00"};
 constexpr const char *kPelvisColour = "#7b3fa0";
+constexpr const char *kBodyColour = "#1a1a1a";  // the back turned by body_rotation (the animated one: kFkColour)
 constexpr const char *kFkColour = "#8a8a8a";
 constexpr const char *kTerrainFill = "#e6dcc6";
 constexpr const char *kTerrainLine = "#8c7a5b";
@@ -33,8 +34,8 @@ constexpr const char *kText = "#222222";
 // ------------------------------------------------------------------ layers
 // Each layer is one group of the document holding every panel's part of it,
 // in this order (later layers drawn over earlier ones).
-enum Layer { kAxes, kTerrain, kSegments, kFk, kPelvis, kIk, kContacts, kPlants, kFootprints, kLabels, kLayerCount };
-constexpr const char *kLayerId[kLayerCount] = {"axes",    "terrain",  "segments", "fk-paths",   "pelvis",
+enum Layer { kAxes, kTerrain, kSegments, kFk, kPelvis, kBody, kIk, kContacts, kPlants, kFootprints, kLabels, kLayerCount };
+constexpr const char *kLayerId[kLayerCount] = {"axes",     "terrain",  "segments", "fk-paths",   "pelvis", "body",
                                                "ik-paths", "contacts", "plants",   "footprints", "labels"};
 // The layer group's own attributes: one place for every panel's strokes.
 constexpr const char *kLayerStyle[kLayerCount] = {
@@ -43,6 +44,7 @@ constexpr const char *kLayerStyle[kLayerCount] = {
     "",
     "fill=\"none\" stroke=\"#8a8a8a\" stroke-width=\"1\" stroke-dasharray=\"4,3\" stroke-linejoin=\"round\" stroke-linecap=\"round\"",
     "fill=\"none\" stroke=\"#7b3fa0\" stroke-width=\"1.6\" stroke-linejoin=\"round\" stroke-linecap=\"round\"",
+    "fill=\"none\" stroke-linecap=\"round\"",
     "fill=\"none\" stroke-width=\"1.6\" stroke-linejoin=\"round\" stroke-linecap=\"round\"",
     "fill-opacity=\"0.75\"",
     "stroke=\"#ffffff\" stroke-width=\"0.6\"",

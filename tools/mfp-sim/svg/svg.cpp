@@ -37,12 +37,18 @@ std::string page_subtitle(const Scenario &s, int frames, int drawn, const std::s
   return sub;
 }
 
-// The limbs of the first `drawn` characters, for the legend.
-void limbs_used(const Scenario &s, int drawn, bool used[MFP_LIMB_COUNT]) {
+// The limbs of the first `drawn` characters, for the legend; true when one
+// of them has align_body (its back is drawn).
+bool limbs_used(const Scenario &s, int drawn, bool used[MFP_LIMB_COUNT]) {
   for (int l = 0; l < MFP_LIMB_COUNT; ++l) used[l] = false;
-  for (int c = 0; c < drawn; ++c)
-    for (const mfp_limb_def &def : s.characters[(size_t)c].limbs)
+  bool body = false;
+  for (int c = 0; c < drawn; ++c) {
+    const CharacterSpec &spec = s.characters[(size_t)c];
+    body = body || (spec.pelvis.align_body && !spec.limbs.empty());
+    for (const mfp_limb_def &def : spec.limbs)
       if (def.limb >= 0 && def.limb < MFP_LIMB_COUNT) used[def.limb] = true;
+  }
+  return body;
 }
 
 // Character c's part of a layer (if any) in its own group, clipped to the
@@ -66,7 +72,7 @@ std::string assemble(const std::string &title, const std::string &sub, double he
   appendf(&doc, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"%.0f\">\n",
           kWidth, height, kWidth, height, kFontSize);
   appendf(&doc, "<title>%s</title>\n", xml(title).c_str());
-  appendf(&doc, "<desc>%s. Side view: terrain, FK and placed ankle paths, contacts, plant starts, pelvis height. Top view: footprints.</desc>\n",
+  appendf(&doc, "<desc>%s. Side view: terrain, FK and placed ankle paths, contacts, plant starts, pelvis height, aligned bodies. Top view: footprints.</desc>\n",
           xml(sub).c_str());
   doc += "<defs>\n" + defs + "</defs>\n";
   appendf(&doc, "<rect x=\"0\" y=\"0\" width=\"%.0f\" height=\"%.0f\" fill=\"#ffffff\"/>\n", kWidth, height);
@@ -111,9 +117,9 @@ bool write_svg(const Scenario &s, const RunRecord &r, const char *path, std::str
           xml(sub).c_str());
 
   bool limbs[MFP_LIMB_COUNT];
-  limbs_used(s, drawn, limbs);
+  const bool body = limbs_used(s, drawn, limbs);
   std::string legend;
-  double y = draw_legend(limbs, 72, &legend) + 10;
+  double y = draw_legend(limbs, body, 72, &legend) + 10;
 
   std::vector<Panel> panels((size_t)drawn);
   for (int c = 0; c < drawn; ++c) draw_character(s, r, c, ground, &y, &panels[(size_t)c], &defs);
