@@ -1,11 +1,14 @@
 // Fuzz target: sequences of C API calls on a context with a hostile raycast callback, and
 // two-phase steps (begin, fuzzed hits, end or cancel) with other calls interleaved while open.
 // Invariants (docs/DESIGN.md, "Bad input"): every status is documented; successful steps give
-// in-range outputs with unit rotations; a failed call leaves the state hash of every character it
-// names unchanged; while a step is open, every call that would change, save, load or step one of
-// its characters, or grow or step the context, gives MFP_ERR_IN_STEP; a cancelled step changes
-// nothing; and the same sequence run again on a second context gives identical statuses and
-// hashes.
+// in-range outputs with unit rotations, and a body_rotation within the pelvis's align_limit (the
+// identity without align_body); a struct_size outside the accepted range (mfp.h, "Conventions")
+// is never accepted, and MFP_ERR_STRUCT_SIZE comes only from one; a failed call leaves the state
+// hash of every character it names unchanged; while a step is open, every call that would
+// change, save, load or step one of its characters, or grow or step the context, gives
+// MFP_ERR_IN_STEP; a cancelled step changes nothing; and the same sequence run again on a second
+// context gives identical statuses and hashes. Besides arbitrary frames, characters now and then
+// stand still for a few frames on tame hits (every limb grounded), so that their bodies align.
 #include <vector>
 
 #include "fuzzed_inputs.h"
@@ -15,6 +18,29 @@
 namespace {
 
 const int kMaxCharacters = 4;
+
+// Whether a struct's struct_size is one the library accepts.
+bool size_ok(const mfp_limb_def &d) { return fuzz::size_accepted(d.struct_size, MFP_SIZE_2_0_LIMB_DEF, sizeof d); }
+bool size_ok(const mfp_pelvis_def &d) { return fuzz::size_accepted(d.struct_size, MFP_SIZE_2_0_PELVIS_DEF, sizeof d); }
+bool size_ok(const mfp_character_def &d) {
+    return fuzz::size_accepted(d.struct_size, MFP_SIZE_2_0_CHARACTER_DEF, sizeof d);
+}
+bool size_ok(const mfp_frame_input &d) { return fuzz::size_accepted(d.struct_size, MFP_SIZE_2_0_FRAME_INPUT, sizeof d); }
+bool size_ok(const mfp_frame_output &d) {
+    return fuzz::size_accepted(d.struct_size, MFP_SIZE_2_0_FRAME_OUTPUT, sizeof d);
+}
+template <class T>
+bool sizes_ok(const T *array, int32_t count) {
+    for (int32_t i = 0; i < count; ++i)
+        if (!size_ok(array[i])) return false;
+    return true;
+}
+
+// A call's status against the struct_sizes it was given (all_ok: each one accepted).
+void check_sizes(mfp_status status, bool all_ok) {
+    if (!all_ok && status == MFP_OK) fuzz::violation("a struct_size outside the accepted range was accepted", 0);
+    if (all_ok && status == MFP_ERR_STRUCT_SIZE) fuzz::violation("MFP_ERR_STRUCT_SIZE with every struct_size accepted", 0);
+}
 
 struct Slot {
     mfp_character *character = nullptr;
@@ -37,7 +63,7 @@ public:
     ~Session() { mfp_context_destroy(context_); }
 
     std::vector<uint64_t> run() {
-        for (int op = 0; op < 64 && data_.remaining_bytes() > 0; ++op) call(data_.ConsumeIntegralInRange<int>(0, 14));
+        for (int op = 0; op < 64 && data_.remaining_bytes() > 0; ++op) call(data_.ConsumeIntegralInRange<int>(0, 16));
         return log_;
     }
 
@@ -58,6 +84,14 @@ private:
         return h;
     }
     int pick() { return data_.ConsumeIntegralInRange<int>(0, kMaxCharacters - 1); }
+    // Slot s's output of a successful step.
+    void check_step_output(const mfp_frame_output &out, int s) {
+        fuzz::check_output(out, slots_[s].limbs);
+        mfp_pelvis_def pelvis;
+        mfp_pelvis_def_default(&pelvis);
+        if (mfp_get_pelvis_def(slots_[s].character, &pelvis) != MFP_OK) fuzz::violation("get_pelvis_def failed", 0);
+        fuzz::check_body_rotation(out.body_rotation, pelvis);
+    }
     int32_t limb() { return data_.ConsumeIntegralInRange<int32_t>(-1, MFP_LIMB_COUNT); }
 
     void create(int s) {
@@ -71,9 +105,12 @@ private:
         def.limbs = limbs;
         def.pelvis = data_.ConsumeBool() ? &pelvis : nullptr;
         def.layer_mask = data_.ConsumeIntegral<uint32_t>();
+        def.struct_size = fuzz::struct_size(data_, MFP_SIZE_2_0_CHARACTER_DEF, sizeof def);
         mfp_character *ch = nullptr;
         const mfp_status status = mfp_character_create(context_, &def, &ch);
         after(status, -1, 0);
+        const int32_t limbs_read = def.limb_count < MFP_LIMB_COUNT ? def.limb_count : MFP_LIMB_COUNT;
+        check_sizes(status, size_ok(def) && (!def.pelvis || size_ok(pelvis)) && sizes_ok(limbs, limbs_read));
         if (status != MFP_OK) return;
         mfp_character_destroy(slots_[s].character);
         slots_[s] = Slot{ch, 0, {}};
@@ -85,16 +122,17 @@ private:
         fuzz::frame_input(data_, &in);
         mfp_frame_output out;
         std::memset(&out, 0, sizeof out);
-        out.struct_size = data_.ConsumeIntegralInRange<int>(0, 31) == 0 ? 0 : sizeof out;
+        out.struct_size = fuzz::struct_size(data_, MFP_SIZE_2_0_FRAME_OUTPUT, sizeof out);
         const mfp_frame_output before = out;
         const uint64_t h = hash(s);
         const mfp_status status = mfp_step(slots_[s].character, &in, &out);
         after(status, s, h);
+        check_sizes(status, size_ok(in) && size_ok(out));
         if (status != MFP_OK) {
             if (std::memcmp(&out, &before, sizeof out) != 0) fuzz::violation("a failed step wrote its output", status);
             return;
         }
-        fuzz::check_output(out, slots_[s].limbs);
+        check_step_output(out, s);
         log_.push_back(trace_output_hash(&out));
     }
 
@@ -117,7 +155,7 @@ private:
         for (int32_t i = 0; i < b->count; ++i) {
             fuzz::frame_input(data_, &b->inputs[i]);
             std::memset(&b->outputs[i], 0, sizeof b->outputs[i]);
-            b->outputs[i].struct_size = sizeof b->outputs[i];
+            b->outputs[i].struct_size = fuzz::struct_size(data_, MFP_SIZE_2_0_FRAME_OUTPUT, sizeof b->outputs[i]);
         }
     }
 
@@ -126,13 +164,14 @@ private:
         pick_batch(&b);
         const mfp_status status = mfp_step_many(context_, b.chars, b.inputs, b.outputs, b.count);
         fuzz::check_status(status);
+        check_sizes(status, sizes_ok(b.inputs, b.count) && sizes_ok(b.outputs, b.count));
         log_.push_back(uint64_t(int64_t(status)));
         for (int s = 0; s < kMaxCharacters; ++s) {
             if (status != MFP_OK && hash(s) != b.before[s]) fuzz::violation("a failed step_many changed a state", status);
             log_.push_back(hash(s));
         }
         if (status == MFP_OK)
-            for (int32_t i = 0; i < b.count; ++i) fuzz::check_output(b.outputs[i], slots_[b.slot_of[i]].limbs);
+            for (int32_t i = 0; i < b.count; ++i) check_step_output(b.outputs[i], b.slot_of[i]);
     }
 
     // Whether slot s's character is in the open two-phase step.
@@ -143,9 +182,9 @@ private:
         const int s = pick();
         const size_t logged = log_.size();
         // On an empty slot every op is a create. Refused for every character: create, the steps
-        // (9, 13, 14) and reserve (12); for the step's: the changes (2..8) and save or load (10).
+        // (9, 13, 14, 16) and reserve (12); for the step's: the changes (2..8) and save or load (10).
         const bool creates = op == 0 || !slots_[s].character;
-        const bool refused_for_all = creates || op == 9 || op == 12 || op == 13 || op == 14;
+        const bool refused_for_all = creates || op == 9 || op == 12 || op == 13 || op == 14 || op == 16;
         const bool refused_for_step = refused_for_all || (op >= 2 && op <= 8) || op == 10;
         const bool must_refuse = refused_for_all || (in_step(s) && refused_for_step);
         call(op, s);
@@ -164,6 +203,7 @@ private:
         int32_t ray_count = -1;
         mfp_status status = mfp_step_begin(context_, b.chars, b.inputs, b.count, rays, capacity, &ray_count);
         fuzz::check_status(status);
+        check_sizes(status, sizes_ok(b.inputs, b.count));
         log_.push_back(uint64_t(int64_t(status)));
         if (status != MFP_OK) {
             for (int s = 0; s < kMaxCharacters; ++s)
@@ -175,7 +215,7 @@ private:
         for (int32_t i = 0; i < b.count; ++i) in_step_[b.slot_of[i]] = true;
         // Other calls while the step is open.
         const int interleaved = data_.ConsumeIntegralInRange<int>(0, 4);
-        for (int k = 0; k < interleaved && data_.remaining_bytes() > 0; ++k) call_while_open(data_.ConsumeIntegralInRange<int>(0, 14));
+        for (int k = 0; k < interleaved && data_.remaining_bytes() > 0; ++k) call_while_open(data_.ConsumeIntegralInRange<int>(0, 16));
         for (int s = 0; s < kMaxCharacters; ++s)
             if (in_step(s) && hash(s) != b.before[s]) fuzz::violation("a character changed while its step was open", 0);
         // The engine's answer: fuzzed hits, sometimes the wrong number of them (the step stays open).
@@ -194,13 +234,19 @@ private:
             return;
         }
         status = mfp_step_end(context_, hits, ray_count, b.outputs);
+        check_sizes(status, sizes_ok(b.outputs, b.count));
+        if (!sizes_ok(b.outputs, b.count)) {  // refused, the step still open: end it with sound outputs
+            if (mfp_context_reserve(context_, 1) != MFP_ERR_IN_STEP) fuzz::violation("a refused step_end closed the step", 0);
+            for (int32_t i = 0; i < b.count; ++i) b.outputs[i].struct_size = sizeof b.outputs[i];
+            status = mfp_step_end(context_, hits, ray_count, b.outputs);
+        }
         open_ = false;
         fuzz::check_status(status);
         log_.push_back(uint64_t(int64_t(status)));
         if (status != MFP_OK) fuzz::violation("step_end of a sound open step failed", status);
         for (int s = 0; s < kMaxCharacters; ++s) log_.push_back(hash(s));
         for (int32_t i = 0; i < b.count; ++i)
-            if (slots_[b.slot_of[i]].character == b.chars[i]) fuzz::check_output(b.outputs[i], slots_[b.slot_of[i]].limbs);
+            if (slots_[b.slot_of[i]].character == b.chars[i]) check_step_output(b.outputs[i], b.slot_of[i]);
     }
 
     void save_or_load(int s) {
@@ -226,6 +272,50 @@ private:
         if (!corrupt && (status != MFP_OK || hash(s) != slot.saved_hash)) fuzz::violation("a saved state did not round-trip", status);
     }
 
+    // A getter's output at a struct_size the fuzzer picks: refused outside the accepted range, and
+    // then untouched; when it succeeds, its struct_size kept.
+    template <class Def>
+    void read_into(mfp_status status, int s, uint64_t h, const Def &got, const Def &before) {
+        after(status, s, h);
+        check_sizes(status, size_ok(before));
+        if (status != MFP_OK && std::memcmp(&got, &before, sizeof got) != 0) fuzz::violation("a failed getter wrote", status);
+        if (status == MFP_OK && got.struct_size != before.struct_size) fuzz::violation("a getter changed struct_size", 0);
+    }
+    void read_definitions(int s) {
+        const uint64_t h = hash(s);
+        mfp_limb_def limb_out;
+        mfp_pelvis_def pelvis_out;
+        std::memset(&limb_out, 0xA5, sizeof limb_out);
+        std::memset(&pelvis_out, 0xA5, sizeof pelvis_out);
+        limb_out.struct_size = fuzz::struct_size(data_, MFP_SIZE_2_0_LIMB_DEF, sizeof limb_out);
+        pelvis_out.struct_size = fuzz::struct_size(data_, MFP_SIZE_2_0_PELVIS_DEF, sizeof pelvis_out);
+        const mfp_limb_def limb_before = limb_out;
+        const mfp_pelvis_def pelvis_before = pelvis_out;
+        read_into(mfp_get_limb_def(slots_[s].character, limb(), &limb_out), s, h, limb_out, limb_before);
+        read_into(mfp_get_pelvis_def(slots_[s].character, &pelvis_out), s, h, pelvis_out, pelvis_before);
+    }
+
+    // A few frames of slot s standing still on tame ground: its limbs grounded, its body aligning.
+    void walk(int s) {
+        const mfp_vec3 root = {fuzz::fixed_in(data_, -2, 2), MFP_FIXED_ONE, fuzz::fixed_in(data_, -2, 2)};
+        const int frames = data_.ConsumeIntegralInRange<int>(1, 16);
+        raycast_.tame = true;
+        for (int f = 0; f < frames && slots_[s].character; ++f) {
+            mfp_frame_input in;
+            fuzz::stance_input(data_, &in, root);
+            mfp_frame_output out;
+            std::memset(&out, 0, sizeof out);
+            out.struct_size = sizeof out;
+            const uint64_t h = hash(s);
+            const mfp_status status = mfp_step(slots_[s].character, &in, &out);
+            after(status, s, h);
+            if (status != MFP_OK) break;
+            check_step_output(out, s);
+            log_.push_back(trace_output_hash(&out));
+        }
+        raycast_.tame = false;
+    }
+
     void call(int op) { call(op, pick()); }
 
     void call(int op, int s) {
@@ -243,12 +333,16 @@ private:
             case 7: {
                 mfp_limb_def def;
                 fuzz::limb_def(data_, &def, limb());
-                return after(mfp_set_limb_def(ch, &def), s, h);
+                const mfp_status status = mfp_set_limb_def(ch, &def);
+                check_sizes(status, size_ok(def));
+                return after(status, s, h);
             }
             case 8: {
                 mfp_pelvis_def def;
                 fuzz::pelvis_def(data_, &def);
-                return after(mfp_set_pelvis_def(ch, &def), s, h);
+                const mfp_status status = mfp_set_pelvis_def(ch, &def);
+                check_sizes(status, size_ok(def));
+                return after(status, s, h);
             }
             case 9: return step_many();
             case 10: return save_or_load(s);
@@ -260,6 +354,8 @@ private:
             }
             case 12: return after(mfp_context_reserve(context_, data_.ConsumeIntegralInRange<int32_t>(-2, 8)), s, h);
             case 13: return step(s);
+            case 15: return read_definitions(s);
+            case 16: return walk(s);
             default: {
                 if (!open_) return step_in_two_phases();
                 mfp_frame_input in;

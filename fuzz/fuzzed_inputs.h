@@ -34,6 +34,25 @@ inline mfp_quat rotation(FuzzedDataProvider &d) {
     }
 }
 
+// A struct_size (mfp.h, "Conventions"): mostly sizeof; else one of the sizes the library accepts
+// (from the 2.0 size up to its sizeof, in multiples of 4) or one it must refuse: just below the
+// 2.0 size, just past sizeof, not a multiple of 4, 0, or any value at all.
+inline uint32_t struct_size(FuzzedDataProvider &d, uint32_t size_2_0, uint32_t size) {
+    if (d.ConsumeIntegralInRange<int>(0, 7) != 0) return size;
+    switch (d.ConsumeIntegralInRange<int>(0, 6)) {
+        case 0: return size_2_0 + 4 * d.ConsumeIntegralInRange<uint32_t>(0, (size - size_2_0) / 4);
+        case 1: return size_2_0 - 4 * d.ConsumeIntegralInRange<uint32_t>(1, 4);
+        case 2: return size + 4 * d.ConsumeIntegralInRange<uint32_t>(1, 4);
+        case 3: return d.ConsumeIntegralInRange<uint32_t>(size_2_0 - 8, size + 8) | 1;
+        case 4: return size_2_0 + d.ConsumeIntegralInRange<uint32_t>(1, 3);
+        case 5: return 0;
+        default: return d.ConsumeIntegral<uint32_t>();
+    }
+}
+inline bool size_accepted(uint32_t struct_size, uint32_t size_2_0, uint32_t size) {
+    return struct_size >= size_2_0 && struct_size <= size && struct_size % 4 == 0;
+}
+
 // One field of a definition changed: to a value in a plausible range, or any int32.
 inline void tweak(FuzzedDataProvider &d, mfp_fixed *field, double lo, double hi) {
     *field = d.ConsumeIntegralInRange<int>(0, 7) == 0 ? any_fixed(d) : fixed_in(d, lo, hi);
@@ -71,22 +90,42 @@ inline void limb_def(FuzzedDataProvider &d, mfp_limb_def *def, int32_t limb) {
             case 24: def->sole_on_slope = d.ConsumeIntegralInRange<int32_t>(-1, 2); break;
             case 25: tweak(d, &def->disable_plant_speed, -0.5, 5); break;
             case 26: def->transition_curve = d.ConsumeIntegralInRange<int32_t>(-1, 2); break;
-            default: def->struct_size += d.ConsumeIntegralInRange<int32_t>(-8, 8); break;
+            default: def->struct_size = struct_size(d, MFP_SIZE_2_0_LIMB_DEF, sizeof *def); break;
         }
     }
 }
 
+// A pelvis: half the time aligning the body (a plausible speed and limit); then a few fields
+// changed, each 2.0 field around its documented range (mfp_pelvis_def) and now and then exactly
+// at an end of it.
 inline void pelvis_def(FuzzedDataProvider &d, mfp_pelvis_def *def) {
     mfp_pelvis_def_default(def);
-    const int changes = d.ConsumeIntegralInRange<int>(0, 4);
+    if (d.ConsumeBool()) {
+        def->align_body = 1;
+        def->align_speed = fixed_in(d, 0, 720);
+        def->align_limit = fixed_in(d, 0, 90);
+    }
+    const int changes = d.ConsumeIntegralInRange<int>(0, 5);
     for (int i = 0; i < changes; ++i) {
-        switch (d.ConsumeIntegralInRange<int>(0, 5)) {
+        switch (d.ConsumeIntegralInRange<int>(0, 11)) {
             case 0: def->adjust_vertically = d.ConsumeIntegralInRange<int32_t>(-1, 2); break;
             case 1: def->damp = d.ConsumeIntegralInRange<int32_t>(-1, 2); break;
             case 2: tweak(d, &def->max_leg_length, -0.1, 2); break;
             case 3: tweak(d, &def->min_leg_length, -0.1, 1.5); break;
             case 4: tweak(d, &def->adjust_speed, -0.5, 5); break;
-            default: def->struct_size += d.ConsumeIntegralInRange<int32_t>(-8, 8); break;
+            case 5: tweak(d, &def->max_offset, -0.1, 1); break;
+            case 6: tweak(d, &def->damp_time, -0.1, 1); break;
+            case 7: def->align_body = d.ConsumeIntegralInRange<int32_t>(-1, 2); break;
+            case 8: tweak(d, &def->align_speed, -10, 4000); break;
+            case 9: tweak(d, &def->align_limit, -5, 100); break;
+            case 10: {  // an end of a 2.0 range, or one raw unit past it
+                static const mfp_fixed kEnds[] = {0, MFP_MAX_LENGTH * MFP_FIXED_ONE, 3600 * MFP_FIXED_ONE, 90 * MFP_FIXED_ONE};
+                const mfp_fixed end = kEnds[d.ConsumeIntegralInRange<int>(0, 3)] + d.ConsumeIntegralInRange<int32_t>(-1, 1);
+                mfp_fixed *fields[] = {&def->max_offset, &def->damp_time, &def->align_speed, &def->align_limit};
+                *fields[d.ConsumeIntegralInRange<int>(0, 3)] = end;
+                break;
+            }
+            default: def->struct_size = struct_size(d, MFP_SIZE_2_0_PELVIS_DEF, sizeof *def); break;
         }
     }
 }
@@ -95,7 +134,7 @@ inline void pelvis_def(FuzzedDataProvider &d, mfp_pelvis_def *def) {
 // fuzzer; dt usually 1/60 s.
 inline void frame_input(FuzzedDataProvider &d, mfp_frame_input *in) {
     std::memset(in, 0, sizeof *in);
-    in->struct_size = d.ConsumeIntegralInRange<int>(0, 31) == 0 ? d.ConsumeIntegral<uint32_t>() : sizeof *in;
+    in->struct_size = struct_size(d, MFP_SIZE_2_0_FRAME_INPUT, sizeof *in);
     in->dt = d.ConsumeBool() ? MFP_FIXED_ONE / 60 : d.ConsumeIntegralInRange<int>(0, 7) == 0 ? any_fixed(d)
                                                                                               : fixed_in(d, 0, 1.2);
     in->root_position = position(d, mfp_vec3{0, MFP_FIXED_ONE, 0});
@@ -105,6 +144,26 @@ inline void frame_input(FuzzedDataProvider &d, mfp_frame_input *in) {
         pose.knee_position = position(d, pose.hip_position);
         pose.foot_position = position(d, pose.knee_position);
         pose.foot_rotation = rotation(d);
+    }
+}
+
+// A frame of a character standing on four limbs around `root` (feet 0.4 m behind it, hands 0.4 m
+// ahead, 0.15 m to each side, ankles 0.85 m under the hips), every joint jittered a little, so
+// that tame hits (HostileRaycast::tame) ground every limb and the contacts' plane tilts the body.
+inline void stance_input(FuzzedDataProvider &d, mfp_frame_input *in, const mfp_vec3 &root) {
+    std::memset(in, 0, sizeof *in);
+    in->struct_size = sizeof *in;
+    in->dt = d.ConsumeBool() ? MFP_FIXED_ONE / 60 : fixed_in(d, 0.005, 0.25);
+    in->root_position = root;
+    in->root_rotation = {0, 0, 0, MFP_FIXED_ONE};
+    for (int l = 0; l < MFP_LIMB_COUNT; ++l) {
+        const mfp_vec3 hip = {root.x + fixed_in(d, l % 2 ? -0.17 : 0.13, l % 2 ? -0.13 : 0.17), root.y,
+                              root.z + fixed_in(d, l < 2 ? -0.45 : 0.35, l < 2 ? -0.35 : 0.45)};
+        mfp_limb_pose &p = in->limbs[l];
+        p.hip_position = hip;
+        p.foot_position = {hip.x + fixed_in(d, -0.1, 0.1), hip.y - fixed_in(d, 0.75, 0.95), hip.z + fixed_in(d, -0.2, 0.2)};
+        p.knee_position = {hip.x, (hip.y + p.foot_position.y) / 2, (hip.z + p.foot_position.z) / 2 + MFP_FIXED_ONE / 10};
+        p.foot_rotation = {0, 0, 0, MFP_FIXED_ONE};
     }
 }
 

@@ -1,7 +1,7 @@
 // A raycast callback whose every hit the fuzzer chooses: plausible contacts, misses, and the
 // hostile kinds the library must survive (hits behind the origin or past max_distance, points
 // off the ray, zero, tiny and backward normals, raw extremes, invalid hit flags, error returns,
-// surface velocities up to the extremes).
+// surface velocities up to the extremes); or, tame, plausible contacts only.
 #ifndef MFP_FUZZ_HOSTILE_RAYCAST_H
 #define MFP_FUZZ_HOSTILE_RAYCAST_H
 
@@ -16,7 +16,8 @@ namespace fuzz {
 
 struct HostileRaycast {
     FuzzedDataProvider *data;
-    int calls = 0;  // raycast calls made
+    int calls = 0;      // raycast calls made
+    bool tame = false;  // every hit a plausible contact, no failure: ground a walker's limbs
 };
 
 inline mfp_fixed any_fixed(FuzzedDataProvider &d) { return d.ConsumeIntegral<int32_t>(); }
@@ -35,16 +36,23 @@ inline mfp_vec3 along(const mfp_ray &r, mfp_fixed distance) {
     return mfp_vec3{at(r.origin.x, r.direction.x), at(r.origin.y, r.direction.y), at(r.origin.z, r.direction.z)};
 }
 
+// A contact on the ray, at a fuzzed distance, its normal facing back along the ray tilted by up to
+// `tilt` per component.
+inline void plausible_hit(FuzzedDataProvider &d, const mfp_ray &r, mfp_hit &h, double tilt) {
+    const mfp_vec3 back = {-r.direction.x, -r.direction.y, -r.direction.z};
+    h.hit = 1;
+    h.distance = d.ConsumeIntegralInRange<int32_t>(0, r.max_distance > 0 ? r.max_distance : 0);
+    h.point = along(r, h.distance);
+    h.normal = {back.x + fixed_in(d, -tilt, tilt), back.y + fixed_in(d, -tilt, tilt), back.z + fixed_in(d, -tilt, tilt)};
+}
+
 inline void fill_hit(FuzzedDataProvider &d, const mfp_ray &r, mfp_hit &h) {
     h = mfp_hit{};
     const mfp_vec3 back = {-r.direction.x, -r.direction.y, -r.direction.z};
     switch (d.ConsumeIntegralInRange<int>(0, 9)) {
         case 0: return;  // a miss
         case 1: case 2: case 3: {  // a plausible contact, normal tilted by the fuzzer
-            h.hit = 1;
-            h.distance = d.ConsumeIntegralInRange<int32_t>(0, r.max_distance > 0 ? r.max_distance : 0);
-            h.point = along(r, h.distance);
-            h.normal = {back.x + fixed_in(d, -0.7, 0.7), back.y + fixed_in(d, -0.7, 0.7), back.z + fixed_in(d, -0.7, 0.7)};
+            plausible_hit(d, r, h, 0.7);
             if (d.ConsumeBool())  // moving ground, plausible or extreme
                 h.surface_velocity = d.ConsumeBool() ? mfp_vec3{fixed_in(d, -3, 3), fixed_in(d, -3, 3), fixed_in(d, -3, 3)}
                                                      : mfp_vec3{any_fixed(d), any_fixed(d), any_fixed(d)};
@@ -90,6 +98,10 @@ inline int32_t hostile_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count
     HostileRaycast *self = static_cast<HostileRaycast *>(user);
     FuzzedDataProvider &d = *self->data;
     ++self->calls;
+    if (self->tame) {
+        for (int32_t i = 0; i < count; ++i) hits[i] = mfp_hit{}, plausible_hit(d, rays[i], hits[i], 0.3);
+        return 0;
+    }
     for (int32_t i = 0; i < count; ++i) fill_hit(d, rays[i], hits[i]);
     return d.ConsumeIntegralInRange<int>(0, 15) == 0 ? d.ConsumeIntegralInRange<int32_t>(1, INT32_MAX) : 0;
 }

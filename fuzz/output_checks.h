@@ -3,6 +3,7 @@
 #ifndef MFP_FUZZ_OUTPUT_CHECKS_H
 #define MFP_FUZZ_OUTPUT_CHECKS_H
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -56,6 +57,21 @@ inline void check_output(const mfp_frame_output &out, uint32_t limbs_present) {
         if (n2 != 0 && (n2 < one - one / 100 || n2 > one + one / 100)) violation("contact_normal not unit", long(n2 >> 16));
         if ((o.flags & MFP_FLAG_GROUNDED) && n2 == 0) violation("grounded without a contact normal", l);
     }
+}
+
+// body_rotation (mfp.h, "Body alignment"): the identity, exactly, unless the pelvis aligns the
+// body; then a unit rotation at most align_limit degrees from the identity, within 0.05 degrees
+// (the limit's half-angle sine and cosine, and the axis, are Q16.16 values).
+inline void check_body_rotation(const mfp_quat &q, const mfp_pelvis_def &pelvis) {
+    if (!pelvis.align_body) {
+        if (q.x != 0 || q.y != 0 || q.z != 0 || q.w != MFP_FIXED_ONE) violation("body_rotation turned with align_body off", q.w);
+        return;
+    }
+    check_unit(q, "body_rotation not unit");
+    const double v = std::sqrt(double(q.x) * q.x + double(q.y) * q.y + double(q.z) * q.z);
+    const double degrees = 2 * std::atan2(v, std::fabs(double(q.w))) * 180 / 3.14159265358979323846;
+    const double limit = pelvis.align_limit / double(MFP_FIXED_ONE);
+    if (degrees > limit + 0.05) violation("body_rotation past align_limit (millidegrees over)", long((degrees - limit) * 1000));
 }
 
 }  // namespace fuzz

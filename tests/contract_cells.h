@@ -66,11 +66,12 @@ CELL(context_create_null) {
     if (k >= 3 && k < 6) return context_create_with(f, with[k - 3]); /* an allocator without alloc, free, or both */
     return CELL_DONE;
 }
+static const uint32_t kContextSizes[] = {BAD_SIZES(SIZE_ONLY, MFP_SIZE_2_0_CONTEXT_DEF, sizeof(mfp_context_def))};
 CELL(context_create_size) {
+    if (k >= COUNT(kContextSizes)) return CELL_DONE;
     mfp_context_def d = context_def(f);
-    const uint32_t sizes[4] = {0, sizeof d - 4, sizeof d + 4, sizeof d + 8};
-    if (k > 3) return CELL_DONE;
-    d.struct_size = sizes[k];
+    d.struct_size = kContextSizes[k];
+    f->what = kBadSizeNames[k];
     return context_create_with(f, d);
 }
 CELL(context_reserve_null) { SUB(0, mfp_context_reserve(NULL, 4)) return CELL_DONE; }
@@ -105,10 +106,6 @@ static mfp_status create_case(fixture *f, int k, const creation_edit *edits, int
     return mfp_character_create(f->ctx, &c.def, (mfp_character **)&f->created);
 }
 static void no_limbs(creation *c) { c->def.limbs = NULL; }
-static void def_size_0(creation *c) { c->def.struct_size = 0; }
-static void def_size_less_1(creation *c) { c->def.struct_size--; }
-static void def_size_less_4(creation *c) { c->def.struct_size -= 4; }
-static void def_size_more_4(creation *c) { c->def.struct_size += 4; }
 static void ids_0_0(creation *c) { c->limbs[1] = limb_def(0), c->def.limb_count = 2; }
 static void ids_0_1_3_1(creation *c) { c->limbs[3] = limb_def(1), c->def.limb_count = 4; }
 static void ids_3_3_3(creation *c) { c->limbs[0] = c->limbs[1] = c->limbs[2] = limb_def(3); }
@@ -118,7 +115,7 @@ static void count_5(creation *c) { c->def.limb_count = 5; }
 static void count_minus_1(creation *c) { c->def.limb_count = -1; }
 static void count_int32_max(creation *c) { c->def.limb_count = INT32_MAX; }
 static const creation_edit kCreationNull[] = {no_limbs};
-static const creation_edit kCreationSize[] = {def_size_0, def_size_less_1, def_size_less_4, def_size_more_4};
+static const uint32_t kCharacterSizes[] = {BAD_SIZES(SIZE_ONLY, MFP_SIZE_2_0_CHARACTER_DEF, sizeof(mfp_character_def))};
 static const creation_edit kCreationInvalid[] = {ids_0_0, ids_0_1_3_1, ids_3_3_3, ids_1_1_3};
 static const creation_edit kCreationRange[] = {count_0, count_5, count_minus_1, count_int32_max};
 
@@ -133,8 +130,15 @@ CELL(character_create_null) {
     SUB(3, mfp_character_create(f->ctx, &c.def, NULL))
     return create_case(f, k - 4, LIST(kCreationNull), NULL, 0, NULL, 0);
 }
+/* The character definition's own struct_size, then each limb's (in one limb of three: an array
+   of mixed sizes too) and the pelvis's. */
 CELL(character_create_size) {
-    return create_case(f, k, LIST(kCreationSize), LIST(kLimbSize), LIST(kPelvisSize));
+    if (k >= COUNT(kCharacterSizes)) return create_case(f, k - COUNT(kCharacterSizes), NULL, 0, LIST(kLimbSize), LIST(kPelvisSize));
+    creation c;
+    creation_init(&c);
+    c.def.struct_size = kCharacterSizes[k];
+    f->what = kBadSizeNames[k];
+    return mfp_character_create(f->ctx, &c.def, (mfp_character **)&f->created);
 }
 CELL(character_create_invalid) {
     return create_case(f, k, LIST(kCreationInvalid), LIST(kLimbInvalid), LIST(kPelvisInvalid));

@@ -34,14 +34,25 @@ typedef struct defect {
 #define PF_(field, v) {offsetof(mfp_pelvis_def, field), (int32_t)(v)}
 #define PELVIS1(what, field, v) {what, 1, {PF_(field, v)}}
 
-static const defect kLimbSize[] = {
-    LIMB1("struct_size 0", struct_size, 0),
-    LIMB1("struct_size - 4", struct_size, sizeof(mfp_limb_def) - 4),
-    LIMB1("struct_size + 1", struct_size, sizeof(mfp_limb_def) + 1),
-    LIMB1("struct_size + 4", struct_size, sizeof(mfp_limb_def) + 4),
-    LIMB1("struct_size + 8", struct_size, sizeof(mfp_limb_def) + 8),
-    LIMB1("struct_size 0xFFFFFFFF", struct_size, -1),
-};
+/* The struct_sizes mfp.h ("Conventions") refuses, for a struct whose 2.0 size is s2 and whose
+   size in this library is s (equal until a later header appends fields), each written by
+   F(what, size): 0, below the 2.0 size, not a multiple of 4 (s2 + 2: between the two once they
+   differ, past s until then), past the library's size, and 0xFFFFFFFF. Every multiple of 4 from
+   s2 to s is accepted (test_contract.c holds the edges; tests/growth/ every size in between, with
+   a library whose structs are longer). */
+#define BAD_SIZES(F, s2, s)                                                                             \
+    F("struct_size 0", 0), F("struct_size 2.0 - 4", (s2) - 4), F("struct_size 2.0 - 1", (s2) - 1),      \
+        F("struct_size 2.0 + 2 (not a multiple of 4)", (s2) + 2), F("struct_size sizeof + 1", (s) + 1), \
+        F("struct_size sizeof + 4", (s) + 4), F("struct_size sizeof + 8", (s) + 8),                     \
+        F("struct_size 0xFFFFFFFF", 0xFFFFFFFFu)
+#define SIZE_ONLY(what, size) ((uint32_t)(size))
+#define SIZE_NAME(what, size) what
+static const char *const kBadSizeNames[] = {BAD_SIZES(SIZE_NAME, 0, 0)};
+#define LIMB_SIZE(what, size) LIMB1(what, struct_size, size)
+#define PELVIS_SIZE(what, size) PELVIS1("pelvis " what, struct_size, size)
+
+static const defect kLimbSize[] = {BAD_SIZES(LIMB_SIZE, MFP_SIZE_2_0_LIMB_DEF, sizeof(mfp_limb_def))};
+
 static const defect kLimbInvalid[] = {
     LIMB1("limb -1", limb, -1),
     LIMB1("limb 4", limb, 4),
@@ -119,17 +130,14 @@ static const defect kLimbRange[] = {
     LIMB1("disable_plant_speed max + 1 raw", disable_plant_speed, MAX_LENGTH + 1),
 };
 
-static const defect kPelvisSize[] = {
-    PELVIS1("pelvis struct_size 0", struct_size, 0),
-    PELVIS1("pelvis struct_size - 1", struct_size, sizeof(mfp_pelvis_def) - 1),
-    PELVIS1("pelvis struct_size - 4", struct_size, sizeof(mfp_pelvis_def) - 4),
-    PELVIS1("pelvis struct_size + 4", struct_size, sizeof(mfp_pelvis_def) + 4),
-};
+static const defect kPelvisSize[] = {BAD_SIZES(PELVIS_SIZE, MFP_SIZE_2_0_PELVIS_DEF, sizeof(mfp_pelvis_def))};
 static const defect kPelvisInvalid[] = {
     PELVIS1("pelvis adjust_vertically 2", adjust_vertically, 2),
     PELVIS1("pelvis adjust_vertically -1", adjust_vertically, -1),
     PELVIS1("pelvis damp 2", damp, 2),
     PELVIS1("pelvis damp INT32_MIN", damp, INT32_MIN),
+    PELVIS1("pelvis align_body 2", align_body, 2),
+    PELVIS1("pelvis align_body -1", align_body, -1),
 };
 static const defect kPelvisLength[] = {
     {"pelvis max_leg_length 0 (min 0)", 2, {PF_(max_leg_length, 0), PF_(min_leg_length, 0)}},
@@ -138,12 +146,22 @@ static const defect kPelvisLength[] = {
     PELVIS1("pelvis min_leg_length -1 raw", min_leg_length, -1),
     PELVIS1("pelvis adjust_speed -1 raw", adjust_speed, -1),
     PELVIS1("pelvis adjust_speed -1 m/s", adjust_speed, -ONE),
+    PELVIS1("pelvis max_offset -1 raw", max_offset, -1),
+    PELVIS1("pelvis damp_time -1 raw", damp_time, -1),
+    PELVIS1("pelvis damp_time -0.15 s", damp_time, -9830),
 };
 static const defect kPelvisRange[] = {
     PELVIS1("pelvis max_leg_length max + 1 raw", max_leg_length, MAX_LENGTH + 1),
     PELVIS1("pelvis max_leg_length 65 m", max_leg_length, 65 * ONE),
     {"pelvis min_leg_length = max_leg_length + 1 raw", 2, {PF_(min_leg_length, ONE + 1), PF_(max_leg_length, ONE)}},
     PELVIS1("pelvis adjust_speed max + 1 raw", adjust_speed, MAX_LENGTH + 1),
+    PELVIS1("pelvis max_offset max + 1 raw", max_offset, MAX_LENGTH + 1),
+    PELVIS1("pelvis damp_time max + 1 raw", damp_time, MAX_LENGTH + 1),
+    PELVIS1("pelvis align_speed -1 raw", align_speed, -1),
+    PELVIS1("pelvis align_speed 3600 + 1 raw", align_speed, 3600 * ONE + 1),
+    PELVIS1("pelvis align_limit -1 raw", align_limit, -1),
+    PELVIS1("pelvis align_limit 90 + 1 raw", align_limit, 90 * ONE + 1),
+    PELVIS1("pelvis align_limit 180", align_limit, 180 * ONE),
 };
 
 /* The edges of the ranges above, which must be accepted: the rejections are of the boundary. */
@@ -173,6 +191,12 @@ static const defect kPelvisEdges[] = {
     PELVIS1("pelvis min_leg_length 0", min_leg_length, 0),
     PELVIS1("pelvis adjust_speed 0", adjust_speed, 0),
     PELVIS1("pelvis adjust_speed max", adjust_speed, MAX_LENGTH),
+    PELVIS1("pelvis max_offset max", max_offset, MAX_LENGTH),
+    PELVIS1("pelvis damp_time 0 (no ease)", damp_time, 0),
+    PELVIS1("pelvis damp_time max", damp_time, MAX_LENGTH),
+    PELVIS1("pelvis align_body 1", align_body, 1),
+    {"pelvis align_speed 0 and align_limit 0", 2, {PF_(align_speed, 0), PF_(align_limit, 0)}},
+    {"pelvis align_speed 3600 and align_limit 90", 2, {PF_(align_speed, 3600 * ONE), PF_(align_limit, 90 * ONE)}},
 };
 
 /* Writes d into the definition at def, and names it for the failure message. */

@@ -171,10 +171,11 @@ CELL(get_limb_null) {
     SUB(0, get_limb(f, NULL, 0, sizeof d)) SUB(1, mfp_get_limb_def(f->ch, 0, NULL))
     return CELL_DONE;
 }
+/* The sizes that mfp_set_limb_def refuses (kLimbSize), an output's now. */
 CELL(get_limb_size) {
-    const uint32_t sizes[5] = {4, 0, sizeof(mfp_limb_def) - 4, sizeof(mfp_limb_def) + 4, 0xFFFFFFFFu};
-    if (k < 5) return get_limb(f, f->ch, LF, sizes[k]);
-    return CELL_DONE;
+    if (k >= COUNT(kLimbSize)) return CELL_DONE;
+    f->what = kLimbSize[k].what;
+    return get_limb(f, f->ch, LF, (uint32_t)kLimbSize[k].w[0].value);
 }
 CELL(get_limb_invalid) {
     SUB(0, get_limb(f, f->ch, 4, sizeof(mfp_limb_def))) SUB(1, get_limb(f, f->ch, -1, sizeof(mfp_limb_def)))
@@ -214,9 +215,9 @@ CELL(get_pelvis_null) {
     return CELL_DONE;
 }
 CELL(get_pelvis_size) {
-    const uint32_t sizes[5] = {1, 0, sizeof(mfp_pelvis_def) - 4, sizeof(mfp_pelvis_def) + 4, 0xFFFFFFFFu};
-    if (k < 5) return get_pelvis(f, f->ch, sizes[k]);
-    return CELL_DONE;
+    if (k >= COUNT(kPelvisSize)) return CELL_DONE;
+    f->what = kPelvisSize[k].what;
+    return get_pelvis(f, f->ch, (uint32_t)kPelvisSize[k].w[0].value);
 }
 
 #include "contract_cells_step.h"

@@ -41,18 +41,19 @@ CELL(step_null) {
     SUB(0, mfp_step(NULL, &f->in, &f->out)) SUB(1, mfp_step(f->ch, NULL, &f->out)) SUB(2, mfp_step(f->ch, &f->in, NULL))
     return CELL_DONE;
 }
+static const uint32_t kInputSizes[] = {BAD_SIZES(SIZE_ONLY, MFP_SIZE_2_0_FRAME_INPUT, sizeof(mfp_frame_input))};
+static const uint32_t kOutputSizes[] = {BAD_SIZES(SIZE_ONLY, MFP_SIZE_2_0_FRAME_OUTPUT, sizeof(mfp_frame_output))};
+#define BAD_SIZE_COUNT COUNT(kInputSizes)
 CELL(step_size) {
-    const uint32_t in_sizes[4] = {sizeof(mfp_frame_input) - 1, 0, sizeof(mfp_frame_input) - 4, sizeof(mfp_frame_input) + 4};
-    const uint32_t out_sizes[4] = {sizeof(mfp_frame_output) + 4, 0, sizeof(mfp_frame_output) - 4, 0xA5A5A5A5u};
-    if (k > 7) return CELL_DONE;
+    if (k >= 2 * BAD_SIZE_COUNT) return CELL_DONE;
+    const int output = k >= BAD_SIZE_COUNT, i = k % BAD_SIZE_COUNT;
     mfp_frame_input in = f->in;
-    if (k < 4) in.struct_size = in_sizes[k];
-    else f->out.struct_size = out_sizes[k - 4];
+    f->what = kBadSizeNames[i];
+    if (!output) return in.struct_size = kInputSizes[i], step_with(f, in);
+    f->out.struct_size = kOutputSizes[i];
     const mfp_status s = step_with(f, in);
-    if (k >= 4) { /* the snapshot compares the rest */
-        if (f->out.struct_size != out_sizes[k - 4]) f->argument_written = 1;
-        f->out.struct_size = sizeof f->out;
-    }
+    if (f->out.struct_size != kOutputSizes[i]) f->argument_written = 1;
+    f->out.struct_size = sizeof f->out; /* the snapshot compares the rest */
     return s;
 }
 CELL(step_length) {
@@ -197,10 +198,18 @@ CELL(many_null) {
     SUB(4, step_many(f, f->ctx, f->ch, NULL))
     return CELL_DONE;
 }
+/* Either input or output of either character at a refused size: the first's (every element
+   strided by it) or the second's (an array of mixed sizes). */
 CELL(many_size) {
-    f->inputs[1].struct_size = 0;
-    SUB(0, step_many(f, f->ctx, f->ch, f->other))
-    return CELL_DONE;
+    if (k >= 4 * BAD_SIZE_COUNT) return CELL_DONE;
+    const int i = k % BAD_SIZE_COUNT, element = k / BAD_SIZE_COUNT % 2, output = k / BAD_SIZE_COUNT / 2;
+    f->what = kBadSizeNames[i];
+    if (!output) f->inputs[element].struct_size = kInputSizes[i];
+    if (output) f->outputs[element].struct_size = kOutputSizes[i];
+    const mfp_status s = step_many(f, f->ctx, f->ch, f->other);
+    if (output && f->outputs[element].struct_size != kOutputSizes[i]) f->argument_written = 1;
+    f->outputs[element].struct_size = sizeof f->outputs[element]; /* the snapshot compares the rest */
+    return s;
 }
 CELL(many_invalid) {
     if (k == 0) return step_many(f, f->ctx, f->ch, f->ch);  /* listed twice */

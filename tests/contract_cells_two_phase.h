@@ -44,10 +44,12 @@ CELL(begin_null) {
     SUB(5, begin_watched(f, with_null, f->inputs, 2, 1, FIXTURE_RAYS, 1))
     return CELL_DONE;
 }
+/* Either input at a refused size: the first's, or the second's (mixed sizes). */
 CELL(begin_size) {
-    f->inputs[1].struct_size = sizeof f->inputs[1] + 4;
-    SUB(0, begin_pair(f, f->ch, f->other, FIXTURE_RAYS))
-    return CELL_DONE;
+    if (k >= 2 * BAD_SIZE_COUNT) return CELL_DONE;
+    f->what = kBadSizeNames[k % BAD_SIZE_COUNT];
+    f->inputs[k / BAD_SIZE_COUNT].struct_size = kInputSizes[k % BAD_SIZE_COUNT];
+    return begin_pair(f, f->ch, f->other, FIXTURE_RAYS);
 }
 CELL(begin_invalid) {
     if (k == 0) return begin_pair(f, f->ch, f->ch, FIXTURE_RAYS);  /* listed twice */
@@ -121,10 +123,15 @@ static mfp_status end_with_count(fixture *f, const mfp_ray *r, int32_t n, int32_
 static mfp_status end_one_short(fixture *f, const mfp_ray *r, int32_t n) { return end_with_count(f, r, n, n - 1); }
 static mfp_status end_one_over(fixture *f, const mfp_ray *r, int32_t n) { return end_with_count(f, r, n, n + 1); }
 static mfp_status end_none(fixture *f, const mfp_ray *r, int32_t n) { return end_with_count(f, r, n, 0); }
+/* An output at a refused size (g_bad_output: which size, and whether the first output's or the
+   second's), the step left open. */
+static int g_bad_output;
 static mfp_status end_wrong_size(fixture *f, const mfp_ray *r, int32_t n) {
-    f->outputs[1].struct_size = sizeof f->outputs[1] - 4;
+    const int i = g_bad_output % BAD_SIZE_COUNT, element = g_bad_output / BAD_SIZE_COUNT;
+    f->outputs[element].struct_size = kOutputSizes[i];
     const mfp_status s = end_with_count(f, r, n, n);
-    f->outputs[1].struct_size = sizeof f->outputs[1];  /* the snapshot compares the rest */
+    if (f->outputs[element].struct_size != kOutputSizes[i]) f->argument_written = 1;
+    f->outputs[element].struct_size = sizeof f->outputs[element];  /* the snapshot compares the rest */
     return s;
 }
 CELL(end_null) {
@@ -133,7 +140,12 @@ CELL(end_null) {
     SUB(2, in_open_step(f, end_without_outputs))
     return CELL_DONE;
 }
-CELL(end_size) { SUB(0, in_open_step(f, end_wrong_size)) return CELL_DONE; }
+CELL(end_size) {
+    if (k >= 2 * BAD_SIZE_COUNT) return CELL_DONE;
+    g_bad_output = k;
+    f->what = kBadSizeNames[k % BAD_SIZE_COUNT];
+    return in_open_step(f, end_wrong_size);
+}
 CELL(end_invalid) {
     mfp_hit hits[FIXTURE_RAYS] = {{0}};
     SUB(0, mfp_step_end(f->ctx, hits, 0, f->outputs))  /* no step open */

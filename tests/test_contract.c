@@ -292,12 +292,48 @@ static mfp_status step_edge(fixture *f, int k) {
     if (k > 5) return CELL_DONE;
     return step_with(f, in);
 }
+/* The ends of the struct_sizes accepted (mfp.h, "Conventions"): the 2.0 size and this library's
+   sizeof (one size while this header is 2.0's; tests/growth/ tries every size between them with a
+   library whose structs are longer). Each single struct at either end. */
+static mfp_status size_edge(fixture *f, int k) {
+    if (k >= 18) return CELL_DONE;
+    const int at_2_0 = k % 2 == 0;
+#define END_OF(type, size_2_0) (at_2_0 ? (size_2_0) : (uint32_t)sizeof(type))
+    f->what = at_2_0 ? "struct_size at its 2.0 size" : "struct_size at sizeof";
+    creation c;
+    creation_init(&c);
+    mfp_limb_def limb = retuned_limb_def(LF);
+    mfp_pelvis_def pelvis = retuned_pelvis_def();
+    mfp_frame_input in = f->in;
+    out_param p = blank_param(0);
+    switch (k / 2) {
+        case 0: {
+            mfp_context_def d = context_def(f);
+            d.struct_size = END_OF(mfp_context_def, MFP_SIZE_2_0_CONTEXT_DEF);
+            mfp_context *ctx = NULL;
+            const mfp_status s = mfp_context_create(&d, &ctx);
+            mfp_context_destroy(ctx);
+            return s;
+        }
+        case 1: c.def.struct_size = END_OF(mfp_character_def, MFP_SIZE_2_0_CHARACTER_DEF); break;
+        case 2: c.pelvis.struct_size = END_OF(mfp_pelvis_def, MFP_SIZE_2_0_PELVIS_DEF); break;
+        case 3: limb.struct_size = END_OF(mfp_limb_def, MFP_SIZE_2_0_LIMB_DEF); return mfp_set_limb_def(f->ch, &limb);
+        case 4: pelvis.struct_size = END_OF(mfp_pelvis_def, MFP_SIZE_2_0_PELVIS_DEF); return mfp_set_pelvis_def(f->ch, &pelvis);
+        case 5: in.struct_size = END_OF(mfp_frame_input, MFP_SIZE_2_0_FRAME_INPUT); return step_with(f, in);
+        case 6: f->out.struct_size = END_OF(mfp_frame_output, MFP_SIZE_2_0_FRAME_OUTPUT); return step_with(f, in);
+        case 7: p.limb.struct_size = END_OF(mfp_limb_def, MFP_SIZE_2_0_LIMB_DEF); return mfp_get_limb_def(f->ch, LF, &p.limb);
+        default: p.pelvis.struct_size = END_OF(mfp_pelvis_def, MFP_SIZE_2_0_PELVIS_DEF); return mfp_get_pelvis_def(f->ch, &p.pelvis);
+    }
+#undef END_OF
+    return mfp_character_create(f->ctx, &c.def, (mfp_character **)&f->created);
+}
 static void the_edges_of_each_range_are_accepted(void **state) {
     (void)state;
     each_accepted(limb_edge, "mfp_set_limb_def");
     each_accepted(pelvis_edge, "mfp_set_pelvis_def");
     each_accepted(runtime_edge, "creation and the run-time functions");
     each_accepted(step_edge, "mfp_step");
+    each_accepted(size_edge, "the struct_sizes");
 }
 
 /* Functions that cannot fail take bad input too: NULL, an unknown status. */

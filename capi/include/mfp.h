@@ -21,8 +21,10 @@
  *   inputs and outputs of mfp_step_many) is strided by its first element's
  *   struct_size, and every element must carry the same one. Every caller passes
  *   sizeof of its own struct: fill one with its *_default() function, which sets
- *   struct_size and every field to its documented default. From 2.0 on,
- *   structs only grow at their end.
+ *   struct_size and every field to its documented default. A *_default
+ *   function is given no size, so it writes exactly the struct's 2.0 size
+ *   (every field of this header) and sets struct_size to it: safe on a struct
+ *   built against any 2.x header. From 2.0 on, structs only grow at their end.
  * - Units: metres, seconds, degrees for user-facing angles.
  * - Coordinates: any right- or left-handed frame. mfp never assumes which way
  *   is up: each limb has its own up vector. The "side" ray goes along
@@ -99,7 +101,7 @@ typedef struct mfp_quat { /* unit quaternion, q * v * conj(q) rotates v */
 typedef int32_t mfp_status;
 #define MFP_OK 0
 #define MFP_ERR_NULL -1             /* a required pointer is NULL */
-#define MFP_ERR_STRUCT_SIZE -2      /* struct_size is not this library's sizeof */
+#define MFP_ERR_STRUCT_SIZE -2      /* struct_size is not a size this library accepts (see "Conventions") */
 #define MFP_ERR_INVALID_ARG -3      /* not a valid value of its kind: an unknown limb id or layer, a flag
                                        other than 0/1, a duplicate limb, a zero vector, a rotation not
                                        within 10% of unit length, a count or index that does not fit its

@@ -12,11 +12,20 @@
 
 using namespace mfp::core;
 
+namespace {
+
+mfp_character_def full_character_defaults() {
+  mfp_character_def d;
+  memset(&d, 0, sizeof d);
+  d.struct_size = sizeof d;
+  d.layer_mask = 0xFFFFFFFFu;
+  return d;
+}
+
+}  // namespace
+
 MFP_EXPORT void mfp_character_def_default(mfp_character_def *def) {
-  if (!def) return;
-  memset(def, 0, sizeof *def);
-  def->struct_size = sizeof(mfp_character_def);
-  def->layer_mask = 0xFFFFFFFFu;
+  if (def) write_defaults(full_character_defaults(), def);
 }
 
 namespace {
@@ -30,12 +39,11 @@ struct FullCharacterDef {
 
 mfp_status check_character_def(const mfp_character_def *in, FullCharacterDef *full) {
   if (!is_struct_size<mfp_character_def>(in->struct_size)) return MFP_ERR_STRUCT_SIZE;
-  mfp_character_def defaults, room;
-  mfp_character_def_default(&defaults);
-  const mfp_character_def *def = widened(in, &room, defaults);
+  mfp_character_def room;
+  const mfp_character_def *def = widened(in, &room, full_character_defaults());
   if (def->limb_count < 1 || def->limb_count > MFP_LIMB_COUNT) return MFP_ERR_RANGE;
   if (!def->limbs) return MFP_ERR_NULL;
-  mfp_pelvis_def_default(&full->pelvis);
+  full->pelvis = full_pelvis_defaults();
   if (def->pelvis) {
     mfp_status s = check_pelvis_def(def->pelvis, &full->pelvis);
     if (s != MFP_OK) return s;

@@ -11,18 +11,26 @@
 
 using namespace mfp::core;
 
+namespace {
+
+mfp_context_def full_context_defaults() {
+  mfp_context_def d;
+  memset(&d, 0, sizeof d);
+  d.struct_size = sizeof d;
+  return d;
+}
+
+}  // namespace
+
 MFP_EXPORT void mfp_context_def_default(mfp_context_def *def) {
-  if (!def) return;
-  memset(def, 0, sizeof *def);
-  def->struct_size = sizeof(mfp_context_def);
+  if (def) write_defaults(full_context_defaults(), def);
 }
 
 MFP_EXPORT mfp_status mfp_context_create(const mfp_context_def *in, mfp_context **out) {
   if (!in || !out) return MFP_ERR_NULL;
   if (!is_struct_size<mfp_context_def>(in->struct_size)) return MFP_ERR_STRUCT_SIZE;
-  mfp_context_def defaults, room;
-  mfp_context_def_default(&defaults);
-  const mfp_context_def *def = widened(in, &room, defaults);
+  mfp_context_def room;
+  const mfp_context_def *def = widened(in, &room, full_context_defaults());
   Allocator allocator;
   if (!to_core(def->allocator, &allocator)) return MFP_ERR_NULL;
   void *memory = allocator.alloc(sizeof(mfp_context), alignof(mfp_context), allocator.user);

@@ -27,10 +27,8 @@ mfp_status to_status(SettingsCheck c) {
 mfp_status check_limb_def(const mfp_limb_def *in, mfp_limb_def *full) {
   if (!in) return MFP_ERR_NULL;
   if (!is_struct_size<mfp_limb_def>(in->struct_size)) return MFP_ERR_STRUCT_SIZE;
-  mfp_limb_def defaults;
-  mfp_limb_def_default(&defaults, in->limb);
   mfp_limb_def room;
-  const mfp_limb_def *d = widened(in, &room, defaults);
+  const mfp_limb_def *d = widened(in, &room, full_limb_defaults(in->limb));
   if (!is_limb_id(d->limb)) return MFP_ERR_INVALID_ARG;
   if (!is_flag(d->plant_foot) || !is_flag(d->auto_extra_ray_distance) || !is_flag(d->debug_rays) ||
       !is_flag(d->solve_leg) || !is_flag(d->sole_on_slope))
@@ -43,10 +41,8 @@ mfp_status check_limb_def(const mfp_limb_def *in, mfp_limb_def *full) {
 mfp_status check_pelvis_def(const mfp_pelvis_def *in, mfp_pelvis_def *full) {
   if (!in) return MFP_ERR_NULL;
   if (!is_struct_size<mfp_pelvis_def>(in->struct_size)) return MFP_ERR_STRUCT_SIZE;
-  mfp_pelvis_def defaults;
-  mfp_pelvis_def_default(&defaults);
   mfp_pelvis_def room;
-  const mfp_pelvis_def *d = widened(in, &room, defaults);
+  const mfp_pelvis_def *d = widened(in, &room, full_pelvis_defaults());
   if (!is_flag(d->adjust_vertically) || !is_flag(d->damp) || !is_flag(d->align_body)) return MFP_ERR_INVALID_ARG;
   const mfp_status s = to_status(check_pelvis_settings(to_core(*d)));
   if (s == MFP_OK) *full = *d;
@@ -140,38 +136,48 @@ mfp_pelvis_def to_c(const PelvisSettings &s) {
   return d;
 }
 
+mfp_limb_def full_limb_defaults(int32_t limb) {
+  mfp_limb_def d;
+  memset(&d, 0, sizeof d);
+  d.struct_size = sizeof d;
+  d.limb = limb;
+  d.plant_foot = 1;
+  d.disable_plant_distance = kFixed0_3;
+  d.disable_plant_angle = from_int(60);
+  d.forward = {0, 0, kOne};
+  d.up = {0, kOne, 0};
+  d.foot_offset_distance = kFixed0_5;
+  d.foot_length = kFixed0_22;
+  d.foot_half_width = kFixed0_05;
+  d.foot_height = kFixed0_1;
+  d.foot_rotation_limit = from_int(45);
+  d.transition_time = kFixed0_2;
+  d.foot_ground_threshold = kFixed0_1;
+  d.extra_ray_distance_max = from_int(2);
+  return d;
+}
+
+mfp_pelvis_def full_pelvis_defaults() {
+  mfp_pelvis_def d;
+  memset(&d, 0, sizeof d);
+  d.struct_size = sizeof d;
+  d.max_leg_length = kOne;
+  d.min_leg_length = kFixed0_2;
+  d.adjust_speed = kOne;
+  d.damp_time = kDefaultDampTime;
+  d.align_speed = kDefaultAlignSpeed;
+  d.align_limit = kDefaultAlignLimit;
+  return d;
+}
+
 }  // namespace mfp::core
 
 using namespace mfp::core;
 
 MFP_EXPORT void mfp_limb_def_default(mfp_limb_def *def, int32_t limb) {
-  if (!def) return;
-  memset(def, 0, sizeof *def);
-  def->struct_size = sizeof(mfp_limb_def);
-  def->limb = limb;
-  def->plant_foot = 1;
-  def->disable_plant_distance = kFixed0_3;
-  def->disable_plant_angle = from_int(60);
-  def->forward = {0, 0, kOne};
-  def->up = {0, kOne, 0};
-  def->foot_offset_distance = kFixed0_5;
-  def->foot_length = kFixed0_22;
-  def->foot_half_width = kFixed0_05;
-  def->foot_height = kFixed0_1;
-  def->foot_rotation_limit = from_int(45);
-  def->transition_time = kFixed0_2;
-  def->foot_ground_threshold = kFixed0_1;
-  def->extra_ray_distance_max = from_int(2);
+  if (def) write_defaults(full_limb_defaults(limb), def);
 }
 
 MFP_EXPORT void mfp_pelvis_def_default(mfp_pelvis_def *def) {
-  if (!def) return;
-  memset(def, 0, sizeof *def);
-  def->struct_size = sizeof(mfp_pelvis_def);
-  def->max_leg_length = kOne;
-  def->min_leg_length = kFixed0_2;
-  def->adjust_speed = kOne;
-  def->damp_time = kDefaultDampTime;
-  def->align_speed = kDefaultAlignSpeed;
-  def->align_limit = kDefaultAlignLimit;
+  if (def) write_defaults(full_pelvis_defaults(), def);
 }

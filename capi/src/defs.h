@@ -16,6 +16,11 @@ mfp_status to_status(SettingsCheck c);
 mfp_status check_limb_def(const mfp_limb_def *def, mfp_limb_def *full);
 mfp_status check_pelvis_def(const mfp_pelvis_def *def, mfp_pelvis_def *full);
 
+// The library's own structs with every default (this library's sizeof; the exported
+// *_default functions write their 2.0 part).
+mfp_limb_def full_limb_defaults(int32_t limb);
+mfp_pelvis_def full_pelvis_defaults();
+
 // def must have passed its check.
 LimbSettings to_core(const mfp_limb_def &def);
 PelvisSettings to_core(const mfp_pelvis_def &def);

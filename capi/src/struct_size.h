@@ -59,6 +59,14 @@ const T *widened(const T *in, T *room, const T &defaults) {
   return room;
 }
 
+// What an exported *_default writes: the first 2.0-size bytes of the library's defaults, and
+// struct_size the 2.0 size. It is given no size, and the caller's struct may be a 2.0 one.
+template <class T>
+void write_defaults(const T &full, T *out) {
+  memcpy(out, &full, StructSize<T>::size_2_0);
+  out->struct_size = StructSize<T>::size_2_0;
+}
+
 // Writes full's first out->struct_size bytes (struct_size valid) into out, struct_size kept.
 template <class T>
 void write_prefix(const T &full, T *out) {
