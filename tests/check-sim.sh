@@ -3,7 +3,8 @@
 # run and meet its bounds (--check: sole, pop, stretch, skate and body within
 # each segment's bounds, gaps falling back to FK); the course's picture must be
 # well-formed XML with every layer, and draw the backs of the characters with
-# align_body (the second quadruped, 4, and the climber, 5). Usage: check-sim.sh SIM OUT_DIR
+# align_body (the second quadruped, 4, and the climber, 5; the climber's beside
+# its wall). Usage: check-sim.sh SIM OUT_DIR
 set -e
 sim="$1"
 out="$2"
@@ -30,6 +31,11 @@ done
 # The body layer's groups: exactly the aligned characters'.
 backs=$(sed -n '/^<g id="body"/,/^<g id="ik-paths"/p' "$out/course.svg" | sed -n 's/^<g clip-path="[^"]*" data-character="\([0-9]*\)">$/\1/p' | tr '\n' ' ')
 [ "$backs" = "4 5 " ] || { echo "check-sim: the SVG draws backs for characters '$backs', not '4 5 '"; exit 1; }
+# Over time (the climber, 5) each back is drawn beside the wall under it, and only there.
+walls=$(sed -n '/^<g id="body"/,/^<g id="ik-paths"/p' "$out/course.svg" \
+  | sed -n -e 's/^<g clip-path="[^"]*" data-character="\([0-9]*\)">$/\1/p' -e 's/^<g fill="[^"]*" stroke="none" data-surface="under the back">$/wall/p' \
+  | grep -B1 '^wall$' | grep -v '^wall$' | tr '\n' ' ')
+[ "$walls" = "5 " ] || { echo "check-sim: the SVG draws the wall under the backs of characters '$walls', not '5 '"; exit 1; }
 rows=$(wc -l < "$out/course.csv")
 [ "$rows" -gt 1000 ] || { echo "check-sim: the CSV has only $rows lines"; exit 1; }
-echo "check-sim: the built-in course and $count examples within bounds; SVG well-formed with every layer, backs drawn for the aligned characters; CSV $rows lines; a bad file rejected by JSON path"
+echo "check-sim: the built-in course and $count examples within bounds; SVG well-formed with every layer, backs drawn for the aligned characters, the climber's beside its wall; CSV $rows lines; a bad file rejected by JSON path"

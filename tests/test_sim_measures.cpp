@@ -1,7 +1,7 @@
 // mfp-sim's measures of what a player would see (tools/mfp-sim/measures.h, body_tilt.h) and
 // --check's bounds: taken on hand-placed feet over planes, and on hand-made records, whose answers
-// come from geometry; and once through real runs, on a 20° slope, a moving platform and a 12° ramp
-// under a quadruped.
+// come from geometry; and once through real runs, on a 20° slope, a moving platform, a 12° ramp
+// under a quadruped and a wall leaning 6° over a climber.
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -357,13 +357,7 @@ void test_check_holds_the_body(void **) {
 // 90°/s in well under the first second); as animated it stays 12° off.
 void test_a_quadruped_aligns_its_body_on_a_ramp(void **) {
   const double pitch = 12;
-  sim::Scenario s;
-  s.name = "ramp";
-  s.frames = 180;
-  sim::Shape ramp;
-  ramp.kind = sim::ShapeKind::kPlane;
-  ramp.vector = v3(0, 1, -tan(pitch * kPi / 180));
-  s.ground.push_back(ramp);
+  sim::Scenario s = one_plane("ramp", 180, v3(0, 1, -tan(pitch * kPi / 180)));
   for (int aligned = 0; aligned < 2; ++aligned) {
     sim::CharacterSpec q = four_limbs();
     q.name = aligned ? "aligned" : "animated";
@@ -388,17 +382,55 @@ void test_a_quadruped_aligns_its_body_on_a_ramp(void **) {
   assert_true(rows[1].body_off < 0.1);
 }
 
+// A real run: a climber (up +x, forward +y: the vertical wall's frame, never
+// changed) on a wall that leans out toward it by 6°, the plane x = y tan 6°.
+// The gait keeps the root on the wall (within 2 mm: its 0.1 m sphere
+// touches the leaning face 1.1 mm above its centre's height, tan 6° sin 6°
+// 0.1 m out); the plane fitted under the limbs has the wall's pitch, 6°;
+// and once settled the aligned body tilts with the wall, to within 0.02° of
+// 6°, while the animated one stays upright.
+void test_a_climber_tilts_with_a_leaning_wall(void **) {
+  const double lean = 6, tan_lean = tan(lean * kPi / 180);
+  sim::Scenario s = one_plane("leaning wall", 180, v3(1, -tan_lean, 0));
+  for (int aligned = 0; aligned < 2; ++aligned) {
+    sim::CharacterSpec c = character(aligned ? "aligned" : "animated", sim::GaitKind::kClimb, 4);
+    for (mfp_limb_def &d : c.limbs) d.up = v3(1, 0, 0), d.forward = v3(0, 1, 0), d.extra_ray_distance = fx(0.05);
+    c.gait.start = v3(0, 0.6, 0);
+    c.gait.speed = fx(0.25), c.gait.period = fx(1.6), c.gait.lift = fx(0.2);
+    c.rig.hip_height = fx(0.5), c.rig.body_length = fx(0.8);
+    c.pelvis.align_body = aligned;
+    s.characters.push_back(c);
+  }
+  sim::RunOptions options;
+  sim::RunRecord r;
+  std::string error;
+  assert_true(sim::run_scenario(s, options, &r, &error));
+  double worst_root = 0, worst_ground = 0, worst_body[2] = {0, 0};
+  for (int f = 0; f < s.frames; ++f)
+    for (int c = 0; c < 2; ++c) {
+      const sim::CharacterFrame &cf = r.frames[(size_t)f][(size_t)c];
+      const double y = mfp_fixed_to_double(cf.root.y);
+      worst_root = fmax(worst_root, fabs(mfp_fixed_to_double(cf.root.x) - y * tan_lean));
+      if (f < 60) continue;
+      assert_true(cf.body.measured);
+      worst_ground = fmax(worst_ground, fmax(fabs(cf.body.ground_pitch - lean), fabs(cf.body.ground_roll)));
+      const double body_lean = c ? lean : 0;
+      worst_body[c] = fmax(worst_body[c], fmax(fabs(cf.body.body_pitch - body_lean), fabs(cf.body.body_roll)));
+    }
+  print_message("on a wall leaning %.0f deg: root off the wall %.2f mm; ground off %.0f deg by %.4f deg; "
+                "body off upright (animated) %.4f deg, off %.0f deg (aligned) %.4f deg\n",
+                lean, 1000 * worst_root, lean, worst_ground, worst_body[0], lean, worst_body[1]);
+  assert_true(worst_root < 0.002);
+  assert_true(worst_ground < 0.01);
+  assert_true(worst_body[0] < 0.001);
+  assert_true(worst_body[1] < 0.02);
+}
+
 // A real run with Mec's defaults walking up a 20° plane: the heel sinks
 // foot_height (1 - cos 20°) = 6.03 mm, and no more.
 void test_mec_sinks_the_heel_on_a_20_degree_slope(void **) {
   const double a = 20 * kPi / 180;
-  sim::Scenario s;
-  s.name = "20 deg";
-  s.frames = 240;
-  sim::Shape ramp;
-  ramp.kind = sim::ShapeKind::kPlane;
-  ramp.vector = v3(0, cos(a), -sin(a));
-  s.ground.push_back(ramp);
+  sim::Scenario s = one_plane("20 deg", 240, v3(0, cos(a), -sin(a)));
   s.characters.push_back(biped("walker", sim::GaitKind::kWalk));
   sim::RunOptions options;
   sim::RunRecord r;
@@ -456,6 +488,7 @@ int main(void) {
       cmocka_unit_test(test_body_tilt_needs_three_limbs_on_ground),
       cmocka_unit_test(test_check_holds_the_body),
       cmocka_unit_test(test_a_quadruped_aligns_its_body_on_a_ramp),
+      cmocka_unit_test(test_a_climber_tilts_with_a_leaning_wall),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -37,12 +37,14 @@ extern "C" {
 #include "../tools/mfp-sim/run.h"
 #include "../tools/mfp-sim/scenario.h"
 #include "../tools/mfp-sim/summary.h"
+#include "../tools/mfp-sim/svg/style.h"
 #include "../tools/mfp-sim/svg/svg.h"
 #include "sim_test_helpers.hpp"
 
 namespace {
 
 constexpr int kFrames = 200;
+constexpr double kPi = 3.14159265358979323846;
 constexpr double kBoxZ0 = 1.5, kBoxZ1 = 2.5, kBoxTop = 0.2;
 
 
@@ -377,6 +379,81 @@ void test_crowd_names_and_empty_runs(void **) {
   assert_int_equal((int)split(read_all(temp_path("empty.csv")), '\n').size(), 2);  // header, then ""
 }
 
+// The lines of the SVG group that opens with `opening` (up to its "</g>"),
+// each as its angle from the vertical in degrees, positive leaning right as
+// it goes up the page.
+std::vector<double> line_leans(const std::string &svg, const std::string &opening) {
+  std::vector<double> leans;
+  const size_t start = svg.find(opening);
+  if (start == std::string::npos) return leans;
+  const size_t end = svg.find("</g>", start);
+  for (size_t at = svg.find("<path d=\"M", start); at < end; at = svg.find("<path d=\"M", at + 1)) {
+    double x0, y0, x1, y1;
+    if (sscanf(svg.c_str() + at, "<path d=\"M%lf %lfL%lf %lf", &x0, &y0, &x1, &y1) == 4)
+      leans.push_back(atan2(x1 - x0, y0 - y1) * 180 / kPi);
+  }
+  return leans;
+}
+
+// A climber with align_body, by hand: its root goes up the plane x = y tan
+// 6° (a wall leaning out over it), its limbs' up stays +x and its body is
+// turned 6° about -z (+x onto the wall's normal, +y up the wall). Over time
+// the picture draws, beside each back, the wall under it: the face leans 6°
+// to the right going up (drawn to scale, as the backs are), as does the turned
+// back, while the animated back stays upright. No vertical-ray terrain: those
+// rays would only find the wall's edge.
+void test_a_climbers_backs_lean_with_its_wall(void **) {
+  require_xmllint();
+  const double lean = 6 * kPi / 180;
+  sim::Scenario s = one_plane("leaning wall", 120, v3(cos(lean), -sin(lean), 0));
+  sim::CharacterSpec climber = character("climber", sim::GaitKind::kClimb, 4);
+  for (mfp_limb_def &d : climber.limbs) d.up = v3(1, 0, 0), d.forward = v3(0, 1, 0);
+  climber.rig.hip_height = fx(0.5), climber.rig.body_length = fx(0.8);
+  climber.pelvis.align_body = 1;
+  s.characters.push_back(climber);
+  sim::RunRecord r;
+  for (int f = 0; f < s.frames; ++f) {
+    sim::CharacterFrame cf{};
+    const double y = 0.6 + 0.25 * f / 60;
+    cf.root = v3(y * tan(lean), y, 0);
+    cf.body_rotation = {0, 0, fx(-sin(lean / 2)), fx(cos(lean / 2))};
+    for (int l = 0; l < 4; ++l) {
+      sim::LimbFrame &lf = cf.limbs[l];
+      const double ly = y + (l >= 2 ? 0.8 : 0), lz = l % 2 ? 0.12 : -0.12;
+      lf.up = v3(1, 0, 0);
+      lf.contact = v3(ly * tan(lean), ly, lz);
+      lf.fk = lf.ik = v3(ly * tan(lean) + 0.1, ly, lz);
+      lf.ik_weight = MFP_FIXED_ONE;
+      lf.flags = MFP_FLAG_ACTIVE | MFP_FLAG_GROUNDED;
+    }
+    r.frames.push_back({cf});
+  }
+  r.final_state_hash = {1};
+  const std::string path = temp_path("climber.svg");
+  std::string error;
+  assert_true(sim::write_svg(s, r, path.c_str(), &error));
+  assert_well_formed_xml(path);
+  const std::string svg = read_all(path);
+  char opening[128];
+  snprintf(opening, sizeof opening, "<g stroke=\"%s\" stroke-width=\"1.5\">\n", sim::svg_detail::kTerrainLine);
+  const std::vector<double> faces = line_leans(svg, opening);
+  snprintf(opening, sizeof opening, "<g stroke=\"%s\" fill=\"%s\"", sim::svg_detail::kBodyColour,
+           sim::svg_detail::kBodyColour);
+  const std::vector<double> turned = line_leans(svg, opening);
+  snprintf(opening, sizeof opening, "<g stroke=\"%s\" stroke-width=\"1.4\"", sim::svg_detail::kFkColour);
+  const std::vector<double> animated = line_leans(svg, opening);
+  assert_true(svg.find("data-surface=\"under the back\"") != std::string::npos);
+  assert_true(faces.size() >= 2 && faces.size() == turned.size() && turned.size() == animated.size());
+  for (size_t i = 0; i < faces.size(); ++i) {
+    assert_true(fabs(faces[i] - 6) < 0.3);  // 0.1 px rounding over a 48 px line: 0.12°
+    assert_true(fabs(turned[i] - 6) < 0.3);
+    assert_true(fabs(animated[i]) < 0.3);
+  }
+  const size_t terrain = svg.find("<g id=\"terrain\"");
+  assert_true(terrain != std::string::npos);
+  assert_true(svg.find("<polygon", terrain) > svg.find("<g id=\"segments\"", terrain));
+}
+
 // A ground the picture cannot rebuild is a note, not a failure.
 void test_bad_ground_is_a_note(void **) {
   require_xmllint();
@@ -410,7 +487,8 @@ int remove_temp_dir(void **) {
     return 0;
   }
   const char *const names[] = {"run.svg", "run.csv", "plain-file", "crowd.svg", "crowd.csv",
-                               "empty.svg", "empty.csv", "bad-ground.svg", "mismatch.svg", "mismatch.csv"};
+                               "empty.svg", "empty.csv", "bad-ground.svg", "mismatch.svg", "mismatch.csv",
+                               "climber.svg"};
   for (const char *n : names) unlink(temp_path(n).c_str());
   return rmdir(g_dir.c_str()) == 0 ? 0 : -1;
 }
@@ -425,6 +503,7 @@ int main(void) {
       cmocka_unit_test(test_record_must_match_the_scenario),
       cmocka_unit_test(test_crowd_names_and_empty_runs),
       cmocka_unit_test(test_bad_ground_is_a_note),
+      cmocka_unit_test(test_a_climbers_backs_lean_with_its_wall),
   };
   return cmocka_run_group_tests(tests, make_temp_dir, remove_temp_dir);
 }

@@ -24,3 +24,15 @@ inline sim::CharacterSpec character(const char *name, sim::GaitKind gait, int li
 
 // A biped with every limb at its defaults.
 inline sim::CharacterSpec biped(const char *name, sim::GaitKind gait) { return character(name, gait, 2); }
+
+// A scenario of `frames` frames whose ground is one plane through the origin, normal to `normal`.
+inline sim::Scenario one_plane(const char *name, int32_t frames, mfp_vec3 normal) {
+  sim::Scenario s;
+  s.name = name;
+  s.frames = frames;
+  sim::Shape plane;
+  plane.kind = sim::ShapeKind::kPlane;
+  plane.vector = normal;
+  s.ground.push_back(plane);
+  return s;
+}

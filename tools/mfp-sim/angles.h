@@ -26,6 +26,8 @@ inline mfp_fixed fmul(mfp_fixed a, mfp_fixed b) { return (mfp_fixed)(((int64_t)a
 inline mfp_fixed fdiv(mfp_fixed a, mfp_fixed b) { return (mfp_fixed)(((int64_t)a << 16) / b); }
 
 inline mfp_vec3 add(mfp_vec3 a, mfp_vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline mfp_vec3 sub(mfp_vec3 a, mfp_vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline mfp_vec3 scale(mfp_vec3 v, mfp_fixed s) { return {fmul(v.x, s), fmul(v.y, s), fmul(v.z, s)}; }
+inline mfp_fixed dot(mfp_vec3 a, mfp_vec3 b) { return fmul(a.x, b.x) + fmul(a.y, b.y) + fmul(a.z, b.z); }
 
 }  // namespace sim

@@ -19,6 +19,26 @@ void body_segment(Scenario *s, const char *name, int32_t first, int32_t end, dou
   s->segments.push_back(seg);
 }
 
+// The climbing wall, facing +x at x = -5, is vertical up to kOverhangFrom and
+// then leans out toward the climber by 6° (an overhang), a face the
+// climber's root keeps to as it goes up (gait.cpp).
+constexpr double kOverhangFrom = 4.0;             // m
+constexpr double kTanLean = 0.10510423526567646;  // tan 6°: no libm here
+constexpr double kClimbStartY = 0.6, kClimbSpeed = 0.25;  // the climber's root: m, m/s up the wall
+
+// The frame at which the climber's root is y m high.
+int32_t climber_frame_at(double y) { return (int32_t)((y - kClimbStartY) / kClimbSpeed * 60.0 + 0.5); }
+
+// The overhang: a quad from the vertical wall's top edge up to y1, across z in [-2, 2].
+Shape overhang(double y1) {
+  const double x1 = -5 + (y1 - kOverhangFrom) * kTanLean;
+  Shape s;
+  s.kind = ShapeKind::kMesh;
+  s.vertices = {v3(-5, kOverhangFrom, -2), v3(-5, kOverhangFrom, 2), v3(x1, y1, 2), v3(x1, y1, -2)};
+  s.indices = {0, 1, 2, 0, 2, 3};
+  return s;
+}
+
 }  // namespace
 
 Scenario builtin_course() {
@@ -30,7 +50,7 @@ Scenario builtin_course() {
   add_biped_lane(&s);
 
   // The runner's lane, the quadruped's hill, the idler's uneven patch, the
-  // turner's floor, and the climbing wall (facing +x at x = -5).
+  // turner's floor, and the climbing wall with its overhang.
   g.push_back(box(2.5, 3.5, -1, 0, -3, 70));
   Shape hillfield;
   hillfield.kind = ShapeKind::kHeightfield;
@@ -52,7 +72,8 @@ Scenario builtin_course() {
   g.push_back(box(10.2, 10.3, -1, 0, -1, 1));
   g.push_back(box(10.3, 11.5, -1, -0.15, -1, 1));  // a dip under the right
   g.push_back(box(12.5, 14.5, -1, 0, -2, 2));
-  g.push_back(box(-5.5, -5, -1, 30, -2, 2));
+  g.push_back(box(-5.5, -5, -1, kOverhangFrom, -2, 2));
+  g.push_back(overhang(10));
   // The rider's platform, 0.2 m high, moving along +z at 1 m/s.
   Shape platform = box(16, 18, -0.3, 0.2, -1, 1);
   platform.velocity = v3(0, 0, 1);
@@ -91,17 +112,26 @@ Scenario builtin_course() {
     d.extra_ray_distance = m(0.05);
   }
   climber.gait.kind = GaitKind::kClimb;
-  climber.gait.start = v3(-5, 0.6, 0);
-  climber.gait.speed = m(0.25), climber.gait.period = m(1.6);
+  climber.gait.start = v3(-5, kClimbStartY, 0);
+  climber.gait.speed = m(kClimbSpeed), climber.gait.period = m(1.6);
+  climber.gait.lift = m(0.2);  // the hands, nearer the overhang than the feet, still leave it in a swing
   climber.rig.hip_height = m(0.5), climber.rig.body_length = m(0.8);
-  Event tilt;  // halfway up, the wall leans: a new up vector for every limb
-  tilt.frame = s.frames / 2, tilt.kind = EventKind::kSetUp, tilt.up = v3(1, 0.08, 0);
-  climber.events.push_back(tilt);
-  climber.pelvis.align_body = 1;  // the body follows the wall, not the limbs' up vector
+  // The body follows the wall; its up vectors stay +x, the vertical wall's normal.
+  climber.pelvis.align_body = 1;
   s.characters.push_back(climber);
-  // On the flat wall every plane of contacts is the wall's: the body on it exactly.
-  body_segment(&s, "wall", kSettled, tilt.frame, 0.01);
-  body_segment(&s, "leaning wall", tilt.frame + kSettled / 2, s.frames, 0.01);  // half a second after the lean
+  // Every ray of the climber's is on the vertical wall while the hands'
+  // highest (0.8 m up the body, half a stride and a 0.22 m foot further)
+  // is under the overhang, and every contact on the overhang once the feet's
+  // lowest (half a stride under the root) is over its edge. On one plane the
+  // body lies on it exactly; over the kink it follows the plane of the three
+  // or four contacts on two faces, a few degrees off the plane fitted
+  // through the ground under all four limbs.
+  const double half_stride = kClimbSpeed * 1.6 * 0.75 / 2;  // speed * period * duty / 2: 0.15 m
+  const int32_t kink = climber_frame_at(kOverhangFrom - 0.8 - half_stride - 0.22);
+  const int32_t over = climber_frame_at(kOverhangFrom + half_stride) + kSettled / 4;  // and the last turn done
+  body_segment(&s, "wall", kSettled, kink, 0.01);
+  body_segment(&s, "kink", kink, over, 5);
+  body_segment(&s, "overhang", over, s.frames, 0.02);  // a few of body_rotation's Q16 steps (0.0017°)
 
   CharacterSpec idler = character("idler", 2);
   idler.gait.kind = GaitKind::kIdle;

@@ -6,21 +6,23 @@ namespace sim {
 namespace {
 
 const mfp_vec3 kUp = {0, MFP_FIXED_ONE, 0};
-const mfp_fixed kRootClimbSpeed = 39322;  // 0.6 m/s: the root's vertical speed at most
+const mfp_fixed kRootClimbSpeed = 39322;  // 0.6 m/s: the root's speed along up at most
 
-// The ground's height under (x, z), or fallback over a gap: where a 0.1 m
-// sphere swept down comes to rest (a controller's capsule, which does not
-// fall through a grate).
-mfp_fixed ground_height(mfp_ground *g, mfp_fixed x, mfp_fixed z, mfp_fixed fallback, mfp_fixed from) {
+// The surface under `at` along -up (unit), as the offset along up from `at`
+// of where a 0.1 m sphere swept down from 4 m above touches it (a
+// controller's capsule, which does not fall through a grate), or fallback
+// when nothing is within 12 m: the ground under a walker, the wall under a
+// climber.
+mfp_fixed surface_offset(mfp_ground *g, mfp_vec3 at, mfp_vec3 up, mfp_fixed fallback) {
   mfp_ray ray = {};
   ray.radius = 6554;  // 0.1 m
-  ray.origin = {x, from + (4 << 16), z};
-  ray.direction = {0, -MFP_FIXED_ONE, 0};
+  ray.origin = add(at, scale(up, 4 << 16));
+  ray.direction = scale(up, -MFP_FIXED_ONE);
   ray.max_distance = 12 << 16;
   ray.layer_mask = 0xFFFFFFFFu;
   mfp_hit hit = {};
   if (mfp_ground_raycast(&ray, &hit, 1, g) != 0 || !hit.hit) return fallback;
-  return hit.point.y;
+  return dot(sub(hit.point, at), up);
 }
 
 mfp_quat yaw_rotation(mfp_fixed degrees) {
@@ -69,17 +71,19 @@ void pose(const CharacterSpec &c, mfp_ground *ground, int32_t frame, mfp_fixed d
   // Carried as the run moves a platform: frame * (carry * dt), so a rider keeps its spot on one.
   const mfp_vec3 step = scale(g.carry, dt);
   const mfp_vec3 carried = {carried_by(step.x, frame), carried_by(step.y, frame), carried_by(step.z, frame)};
-  mfp_vec3 root = add(add(g.start, scale(forward, travelled)), carried);
-  if (!climbing) {
-    if (!state->started) state->root_height = g.start.y;
-    const mfp_fixed target = ground_height(ground, root.x, root.z, state->root_height, state->root_height);
-    // A controller's step-up speed: the root reaches a new height at most kRootClimbSpeed * dt a
-    // frame (at once on the first), so that the animation itself does not jump up a stair.
-    const mfp_fixed most = state->started ? fmul(kRootClimbSpeed, dt) : INT32_MAX;
-    const int64_t change = (int64_t)target - state->root_height;
-    state->root_height += (mfp_fixed)(change > most ? most : change < -most ? -most : change);
-    root.y = state->root_height;
-  }
+  // The gait's line: where the root would be on a flat surface through the start.
+  const mfp_vec3 line = add(add(g.start, scale(forward, travelled)), carried);
+  // The root keeps to the surface under it (the ground for a walker, the
+  // wall for a climber) as a character controller would: its offset along
+  // up from the line follows that surface at up to kRootClimbSpeed (at once
+  // on the first frame), so that the animation itself does not jump up a
+  // stair. Over a gap it keeps its offset.
+  const mfp_vec3 at = add(line, scale(up, state->root_offset));
+  const mfp_fixed target = state->root_offset + surface_offset(ground, at, up, 0);
+  const mfp_fixed most = state->started ? fmul(kRootClimbSpeed, dt) : INT32_MAX;
+  const int64_t change = (int64_t)target - state->root_offset;
+  state->root_offset += (mfp_fixed)(change > most ? most : change < -most ? -most : change);
+  const mfp_vec3 root = add(line, scale(up, state->root_offset));
   state->started = true;
   in->root_position = root;
   in->root_rotation = climbing ? mfp_quat{0, 0, 0, MFP_FIXED_ONE} : yaw_rotation(heading);

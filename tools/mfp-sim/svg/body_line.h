@@ -4,6 +4,7 @@
 // for comparison, as animated.
 #pragma once
 
+#include "mfp.h"
 #include "panel.h"
 #include "plot.h"
 #include "view.h"
@@ -31,8 +32,10 @@ Back back_at(const Track &t, int f, bool turned);
 // exaggeration, parallel to the terrain); over time, about the root's point
 // of the plot, with the same scale both ways (the back 48 px long, so that its
 // angles are true), across the page along the spine's horizontal part (or
-// up's, for a climber).
-void draw_body_lines(const Track &t, const View &view, const Plot &side, Panel *panel);
+// up's, for a climber), beside the surface under the animated back (probed in
+// ground along -up from its hips and its shoulders: a climber's wall, which
+// the vertical rays of the terrain layer do not show).
+void draw_body_lines(const Track &t, const View &view, const Plot &side, mfp_ground *ground, Panel *panel);
 
 }  // namespace svg_detail
 }  // namespace sim

@@ -3,6 +3,7 @@
 
 #include <stdio.h>
 
+#include "body_line.h"
 #include "style.h"
 #include "text.h"
 
@@ -60,8 +61,8 @@ void draw_character_title(const Track &t, double y, std::string *labels) {
           kLeft - 60, y + 14, kText, xml(head).c_str(), xml(buf).c_str());
 }
 
-void draw_side_caption(const Track &t, const View &view, const Extents &e, double exaggeration, double y,
-                       std::string *labels) {
+double draw_side_caption(const Track &t, const View &view, const Extents &e, double exaggeration, double y,
+                         std::string *labels) {
   std::string caption;
   if (view.by_time)
     caption = "Side view over time: the root goes less than 1 m along its heading, or mostly up (idle, turn, climb).";
@@ -70,6 +71,11 @@ void draw_side_caption(const Track &t, const View &view, const Extents &e, doubl
   caption += " Pelvis: root + hip height " + num(t.hip, 2) + " m + pelvis offset (" +
              num(e.pelvis_offset.lo * 100, 1) + " to " + num(e.pelvis_offset.hi * 100, 1) + " cm).";
   draw_caption(caption, y, labels);
+  if (!view.by_time || !draws_body(t)) return 24;
+  draw_caption("Backs to scale (as long as the body, at their true angles), each beside the surface under it "
+               "(sand, its face brown).",
+               y + 13, labels);
+  return 37;
 }
 
 void draw_top_caption(const View &view, double across_scale, double y, std::string *labels) {

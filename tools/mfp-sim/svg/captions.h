@@ -14,9 +14,11 @@ namespace svg_detail {
 // "Character 0: name (walk, 1.00 m/s, heading 0°, 2 limbs)".
 void draw_character_title(const Track &t, double y, std::string *labels);
 
-// What the side view shows: its mode and vertical scale, and the pelvis.
-void draw_side_caption(const Track &t, const View &view, const Extents &e, double exaggeration, double y,
-                       std::string *labels);
+// What the side view shows: its mode and vertical scale, and the pelvis;
+// and over time, how the backs are drawn (a second line). Returns the height
+// taken, the gap before the top view included.
+double draw_side_caption(const Track &t, const View &view, const Extents &e, double exaggeration, double y,
+                         std::string *labels);
 
 // What the top view shows, and its scale across when that is not 1.
 void draw_top_caption(const View &view, double across_scale, double y, std::string *labels);

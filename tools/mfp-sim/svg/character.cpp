@@ -92,10 +92,9 @@ void draw_character(const Scenario &s, const RunRecord &r, int c, mfp_ground *gr
   draw_terrain(t, view, e, side.plot, ground, &panel->side[kTerrain]);
   draw_limb_paths(t, view, side.plot, panel);
   draw_pelvis(t, view, e, side.plot, panel);
-  draw_body_lines(t, view, side.plot, panel);
+  draw_body_lines(t, view, side.plot, ground, panel);
   y += side.plot.h + 32;
-  draw_side_caption(t, view, e, side.scale, y, &labels);
-  y += 24;
+  y += draw_side_caption(t, view, e, side.scale, y, &labels);
 
   panel->top_clip = "top-" + std::to_string(c);
   const ScaledPlot top = top_plot(view, e, y, panel->top_clip);

@@ -147,6 +147,9 @@ void draw_limb_profiles(const Track &t, const View &view, const Samples &s, cons
 
 void draw_terrain(const Track &t, const View &view, const Extents &e, const Plot &side, mfp_ground *ground,
                   std::string *layer) {
+  // Vertical rays show the ground under a walker, not a climber's wall (the
+  // body layer draws that beside the back).
+  if (!view.up_vertical) return;
   const Samples s = centre_samples(t, view, e);
   Profile centre;
   ground_heights(ground, t.spec.layer_mask, s.x, s.z, s.ray_top, s.ray_bottom, &centre.y, &centre.hit);

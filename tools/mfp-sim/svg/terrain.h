@@ -1,7 +1,7 @@
 // The terrain layer of the side view: the scenario's ground as profiles
 // measured by vertical rays (with the character's layer mask), under the
 // root's line or the root itself, then under each foot where that differs
-// (a cross slope).
+// (a cross slope). None where the limbs' up is not vertical (a climber).
 #pragma once
 
 #include <string>
