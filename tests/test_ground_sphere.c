@@ -1,10 +1,11 @@
 /* The reference ground's swept spheres (mfp_ray.radius > 0), through the public C API only.
  *
- * Every expectation comes from geometry: closed forms worked out in the comments (random shapes
- * against an independent double-precision sweep: tests/test_ground_sphere_random.c). Distances
- * and contact points must agree within 1/1024 m, and every hit must pass mfp's own hit check
- * (distance in 0..max_distance, point within radius + 1/256 m of the centre at that distance, a
- * non-zero normal facing the ray). */
+ * Every expectation comes from geometry: closed forms worked out in the comments, and for one
+ * case the fuzzer found, the independent double-precision sweep of
+ * tests/support/ground_sphere_oracle.c as well (random shapes against it:
+ * tests/test_ground_sphere_random.c). Distances and contact points must agree within 1/1024 m,
+ * and every hit must pass mfp's own hit check (distance in 0..max_distance, point within
+ * radius + 1/256 m of the centre at that distance, a non-zero normal facing the ray). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -16,6 +17,7 @@
 
 #include "ground_cast.h"
 #include "ground_checks.h"
+#include "ground_sphere_oracle.h"
 #include "mfp.h"
 #include "test_world.h"
 
@@ -103,6 +105,74 @@ static void test_plane_any_tilt(void **state) {
     }
 }
 
+/* A face given by a short normal (a plane's normal of any length, a tiny triangle's cross
+   product) is the same face: the contact still lies r below the centre along the unit normal.
+   Found by fuzz_ground (fuzz/regressions/ground/, the sphere on a plane with a short normal):
+   the contact was r * normal / |normal| with |normal| rounded to an integer. */
+static void test_short_normals(void **state) {
+    (void)state;
+    /* The plane x + y = 0, its normal given as k * (1, 1, 0) raw: (1, 1, 0) / sqrt 2 whatever k.
+       The largest radius, 64 m, so that even k = 898 (|normal| 1269.96, not 1270) shows. */
+    const int32_t lengths[4] = {1, 3, 898, ONE};
+    const double big = MFP_MAX_LENGTH, h = 1 / sqrt(2.0);
+    for (int k = 0; k < 4; ++k) {
+        mfp_ground *g = NULL;
+        assert_int_equal(mfp_ground_create(NULL, &g), MFP_OK);
+        const mfp_vec3 normal = {lengths[k], lengths[k], 0};
+        assert_int_equal(mfp_ground_add_plane(g, v3(0, 0, 0), normal, 0), MFP_OK);
+        /* Down from (0, 100, 0): the centre (0, 100 - t, 0) is r from the plane when
+           (100 - t) h = r, so t = 100 - r sqrt 2; the contact is r along -normal from it. */
+        const double t = 100 - big * sqrt(2.0);
+        assert_hit_at(g, ground_sweep(0, 100, 0, down(), big, 100), t, -big * h, 100 - t - big * h, 0);
+        mfp_ground_destroy(g);
+    }
+    /* The triangle (0, 0, 0), (1, 1, 0) raw, (0, 0, 1) raw, normal (1, -1, 0) / sqrt 2, swept
+       along -normal onto its vertex at the origin from (2, -2, 0): the sphere first touches the
+       plane there, at (0, 0, 0), when its centre is r from it, after 2 sqrt 2 - r (over the
+       direction's own length, 46341 sqrt 2 raw). */
+    mfp_ground *g = NULL;
+    assert_int_equal(mfp_ground_create(NULL, &g), MFP_OK);
+    const mfp_vec3 speck[3] = {{0, 0, 0}, {1, 1, 0}, {0, 0, 1}};
+    static const int32_t idx[3] = {0, 1, 2};
+    assert_int_equal(mfp_ground_add_triangles(g, speck, 3, idx, 3, 0), MFP_OK);
+    const mfp_vec3 along = {-46341, 46341, 0};
+    const double r = 1;
+    const double t = (2 * sqrt(2.0) - r) / (46341 * sqrt(2.0) / ONE);
+    assert_hit_at(g, ground_sweep(2, -2, 0, along, r, 4), t, 0, 0, 0);
+    mfp_ground_destroy(g);
+}
+
+/* A sphere of r = 4.016 m running almost exactly along a box's four x edges (fuzz_ground's
+   direction along an edge, off by 5e-6 rad), 4.16 m from the nearest when it starts: it passes
+   along the box and beyond, never within r, so it misses. Each edge's line comes within r of its
+   path only far behind the start (44 km back at the nearest), or never: found by fuzz_ground
+   (fuzz/regressions/ground/, the sphere running along box edges it has passed), which hit the box
+   at distance 0 with its contact 5.9 m from the centre, taking that span for a contact at 0. */
+static void test_running_along_passed_edges(void **state) {
+    (void)state;
+    const mfp_vec3 centre = {112031, 112031, 112031}, half = {41150, 41150, 41150};
+    const mfp_quat rotation = {37466, 37466, 37386, 9471};
+    mfp_ground *g = NULL;
+    assert_int_equal(mfp_ground_create(NULL, &g), MFP_OK);
+    assert_int_equal(mfp_ground_add_box(g, centre, half, rotation, 0), MFP_OK);
+    mfp_ray ray = ground_sweep(0, 0, 0, down(), 0, 0);
+    ray.origin = (mfp_vec3){-196576, 66557, 1028};
+    ray.direction = (mfp_vec3){19959, -53645, -31918};
+    ray.max_distance = 263172;
+    ray.radius = 263173;
+    /* The independent sweep says so too (and that the sphere starts clear of the box). */
+    const gso_sweep sweep = {{dbl(ray.origin.x), dbl(ray.origin.y), dbl(ray.origin.z)},
+                             {dbl(ray.direction.x), dbl(ray.direction.y), dbl(ray.direction.z)},
+                             dbl(ray.radius), dbl(ray.max_distance)};
+    const double c[3] = {dbl(centre.x), dbl(centre.y), dbl(centre.z)}, h[3] = {dbl(half.x), dbl(half.y), dbl(half.z)};
+    const double q[4] = {dbl(rotation.x), dbl(rotation.y), dbl(rotation.z), dbl(rotation.w)};
+    gso_hit expected;
+    expected.t = sweep.tmax + 1;
+    assert_int_equal(gso_box(&sweep, c, h, q, &expected), GSO_MISS);
+    assert_int_equal(ground_cast(g, ray).hit, 0);
+    mfp_ground_destroy(g);
+}
+
 static void test_triangle_face_edge_vertex(void **state) {
     (void)state;
     mfp_ground *g = NULL;
@@ -181,6 +251,8 @@ int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_grate),
         cmocka_unit_test(test_plane_any_tilt),
+        cmocka_unit_test(test_short_normals),
+        cmocka_unit_test(test_running_along_passed_edges),
         cmocka_unit_test(test_triangle_face_edge_vertex),
         cmocka_unit_test(test_box_face_edge_corner),
         cmocka_unit_test(test_heightfield),

@@ -42,8 +42,8 @@ void fine_centre_at(const RayQuery &q, int64_t t, int64_t whole[3], int64_t frac
   }
 }
 
-// first_contact, after scaling g, h and rr by one power of two so that all fit in 30 bits.
-bool solve_scaled(int64_t g[3], int64_t h[3], int64_t rr, int64_t *s_q16) {
+// reach_span, after scaling g, h and rr by one power of two so that all fit in 30 bits.
+bool solve_scaled(int64_t g[3], int64_t h[3], int64_t rr, ReachSpan *span) {
   uint64_t largest = magnitude(rr);
   for (int i = 0; i < 3; ++i) largest |= magnitude(g[i]) | magnitude(h[i]);
   const int bits = 64 - count_leading_zeros(largest | 1u);
@@ -52,7 +52,19 @@ bool solve_scaled(int64_t g[3], int64_t h[3], int64_t rr, int64_t *s_q16) {
     g[i] = shift_round(make_i128(g[i]), shift);
     h[i] = shift_round(make_i128(h[i]), shift);
   }
-  return first_contact(g, h, shift_round(make_i128(rr), shift), s_q16);
+  return reach_span(g, h, shift_round(make_i128(rr), shift), span);
+}
+
+// The first contact's parameter, from the span (relative to t0) in which the sphere is within
+// reach of a feature: its start, unless the whole span lies before t = 0 (a sphere moving away
+// from a feature it has passed meets nothing ahead, however near the ray runs to it: nearly
+// along an edge, the roots lie far behind) or after limit. A span that holds t = 0 is clamped to
+// it: the caller has checked that the sphere does not touch the feature there, so that is rounding
+// (or, for an edge, a touch of its line beyond the ends, which the edge's test then rejects).
+bool first_contact(int64_t t0, const ReachSpan &span, int64_t limit, int64_t *t) {
+  if (t0 + span.leave < 0) return false;
+  *t = t0 + span.enter < 0 ? 0 : t0 + span.enter;
+  return *t <= limit;
 }
 
 // The contact found at parameter t of the sphere with the point p: the normal from p to the centre.
@@ -99,15 +111,24 @@ void foot_on_line(const int64_t base[3], wide3 dir, const int64_t p[3], int64_t 
   for (int i = 0; i < 3; ++i) out[i] = base[i] + div_round_wide(mul_wide(e[i], along), len2);
 }
 
-bool first_contact(const int64_t g[3], const int64_t h[3], int64_t rr, int64_t *s_q16) {
+void face_contact(const int64_t centre[3], wide3 facing, int64_t reach, int64_t out[3]) {
+  int64_t f[3];
+  to_array(facing, f);
+  const int64_t ff = dot3(f, f);  // < 2^57.6
+  // f * reach < 2^28 * 2^50.8 takes 128 bits; the quotient is within r.
+  for (int i = 0; i < 3; ++i) out[i] = centre[i] - div_round_wide(mul_wide(f[i], reach), ff);
+}
+
+bool reach_span(const int64_t g[3], const int64_t h[3], int64_t rr, ReachSpan *out) {
   // a s^2 + 2 b s + c = 0: each below 2^61.6, so b^2 - a c fits in 128 bits.
   const int64_t a = dot3(h, h), b = dot3(g, h), c = dot3(g, g) - rr * rr;
   if (a == 0) return false;
   const i128 disc = mul_wide(b, b) - mul_wide(a, c);
   if (is_negative(disc)) return false;
   const int64_t root = (int64_t)isqrt_wide(disc);  // < 2^62.1
-  // The smaller root, (-b - root) / a: |b| + root < 2^63.
-  *s_q16 = div_round_wide(mul_wide(-b - root, 65536), a);
+  // The roots (-b -+ root) / a: |b| + root < 2^63.
+  out->enter = div_round_wide(mul_wide(-b - root, 65536), a);
+  out->leave = div_round_wide(mul_wide(-b + root, 65536), a);
   return true;
 }
 
@@ -126,11 +147,9 @@ bool sweep_point(const SphereQuery &s, const int64_t p[3], int64_t limit, Contac
     h[i] = q.d[i] * 256;
   }
   if (!within(g, (s.r + 2) * 256)) return false;  // even at its closest the sphere stays off p
-  int64_t ds;
-  if (!solve_scaled(g, h, s.r * 256, &ds)) return false;
-  int64_t t = t0 + ds;
-  if (t < 0) t = 0;  // rounding: the caller has checked that it does not touch at 0
-  if (t > limit) return false;
+  ReachSpan span;
+  int64_t t;
+  if (!solve_scaled(g, h, s.r * 256, &span) || !first_contact(t0, span, limit, &t)) return false;
   return contact_with(q, t, p, out);
 }
 
@@ -162,11 +181,9 @@ bool sweep_segment(const SphereQuery &s, const int64_t a[3], const int64_t b[3],
     g[i] = g[i] * 256 + f[i];  // < 2^61
     h[i] *= 256;               // < 2^54
   }
-  int64_t ds;
-  if (!solve_scaled(g, h, times_length(s.r * 256, edge), &ds)) return false;
-  int64_t t = t0 + ds;
-  if (t < 0) t = 0;
-  if (t > limit) return false;
+  ReachSpan span;
+  int64_t t;
+  if (!solve_scaled(g, h, times_length(s.r * 256, edge), &span) || !first_contact(t0, span, limit, &t)) return false;
   // Strictly between the ends, decided exactly: 0 < (centre - a) . e < e . e.
   int64_t centre[3], rel[3], foot[3];
   centre_at(q, t, centre);

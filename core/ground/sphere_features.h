@@ -1,6 +1,6 @@
 // The pieces every sphere sweep is made of: the sphere against a point (a
-// vertex, a corner) and against a segment (an edge), and whether the sphere
-// already touches one at the start.
+// vertex, a corner) and against a segment (an edge), the point it touches on
+// a face, and whether the sphere already touches one at the start.
 //
 // The sphere of radius r is centred on o + d * t (RayQuery units). Each test
 // first moves to the ray's closest approach to the feature, so that the
@@ -40,10 +40,15 @@ void centre_at(const RayQuery &q, int64_t t, int64_t out[3]);
 // through base along dir (|dir| <= 2^28.8, |p - base| < 2^33 raw), rounded.
 void foot_on_line(const int64_t base[3], wide3 dir, const int64_t p[3], int64_t out[3]);
 
-// The smallest s with |g + h s| = rr, as s * 2^16 rounded: where a point
-// moving by h per unit first comes within rr of the origin. Every component
-// and rr below 2^30 in magnitude. False when it never does (or h is zero).
-bool first_contact(const int64_t g[3], const int64_t h[3], int64_t rr, int64_t *s_q16);
+// Where a point moving by h per unit is within rr of the origin, |g + h s| <= rr: s from enter
+// to leave, each times 2^16 rounded (the two roots of |g + h s| = rr).
+struct ReachSpan {
+  int64_t enter, leave;
+};
+
+// The span of s within reach. Every component and rr below 2^30 in magnitude. False when the
+// point never comes within reach (or h is zero).
+bool reach_span(const int64_t g[3], const int64_t h[3], int64_t rr, ReachSpan *out);
 
 // The first contact of the sphere with point p in [0, limit], if any. The
 // caller has checked that the sphere does not touch p at t = 0.
@@ -53,6 +58,13 @@ bool sweep_point(const SphereQuery &s, const int64_t p[3], int64_t limit, Contac
 // in [0, limit], if it lies strictly between a and b (at an end, sweep_point
 // finds it). The caller has checked that the sphere does not touch ab at t = 0.
 bool sweep_segment(const SphereQuery &s, const int64_t a[3], const int64_t b[3], int64_t limit, Contact *out);
+
+// The point a sphere centred on `centre` touches on a face: r along -facing (the face's normal
+// toward the centre, any length, components within 2^28), given reach = times_length(r, facing):
+// centre - facing * reach / |facing|^2, rounded, so within a raw unit of the truth whatever the
+// normal's length. (Not r * facing / |facing| rounded: a short normal, a plane's (1, 1, 0) raw or
+// a tiny triangle's, has a length far from any integer.)
+void face_contact(const int64_t centre[3], wide3 facing, int64_t reach, int64_t out[3]);
 
 // Whether the sphere at t = 0 touches point p (|o - p| <= r).
 bool touches_point(const SphereQuery &s, const int64_t p[3]);

@@ -2,7 +2,6 @@
 // is r from the plane, on the side it starts.
 #include "sphere_sweep.h"
 
-#include "math/isqrt.h"
 #include "wide_math.h"
 
 namespace mfp::core {
@@ -10,7 +9,6 @@ namespace mfp::core {
 void sweep(const Plane &p, const SphereQuery &s, Nearest *best) {
   const RayQuery &q = s.q;
   const wide3 &n = p.normal;  // <= 2^28 per component
-  const int64_t length = (int64_t)isqrt_round((uint64_t)(n.x * n.x + n.y * n.y + n.z * n.z));
   // Signed distance of the start times |n|, as in the ray test: < 2^62.
   const int64_t side = n.x * (q.o[0] - p.point.x) + n.y * (q.o[1] - p.point.y) + n.z * (q.o[2] - p.point.z);
   const int64_t reach = times_length(s.r, n);  // < 2^51
@@ -24,8 +22,7 @@ void sweep(const Plane &p, const SphereQuery &s, Nearest *best) {
   const wide3 facing = side > 0 ? n : wide3{-n.x, -n.y, -n.z};
   int64_t centre[3], point[3];
   centre_at(q, t, centre);
-  const int64_t f[3] = {facing.x, facing.y, facing.z};
-  for (int i = 0; i < 3; ++i) point[i] = centre[i] - div_round(f[i] * s.r, length);
+  face_contact(centre, facing, reach, point);
   offer_contact(best, q, t, facing, point);
 }
 

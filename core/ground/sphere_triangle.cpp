@@ -5,7 +5,6 @@
 #include "int128.h"
 #include "triangle.h"
 #include "wide_math.h"
-#include "math/isqrt.h"
 
 namespace mfp::core {
 namespace {
@@ -15,8 +14,8 @@ constexpr int64_t kFarOutside = (int64_t)1 << 32;
 
 struct Triangle {
   const int64_t *v[3];
-  wide3 normal;    // (b - a) x (c - a), scaled to 28 bits; zero when degenerate
-  int64_t length;  // |normal|, rounded
+  wide3 normal;  // (b - a) x (c - a), scaled to 28 bits; zero when degenerate
+  int64_t nn;    // |normal|^2 (< 2^57.6), 0 when degenerate
 };
 
 // Whether p (in the triangle's plane, up to rounding) lies in the closed triangle: the volumes
@@ -42,21 +41,20 @@ int64_t side_of(const Triangle &tri, const RayQuery &q) {
 bool touches(const Triangle &tri, const SphereQuery &s) {
   for (int k = 0; k < 3; ++k)
     if (touches_point(s, tri.v[k]) || touches_segment(s, tri.v[k], tri.v[(k + 1) % 3])) return true;
-  if (tri.length == 0) return false;
+  if (tri.nn == 0) return false;
   const int64_t side = side_of(tri, s.q), reach = times_length(s.r, tri.normal);
   if (side > reach || side < -reach) return false;
   // The foot of the start on the plane: o - normal * side / |normal|^2.
   const wide3 &n = tri.normal;
-  const int64_t nn = n.x * n.x + n.y * n.y + n.z * n.z;
   const int64_t f[3] = {n.x, n.y, n.z};
   int64_t foot[3];
-  for (int i = 0; i < 3; ++i) foot[i] = s.q.o[i] - div_round_wide(mul_wide(f[i], side), nn);
+  for (int i = 0; i < 3; ++i) foot[i] = s.q.o[i] - div_round_wide(mul_wide(f[i], side), tri.nn);
   return contains(tri, foot);
 }
 
 // The face contact, when the sphere meets the plane inside the triangle: then it is the first.
 bool sweep_face(const Triangle &tri, const SphereQuery &s, int64_t limit, Contact *out) {
-  if (tri.length == 0) return false;
+  if (tri.nn == 0) return false;
   const RayQuery &q = s.q;
   const wide3 &n = tri.normal;
   const int64_t side = side_of(tri, q), reach = times_length(s.r, n);
@@ -68,14 +66,12 @@ bool sweep_face(const Triangle &tri, const SphereQuery &s, int64_t limit, Contac
   int64_t t;
   if (gap < 0 || !div_q16(gap, approach < 0 ? -approach : approach, limit, &t)) return false;
   const wide3 facing = side > 0 ? n : wide3{-n.x, -n.y, -n.z};
-  const int64_t f[3] = {facing.x, facing.y, facing.z};
   int64_t centre[3];
   centre_at(q, t, centre);
-  for (int i = 0; i < 3; ++i) {
-    out->point[i] = centre[i] - div_round(f[i] * s.r, tri.length);
-    // Far outside Q16.16 (a miss anyway) contains() would overflow.
+  face_contact(centre, facing, reach, out->point);
+  // Far outside Q16.16 (a miss anyway) contains() would overflow.
+  for (int i = 0; i < 3; ++i)
     if (out->point[i] > kFarOutside || out->point[i] < -kFarOutside) return false;
-  }
   if (!contains(tri, out->point)) return false;
   out->t = t;
   out->normal = facing;
@@ -102,7 +98,7 @@ bool sweep_triangle(const int64_t a[3], const int64_t b[3], const int64_t c[3], 
     if (max3(a[i], b[i], c[i]) < near.lo[i] || min3(a[i], b[i], c[i]) > near.hi[i]) return true;
   Triangle tri = {{a, b, c}, triangle_normal(a, b, c), 0};
   const wide3 &n = tri.normal;
-  tri.length = (int64_t)isqrt_round((uint64_t)(n.x * n.x + n.y * n.y + n.z * n.z));
+  tri.nn = n.x * n.x + n.y * n.y + n.z * n.z;
   if (touches(tri, s)) return false;
   const RayQuery &q = s.q;
   Contact contact;
