@@ -26,6 +26,14 @@ bool mean_contact(const BodyLimb limbs[kLimbCount], int a, int b, vec3 *out) {
 
 quat negated(quat q) { return {-q.x, -q.y, -q.z, -q.w}; }
 
+// q normalised: a rotation kept as it was may come from a loaded state, which is only within
+// 10% of unit length.
+quat unit(quat q) {
+  quat u = q;
+  normalize(q, &u);
+  return u;
+}
+
 }  // namespace
 
 BodyAlignLimits make_body_align_limits(const PelvisSettings &s) {
@@ -109,7 +117,7 @@ quat turn_body(const BodyAlignLimits &limits, quat current, quat target, fx dt) 
   const int64_t cosine = ((kOneQ30 - t_sq) << 30) / denominator;
   const Relative d = relative(target, current);
   if (d.sine <= sine) return target;
-  if (sine == 0) return current;  // align_speed 0: it never turns
+  if (sine == 0) return unit(current);  // align_speed 0 (or a step too short to turn): it stays
   // The turn is kept in Q30 and rounded once, into the new rotation. That rounding may lengthen
   // the step by up to an ulp or so: measured between the two rotations as stored, a longer step
   // is shortened by its excess and a growing margin (a quarter ulp of Q16.16, doubling) and taken
@@ -123,7 +131,7 @@ quat turn_body(const BodyAlignLimits &limits, quat current, quat target, fx dt) 
     if (taken <= sine) return next;
     step_sine -= (taken - sine) + ((int64_t)1 << (12 + attempt));
   }
-  return current;
+  return unit(current);
 }
 
 vec3 turn_about(quat body, vec3 pivot, vec3 p) {

@@ -328,12 +328,46 @@ static void malformed_states_are_rejected_and_change_nothing(void **state) {
     scene_close(&twin.s);
 }
 
+/* A state may hold any body rotation within 10% of unit length (capi/STATE_FORMAT.md). One that
+   cannot turn (align_speed 0) toward its target (a biped's: the identity) is kept as it is, and
+   still comes out a unit quaternion, as every output rotation does. */
+static void a_loaded_body_rotation_comes_out_unit(void **state) {
+    (void)state;
+    rig r;
+    rig_open(&r, 2);
+    mfp_pelvis_def p;
+    mfp_pelvis_def_default(&p);
+    assert_int_equal(mfp_get_pelvis_def(r.s.ch, &p), MFP_OK);
+    p.align_speed = 0;
+    assert_int_equal(mfp_set_pelvis_def(r.s.ch, &p), MFP_OK);
+    uint8_t buf[MFP_STATE_MAX_SIZE];
+    const size_t n = save(r.s.ch, buf);
+    /* 15 degrees about x (within the rig's 20 degree limit), 5% long. */
+    const double half = 7.5 * PI / 180, scale = 1.05;
+    put32(buf + PAYLOAD + 47, (uint32_t)fx(scale * sin(half)));
+    put32(buf + PAYLOAD + 51, 0);
+    put32(buf + PAYLOAD + 55, 0);
+    put32(buf + PAYLOAD + 59, (uint32_t)fx(scale * cos(half)));
+    reseal(buf, n);
+    assert_int_equal(mfp_load_state(r.s.ch, buf, n), MFP_OK);
+    mfp_frame_input in = walk(0);
+    const mfp_frame_output out = step(&r.s, &in);
+    const mfp_quat b = out.body_rotation;
+    const double x = b.x / 65536.0, y = b.y / 65536.0, z = b.z / 65536.0, w = b.w / 65536.0;
+    const double length = sqrt(x * x + y * y + z * z + w * w);
+    if (fabs(length - 1) > 4.0 / 65536) fail_msg("body_rotation's length %.6f", length);
+    /* It did not turn: still 15 degrees about x. */
+    assert_true(fabs(2 * atan2(x, w) * 180 / PI - 15) < 0.01);
+    scene_close(&r.s);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(the_bytes_are_as_documented),
         cmocka_unit_test(rollback_every_frame_resimulates_identically),
         cmocka_unit_test(a_state_loaded_elsewhere_replays_the_same_hashes),
         cmocka_unit_test(malformed_states_are_rejected_and_change_nothing),
+        cmocka_unit_test(a_loaded_body_rotation_comes_out_unit),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
