@@ -87,10 +87,7 @@ private:
     // Slot s's output of a successful step.
     void check_step_output(const mfp_frame_output &out, int s) {
         fuzz::check_output(out, slots_[s].limbs);
-        mfp_pelvis_def pelvis;
-        mfp_pelvis_def_default(&pelvis);
-        if (mfp_get_pelvis_def(slots_[s].character, &pelvis) != MFP_OK) fuzz::violation("get_pelvis_def failed", 0);
-        fuzz::check_body_rotation(out.body_rotation, pelvis);
+        fuzz::check_body_rotation(out.body_rotation, slots_[s].character);
     }
     int32_t limb() { return data_.ConsumeIntegralInRange<int32_t>(-1, MFP_LIMB_COUNT); }
 

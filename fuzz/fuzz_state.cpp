@@ -164,10 +164,7 @@ void steps_on(FuzzedDataProvider &d, mfp_character *ch, uint32_t limbs, bool sou
     out.struct_size = sizeof out;
     if (mfp_step(ch, &in, &out) != MFP_OK) return;
     if (sound) fuzz::check_output(out, limbs);
-    mfp_pelvis_def pelvis;
-    mfp_pelvis_def_default(&pelvis);
-    if (mfp_get_pelvis_def(ch, &pelvis) != MFP_OK) fuzz::violation("get_pelvis_def failed", 0);
-    fuzz::check_body_rotation(out.body_rotation, pelvis);
+    fuzz::check_body_rotation(out.body_rotation, ch);
 }
 
 }  // namespace

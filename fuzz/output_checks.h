@@ -62,7 +62,11 @@ inline void check_output(const mfp_frame_output &out, uint32_t limbs_present) {
 // body_rotation (mfp.h, "Body alignment"): the identity, exactly, unless the pelvis aligns the
 // body; then a unit rotation at most align_limit degrees from the identity, within 0.05 degrees
 // (the limit's half-angle sine and cosine, and the axis, are Q16.16 values).
-inline void check_body_rotation(const mfp_quat &q, const mfp_pelvis_def &pelvis) {
+// A step's body_rotation, against the character's pelvis definition.
+inline void check_body_rotation(const mfp_quat &q, const mfp_character *ch) {
+    mfp_pelvis_def pelvis;
+    mfp_pelvis_def_default(&pelvis);
+    if (mfp_get_pelvis_def(ch, &pelvis) != MFP_OK) violation("get_pelvis_def failed", 0);
     if (!pelvis.align_body) {
         if (q.x != 0 || q.y != 0 || q.z != 0 || q.w != MFP_FIXED_ONE) violation("body_rotation turned with align_body off", q.w);
         return;

@@ -44,11 +44,16 @@ static void assert_identity(mfp_quat q) {
     assert_int_equal(q.w, MFP_FIXED_ONE);
 }
 
-/* b turns `angle` degrees (within tol) about `axis` (within ANGLE_TOL degrees, same sense). */
-static void assert_turn_about(dquat b, double angle, double tol, dvec axis) {
-    assert_near(dquat_angle_deg(b), angle, tol);
+/* b turns about `axis` (within ANGLE_TOL degrees, same sense). */
+static void assert_axis(dquat b, dvec axis) {
     const double a[3] = {dquat_axis(b).x, dquat_axis(b).y, dquat_axis(b).z}, e[3] = {axis.x, axis.y, axis.z};
     assert_near(angle_between_deg(a, e), 0, ANGLE_TOL);
+}
+
+/* b turns `angle` degrees (within tol) about `axis`. */
+static void assert_turn_about(dquat b, double angle, double tol, dvec axis) {
+    assert_near(dquat_angle_deg(b), angle, tol);
+    assert_axis(b, axis);
 }
 
 /* b is `expected` within ANGLE_TOL degrees. */
@@ -166,7 +171,7 @@ static void assert_turns_at_align_speed(double yaw, double pitch, double roll) {
         const dquat b = body_of(&out);
         assert_true(dquat_turn_deg(before, b) <= turn + NEVER_OVER);
         assert_near(dquat_angle_deg(b), k * a, 0.001 * k * a + QUAT_TOL);
-        if (dquat_angle_deg(b) > 5) assert_turn_about(b, dquat_angle_deg(b), 0, axis);
+        if (dquat_angle_deg(b) > 5) assert_axis(b, axis); /* the angle is checked just above */
         before = b;
     }
     const mfp_frame_output snapped = step_character(s.ch, &in);

@@ -10,6 +10,7 @@
 #include <cmocka.h>
 
 #include "mfp.h"
+#include "pelvis_geometry.h"
 #include "test_scene.h"
 
 static const int32_t FEET[2] = {MFP_LIMB_LEFT_FOOT, MFP_LIMB_RIGHT_FOOT};
@@ -49,11 +50,9 @@ static mfp_frame_input two_feet(double left_foot_y, double right_foot_y, const d
     return in;
 }
 
-/* s with |d - s up| = length on the hip's side, for d = hip - target. */
+/* s with |d - s up| = length on the hip's side, for d = hip - target (pelvis_geometry.h). */
 static double offset_to_length(const double d[3], const double up[3], double length) {
-    double a = d[0] * up[0] + d[1] * up[1] + d[2] * up[2];
-    double p2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - a * a;
-    return a - sqrt(length * length - p2);
+    return offset_for_leg_length(dvec_make(d[0], d[1], d[2]), dvec_make(up[0], up[1], up[2]), length);
 }
 
 /* Steps n frames from a pelvis offset `from`, checking the speed limit;

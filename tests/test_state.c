@@ -77,12 +77,6 @@ static void rig_open(rig *r, int limbs) {
     assert_int_equal(mfp_set_pelvis_def(r->s.ch, &p), MFP_OK);
 }
 
-static uint64_t hash_of(mfp_character *ch) {
-    uint64_t h = 0;
-    assert_int_equal(mfp_state_hash(ch, &h), MFP_OK);
-    return h;
-}
-
 static size_t save(mfp_character *ch, uint8_t *buf) {
     size_t n = 0;
     assert_int_equal(mfp_save_state(ch, buf, MFP_STATE_MAX_SIZE, &n), MFP_OK);
@@ -353,7 +347,7 @@ static void a_loaded_body_rotation_comes_out_unit(void **state) {
     mfp_frame_input in = walk(0);
     const mfp_frame_output out = step(&r.s, &in);
     const mfp_quat b = out.body_rotation;
-    const double x = b.x / 65536.0, y = b.y / 65536.0, z = b.z / 65536.0, w = b.w / 65536.0;
+    const double x = dbl(b.x), y = dbl(b.y), z = dbl(b.z), w = dbl(b.w);
     const double length = sqrt(x * x + y * y + z * z + w * w);
     if (fabs(length - 1) > 4.0 / 65536) fail_msg("body_rotation's length %.6f", length);
     /* It did not turn: still 15 degrees about x. */

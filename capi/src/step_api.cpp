@@ -11,7 +11,6 @@ using namespace mfp::core;
 
 namespace {
 
-
 // MFP_ERR_INVALID_ARG when a character is not ctx's or appears twice.
 mfp_status check_membership(const mfp_context *ctx, mfp_character *const *chars, int32_t count) {
   mfp_status s = MFP_OK;

@@ -46,10 +46,6 @@ int32_t ground_scene_add_patch(ground_scene *s, dvec normal, double z_from, doub
     return s->shapes++;
 }
 
-void set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def) {
-    assert_int_equal(mfp_set_pelvis_def(ch, def), MFP_OK);
-}
-
 mfp_pelvis_def aligning_pelvis(double speed, double limit) {
     mfp_pelvis_def p;
     mfp_pelvis_def_default(&p);
@@ -57,22 +53,4 @@ mfp_pelvis_def aligning_pelvis(double speed, double limit) {
     p.align_speed = fx(speed);
     p.align_limit = fx(limit);
     return p;
-}
-
-mfp_frame_output step_character(mfp_character *ch, const mfp_frame_input *in) {
-    mfp_frame_output out = test_output();
-    assert_int_equal(mfp_step(ch, in, &out), MFP_OK);
-    return out;
-}
-
-mfp_frame_output step_character_n(mfp_character *ch, const mfp_frame_input *in, int n) {
-    mfp_frame_output out = test_output();
-    for (int i = 0; i < n; ++i) out = step_character(ch, in);
-    return out;
-}
-
-uint64_t hash_of(const mfp_character *ch) {
-    uint64_t h = 0;
-    assert_int_equal(mfp_state_hash(ch, &h), MFP_OK);
-    return h;
 }

@@ -7,6 +7,7 @@
 
 #include "double_quat.h"
 #include "mfp.h"
+#include "test_scene.h"
 #include "test_world.h"
 
 typedef struct ground_scene {
@@ -32,17 +33,7 @@ int32_t ground_scene_add_patch(ground_scene *s, dvec normal, double z_from, doub
 /* The height of that plane over (x, z). */
 double plane_height(dvec normal, double x, double z);
 
-/* Replaces the character's pelvis definition, asserting MFP_OK. */
-void set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def);
 /* The default pelvis with align_body on, turning at `speed` deg/s up to `limit` degrees. */
 mfp_pelvis_def aligning_pelvis(double speed, double limit);
-
-/* One mfp_step, asserting MFP_OK. */
-mfp_frame_output step_character(mfp_character *ch, const mfp_frame_input *in);
-/* n steps with the same input; the last output. */
-mfp_frame_output step_character_n(mfp_character *ch, const mfp_frame_input *in, int n);
-
-/* The character's state hash, asserting MFP_OK. */
-uint64_t hash_of(const mfp_character *ch);
 
 #endif

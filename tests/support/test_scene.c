@@ -28,10 +28,28 @@ mfp_frame_input standing_at(double x, double y, double z) {
 
 void scene_close(scene *s) { mfp_context_destroy(s->ctx); }
 
-mfp_frame_output step(scene *s, const mfp_frame_input *in) {
+mfp_frame_output step(scene *s, const mfp_frame_input *in) { return step_character(s->ch, in); }
+
+mfp_frame_output step_character(mfp_character *ch, const mfp_frame_input *in) {
     mfp_frame_output out = test_output();
-    assert_int_equal(mfp_step(s->ch, in, &out), MFP_OK);
+    assert_int_equal(mfp_step(ch, in, &out), MFP_OK);
     return out;
+}
+
+mfp_frame_output step_character_n(mfp_character *ch, const mfp_frame_input *in, int n) {
+    mfp_frame_output out = test_output();
+    for (int i = 0; i < n; ++i) out = step_character(ch, in);
+    return out;
+}
+
+uint64_t hash_of(const mfp_character *ch) {
+    uint64_t h = 0;
+    assert_int_equal(mfp_state_hash(ch, &h), MFP_OK);
+    return h;
+}
+
+void set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def) {
+    assert_int_equal(mfp_set_pelvis_def(ch, def), MFP_OK);
 }
 
 mfp_frame_output settle(scene *s, const mfp_frame_input *in) {

@@ -29,6 +29,14 @@ mfp_frame_input standing_at(double x, double y, double z);
 void scene_close(scene *s);
 /* One mfp_step, asserting MFP_OK. */
 mfp_frame_output step(scene *s, const mfp_frame_input *in);
+/* One mfp_step of ch, asserting MFP_OK. */
+mfp_frame_output step_character(mfp_character *ch, const mfp_frame_input *in);
+/* n steps with the same input; the last output. */
+mfp_frame_output step_character_n(mfp_character *ch, const mfp_frame_input *in, int n);
+/* Replaces the character's pelvis definition, asserting MFP_OK. */
+void set_pelvis_def(mfp_character *ch, const mfp_pelvis_def *def);
+/* The character's state hash, asserting MFP_OK. */
+uint64_t hash_of(const mfp_character *ch);
 /* 30 steps: long enough for any default transition to finish. */
 mfp_frame_output settle(scene *s, const mfp_frame_input *in);
 
