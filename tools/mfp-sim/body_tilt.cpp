@@ -21,15 +21,22 @@ double slope_of_plane(const V3 &n, const V3 &along, const V3 &up) {
 
 }  // namespace
 
+V3 mean_limb_up(const CharacterFrame &frame, const CharacterSpec &spec) {
+  V3 sum;
+  for (const mfp_limb_def &def : spec.limbs) sum = add(sum, unit(dv(frame.limbs[def.limb].up)));
+  return unit(sum);
+}
+
+V3 animated_spine(const CharacterFrame &frame, const CharacterSpec &spec) {
+  return rotate(dq(frame.root_rotation), unit(dv(spec.limbs[0].forward)));
+}
+
 BodyTilt measure_body_tilt(mfp_ground *ground, const CharacterFrame &frame, const CharacterSpec &spec) {
   BodyTilt out;
   if (spec.limbs.empty()) return out;
-  V3 up_sum;
-  for (const mfp_limb_def &def : spec.limbs) up_sum = add(up_sum, unit(dv(frame.limbs[def.limb].up)));
-  const V3 up = unit(up_sum);
+  const V3 up = mean_limb_up(frame, spec);
   if (len(up) == 0) return out;
-  const V3 spine = rotate(dq(frame.root_rotation), unit(dv(spec.limbs[0].forward)));
-  const V3 flat_spine = flatten(spine, up);
+  const V3 flat_spine = flatten(animated_spine(frame, spec), up);
   if (len(flat_spine) < 1.0 / 256) return out;
   const V3 f = unit(flat_spine);
   const V3 s = cross(up, f);

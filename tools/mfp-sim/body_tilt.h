@@ -23,8 +23,14 @@
 #include "mfp.h"
 #include "run.h"
 #include "scenario.h"
+#include "svg/geometry.h"
 
 namespace sim {
+
+// The frame's U: the normalised mean of the limbs' up vectors (zero when they cancel).
+svg_detail::V3 mean_limb_up(const CharacterFrame &frame, const CharacterSpec &spec);
+// The animated spine's direction: the root's rotation applied to the first limb's forward.
+svg_detail::V3 animated_spine(const CharacterFrame &frame, const CharacterSpec &spec);
 
 // Not measured when fewer than three active limbs find ground under them, when
 // those points are in a line across the frame, or when the spine is along U.

@@ -3,6 +3,7 @@
 
 #include <initializer_list>
 
+#include "../body_tilt.h"
 #include "../probe.h"
 #include "style.h"
 #include "text.h"
@@ -18,15 +19,12 @@ constexpr double kRockM = 0.15;         // over time: the rock drawn behind the 
 
 double back_length(const Track &t) { return t.spec.rig.body_length > 0 ? d(t.spec.rig.body_length) : t.hip; }
 
-// The animated spine's direction: the root's rotation applied to the first limb's forward.
-V3 spine_at(const Track &t, int f) {
-  return rotate(dq(t.at(f).root_rotation), unit(dv(t.spec.limbs[0].forward)));
-}
+V3 spine_at(const Track &t, int f) { return animated_spine(t.at(f), t.spec); }
 
+// The limbs' mean up, or the world's when they cancel.
 V3 mean_up(const Track &t, int f) {
-  V3 sum;
-  for (const mfp_limb_def &def : t.spec.limbs) sum = add(sum, unit(dv(t.at(f).limbs[def.limb].up)));
-  return len(sum) > 0 ? unit(sum) : V3{0, 1, 0};
+  const V3 up = mean_limb_up(t.at(f), t.spec);
+  return len(up) > 0 ? up : V3{0, 1, 0};
 }
 
 // The horizontal direction a back is drawn along over time: the spine's, or
