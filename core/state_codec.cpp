@@ -7,24 +7,24 @@
 #include "byte_io.h"
 #include "input_limits.h"
 #include "settings_check.h"
+#include "state_fields.h"
 
 namespace mfp::core {
 namespace {
 
-// One field list serves both directions: Save writes each field, Load reads
-// it back into place.
+static_assert(kCharacterStateBytes == 64 && kLimbBytes == 290, "capi/STATE_FORMAT.md gives these sizes");
+static_assert(kStateHeaderSize + kCharacterStateBytes + kLimbCount * kLimbBytes + kStateChecksumSize ==
+                  kMaxStateSize,
+              "a four-limb state takes kMaxStateSize bytes");
+
+// Save writes each field the visit gives it; Load reads it back into place.
 struct Save {
   ByteWriter &w;
-  void field(fx &v) { w.i32(v); }
-  void field(uint32_t &v) { w.u32(v); }
-  void field(bool &v) { w.flag(v); }
-  void field(vec3 &v) { w.vec(v); }
-  void field(quat &q) { w.rot(q); }
-  void presence(bool present[kLimbCount]) {
-    uint8_t mask = 0;
-    for (int id = 0; id < kLimbCount; ++id) mask |= (uint8_t)(present[id] ? 1u << id : 0);
-    w.u8(mask);
-  }
+  void field(fx v) { w.i32(v); }
+  void field(uint32_t v) { w.u32(v); }
+  void field(bool v) { w.flag(v); }
+  void field(vec3 v) { w.vec(v); }
+  void field(quat q) { w.rot(q); }
 };
 
 struct Load {
@@ -34,98 +34,14 @@ struct Load {
   void field(bool &v) { v = r.flag(); }
   void field(vec3 &v) { v = r.vec(); }
   void field(quat &q) { q = r.rot(); }
-  void presence(bool present[kLimbCount]) {
-    uint8_t mask = r.u8();
-    if (mask == 0 || mask >= (1u << kLimbCount)) r.fail();
-    for (int id = 0; id < kLimbCount; ++id) present[id] = (mask >> id) & 1;
-  }
 };
 
-template <class IO>
-void visit(IO &io, FootTarget &t) {
-  io.field(t.position);
-  io.field(t.rotation);
-  io.field(t.toe_point);
-}
+size_t payload_size(int limb_count) { return kCharacterStateBytes + (size_t)limb_count * kLimbBytes; }
 
-template <class IO>
-void visit(IO &io, LimbSettings &s) {
-  io.field(s.plant_foot);
-  io.field(s.disable_plant_distance);
-  io.field(s.disable_plant_angle);
-  io.field(s.forward);
-  io.field(s.up);
-  io.field(s.ik_hint_offset);
-  io.field(s.foot_offset_distance);
-  io.field(s.foot_length);
-  io.field(s.foot_half_width);
-  io.field(s.foot_height);
-  io.field(s.foot_rotation_limit);
-  io.field(s.transition_time);
-  io.field(s.extra_ray_distance);
-  io.field(s.auto_extra_ray_distance);
-  io.field(s.foot_ground_threshold);
-  io.field(s.extra_ray_distance_min);
-  io.field(s.extra_ray_distance_max);
-  io.field(s.debug_rays);
-  io.field(s.solve_leg);
-  io.field(s.leg_soften);
-  io.field(s.foot_radius);
-  io.field(s.height_smoothing_time);
-  io.field(s.rotation_smoothing_time);
-  io.field(s.sole_on_slope);
-  io.field(s.disable_plant_speed);
-  io.field(s.transition_curve);
-}
-
-template <class IO>
-void visit(IO &io, LimbState &st) {
-  io.field(st.active);
-  io.field(st.ik_weight);
-  io.field(st.plant_blend_weight);
-  io.field(st.plant_blend_target);
-  io.field(st.plant_blend_speed);
-  io.field(st.has_target);
-  visit(io, st.target);
-  io.field(st.contact_point);
-  io.field(st.contact_normal);
-  io.field(st.plant.planted);
-  io.field(st.plant.awaiting_liftoff);
-  io.field(st.plant.plantedness);
-  io.field(st.plant.point);
-  io.field(st.plant.forward);
-  visit(io, st.plant.held);
-  io.field(st.plant.carry_remainder);
-  io.field(st.has_last_fk_foot);
-  io.field(st.last_fk_foot);
-}
-
-template <class IO>
-void visit(IO &io, PelvisSettings &p) {
-  io.field(p.adjust_vertically);
-  io.field(p.damp);
-  io.field(p.max_leg_length);
-  io.field(p.min_leg_length);
-  io.field(p.adjust_speed);
-  io.field(p.max_offset);
-  io.field(p.damp_time);
-  io.field(p.align_body);
-  io.field(p.align_speed);
-  io.field(p.align_limit);
-}
-
-template <class IO>
-void visit(IO &io, CharacterImage &ch) {
-  io.field(ch.layer_mask);
-  visit(io, ch.pelvis);
-  io.field(ch.pelvis_offset);
-  io.field(ch.body_rotation);
-  io.presence(ch.present);
-  for (int id = 0; id < kLimbCount; ++id) {
-    if (!ch.present[id]) continue;
-    visit(io, ch.limbs[id].config.settings);
-    visit(io, ch.limbs[id].state);
-  }
+int limbs_in(uint8_t mask) {
+  int count = 0;
+  for (int id = 0; id < kLimbCount; ++id) count += (mask >> id) & 1;
+  return count;
 }
 
 bool is_unit_weight(fx w) { return w >= 0 && w <= kOne; }
@@ -136,7 +52,8 @@ bool is_remainder(vec3 r) {
   return in_range(r.x, -limit, limit) && in_range(r.y, -limit, limit) && in_range(r.z, -limit, limit);
 }
 
-bool is_target(const FootTarget &t) {
+// Forced inline: out of line, its four calls made a load 10% slower.
+MFP_ALWAYS_INLINE bool is_target(const FootTarget &t) {
   return is_position(t.position) && is_rotation(t.rotation) && is_position(t.toe_point);
 }
 
@@ -149,70 +66,117 @@ bool is_valid(const LimbState &st) {
          is_target(p.held) && is_remainder(p.carry_remainder) && is_position(st.last_fk_foot);
 }
 
-void write_header(ByteWriter &w, size_t payload) {
-  w.u32(kStateMagic);
-  w.u16(kStateVersion);
-  w.u16(0);
-  w.u32((uint32_t)payload);
+// The limb mask of a state that is at least a header and the character's part long, or 0 (which
+// no state has).
+uint8_t limb_mask_of(const uint8_t *data, size_t size) {
+  if (size < kStateHeaderSize + kCharacterStateBytes + kStateChecksumSize) return 0;
+  return data[kStateHeaderSize + kCharacterStateBytes - 1];
 }
 
-// The payload's bytes, or only their count when out is null.
-size_t write_payload(const Character &ch, uint8_t *out) {
-  ByteWriter w(out);
-  Save save{w};
-  CharacterImage image = image_of(ch);  // Save only reads it
-  visit(save, image);
-  return w.size();
+// The header and checksum: false for a bad magic, version or reserved field, a size that
+// disagrees with the limb mask (truncated or extra bytes), or a bad checksum.
+bool is_sealed(const uint8_t *data, size_t size) {
+  const uint8_t mask = limb_mask_of(data, size);
+  if (mask == 0 || mask >= (1u << kLimbCount)) return false;
+  const size_t body = kStateHeaderSize + payload_size(limbs_in(mask));
+  if (size != body + kStateChecksumSize) return false;
+  ByteReader header(data);
+  if (header.u32() != kStateMagic || header.u16() != kStateVersion || header.u16() != 0 ||
+      header.u32() != body - kStateHeaderSize)
+    return false;
+  return ByteReader(data + body).u64() == XXH64(data, body, 0);
+}
+
+// Match compares the saved bytes with the fields the visit gives it, without reading them into
+// place: differ gets every bit that differs. (Writing the fields out to compare them with memcmp
+// took three times as long: its wide loads wait for the narrow stores just before them.)
+struct Match {
+  ByteReader r;
+  uint32_t differ = 0;
+  void field(fx v) { differ |= r.u32() ^ (uint32_t)v; }
+  void field(uint32_t v) { differ |= r.u32() ^ v; }
+  void field(bool v) { differ |= r.u8() ^ (uint32_t)v; }
+  void field(vec3 v) { field(v.x), field(v.y), field(v.z); }
+};
+
+// Whether the bytes at `at` are settings as the state saves them. Equal bytes are equal values
+// (each field's bytes are its value, a flag's 0 or 1), so a rollback's load, which brings back
+// the definitions the character holds, needs neither to read them back nor to check them.
+bool saved_as(const uint8_t *at, const LimbSettings &s) {
+  Match match{ByteReader(at)};
+  visit_limb_settings(match, s);
+  return match.differ == 0;
+}
+bool saved_as(const uint8_t *at, const PelvisSettings &p) {
+  Match match{ByteReader(at)};
+  visit_pelvis_settings(match, p);
+  return match.differ == 0;
+}
+
+// One limb's part of a state.
+bool read_limb(ByteReader &r, int id, const Character &current, LoadedCharacter *out) {
+  Load load{r};
+  LimbSettings &s = out->settings[id];
+  bool &kept = out->settings_kept[id];
+  kept = current.present(id) && saved_as(r.position(), current.config(id).settings);
+  if (kept) {
+    r.skip(kLimbSettingsBytes);
+  } else {
+    visit_limb_settings(load, s);
+    s.limb = id;
+    if (check_limb_settings(s) != SettingsCheck::kOk) return false;
+  }
+  visit_limb_state(load, out->state[id]);
+  return is_valid(out->state[id]);
 }
 
 }  // namespace
 
 size_t state_size(const Character &ch) {
-  return kStateHeaderSize + write_payload(ch, nullptr) + kStateChecksumSize;
+  return kStateHeaderSize + payload_size(ch.limb_count) + kStateChecksumSize;
 }
 
-void write_state(const Character &ch, uint8_t *out) {
-  const size_t payload = write_payload(ch, out + kStateHeaderSize);
-  ByteWriter header(out);
-  write_header(header, payload);
-  ByteWriter checksum(out + kStateHeaderSize + payload);
-  checksum.u64(XXH64(out, kStateHeaderSize + payload, 0));
+uint64_t write_state(const Character &ch, uint8_t *out) {
+  ByteWriter w(out);
+  w.u32(kStateMagic);
+  w.u16(kStateVersion);
+  w.u16(0);
+  w.u32((uint32_t)payload_size(ch.limb_count));
+  Save save{w};
+  visit_character_values(save, ch);
+  uint8_t mask = 0;
+  for (int id = 0; id < kLimbCount; ++id) mask |= (uint8_t)(ch.present(id) ? 1u << id : 0);
+  w.u8(mask);
+  for (int i = 0; i < ch.limb_count; ++i) {  // in id order
+    visit_limb_settings(save, ch.limbs[i].config.settings);
+    visit_limb_state(save, ch.limbs[i].state);
+  }
+  const uint64_t checksum = XXH64(out, (size_t)(w.position() - out), 0);
+  w.u64(checksum);
+  return checksum;
 }
 
-bool read_state(const uint8_t *data, size_t size, CharacterImage *out) {
-  if (size < kStateHeaderSize + kStateChecksumSize) return false;
-  ByteReader header(data, kStateHeaderSize);
-  if (header.u32() != kStateMagic || header.u16() != kStateVersion || header.u16() != 0) return false;
-  const size_t body = size - kStateChecksumSize;
-  if (header.u32() != body - kStateHeaderSize) return false;  // truncated or extra bytes
-  ByteReader checksum(data + body, kStateChecksumSize);
-  if (checksum.u64() != XXH64(data, body, 0)) return false;
-
-  CharacterImage ch = {};
-  ByteReader r(data + kStateHeaderSize, body - kStateHeaderSize);
+bool read_state(const uint8_t *data, size_t size, const Character &current, LoadedCharacter *out) {
+  if (!is_sealed(data, size)) return false;
+  constexpr size_t kPelvisAt = kStateHeaderSize + 4;  // after the layer mask
+  out->pelvis_kept = saved_as(data + kPelvisAt, current.pelvis);
+  ByteReader r(data + kStateHeaderSize);
   Load load{r};
-  visit(load, ch);
-  if (!r.at_end()) return false;
-  if (check_pelvis_settings(ch.pelvis) != SettingsCheck::kOk || !is_position(ch.pelvis_offset) ||
-      !is_rotation(ch.body_rotation))
+  visit_character_values(load, *out);
+  const uint8_t mask = r.u8();
+  if ((!out->pelvis_kept && check_pelvis_settings(out->pelvis) != SettingsCheck::kOk) ||
+      !is_position(out->pelvis_offset) || !is_rotation(out->body_rotation))
     return false;
   for (int id = 0; id < kLimbCount; ++id) {
-    if (!ch.present[id]) continue;
-    LimbSettings &s = ch.limbs[id].config.settings;
-    s.limb = id;
-    if (check_limb_settings(s) != SettingsCheck::kOk || !is_valid(ch.limbs[id].state)) return false;
-    ch.limbs[id].config = make_limb_config(s);
+    out->present[id] = (mask >> id) & 1;
+    if (out->present[id] && !read_limb(r, id, current, out)) return false;
   }
-  *out = ch;
-  return true;
+  return r.ok();  // no flag byte beyond 0/1
 }
 
 uint64_t state_hash(const Character &ch) {
-  // The checksum covers every byte of the state.
   uint8_t buffer[kMaxStateSize];
-  write_state(ch, buffer);
-  ByteReader r(buffer + state_size(ch) - kStateChecksumSize, kStateChecksumSize);
-  return r.u64();
+  return write_state(ch, buffer);
 }
 
 }  // namespace mfp::core

@@ -19,16 +19,34 @@ constexpr size_t kStateChecksumSize = 8;
 // A four-limb character: 12 + 64 + 4 * 290 + 8 (tests check it).
 constexpr size_t kMaxStateSize = 1244;
 
+// A function of the character's limb count alone.
 size_t state_size(const Character &ch);
 
-// Writes exactly state_size(ch) bytes.
-void write_state(const Character &ch, uint8_t *out);
+// Writes exactly state_size(ch) bytes; returns their checksum, the last 8 of them.
+uint64_t write_state(const Character &ch, uint8_t *out);
+
+// A state as read against the character it is for (current): the character's values and each
+// present limb's settings and run-time values. What is derived from the settings (limb_config.h,
+// body_align.h) is not made here: where a definition is current's, byte for byte, current may
+// keep what it derived from it (character_restore.h).
+struct LoadedCharacter {
+  uint32_t layer_mask;                 // the layers its rays see
+  PelvisSettings pelvis;               // as saved, even when kept
+  vec3 pelvis_offset;                  // applied
+  quat body_rotation;                  // applied
+  bool present[kLimbCount];            // indexed by limb id
+  LimbSettings settings[kLimbCount];   // indexed by limb id; meaningful when present and not kept
+  LimbState state[kLimbCount];         // indexed by limb id; meaningful when present
+  bool pelvis_kept;                    // pelvis is current's
+  bool settings_kept[kLimbCount];      // limb id's settings are current's (settings[id] is not written)
+};
 
 // False for anything malformed: bad magic, version or reserved field, a size
 // that disagrees with the payload (truncated or extra bytes), a bad
 // checksum, a flag byte other than 0/1, settings out of range, run-time
-// values out of range. *out is written only on success.
-bool read_state(const uint8_t *data, size_t size, CharacterImage *out);
+// values out of range. *out is the state on success, and anything on failure.
+// (A definition that is current's is in range: it was checked when set.)
+bool read_state(const uint8_t *data, size_t size, const Character &current, LoadedCharacter *out);
 
 // The checksum of the state's bytes: equal on every platform for equal
 // states, for desync detection.

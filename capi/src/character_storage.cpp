@@ -3,6 +3,7 @@
 #include <new>
 
 #include "batch.h"
+#include "character_restore.h"
 
 namespace mfp::core {
 namespace {
@@ -38,6 +39,10 @@ bool replace_character(mfp_character *ch, const CharacterImage &image) {
   }
   place_character(image, ch->storage, &ch->core);
   return true;
+}
+
+bool load_character(mfp_character *ch, const LoadedCharacter &loaded) {
+  return restore_in_place(loaded, &ch->core) || replace_character(ch, image_of(loaded, ch->core));
 }
 
 void free_character(mfp_character *ch) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "handles.h"
+#include "state_codec.h"
 
 namespace mfp::core {
 
@@ -13,6 +14,12 @@ mfp_character *new_character(mfp_context *ctx, const CharacterImage &image);
 // Makes ch's core the character of image, in new storage when the old is too small. False, and
 // nothing changed, when the allocator fails. ch's debug rays are cleared.
 bool replace_character(mfp_character *ch, const CharacterImage &image);
+
+// Makes ch's core the character of a loaded state: in its own storage, keeping the derived
+// values of unchanged definitions, when the limb set and the room for debug rays stay
+// (character_restore.h), else as replace_character does. False, and nothing changed, when the
+// allocator fails.
+bool load_character(mfp_character *ch, const LoadedCharacter &loaded);
 
 // Frees ch's storage and then ch.
 void free_character(mfp_character *ch);

@@ -22,13 +22,13 @@ MFP_EXPORT mfp_status mfp_save_state(const mfp_character *ch, void *buffer, size
 MFP_EXPORT mfp_status mfp_load_state(mfp_character *ch, const void *buffer, size_t size) {
   if (!ch || !buffer) return MFP_ERR_NULL;
   if (in_open_step(ch)) return MFP_ERR_IN_STEP;
-  CharacterImage loaded;
-  if (!read_state((const uint8_t *)buffer, size, &loaded)) return MFP_ERR_BAD_STATE;
+  LoadedCharacter loaded;
+  if (!read_state((const uint8_t *)buffer, size, ch->core, &loaded)) return MFP_ERR_BAD_STATE;
   // A state may bring more limbs (or debug rays) than the character had room for.
   int32_t limbs = 0;
   for (bool present : loaded.present) limbs += present ? 1 : 0;
   const int32_t ray_change = kMaxRaysPerLimb * (limbs - ch->core.limb_count);
-  if (!reserve_for_rays(ch->context, ray_change) || !replace_character(ch, loaded)) return MFP_ERR_NO_MEMORY;
+  if (!reserve_for_rays(ch->context, ray_change) || !load_character(ch, loaded)) return MFP_ERR_NO_MEMORY;
   ch->context->ray_demand += ray_change;
   return MFP_OK;
 }
