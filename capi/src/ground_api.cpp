@@ -4,9 +4,9 @@
 #include <new>
 
 #include "boundary.h"
-#include "frame_convert.h"
 #include "ground/box.h"
 #include "ground/ground.h"
+#include "ground/ground_raycast.h"
 #include "ground/heightfield.h"
 #include "ground/mesh.h"
 #include "ground/plane.h"
@@ -149,11 +149,8 @@ MFP_EXPORT int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_
   if (count < 0) return MFP_ERR_INVALID_ARG;
   if (count > 0 && (!rays || !hits)) return MFP_ERR_NULL;
   const mfp::core::Ground &g = static_cast<const mfp_ground *>(ground)->core;
-  for (int32_t k = 0; k < count; ++k) {
-    mfp::core::Ray ray;
-    mfp::core::to_core(&rays[k], 1, &ray);
-    const mfp::core::Hit h = mfp::core::ground_raycast(g, ray);
-    mfp::core::to_c(&h, 1, &hits[k]);
-  }
+  // Each ray read where it lies and its hit written where it goes, field by field (a copy of
+  // either, written whole and read back in other widths, stalls: it cost more than the cast).
+  for (int32_t k = 0; k < count; ++k) mfp::core::ground_raycast(g, rays[k], &hits[k]);
   return 0;
 }

@@ -62,15 +62,6 @@ bool box_inside_world(const Box &b);
 // to Q16.16); every vertex of a heightfield or a mesh.
 bool ground_move_shape(Ground *g, int32_t shape, vec3 delta);
 
-// The nearest hit within max_distance among the layers in the ray's mask,
-// kMiss if none, with the velocity of the shape hit. The hit satisfies the
-// raycast contract: 0 <= distance <= max_distance, unit normal with
-// dot(normal, direction) < 0, and for a ray (radius 0) point = origin +
-// direction * distance rounded. A ray with radius > 0 sweeps a sphere
-// (sphere_sweep.h): point is the contact on the surface. A negative radius,
-// one above kMaxLength, or a sphere whose direction is not unit within 1/64,
-// is a miss. A hit whose point does not fit in
-// Q16.16 is a miss.
-Hit ground_raycast(const Ground &g, const Ray &ray);
+// The nearest-hit query itself is ground_raycast.h's.
 
 }  // namespace mfp::core

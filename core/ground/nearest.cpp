@@ -2,14 +2,6 @@
 
 namespace mfp::core {
 
-void offer_unit(Nearest *n, const RayQuery &q, int64_t t, vec3 facing_unit) {
-  if (n->found && t >= n->t) return;
-  if (dot_raw(facing_unit, q.direction) >= 0) return;
-  n->found = true;
-  n->t = t;
-  n->normal = facing_unit;
-}
-
 void offer(Nearest *n, const RayQuery &q, int64_t t, wide3 facing_normal) {
   if (n->found && t >= n->t) return;
   vec3 unit;

@@ -28,7 +28,14 @@ void offer(Nearest *n, const RayQuery &q, int64_t t, wide3 facing_normal);
 // The same for a swept sphere's contact, with its point on the surface.
 void offer_contact(Nearest *n, const RayQuery &q, int64_t t, wide3 facing_normal, const int64_t point[3]);
 
-// The same for a normal already normalised (a plane's, once).
-void offer_unit(Nearest *n, const RayQuery &q, int64_t t, vec3 facing_unit);
+// The same for a normal already normalised (a plane's, once). Inline: the general query's plane
+// test is little else.
+inline void offer_unit(Nearest *n, const RayQuery &q, int64_t t, vec3 facing_unit) {
+  if (n->found && t >= n->t) return;
+  if (dot_raw(facing_unit, q.direction) >= 0) return;
+  n->found = true;
+  n->t = t;
+  n->normal = facing_unit;
+}
 
 }  // namespace mfp::core

@@ -4,7 +4,7 @@
 
 namespace mfp::core {
 
-bool prepare_ray(const Ray &ray, RayQuery *q) {
+bool prepare_any_ray(const Ray &ray, RayQuery *q) {
   if (ray.max_distance < 0) return false;
   const int64_t d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
   // The largest component's top bit is its magnitudes' OR's: every component below 2^17 (any

@@ -35,8 +35,52 @@ struct RayQuery {
   uint32_t layer_mask;
 };
 
-// False when the ray cannot hit anything: zero direction, negative length.
-bool prepare_ray(const Ray &ray, RayQuery *q);
+// False when the ray cannot hit anything: zero direction, negative length. The general form, for
+// any direction (out of line: every direction mfp casts is unit, and takes prepare_ray's
+// shortcut, prepare_unit_ray).
+bool prepare_any_ray(const Ray &ray, RayQuery *q);
+
+// Whether |v| < 2^17: a direction whose every component is needs no scaling.
+inline bool below_2_17(int64_t v) {
+  const int64_t limit = ((int64_t)1 << 17) - 1;
+  return (uint64_t)(v + limit) <= (uint64_t)(2 * limit);
+}
+
+// Whether a direction needs no scaling (every component below 2^17, as in any unit direction),
+// so that prepare_unit_ray prepares the ray.
+inline bool is_unscaled(vec3 d) { return below_2_17(d.x) && below_2_17(d.y) && below_2_17(d.z); }
+
+// prepare_any_ray for a ray whose direction is_unscaled: shift 0, the direction as given. Of a
+// Ray, or of any struct with its fields (the C layer's mfp_ray, read where it lies).
+template <typename RayFields>
+inline bool prepare_unit_ray(const RayFields &ray, RayQuery *q) {
+  const vec3 d = {ray.direction.x, ray.direction.y, ray.direction.z};
+  if (ray.max_distance < 0 || (d.x == 0 && d.y == 0 && d.z == 0)) return false;
+  q->o[0] = ray.origin.x;
+  q->o[1] = ray.origin.y;
+  q->o[2] = ray.origin.z;
+  q->d[0] = d.x;
+  q->d[1] = d.y;
+  q->d[2] = d.z;
+  q->shift = 0;
+  q->tmax = ray.max_distance;  // below 2^31, so below kMaxParam
+  q->direction = d;
+  q->layer_mask = ray.layer_mask;
+  return true;
+}
+
+// prepare_any_ray, for a Ray or any struct with its fields, inline for the directions mfp casts.
+template <typename RayFields>
+inline bool prepare_ray(const RayFields &ray, RayQuery *q) {
+  const vec3 d = {ray.direction.x, ray.direction.y, ray.direction.z};
+  if (is_unscaled(d)) return prepare_unit_ray(ray, q);
+  Ray copy = {};  // the fields prepare_any_ray reads
+  copy.origin = {ray.origin.x, ray.origin.y, ray.origin.z};
+  copy.direction = d;
+  copy.max_distance = ray.max_distance;
+  copy.layer_mask = ray.layer_mask;
+  return prepare_any_ray(copy, q);
+}
 
 // floor of coordinate `axis` of o + d * t.
 inline int64_t coordinate_at(const RayQuery &q, int axis, int64_t t) {
