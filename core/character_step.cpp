@@ -27,6 +27,15 @@ void begin_step(const Character &ch, const FrameInput &in, int32_t character_ind
     if (ch.present(id)) begin_limb(ch, id, in, character_index, s, rays);  // sets first_ray[id] and the rest
 }
 
+int32_t step_ray_count(const Character &ch) {
+  int32_t count = 0;
+  for (int32_t k = 0; k < ch.limb_count; ++k) {
+    const LimbState &st = ch.limbs[k].state;
+    if (st.active) count += st.plant.planted ? kMaxRaysPerLimb : kRaysPerLimb;  // as begin_limb casts
+  }
+  return count;
+}
+
 void finish_step(Character *ch, const FrameInput &in, const StepScratch &s, const Hit *hits, FrameOutput *out) {
   ch->debug_ray_count = 0;
   for (int id = 0; id < kLimbCount; ++id) {

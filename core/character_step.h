@@ -31,6 +31,11 @@ struct StepScratch {
 void begin_step(const Character &ch, const FrameInput &in, int32_t character_index, StepScratch *scratch,
                 Ray *rays);
 
+// How many rays begin_step will write for ch: kRaysPerLimb for each active limb, twice that
+// while it is planted. A parallel step (capi/src/parallel_batch.h) counts every character's
+// first, to place each one's rays in the batch before any are built.
+int32_t step_ray_count(const Character &ch);
+
 // hits[i] is the engine's answer, unchecked, to begin_step's rays[i].
 void finish_step(Character *ch, const FrameInput &in, const StepScratch &scratch, const Hit *hits,
                  FrameOutput *out);

@@ -9,6 +9,13 @@
 // MFP_ERR_IN_STEP; a cancelled step changes nothing; and the same sequence run again on a second
 // context gives identical statuses and hashes. Besides arbitrary frames, characters now and then
 // stand still for a few frames on tame hits (every limb grounded), so that their bodies align.
+// The first run steps batches by the parallel forms (mfp_step_many_parallel,
+// mfp_step_begin_parallel, mfp_step_end_parallel) on a parallel-for that splits each pass in a
+// fuzzed way and runs it in a fuzzed order on this thread, now and then leaving a range out,
+// running one twice, handing out ranges out of bounds or failing; the second run steps them by
+// the serial forms, and must log the same statuses, state hashes and output hashes.
+#include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "fuzzed_inputs.h"
@@ -42,6 +49,46 @@ void check_sizes(mfp_status status, bool all_ok) {
     if (all_ok && status == MFP_ERR_STRUCT_SIZE) fuzz::violation("MFP_ERR_STRUCT_SIZE with every struct_size accepted", 0);
 }
 
+// The parallel-for of the first run: [0, count) cut into ranges at random, run in a random
+// order, and one pass in two misbehaving one way or another, all of which mfp must make up for.
+// Its choices come from a seed drawn from the input's bytes without consuming them, so both runs
+// read the same bytes. calls counts its calls, passes those a successful step must have made.
+struct Splitter {
+    uint64_t state;
+    int calls = 0;
+
+    uint32_t next() {
+        state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+        return uint32_t(state >> 32);
+    }
+    static int32_t parallel_for(mfp_job_fn run, void *job, int32_t count, void *user) {
+        Splitter &s = *static_cast<Splitter *>(user);
+        ++s.calls;
+        std::vector<std::pair<int32_t, int32_t>> ranges;
+        for (int32_t first = 0; first < count;) {
+            const int32_t n = std::min<int32_t>(count - first, 1 + int32_t(s.next() % uint32_t(count)));
+            ranges.emplace_back(first, n);
+            first += n;
+        }
+        for (size_t i = ranges.size(); i > 1; --i) std::swap(ranges[i - 1], ranges[s.next() % i]);
+        const uint32_t misbehaviour = s.next() % 8;  // 0..3 misbehave, 4..7 do not
+        for (size_t r = 0; r < ranges.size(); ++r) {
+            if (misbehaviour == 0 && r == 0) continue;  // left out
+            run(job, ranges[r].first, ranges[r].second);
+            if (misbehaviour == 1 && r == 0) run(job, ranges[r].first, ranges[r].second);  // twice
+        }
+        if (misbehaviour == 2) run(job, count - 1, 2), run(job, -1, 1), run(job, 0, -1);  // out of bounds
+        return misbehaviour == 3 ? 1 : 0;
+    }
+};
+
+// FNV-1a of the input: the splitter's seed.
+uint64_t seed_of(const uint8_t *bytes, size_t size) {
+    uint64_t h = 1469598103934665603u;
+    for (size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211u;
+    return h | 1;
+}
+
 struct Slot {
     mfp_character *character = nullptr;
     uint32_t limbs = 0;  // a bit per limb id it has
@@ -52,7 +99,9 @@ struct Slot {
 // One run of the sequence; log gets every status and hash, for the second run to match.
 class Session {
 public:
-    Session(const uint8_t *bytes, size_t size) : data_(bytes, size) {
+    // parallel: step batches by the parallel forms (the first run), else by the serial ones.
+    Session(const uint8_t *bytes, size_t size, bool parallel)
+        : data_(bytes, size), split_{seed_of(bytes, size)}, parallel_(parallel) {
         raycast_.data = &data_;
         mfp_context_def def;
         mfp_context_def_default(&def);
@@ -156,10 +205,39 @@ private:
         }
     }
 
+    // The batch steps, by the parallel forms in the first run. A pass is one parallel-for call,
+    // and a step makes all of its passes when it gets past its checks.
+    mfp_status many(Batch &b) {
+        if (!parallel_) return mfp_step_many(context_, b.chars, b.inputs, b.outputs, b.count);
+        const int calls = split_.calls;
+        const mfp_status status =
+            mfp_step_many_parallel(context_, b.chars, b.inputs, b.outputs, b.count, &Splitter::parallel_for, &split_);
+        if (status == MFP_OK && split_.calls != calls + (b.count > 0 ? 3 : 0))
+            fuzz::violation("step_many_parallel did not make one parallel-for call per pass", status);
+        return status;
+    }
+    mfp_status begin(Batch &b, mfp_ray *rays, int32_t capacity, int32_t *ray_count) {
+        return parallel_ ? mfp_step_begin_parallel(context_, b.chars, b.inputs, b.count, rays, capacity, ray_count,
+                                                   &Splitter::parallel_for, &split_)
+                         : mfp_step_begin(context_, b.chars, b.inputs, b.count, rays, capacity, ray_count);
+    }
+    mfp_status end(const mfp_hit *hits, int32_t hit_count, mfp_frame_output *outputs) {
+        return parallel_ ? mfp_step_end_parallel(context_, hits, hit_count, outputs, &Splitter::parallel_for, &split_)
+                         : mfp_step_end(context_, hits, hit_count, outputs);
+    }
+    // Each output of a successful batch step, checked and logged.
+    void log_outputs(const Batch &b) {
+        for (int32_t i = 0; i < b.count; ++i) {
+            if (slots_[b.slot_of[i]].character != b.chars[i]) continue;
+            check_step_output(b.outputs[i], b.slot_of[i]);
+            log_.push_back(trace_output_hash(&b.outputs[i]));
+        }
+    }
+
     void step_many() {
         Batch b;
         pick_batch(&b);
-        const mfp_status status = mfp_step_many(context_, b.chars, b.inputs, b.outputs, b.count);
+        const mfp_status status = many(b);
         fuzz::check_status(status);
         check_sizes(status, sizes_ok(b.inputs, b.count) && sizes_ok(b.outputs, b.count));
         log_.push_back(uint64_t(int64_t(status)));
@@ -167,8 +245,7 @@ private:
             if (status != MFP_OK && hash(s) != b.before[s]) fuzz::violation("a failed step_many changed a state", status);
             log_.push_back(hash(s));
         }
-        if (status == MFP_OK)
-            for (int32_t i = 0; i < b.count; ++i) check_step_output(b.outputs[i], b.slot_of[i]);
+        if (status == MFP_OK) log_outputs(b);
     }
 
     // Whether slot s's character is in the open two-phase step.
@@ -198,7 +275,7 @@ private:
         mfp_hit hits[kRays];
         const int32_t capacity = data_.ConsumeIntegralInRange<int>(0, 7) == 0 ? data_.ConsumeIntegralInRange<int32_t>(-1, 12) : kRays;
         int32_t ray_count = -1;
-        mfp_status status = mfp_step_begin(context_, b.chars, b.inputs, b.count, rays, capacity, &ray_count);
+        mfp_status status = begin(b, rays, capacity, &ray_count);
         fuzz::check_status(status);
         check_sizes(status, sizes_ok(b.inputs, b.count));
         log_.push_back(uint64_t(int64_t(status)));
@@ -218,7 +295,7 @@ private:
         // The engine's answer: fuzzed hits, sometimes the wrong number of them (the step stays open).
         fuzz::hostile_raycast(rays, hits, ray_count, &raycast_);
         if (data_.ConsumeIntegralInRange<int>(0, 7) == 0) {
-            status = mfp_step_end(context_, hits, ray_count + data_.ConsumeIntegralInRange<int32_t>(1, 3), b.outputs);
+            status = end(hits, ray_count + data_.ConsumeIntegralInRange<int32_t>(1, 3), b.outputs);
             if (status != MFP_ERR_INVALID_ARG) fuzz::violation("a wrong hit b.count was not refused", status);
             if (mfp_context_reserve(context_, 1) != MFP_ERR_IN_STEP) fuzz::violation("the step closed on a wrong hit b.count", 0);
         }
@@ -230,20 +307,19 @@ private:
                 if (in_step(s) && hash(s) != b.before[s]) fuzz::violation("a cancelled step changed a state", 0);
             return;
         }
-        status = mfp_step_end(context_, hits, ray_count, b.outputs);
+        status = end(hits, ray_count, b.outputs);
         check_sizes(status, sizes_ok(b.outputs, b.count));
         if (!sizes_ok(b.outputs, b.count)) {  // refused, the step still open: end it with sound outputs
             if (mfp_context_reserve(context_, 1) != MFP_ERR_IN_STEP) fuzz::violation("a refused step_end closed the step", 0);
             for (int32_t i = 0; i < b.count; ++i) b.outputs[i].struct_size = sizeof b.outputs[i];
-            status = mfp_step_end(context_, hits, ray_count, b.outputs);
+            status = end(hits, ray_count, b.outputs);
         }
         open_ = false;
         fuzz::check_status(status);
         log_.push_back(uint64_t(int64_t(status)));
         if (status != MFP_OK) fuzz::violation("step_end of a sound open step failed", status);
         for (int s = 0; s < kMaxCharacters; ++s) log_.push_back(hash(s));
-        for (int32_t i = 0; i < b.count; ++i)
-            if (slots_[b.slot_of[i]].character == b.chars[i]) check_step_output(b.outputs[i], b.slot_of[i]);
+        log_outputs(b);
     }
 
     void save_or_load(int s) {
@@ -357,13 +433,17 @@ private:
                 if (!open_) return step_in_two_phases();
                 mfp_frame_input in;
                 fuzz::frame_input(data_, &in);
+                Batch b;
+                b.chars[0] = ch, b.inputs[0] = in, b.count = 1;
                 int32_t ray_count = 0;
-                return after(mfp_step_begin(context_, &ch, &in, 1, nullptr, 0, &ray_count), s, h);
+                return after(begin(b, nullptr, 0, &ray_count), s, h);
             }
         }
     }
 
     FuzzedDataProvider data_;
+    Splitter split_;
+    const bool parallel_;
     fuzz::HostileRaycast raycast_;
     mfp_context *context_ = nullptr;
     Slot slots_[kMaxCharacters];
@@ -375,8 +455,9 @@ private:
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *bytes, size_t size) {
-    const std::vector<uint64_t> first = Session(bytes, size).run();
-    const std::vector<uint64_t> second = Session(bytes, size).run();
-    if (first != second) fuzz::violation("the same calls on a second context gave different results", 0);
+    const std::vector<uint64_t> parallel = Session(bytes, size, true).run();
+    const std::vector<uint64_t> serial = Session(bytes, size, false).run();
+    if (parallel != serial)
+        fuzz::violation("the same calls on a second context, by the serial forms, gave different results", 0);
     return 0;
 }

@@ -6,6 +6,39 @@
 #define REACH ((mfp_fixed)MFP_MAX_LIMB_REACH * ONE)
 #define MAX_COORDINATE ((mfp_fixed)MFP_MAX_COORDINATE * ONE)
 
+/* The parallel forms' rows (mfp_step_many_parallel, mfp_step_begin_parallel,
+   mfp_step_end_parallel) run the serial rows' cells with g_parallel set: every batch step, begin
+   and end of a cell goes through many_call, begin_call and end_call, which then take the parallel
+   form, on a parallel-for that runs one item per range, the last first. */
+static int g_parallel;
+static int32_t last_first(mfp_job_fn run, void *job, int32_t count, void *user) {
+    (void)user;
+    for (int32_t i = count - 1; i >= 0; --i) run(job, i, 1);
+    return 0;
+}
+static mfp_status many_call(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                            mfp_frame_output *outputs, int32_t count) {
+    return g_parallel ? mfp_step_many_parallel(ctx, chars, inputs, outputs, count, last_first, NULL)
+                      : mfp_step_many(ctx, chars, inputs, outputs, count);
+}
+static mfp_status begin_call(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                             int32_t count, mfp_ray *rays, int32_t capacity, int32_t *ray_count) {
+    return g_parallel ? mfp_step_begin_parallel(ctx, chars, inputs, count, rays, capacity, ray_count, last_first, NULL)
+                      : mfp_step_begin(ctx, chars, inputs, count, rays, capacity, ray_count);
+}
+static mfp_status end_call(mfp_context *ctx, const mfp_hit *hits, int32_t hit_count, mfp_frame_output *outputs) {
+    return g_parallel ? mfp_step_end_parallel(ctx, hits, hit_count, outputs, last_first, NULL)
+                      : mfp_step_end(ctx, hits, hit_count, outputs);
+}
+/* A parallel row's cell: the serial row's, through the parallel forms. */
+#define PARALLEL_CELL(name, serial_cell)        \
+    CELL(name) {                                \
+        g_parallel = 1;                         \
+        const mfp_status s = serial_cell(f, k); \
+        g_parallel = 0;                         \
+        return s;                               \
+    }
+
 /* Moves the root and every joint. */
 static void shift_input(mfp_frame_input *in, mfp_fixed dx, mfp_fixed dy, mfp_fixed dz) {
     in->root_position.x += dx, in->root_position.y += dy, in->root_position.z += dz;
@@ -151,12 +184,12 @@ static mfp_status hostile_frames(fixture *f, int k, int is_twin, int batch) {
     f->rays = is_twin ? RAYS_MISS : RAYS_HOSTILE;
     f->hostile = k == 0 ? HIT_DEFECTS_MIXED : k - 1;
     mfp_character *both[2] = {f->ch, f->other};
-    if (k == 0) return batch ? mfp_step_many(f->ctx, both, f->inputs, f->outputs, 2) : mfp_step(f->ch, &f->in, &f->out);
+    if (k == 0) return batch ? many_call(f->ctx, both, f->inputs, f->outputs, 2) : mfp_step(f->ch, &f->in, &f->out);
     f->extra = fixture_new_character(f->ctx, FIXTURE_LIMBS);
     for (int frame = 1; frame <= 4; ++frame) {
         mfp_frame_input in[2];
         fixture_pose_moved(&in[0], frame), in[1] = in[0];
-        const mfp_status s = batch ? mfp_step_many(f->ctx, both, in, f->outputs, 2) : mfp_step(f->ch, in, &f->out);
+        const mfp_status s = batch ? many_call(f->ctx, both, in, f->outputs, 2) : mfp_step(f->ch, in, &f->out);
         if (s != MFP_OK) return s;
         const mfp_status fresh_status = mfp_step(f->extra, in, &f->extra_out);
         if (fresh_status != MFP_OK) return fresh_status;
@@ -189,12 +222,12 @@ CELL(step_callback) { return with_failing_callback(f, k, step_once); }
 
 static mfp_status step_many(fixture *f, mfp_context *ctx, mfp_character *a, mfp_character *b) {
     mfp_character *chars[2] = {a, b};
-    return mfp_step_many(ctx, chars, f->inputs, f->outputs, 2);
+    return many_call(ctx, chars, f->inputs, f->outputs, 2);
 }
 CELL(many_null) {
     mfp_character *chars[2] = {f->ch, f->other};
-    SUB(0, mfp_step_many(NULL, chars, f->inputs, f->outputs, 2)) SUB(1, mfp_step_many(f->ctx, NULL, f->inputs, f->outputs, 2))
-    SUB(2, mfp_step_many(f->ctx, chars, NULL, f->outputs, 2)) SUB(3, mfp_step_many(f->ctx, chars, f->inputs, NULL, 2))
+    SUB(0, many_call(NULL, chars, f->inputs, f->outputs, 2)) SUB(1, many_call(f->ctx, NULL, f->inputs, f->outputs, 2))
+    SUB(2, many_call(f->ctx, chars, NULL, f->outputs, 2)) SUB(3, many_call(f->ctx, chars, f->inputs, NULL, 2))
     SUB(4, step_many(f, f->ctx, f->ch, NULL))
     return CELL_DONE;
 }
@@ -237,7 +270,7 @@ CELL(many_vector) {
 }
 CELL(many_range) {
     mfp_character *chars[2] = {f->ch, f->other};
-    SUB(0, mfp_step_many(f->ctx, chars, f->inputs, f->outputs, -1))
+    SUB(0, many_call(f->ctx, chars, f->inputs, f->outputs, -1))
     f->inputs[1].root_position = kFar;
     SUB(1, step_many(f, f->ctx, f->ch, f->other))
     return CELL_DONE;
@@ -251,7 +284,7 @@ static mfp_status absent_garbage_batches(fixture *f, int k, int is_twin) {
         for (int32_t l = 0; l < MFP_LIMB_COUNT && !is_twin; ++l)
             for (int i = 0; i < 2; ++i)
                 if (!limb_present(f, both[i], l)) garbage(&in[i].limbs[l], k);
-        const mfp_status s = mfp_step_many(f->ctx, both, in, f->outputs, 2);
+        const mfp_status s = many_call(f->ctx, both, in, f->outputs, 2);
         if (s != MFP_OK) return s;
         if (!absent_limbs_zeroed(f, f->ch, &f->outputs[0]) || !absent_limbs_zeroed(f, f->other, &f->outputs[1]))
             return f->what = "an absent limb's output is not zeroed", CELL_WRONG;
@@ -262,6 +295,15 @@ CELL(many_absent) { return k < GARBAGE_KINDS ? same_as_twin(f, k, absent_garbage
 CELL(many_hostile) { return k <= HIT_DEFECT_COUNT ? same_as_twin(f, k, hostile_batches) : CELL_DONE; }
 static mfp_status step_both(fixture *f) { return step_many(f, f->ctx, f->ch, f->other); }
 CELL(many_callback) { return with_failing_callback(f, k, step_both); }
+PARALLEL_CELL(many_parallel_null, many_null)
+PARALLEL_CELL(many_parallel_size, many_size)
+PARALLEL_CELL(many_parallel_invalid, many_invalid)
+PARALLEL_CELL(many_parallel_absent, many_absent)
+PARALLEL_CELL(many_parallel_length, many_length)
+PARALLEL_CELL(many_parallel_vector, many_vector)
+PARALLEL_CELL(many_parallel_range, many_range)
+PARALLEL_CELL(many_parallel_hostile, many_hostile)
+PARALLEL_CELL(many_parallel_callback, many_callback)
 
 /* mfp_get_debug_rays into 0xA5 rays and count: a failure writes no ray, and *count only when
    the buffer is too small (then the number of rays there are). */

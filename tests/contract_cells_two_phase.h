@@ -1,5 +1,5 @@
-/* Contract cells, continued: two-phase stepping (mfp_step_begin, mfp_step_end), and the "a step
-   is open" column: with a step of the fixture's biped open, every call that would change, save
+/* Contract cells, continued: two-phase stepping (mfp_step_begin, mfp_step_end, and their parallel
+   forms through begin_call and end_call), and the "a step is open" column: with a step of the fixture's biped open, every call that would change, save
    or load it, or step or grow the context, is refused with MFP_ERR_IN_STEP, and the getters
    still answer, from the state before the step. Each cell cancels the step it opened before it
    returns, so the snapshot (which saves the state) and the twin see what the refused call left.
@@ -12,7 +12,7 @@
 /* mfp_step_begin of the biped and the other character, into rays[0..capacity). */
 static mfp_status begin_both(fixture *f, mfp_ray *rays, int32_t capacity, int32_t *ray_count) {
     mfp_character *chars[2] = {f->ch, f->other};
-    return mfp_step_begin(f->ctx, chars, f->inputs, 2, rays, capacity, ray_count);
+    return begin_call(f->ctx, chars, f->inputs, 2, rays, capacity, ray_count);
 }
 /* A failed begin writes neither the rays nor the count. */
 static mfp_status begin_watched(fixture *f, mfp_character *const *chars, const mfp_frame_input *inputs,
@@ -20,8 +20,8 @@ static mfp_status begin_watched(fixture *f, mfp_character *const *chars, const m
     mfp_ray rays[FIXTURE_RAYS], blank[FIXTURE_RAYS];
     memset(rays, 0xA5, sizeof rays), memcpy(blank, rays, sizeof rays);
     int32_t n = (int32_t)A5;
-    const mfp_status s = mfp_step_begin(f->ctx, chars, inputs, count, with_rays ? rays : NULL, capacity,
-                                        with_count ? &n : NULL);
+    const mfp_status s = begin_call(f->ctx, chars, inputs, count, with_rays ? rays : NULL, capacity,
+                                    with_count ? &n : NULL);
     if (s == MFP_OK) {
         mfp_step_cancel(f->ctx);
         return f->what = "the step opened", CELL_WRONG;
@@ -36,7 +36,7 @@ static mfp_status begin_pair(fixture *f, mfp_character *a, mfp_character *b, int
 }
 CELL(begin_null) {
     mfp_character *chars[2] = {f->ch, f->other}, *with_null[2] = {f->ch, NULL};
-    if (k == 0) return mfp_step_begin(NULL, chars, f->inputs, 2, NULL, 0, &(int32_t){0});
+    if (k == 0) return begin_call(NULL, chars, f->inputs, 2, NULL, 0, &(int32_t){0});
     SUB(1, begin_watched(f, NULL, f->inputs, 2, 1, FIXTURE_RAYS, 1))
     SUB(2, begin_watched(f, chars, NULL, 2, 1, FIXTURE_RAYS, 1))
     SUB(3, begin_watched(f, chars, f->inputs, 2, 1, FIXTURE_RAYS, 0))
@@ -109,16 +109,16 @@ static void ground_hits(fixture *f, const mfp_ray *rays, int32_t ray_count, mfp_
     memset(hits, 0, sizeof(mfp_hit) * FIXTURE_RAYS);
     mfp_ground_raycast(rays, hits, ray_count, f->ground);
 }
-static mfp_status end_without_hits(fixture *f, const mfp_ray *r, int32_t n) { (void)r; return mfp_step_end(f->ctx, NULL, n, f->outputs); }
+static mfp_status end_without_hits(fixture *f, const mfp_ray *r, int32_t n) { (void)r; return end_call(f->ctx, NULL, n, f->outputs); }
 static mfp_status end_without_outputs(fixture *f, const mfp_ray *r, int32_t n) {
     mfp_hit hits[FIXTURE_RAYS];
     ground_hits(f, r, n, hits);
-    return mfp_step_end(f->ctx, hits, n, NULL);
+    return end_call(f->ctx, hits, n, NULL);
 }
 static mfp_status end_with_count(fixture *f, const mfp_ray *r, int32_t n, int32_t given) {
     mfp_hit hits[FIXTURE_RAYS];
     ground_hits(f, r, n, hits);
-    return mfp_step_end(f->ctx, hits, given, f->outputs);
+    return end_call(f->ctx, hits, given, f->outputs);
 }
 static mfp_status end_one_short(fixture *f, const mfp_ray *r, int32_t n) { return end_with_count(f, r, n, n - 1); }
 static mfp_status end_one_over(fixture *f, const mfp_ray *r, int32_t n) { return end_with_count(f, r, n, n + 1); }
@@ -135,7 +135,7 @@ static mfp_status end_wrong_size(fixture *f, const mfp_ray *r, int32_t n) {
     return s;
 }
 CELL(end_null) {
-    SUB(0, mfp_step_end(NULL, NULL, 0, f->outputs))
+    SUB(0, end_call(NULL, NULL, 0, f->outputs))
     SUB(1, in_open_step(f, end_without_hits))
     SUB(2, in_open_step(f, end_without_outputs))
     return CELL_DONE;
@@ -148,12 +148,22 @@ CELL(end_size) {
 }
 CELL(end_invalid) {
     mfp_hit hits[FIXTURE_RAYS] = {{0}};
-    SUB(0, mfp_step_end(f->ctx, hits, 0, f->outputs))  /* no step open */
+    SUB(0, end_call(f->ctx, hits, 0, f->outputs))  /* no step open */
     SUB(1, in_open_step(f, end_one_short))
     SUB(2, in_open_step(f, end_one_over))
     SUB(3, in_open_step(f, end_none))
     return CELL_DONE;
 }
+PARALLEL_CELL(begin_parallel_null, begin_null)
+PARALLEL_CELL(begin_parallel_size, begin_size)
+PARALLEL_CELL(begin_parallel_invalid, begin_invalid)
+PARALLEL_CELL(begin_parallel_length, begin_length)
+PARALLEL_CELL(begin_parallel_vector, begin_vector)
+PARALLEL_CELL(begin_parallel_range, begin_range)
+PARALLEL_CELL(begin_parallel_buffer, begin_buffer)
+PARALLEL_CELL(end_parallel_null, end_null)
+PARALLEL_CELL(end_parallel_size, end_size)
+PARALLEL_CELL(end_parallel_invalid, end_invalid)
 
 /* ------------------------------------------------- the "a step is open" column */
 
@@ -208,6 +218,8 @@ CELL(load_open) { SUB(0, in_open_step(f, open_load)) return CELL_DONE; }
 CELL(step_open) { SUB(0, in_open_step(f, open_step_one)) return CELL_DONE; }
 CELL(many_open) { SUB(0, in_open_step(f, open_step_many)) return CELL_DONE; }
 CELL(begin_open) { SUB(0, in_open_step(f, open_begin)) return CELL_DONE; }
+PARALLEL_CELL(many_parallel_open, many_open)
+PARALLEL_CELL(begin_parallel_open, begin_open)
 CELL(character_create_open) { SUB(0, in_open_step(f, open_create)) return CELL_DONE; }
 CELL(context_reserve_open) { SUB(0, in_open_step(f, open_reserve)) return CELL_DONE; }
 

@@ -1,23 +1,28 @@
-# test-tsan: tests/test_threads (contexts stepped on several threads at once,
-# and callbacks of two contexts interleaved) built by clang with
-# ThreadSanitizer in its own build folder, library included, and run; any
-# ThreadSanitizer report fails (halt_on_error, exit code 66, and the log is
-# searched as well). Only test_threads is built: the other test programs are
-# single-threaded, where ThreadSanitizer has nothing to find.
+# test-tsan: the test programs that run threads, built by clang with ThreadSanitizer in its own
+# build folder, library included, and run; any ThreadSanitizer report fails (halt_on_error, exit
+# code 66, and each log is searched as well):
+# - tests/test_threads: contexts stepped on several threads at once, and callbacks of two
+#   contexts interleaved;
+# - tests/test_step_parallel: one context's crowd stepped by mfp_step_many_parallel and the
+#   two-phase parallel forms, its passes run on several threads at once (an item handed to
+#   three threads at once too).
+# The other test programs are single-threaded, where ThreadSanitizer has nothing to find.
 # Native builds only (no TSan runtime under qemu-user).
 
 TSAN_DIR := $(B)/tsan
 TSAN_OPT := -O1 -g -fsanitize=thread -fno-omit-frame-pointer
 TSAN_ENV := TSAN_OPTIONS="halt_on_error=1 exitcode=66 second_deadlock_stack=1"
+TSAN_TESTS := test_threads test_step_parallel
 
 .PHONY: test-tsan
 test-tsan:
 	@$(MAKE) --no-print-directory -s CC=clang CXX=clang++ OPT="$(TSAN_OPT)" BUILD_DIR=$(TSAN_DIR) \
-	  $(TSAN_DIR)/tests/test_threads
-	@$(TSAN_ENV) $(TSAN_DIR)/tests/test_threads > $(TSAN_DIR)/test_threads.log 2>&1 \
-	  && ! grep -q 'ThreadSanitizer' $(TSAN_DIR)/test_threads.log \
-	  || { cat $(TSAN_DIR)/test_threads.log; echo "test-tsan: FAILED (log in $(TSAN_DIR)/test_threads.log)"; exit 1; }
-	@echo "test-tsan: test_threads clean under ThreadSanitizer ($$(grep -c '^\[       OK \]' $(TSAN_DIR)/test_threads.log) tests passed)"
+	  $(addprefix $(TSAN_DIR)/tests/,$(TSAN_TESTS))
+	@for t in $(TSAN_TESTS); do \
+	  $(TSAN_ENV) $(TSAN_DIR)/tests/$$t > $(TSAN_DIR)/$$t.log 2>&1 && ! grep -q 'ThreadSanitizer' $(TSAN_DIR)/$$t.log \
+	    || { cat $(TSAN_DIR)/$$t.log; echo "test-tsan: FAILED (log in $(TSAN_DIR)/$$t.log)"; exit 1; }; \
+	done
+	@echo "test-tsan: $(TSAN_TESTS) clean under ThreadSanitizer ($$(cat $(addprefix $(TSAN_DIR)/,$(addsuffix .log,$(TSAN_TESTS))) | grep -c '^\[       OK \]') tests passed)"
 
 ifeq ($(CROSS),)
 TEST_EXTRA += test-tsan

@@ -21,6 +21,11 @@
 // keeps its context alive and a Context the Ground it casts into, so destruction order does not
 // matter.
 //
+// A crowd steps on an engine's job system with Context::step_many(batch, parallel_for) (and
+// step_begin(batch, rays, parallel_for), OpenStep::end(hits, parallel_for)): any callable
+// void(int32_t count, mfp::Job job) that runs job over [0, count) on its threads; bit-identical to
+// the serial step.
+//
 // Engines that batch their own ray casts step in two phases: Context::step_begin (or
 // Character::step_begin) hands out the rays and returns an OpenStep, which end(hits) finishes and
 // whose destructor cancels an unended step. mfp::Context(mfp::two_phase_only) has no raycaster.
@@ -39,6 +44,7 @@
 #include "mfp/fixed.hpp"
 #include "mfp/ground.hpp"
 #include "mfp/open_step.hpp"
+#include "mfp/parallel.hpp"
 #include "mfp/result.hpp"
 #include "mfp/solve.hpp"
 #include "mfp/values.hpp"

@@ -578,6 +578,72 @@ MFP_API mfp_status mfp_step_end(mfp_context *ctx, const mfp_hit *hits, int32_t h
 /* Closes the open step; nothing changes. A no-op when none is open, and for NULL. */
 MFP_API void mfp_step_cancel(mfp_context *ctx);
 
+/* Stepping a crowd on a job system (2.0): the forms above with the per-character work split
+   across the engine's parallel-for (Unity's IJobParallelFor, Bevy's task pool, an engine's job
+   scheduler), bit-identical to the serial forms (outputs, rays, state hashes, debug rays) however
+   it splits the work and in whatever order and on whatever threads it runs the pieces. The rays
+   still go out in one batch: one raycast call per mfp_step_many_parallel, on the calling thread;
+   all of a step's rays from one mfp_step_begin_parallel and its hits into one
+   mfp_step_end_parallel. Everything is checked on the calling thread first, exactly as the serial
+   form checks it: the same statuses, in the same order, and on any error nothing changes.
+
+   A piece of mfp's work: items [first, first + count) of a pass, an item being the character at
+   that index of the batch. The engine's parallel-for calls it with the job it was given. Safe to
+   call from any thread, on disjoint ranges at once; it allocates nothing and takes no lock. */
+typedef void (*mfp_job_fn)(void *job, int32_t first, int32_t count);
+
+/* The engine's parallel-for: must call run(job, first, n) for ranges that together cover
+   [0, count) exactly once each, from any threads (the calling one included), in any order, and
+   return only when every call has returned, synchronised with them (as any join is: what they
+   wrote is visible to the calling thread). user is the pointer given with it. Returns 0, or
+   non-zero when it could not run every range.
+
+   mfp calls it once per pass, never with count 0: mfp_step_many_parallel three times (counting
+   each character's rays, building them, and after the raycast finishing each character),
+   mfp_step_begin_parallel twice (the first two), mfp_step_end_parallel once (the last). Between
+   the passes the calling thread only sums one int32_t per character (and makes the raycast call).
+
+   A parallel-for that does not do this costs time, never results: each item is marked as it
+   starts, so an item handed out twice runs once and a range outside [0, count) is ignored, and
+   when the parallel-for returns (whatever it returns) mfp runs every item it left unrun on the
+   calling thread. Every character is still stepped exactly once, exactly as the serial form
+   would. What mfp cannot detect is a parallel-for that returns while a call it made is still
+   running: that breaks this contract, and the results are undefined.
+
+   While a parallel form runs, its context and characters are in use by the engine's threads too;
+   as ever, nothing else may use them until it returns. An item's work touches only its own
+   character, output and slice of the step's rays and hits. */
+typedef int32_t (*mfp_parallel_for_fn)(mfp_job_fn run, void *job, int32_t count, void *user);
+
+/* mfp_step_many with its work split across parallel_for (parallel_user: its user pointer): the
+   same checks, outputs and state hashes, and one raycast call with every ray. NULL parallel_for
+   is mfp_step_many itself. Allocates nothing.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE,
+   MFP_ERR_CALLBACK, MFP_ERR_IN_STEP. */
+MFP_API mfp_status mfp_step_many_parallel(mfp_context *ctx, mfp_character *const *chars,
+                                          const mfp_frame_input *inputs, mfp_frame_output *outputs, int32_t count,
+                                          mfp_parallel_for_fn parallel_for, void *parallel_user);
+
+/* mfp_step_begin with its work split across parallel_for: the same checks, the same rays, and
+   the same open step, which mfp_step_end or mfp_step_end_parallel ends (or mfp_step_cancel
+   cancels). A capacity below the rays needed gives MFP_ERR_BUFFER_TOO_SMALL, with *ray_count the
+   number needed, after the first pass only. NULL parallel_for is mfp_step_begin itself.
+   Allocates nothing.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE,
+   MFP_ERR_BUFFER_TOO_SMALL, MFP_ERR_IN_STEP. */
+MFP_API mfp_status mfp_step_begin_parallel(mfp_context *ctx, mfp_character *const *chars,
+                                           const mfp_frame_input *inputs, int32_t count, mfp_ray *rays,
+                                           int32_t capacity, int32_t *ray_count, mfp_parallel_for_fn parallel_for,
+                                           void *parallel_user);
+
+/* mfp_step_end with its work split across parallel_for: the same checks, outputs and state
+   hashes, for a step opened by either begin. NULL parallel_for is mfp_step_end itself.
+   Allocates nothing.
+   Returns: MFP_OK, MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG. */
+MFP_API mfp_status mfp_step_end_parallel(mfp_context *ctx, const mfp_hit *hits, int32_t hit_count,
+                                         mfp_frame_output *outputs, mfp_parallel_for_fn parallel_for,
+                                         void *parallel_user);
+
 #define MFP_DEBUG_RGBA_FOOT 0xFF0000FFu /* red */
 #define MFP_DEBUG_RGBA_SIDE 0x00FF00FFu /* green */
 #define MFP_DEBUG_RGBA_TOE 0x0000FFFFu  /* blue */

@@ -2,11 +2,45 @@
 
 #include <string.h>
 
+#include <new>
+
 #include "frame_convert.h"
 #include "struct_size.h"
 
 namespace mfp::core {
 namespace {
+
+// Where the slots' allocation puts each array for `capacity` characters: the slots first (at
+// ctx->slots), then BatchExtras' arrays, each aligned for its type.
+struct SlotBlock {
+  size_t first_ray, marks, bytes;
+};
+
+size_t aligned(size_t at, size_t align) { return (at + align - 1) / align * align; }
+
+SlotBlock slot_block(int32_t capacity) {
+  const size_t n = (size_t)capacity;
+  SlotBlock b;
+  b.first_ray = aligned(sizeof(mfp_batch_slot) * n, alignof(int32_t));
+  b.marks = aligned(b.first_ray + sizeof(int32_t) * n, alignof(std::atomic<int32_t>));
+  b.bytes = b.marks + sizeof(std::atomic<int32_t>) * n;
+  return b;
+}
+
+static_assert(alignof(mfp_batch_slot) >= alignof(std::atomic<int32_t>), "the block is aligned for its slots");
+
+mfp_batch_slot *allocate_slots(const Allocator &a, int32_t capacity) {
+  const SlotBlock b = slot_block(capacity);
+  auto *block = static_cast<unsigned char *>(a.alloc(b.bytes, alignof(mfp_batch_slot), a.user));
+  if (!block) return nullptr;
+  auto *marks = reinterpret_cast<std::atomic<int32_t> *>(block + b.marks);
+  for (int32_t i = 0; i < capacity; ++i) new (&marks[i]) std::atomic<int32_t>(0);
+  return reinterpret_cast<mfp_batch_slot *>(block);
+}
+
+void free_slots(const Allocator &a, mfp_batch_slot *slots, int32_t capacity) {
+  if (slots) a.free(slots, slot_block(capacity).bytes, a.user);
+}
 
 // The per-ray scratch: what the engine is asked and answers, and the geometry the hit checks
 // keep. Allocated and freed together.
@@ -35,6 +69,13 @@ bool allocate_ray_buffers(const Allocator &a, size_t count, RayBuffers *out) {
 
 }  // namespace
 
+BatchExtras batch_extras(const mfp_context *ctx) {
+  auto *block = reinterpret_cast<unsigned char *>(ctx->slots);
+  const SlotBlock b = slot_block(ctx->batch_capacity);
+  return BatchExtras{reinterpret_cast<int32_t *>(block + b.first_ray),
+                     reinterpret_cast<std::atomic<int32_t> *>(block + b.marks)};
+}
+
 // Scratch holds nothing between steps, so growing it need not copy, except the rays' geometry
 // of an open two-phase step (a character outside it may load a state with more limbs, which
 // grows the rays). The slots never grow while a step is open: only mfp_character_create and
@@ -42,9 +83,9 @@ bool allocate_ray_buffers(const Allocator &a, size_t count, RayBuffers *out) {
 bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays) {
   const Allocator &a = ctx->allocator;
   if (characters > ctx->batch_capacity) {
-    mfp_batch_slot *slots = a.allocate_array<mfp_batch_slot>((size_t)characters);
+    mfp_batch_slot *slots = allocate_slots(a, characters);
     if (!slots) return false;
-    a.free_array(ctx->slots, (size_t)ctx->batch_capacity);
+    free_slots(a, ctx->slots, ctx->batch_capacity);
     ctx->slots = slots;
     ctx->batch_capacity = characters;
   }
@@ -63,7 +104,7 @@ bool reserve_batch(mfp_context *ctx, int32_t characters, int32_t rays) {
 
 void release_batch(mfp_context *ctx) {
   const Allocator &a = ctx->allocator;
-  a.free_array(ctx->slots, (size_t)ctx->batch_capacity);
+  free_slots(a, ctx->slots, ctx->batch_capacity);
   free_ray_buffers(a, RayBuffers{ctx->rays, ctx->hits, ctx->cast}, (size_t)ctx->ray_capacity);
   ctx->slots = nullptr;
   ctx->rays = nullptr;
@@ -73,35 +114,43 @@ void release_batch(mfp_context *ctx) {
   ctx->ray_capacity = 0;
 }
 
+int32_t begin_character(mfp_context *ctx, int32_t i, mfp_character *ch, const mfp_frame_input *input, int32_t first,
+                        mfp_ray *rays) {
+  mfp_batch_slot &slot = ctx->slots[i];
+  slot.character = ch;
+  to_core(ch->core, *input, &slot.input);
+  Ray built[kMaxRaysPerCharacter];
+  slot.scratch.cast = ctx->cast + first;  // within ray_capacity: the batch's characters are distinct
+  begin_step(ch->core, slot.input, i, &slot.scratch, built);
+  to_c(built, slot.scratch.ray_count, rays + first);
+  return slot.scratch.ray_count;
+}
+
+void finish_character(mfp_context *ctx, int32_t i, const mfp_hit *hits, mfp_frame_output *output) {
+  mfp_batch_slot &slot = ctx->slots[i];
+  const int32_t first = batch_extras(ctx).first_ray[i];
+  // Pointed again: the scratch may have moved since phase one (reserve_batch).
+  slot.scratch.cast = ctx->cast + first;
+  Hit checked[kMaxRaysPerCharacter];
+  to_core(hits + first, slot.scratch.ray_count, checked);
+  FrameOutput out;
+  finish_step(&slot.character->core, slot.input, slot.scratch, checked, &out);
+  to_c(out, output);
+}
+
 int32_t begin_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs, int32_t count) {
   // Every character's rays, in one array for one call.
+  const BatchExtras extras = batch_extras(ctx);
   int32_t total = 0;
   for (int32_t i = 0; i < count; ++i) {
-    mfp_batch_slot &slot = ctx->slots[i];
-    slot.character = chars[i];
-    to_core(chars[i]->core, *element(inputs, i), &slot.input);
-    Ray rays[kMaxRaysPerCharacter];
-    slot.scratch.cast = ctx->cast + total;  // within ray_capacity: the batch's characters are distinct
-    begin_step(chars[i]->core, slot.input, i, &slot.scratch, rays);
-    to_c(rays, slot.scratch.ray_count, ctx->rays + total);
-    total += slot.scratch.ray_count;
+    extras.first_ray[i] = total;
+    total += begin_character(ctx, i, chars[i], element(inputs, i), total, ctx->rays);
   }
   return total;
 }
 
 void finish_batch(mfp_context *ctx, const mfp_hit *hits, mfp_frame_output *outputs, int32_t count) {
-  int32_t first = 0;
-  for (int32_t i = 0; i < count; ++i) {
-    mfp_batch_slot &slot = ctx->slots[i];
-    // Pointed again: the scratch may have moved since phase one (reserve_batch).
-    slot.scratch.cast = ctx->cast + first;
-    Hit checked[kMaxRaysPerCharacter];
-    to_core(hits + first, slot.scratch.ray_count, checked);
-    first += slot.scratch.ray_count;
-    FrameOutput output;
-    finish_step(&slot.character->core, slot.input, slot.scratch, checked, &output);
-    to_c(output, element(outputs, i));
-  }
+  for (int32_t i = 0; i < count; ++i) finish_character(ctx, i, hits, element(outputs, i));
 }
 
 }  // namespace mfp::core

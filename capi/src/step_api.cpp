@@ -1,10 +1,11 @@
 // Stepping: mfp_step and mfp_step_many (the callback casts), mfp_step_begin / mfp_step_end /
-// mfp_step_cancel (the caller casts), all through batch.h's two phases; and the debug rays of
-// the last step.
+// mfp_step_cancel (the caller casts), all through batch.h's two phases, and their parallel forms
+// (parallel_batch.h); and the debug rays of the last step.
 #include "batch.h"
 #include "boundary.h"
 #include "export.h"
 #include "frame_convert.h"
+#include "parallel_batch.h"
 #include "struct_size.h"
 
 using namespace mfp::core;
@@ -70,11 +71,54 @@ mfp_status step_with_callback(mfp_context *ctx, mfp_character *const *chars, con
   return MFP_OK;
 }
 
-void close_step(mfp_context *ctx) {
-  for (int32_t i = 0; i < ctx->open_character_count; ++i) ctx->slots[i].character->in_open_step = 0;
+// mfp_step_many's checks, in order (mfp_step_many_parallel's too).
+mfp_status check_step_many(const mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                           const mfp_frame_output *outputs, int32_t count) {
+  mfp_status s = check_batch(ctx, chars, inputs, count);
+  if (s == MFP_OK) s = check_outputs(outputs, count);
+  if (s == MFP_OK && count > 0 && !ctx->raycast) s = MFP_ERR_NULL;
+  return s;
+}
+
+// mfp_step_begin's checks, in order, up to phase one.
+mfp_status check_step_begin(const mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                            int32_t count, const mfp_ray *rays, int32_t capacity, const int32_t *ray_count) {
+  if (!ray_count) return MFP_ERR_NULL;
+  mfp_status s = check_batch(ctx, chars, inputs, count);
+  if (s != MFP_OK) return s;
+  if (capacity < 0) return MFP_ERR_RANGE;
+  if (!rays && capacity > 0) return MFP_ERR_NULL;
+  return MFP_OK;
+}
+
+// mfp_step_end's checks, in order; the step stays open when they fail.
+mfp_status check_step_end(const mfp_context *ctx, const mfp_hit *hits, int32_t hit_count,
+                          const mfp_frame_output *outputs) {
+  if (!ctx) return MFP_ERR_NULL;
+  if (!step_is_open(ctx)) return MFP_ERR_INVALID_ARG;
+  if (hit_count != ctx->open_ray_count) return MFP_ERR_INVALID_ARG;
+  if (hit_count > 0 && !hits) return MFP_ERR_NULL;
+  return check_outputs(outputs, ctx->open_character_count);
+}
+
+// The open step's context side; its characters are marked apart (by the serial begin after
+// this, by phase one's pass in the parallel one).
+void open_step(mfp_context *ctx, int32_t count, int32_t rays) {
+  ctx->step_open = 1;
+  ctx->open_character_count = count;
+  ctx->open_ray_count = rays;
+}
+
+// The context side of closing the step, once its characters have left it.
+void close_open_step(mfp_context *ctx) {
   ctx->step_open = 0;
   ctx->open_character_count = 0;
   ctx->open_ray_count = 0;
+}
+
+void close_step(mfp_context *ctx) {
+  for (int32_t i = 0; i < ctx->open_character_count; ++i) ctx->slots[i].character->in_open_step = 0;
+  close_open_step(ctx);
 }
 
 }  // namespace
@@ -90,42 +134,81 @@ MFP_EXPORT mfp_status mfp_step(mfp_character *ch, const mfp_frame_input *in, mfp
 
 MFP_EXPORT mfp_status mfp_step_many(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                                     mfp_frame_output *outputs, int32_t count) {
-  mfp_status s = check_batch(ctx, chars, inputs, count);
-  if (s == MFP_OK) s = check_outputs(outputs, count);
-  if (s == MFP_OK && count > 0 && !ctx->raycast) s = MFP_ERR_NULL;
+  const mfp_status s = check_step_many(ctx, chars, inputs, outputs, count);
   if (s != MFP_OK || count == 0) return s;
   return step_with_callback(ctx, chars, inputs, outputs, count);
 }
 
 MFP_EXPORT mfp_status mfp_step_begin(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                                      int32_t count, mfp_ray *rays, int32_t capacity, int32_t *ray_count) {
-  if (!ray_count) return MFP_ERR_NULL;
-  mfp_status s = check_batch(ctx, chars, inputs, count);
+  const mfp_status s = check_step_begin(ctx, chars, inputs, count, rays, capacity, ray_count);
   if (s != MFP_OK) return s;
-  if (capacity < 0) return MFP_ERR_RANGE;
-  if (!rays && capacity > 0) return MFP_ERR_NULL;
   // Phase one changes no character, so a buffer found too small leaves nothing to undo.
   const int32_t total = begin_batch(ctx, chars, inputs, count);
   *ray_count = total;
   if (capacity < total) return MFP_ERR_BUFFER_TOO_SMALL;
   if (total > 0) memcpy(rays, ctx->rays, sizeof *rays * (size_t)total);
-  ctx->step_open = 1;
-  ctx->open_character_count = count;
-  ctx->open_ray_count = total;
+  open_step(ctx, count, total);
   for (int32_t i = 0; i < count; ++i) chars[i]->in_open_step = 1;
   return MFP_OK;
 }
 
 MFP_EXPORT mfp_status mfp_step_end(mfp_context *ctx, const mfp_hit *hits, int32_t hit_count,
                                    mfp_frame_output *outputs) {
-  if (!ctx) return MFP_ERR_NULL;
-  if (!step_is_open(ctx)) return MFP_ERR_INVALID_ARG;
-  if (hit_count != ctx->open_ray_count) return MFP_ERR_INVALID_ARG;
-  if (hit_count > 0 && !hits) return MFP_ERR_NULL;
-  mfp_status s = check_outputs(outputs, ctx->open_character_count);
+  const mfp_status s = check_step_end(ctx, hits, hit_count, outputs);
   if (s != MFP_OK) return s;  // the step stays open
   finish_batch(ctx, hits, outputs, ctx->open_character_count);
   close_step(ctx);
+  return MFP_OK;
+}
+
+// The parallel forms: the serial form's checks, then batch.h's phases as parallel_batch.h's
+// passes. An empty batch has nothing to split, so it takes the serial form, as NULL parallel_for
+// does.
+
+MFP_EXPORT mfp_status mfp_step_many_parallel(mfp_context *ctx, mfp_character *const *chars,
+                                             const mfp_frame_input *inputs, mfp_frame_output *outputs, int32_t count,
+                                             mfp_parallel_for_fn parallel_for, void *parallel_user) {
+  if (!parallel_for) return mfp_step_many(ctx, chars, inputs, outputs, count);
+  const mfp_status s = check_step_many(ctx, chars, inputs, outputs, count);
+  if (s != MFP_OK || count == 0) return s;
+  const ParallelFor pf = {parallel_for, parallel_user};
+  const int32_t total = count_rays_parallel(ctx, chars, count, pf);
+  build_rays_parallel(ctx, chars, inputs, count, total, ctx->rays, RayTarget::kCallback, pf);
+  // Phase one changed no character: a failing callback leaves nothing to undo.
+  if (total > 0 && ctx->raycast(ctx->rays, ctx->hits, total, ctx->raycast_user) != 0) return MFP_ERR_CALLBACK;
+  finish_batch_parallel(ctx, ctx->hits, outputs, count, false, pf);
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_step_begin_parallel(mfp_context *ctx, mfp_character *const *chars,
+                                              const mfp_frame_input *inputs, int32_t count, mfp_ray *rays,
+                                              int32_t capacity, int32_t *ray_count, mfp_parallel_for_fn parallel_for,
+                                              void *parallel_user) {
+  if (!parallel_for || count == 0) return mfp_step_begin(ctx, chars, inputs, count, rays, capacity, ray_count);
+  const mfp_status s = check_step_begin(ctx, chars, inputs, count, rays, capacity, ray_count);
+  if (s != MFP_OK) return s;
+  const ParallelFor pf = {parallel_for, parallel_user};
+  // The count alone tells a buffer too small, before any ray is built.
+  const int32_t total = count_rays_parallel(ctx, chars, count, pf);
+  *ray_count = total;
+  if (capacity < total) return MFP_ERR_BUFFER_TOO_SMALL;
+  // Straight into the caller's buffer; the pass marks the characters in the step.
+  build_rays_parallel(ctx, chars, inputs, count, total, rays, RayTarget::kOpenStep, pf);
+  open_step(ctx, count, total);
+  return MFP_OK;
+}
+
+MFP_EXPORT mfp_status mfp_step_end_parallel(mfp_context *ctx, const mfp_hit *hits, int32_t hit_count,
+                                            mfp_frame_output *outputs, mfp_parallel_for_fn parallel_for,
+                                            void *parallel_user) {
+  const mfp_status s = check_step_end(ctx, hits, hit_count, outputs);
+  if (s != MFP_OK) return s;  // the step stays open
+  if (!parallel_for || ctx->open_character_count == 0) return mfp_step_end(ctx, hits, hit_count, outputs);
+  // The pass takes each character out of the step.
+  const ParallelFor pf = {parallel_for, parallel_user};
+  finish_batch_parallel(ctx, hits, outputs, ctx->open_character_count, true, pf);
+  close_open_step(ctx);
   return MFP_OK;
 }
 

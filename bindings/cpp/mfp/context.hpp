@@ -12,6 +12,7 @@
 #include "error.hpp"
 #include "ground.hpp"
 #include "open_step.hpp"
+#include "parallel.hpp"
 #include "values.hpp"
 
 namespace mfp {
@@ -90,6 +91,28 @@ public:
         return core_->finish(mfp_step_many(get(), characters, inputs, outputs, count), "mfp_step_many");
     }
 
+    // Steps the batch with the work split across an engine's parallel-for (mfp_step_many_parallel;
+    // see is_parallel_for_v): the same outputs and state hashes as try_step_many, bit for bit, and
+    // one raycaster call on this thread. What the raycaster threw is rethrown here (nothing
+    // changed), and what the parallel-for threw too, once the step has completed.
+    template <class P, class = std::enable_if_t<is_parallel_for_v<P>>>
+    Status try_step_many(Batch &batch, P &&parallel_for) {
+        return try_step_many(batch.characters_.data(), batch.inputs_.data(), batch.outputs_.data(),
+                             int32_t(batch.characters_.size()), std::forward<P>(parallel_for));
+    }
+    // The same on caller-owned arrays of count entries each.
+    template <class P, class = std::enable_if_t<is_parallel_for_v<P>>>
+    Status try_step_many(mfp_character *const *characters, const mfp_frame_input *inputs, mfp_frame_output *outputs,
+                         int32_t count, P &&parallel_for) {
+        if (!core_) return Status(MFP_ERR_NULL, "mfp_step_many_parallel");
+        detail::ParallelForCall<P> call{parallel_for};
+        const mfp_status status =
+            mfp_step_many_parallel(get(), characters, inputs, outputs, count, &call.trampoline, &call);
+        Status result = core_->finish(status, "mfp_step_many_parallel");
+        call.rethrow();
+        return result;
+    }
+
     // Phase one of a two-phase step of the batch (mfp_step_begin): rays gets the rays to cast (its
     // capacity reused). End the step with the hits; that writes the batch's outputs. Fails (nothing
     // changed) as step_many would for the same batch, or with MFP_ERR_IN_STEP while a step is open
@@ -103,6 +126,17 @@ public:
     Result<OpenStep> try_step_begin(mfp_character *const *characters, const mfp_frame_input *inputs, int32_t count,
                                     std::vector<Ray> &rays, mfp_frame_output *outputs = nullptr) {
         return detail::begin_step(core_, characters, inputs, count, rays, outputs);
+    }
+    // Phase one with its work split across an engine's parallel-for (mfp_step_begin_parallel): the
+    // same rays and open step. What the parallel-for threw is rethrown, the step cancelled.
+    template <class P, class = std::enable_if_t<is_parallel_for_v<P>>>
+    Result<OpenStep> try_step_begin(Batch &batch, std::vector<Ray> &rays, P &&parallel_for) {
+        detail::ParallelForCall<P> call{parallel_for};
+        Result<OpenStep> open = detail::begin_step(core_, batch.characters_.data(), batch.inputs_.data(),
+                                                   int32_t(batch.characters_.size()), rays, batch.outputs_.data(),
+                                                   &call.trampoline, &call);
+        call.rethrow();  // the step, if open, cancels as the exception leaves
+        return open;
     }
 
 #if MFP_CPP_EXCEPTIONS
@@ -121,6 +155,14 @@ public:
         try_step_many(characters, inputs, outputs, count).value();
     }
     OpenStep step_begin(Batch &batch, std::vector<Ray> &rays) { return try_step_begin(batch, rays).value(); }
+    template <class P, class = std::enable_if_t<is_parallel_for_v<P>>>
+    void step_many(Batch &batch, P &&parallel_for) {
+        try_step_many(batch, std::forward<P>(parallel_for)).value();
+    }
+    template <class P, class = std::enable_if_t<is_parallel_for_v<P>>>
+    OpenStep step_begin(Batch &batch, std::vector<Ray> &rays, P &&parallel_for) {
+        return try_step_begin(batch, rays, std::forward<P>(parallel_for)).value();
+    }
     OpenStep step_begin(mfp_character *const *characters, const mfp_frame_input *inputs, int32_t count,
                         std::vector<Ray> &rays, mfp_frame_output *outputs = nullptr) {
         return try_step_begin(characters, inputs, count, rays, outputs).value();

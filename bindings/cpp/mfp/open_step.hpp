@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "context_core.hpp"
+#include "parallel.hpp"
 #include "values.hpp"
 
 namespace mfp {
@@ -15,7 +16,8 @@ class OpenStep;
 namespace detail {
 inline Result<OpenStep> begin_step(const std::shared_ptr<ContextCore> &core, mfp_character *const *characters,
                                    const mfp_frame_input *inputs, int32_t count, std::vector<Ray> &rays,
-                                   mfp_frame_output *outputs);
+                                   mfp_frame_output *outputs, mfp_parallel_for_fn parallel_for = nullptr,
+                                   void *parallel_user = nullptr);
 }  // namespace detail
 
 // The open half of a two-phase step, from Context::step_begin or Character::step_begin (or their
@@ -58,6 +60,23 @@ public:
     // Into the outputs the step was begun with (a Batch's, or the one of Character::step_begin).
     Status try_end(const std::vector<Hit> &hits) noexcept { return try_end(hits, outputs_); }
 
+    // The same with the work split across an engine's parallel-for (mfp_step_end_parallel; see
+    // is_parallel_for_v): the same outputs and state hashes, bit for bit. What the parallel-for
+    // threw is rethrown once the step has ended.
+    template <class P, class = std::enable_if_t<is_parallel_for_v<P>>>
+    Status try_end(const mfp_hit *hits, int32_t hit_count, mfp_frame_output *outputs, P &&parallel_for) {
+        detail::ParallelForCall<P> call{parallel_for};
+        const Status status(mfp_step_end_parallel(context(), hits, hit_count, outputs, &call.trampoline, &call),
+                            "mfp_step_end_parallel");
+        if (status) core_.reset();
+        call.rethrow();  // once the step is closed: mfp finished what the parallel-for left
+        return status;
+    }
+    template <class P, class = std::enable_if_t<is_parallel_for_v<P>>>
+    Status try_end(const std::vector<Hit> &hits, P &&parallel_for) {
+        return try_end(hits.data(), int32_t(hits.size()), outputs_, std::forward<P>(parallel_for));
+    }
+
 #if MFP_CPP_EXCEPTIONS
     // The throwing forms of try_end: Error on failure, and the step stays open.
     void end(const mfp_hit *hits, int32_t hit_count, mfp_frame_output *outputs) {
@@ -65,6 +84,10 @@ public:
     }
     void end(const std::vector<Hit> &hits, mfp_frame_output *outputs) { try_end(hits, outputs).value(); }
     void end(const std::vector<Hit> &hits) { try_end(hits).value(); }
+    template <class P, class = std::enable_if_t<is_parallel_for_v<P>>>
+    void end(const std::vector<Hit> &hits, P &&parallel_for) {
+        try_end(hits, std::forward<P>(parallel_for)).value();
+    }
 #endif
 
     // Closes the step; nothing changes. A no-op once ended or cancelled.
@@ -81,7 +104,7 @@ public:
 private:
     friend Result<OpenStep> detail::begin_step(const std::shared_ptr<detail::ContextCore> &, mfp_character *const *,
                                                const mfp_frame_input *, int32_t, std::vector<Ray> &,
-                                               mfp_frame_output *);
+                                               mfp_frame_output *, mfp_parallel_for_fn, void *);
 
     OpenStep(std::shared_ptr<detail::ContextCore> core, mfp_frame_output *outputs, int32_t count) noexcept
         : core_(std::move(core)), outputs_(outputs), count_(count) {}
@@ -94,21 +117,27 @@ private:
 };
 
 namespace detail {
-// Phase one on core's context (mfp_step_begin) into rays, grown to the number needed (its capacity
-// is reused, so a steady frame allocates nothing); the open step writes outputs at end(hits).
+// Phase one on core's context (mfp_step_begin, or mfp_step_begin_parallel on parallel_for) into
+// rays, grown to the number needed (its capacity is reused, so a steady frame allocates nothing);
+// the open step writes outputs at end(hits).
 inline Result<OpenStep> begin_step(const std::shared_ptr<ContextCore> &core, mfp_character *const *characters,
                                    const mfp_frame_input *inputs, int32_t count, std::vector<Ray> &rays,
-                                   mfp_frame_output *outputs) {
+                                   mfp_frame_output *outputs, mfp_parallel_for_fn parallel_for, void *parallel_user) {
     mfp_context *context = core ? core->context : nullptr;
+    const auto begin = [&](int32_t *needed) {
+        return parallel_for ? mfp_step_begin_parallel(context, characters, inputs, count, rays.data(),
+                                                      int32_t(rays.size()), needed, parallel_for, parallel_user)
+                            : mfp_step_begin(context, characters, inputs, count, rays.data(), int32_t(rays.size()), needed);
+    };
     rays.resize(rays.capacity());
     int32_t needed = 0;
-    mfp_status status = mfp_step_begin(context, characters, inputs, count, rays.data(), int32_t(rays.size()), &needed);
+    mfp_status status = begin(&needed);
     if (status == MFP_ERR_BUFFER_TOO_SMALL) {  // nothing changed: ask again with room enough
         rays.resize(size_t(needed));
-        status = mfp_step_begin(context, characters, inputs, count, rays.data(), int32_t(rays.size()), &needed);
+        status = begin(&needed);
     }
     rays.resize(status == MFP_OK ? size_t(needed) : 0);
-    if (status != MFP_OK) return Result<OpenStep>::failure(status, "mfp_step_begin");
+    if (status != MFP_OK) return Result<OpenStep>::failure(status, parallel_for ? "mfp_step_begin_parallel" : "mfp_step_begin");
     return OpenStep(core, outputs, count);
 }
 }  // namespace detail

@@ -1,6 +1,6 @@
 // The C++ binding (bindings/cpp/mfp.hpp): Fixed arithmetic, GLM conversions, RAII and destruction
 // order, errors as exceptions, exceptions thrown by a lambda raycaster, batching, two-phase
-// stepping, and placement on analytic ground through the wrappers. Expected values come from arithmetic and geometry.
+// stepping, parallel stepping, and placement on analytic ground through the wrappers. Expected values come from arithmetic and geometry.
 #include <cmath>
 #include <cstdarg>
 #include <cstddef>
@@ -8,6 +8,7 @@
 #include <cstring>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 extern "C" {
 #include <cmocka.h>
 }
@@ -336,6 +337,71 @@ void two_phase_steps_equal_callback_steps(void **) {
     expect_error([&] { engine.step_many(batch); }, MFP_ERR_NULL);
 }
 
+// ------------------------------------------------------------------------- parallel stepping
+
+// The parallel steps through the binding, on a parallel-for over two std::threads, give exactly
+// the serial step's outputs and state hashes, by callback and in two phases; a parallel-for that
+// returns false having run nothing, or throws halfway, costs only time (mfp runs what it left on
+// this thread), and what it threw comes out once the step is done.
+void parallel_steps_equal_serial_steps(void **) {
+    mfp::Ground ground;
+    ground.add_plane(mfp::Vec3(), mfp::Vec3::from_double(0.1, 1, 0));
+    mfp::Context serial(ground), parallel(ground), phased(mfp::two_phase_only);
+    std::vector<mfp::Character> characters;
+    mfp::Batch by_serial, by_parallel, by_phases;
+    for (int i = 0; i < 5; ++i) {
+        for (mfp::Context *context : {&serial, &parallel, &phased})
+            characters.emplace_back(*context, std::vector<mfp::LimbDef>{mfp::LimbDef(MFP_LIMB_LEFT_FOOT)});
+        by_serial.add(characters[characters.size() - 3]);
+        by_parallel.add(characters[characters.size() - 2]);
+        by_phases.add(characters.back());
+    }
+    const auto two_threads = [](int32_t count, mfp::Job job) {
+        std::thread other([&] { job(count / 2, count - count / 2); });
+        job(0, count / 2);
+        other.join();
+    };
+    const auto refuses = [](int32_t, mfp::Job) { return false; };
+    const auto throws_halfway = [](int32_t count, mfp::Job job) {
+        job(0, count / 2);
+        throw std::runtime_error("the job system is gone");
+    };
+    std::vector<mfp::Ray> rays;
+    std::vector<mfp::Hit> hits;
+    int thrown = 0, grounded = 0;
+    for (int frame = 0; frame < 30; ++frame) {
+        for (size_t i = 0; i < 5; ++i) {
+            mfp::FrameInput in = standing_pose();
+            in.limbs[MFP_LIMB_LEFT_FOOT].foot_position =
+                mfp::Vec3::from_double(0.5 * double(i), 0.1 + 0.04 * std::sin(0.3 * frame + double(i)), 0.02 * frame);
+            by_serial.input(i) = by_parallel.input(i) = by_phases.input(i) = in;
+        }
+        serial.step_many(by_serial);
+        if (frame % 3 == 0) parallel.step_many(by_parallel, two_threads);
+        if (frame % 3 == 1) parallel.step_many(by_parallel, refuses);
+        if (frame % 3 == 2) {
+            try {
+                parallel.step_many(by_parallel, throws_halfway);
+            } catch (const std::runtime_error &) {
+                ++thrown;
+            }
+        }
+        mfp::OpenStep open = phased.step_begin(by_phases, rays, two_threads);
+        hits.resize(rays.size());
+        ground.raycast(rays.data(), hits.data(), int32_t(rays.size()));
+        open.end(hits, two_threads);
+        for (size_t i = 0; i < 5; ++i) {
+            assert_memory_equal(&by_parallel.output(i), &by_serial.output(i), sizeof(mfp::FrameOutput));
+            assert_memory_equal(&by_phases.output(i), &by_serial.output(i), sizeof(mfp::FrameOutput));
+            const uint64_t want = characters[3 * i].state_hash();
+            assert_true(characters[3 * i + 1].state_hash() == want && characters[3 * i + 2].state_hash() == want);
+            grounded += (by_serial.output(i).limbs[MFP_LIMB_LEFT_FOOT].flags & MFP_FLAG_GROUNDED) != 0;
+        }
+    }
+    assert_int_equal(thrown, 10);
+    assert_true(grounded > 0);  // it placed feet
+}
+
 // While a step is open, the context and its stepped character refuse with MFP_ERR_IN_STEP (and
 // change nothing); a wrong hit count leaves the step open; an OpenStep destroyed unended cancels
 // it, after which everything is as if it had never begun.
@@ -488,6 +554,7 @@ int main() {
         cmocka_unit_test(raycaster_exceptions_are_rethrown_after_the_step),
         cmocka_unit_test(batch_equals_single_steps),
         cmocka_unit_test(two_phase_steps_equal_callback_steps),
+        cmocka_unit_test(parallel_steps_equal_serial_steps),
         cmocka_unit_test(open_steps_refuse_and_cancel_changes_nothing),
         cmocka_unit_test(handles_are_released_in_any_order),
         cmocka_unit_test(a_context_keeps_its_ground_alive),

@@ -93,6 +93,21 @@ namespace Mfp
         [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_end(ContextHandle context, GroundHit* hits, int hitCount, FrameOutput* outputs);
         /// <summary>Closes the open step; nothing changes (1.1).</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern void mfp_step_cancel(ContextHandle context);
+
+        /// <summary>mfp_job_fn (2.0): items [first, first + count) of a parallel step's pass, callable
+        /// from any thread on disjoint ranges at once.</summary>
+        [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
+        public delegate void JobFn(IntPtr job, int first, int count);
+        /// <summary>mfp_parallel_for_fn (2.0): the engine's parallel-for, calling run(job, first, n)
+        /// over ranges covering [0, count) exactly once each and returning when all have returned.</summary>
+        [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
+        public delegate int ParallelForFn(IntPtr run, IntPtr job, int count, IntPtr user);
+        /// <summary>mfp_step_many with the work split across a parallel-for (2.0; IntPtr.Zero: serial).</summary>
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_many_parallel(ContextHandle context, IntPtr* characters, FrameInput* inputs, FrameOutput* outputs, int count, IntPtr parallelFor, IntPtr parallelUser);
+        /// <summary>mfp_step_begin with the work split across a parallel-for (2.0).</summary>
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_begin_parallel(ContextHandle context, IntPtr* characters, FrameInput* inputs, int count, GroundRay* rays, int capacity, out int rayCount, IntPtr parallelFor, IntPtr parallelUser);
+        /// <summary>mfp_step_end with the work split across a parallel-for (2.0).</summary>
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_step_end_parallel(ContextHandle context, GroundHit* hits, int hitCount, FrameOutput* outputs, IntPtr parallelFor, IntPtr parallelUser);
         /// <summary>The last step's debug rays; out may be NULL with capacity 0 to ask the count.</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern unsafe int mfp_get_debug_rays(CharacterHandle ch, DebugRay* rays, int capacity, out int count);
 

@@ -101,6 +101,37 @@ extern "C" {
     ) -> mfp_status;
     /// Closes the open step; nothing changes (1.1).
     pub fn mfp_step_cancel(ctx: *mut mfp_context);
+    /// mfp_step_many with the work split across the engine's parallel-for (2.0).
+    pub fn mfp_step_many_parallel(
+        ctx: *mut mfp_context,
+        chars: *const *mut mfp_character,
+        inputs: *const mfp_frame_input,
+        outputs: *mut mfp_frame_output,
+        count: i32,
+        parallel_for: mfp_parallel_for_fn,
+        parallel_user: *mut c_void,
+    ) -> mfp_status;
+    /// mfp_step_begin with the work split across the engine's parallel-for (2.0).
+    pub fn mfp_step_begin_parallel(
+        ctx: *mut mfp_context,
+        chars: *const *mut mfp_character,
+        inputs: *const mfp_frame_input,
+        count: i32,
+        rays: *mut mfp_ray,
+        capacity: i32,
+        ray_count: *mut i32,
+        parallel_for: mfp_parallel_for_fn,
+        parallel_user: *mut c_void,
+    ) -> mfp_status;
+    /// mfp_step_end with the work split across the engine's parallel-for (2.0).
+    pub fn mfp_step_end_parallel(
+        ctx: *mut mfp_context,
+        hits: *const mfp_hit,
+        hit_count: i32,
+        outputs: *mut mfp_frame_output,
+        parallel_for: mfp_parallel_for_fn,
+        parallel_user: *mut c_void,
+    ) -> mfp_status;
     /// The rays of the last successful step of limbs with debug_rays on.
     pub fn mfp_get_debug_rays(
         ch: *const mfp_character,

@@ -76,6 +76,16 @@ pub struct mfp_hit {
 pub type mfp_raycast_fn =
     Option<unsafe extern "C" fn(rays: *const mfp_ray, hits: *mut mfp_hit, count: i32, user: *mut c_void) -> i32>;
 
+/// A piece of a parallel step's work, items `[first, first + count)` (2.0): the engine's
+/// parallel-for calls it with the job it was given, from any thread.
+pub type mfp_job_fn = Option<unsafe extern "C" fn(job: *mut c_void, first: i32, count: i32)>;
+
+/// The engine's parallel-for (2.0): runs `run(job, first, n)` over ranges covering `[0, count)`
+/// exactly once each, on any threads, and returns when all have returned; 0, or non-zero when it
+/// could not (mfp then runs what is left on the calling thread).
+pub type mfp_parallel_for_fn =
+    Option<unsafe extern "C" fn(run: mfp_job_fn, job: *mut c_void, count: i32, user: *mut c_void) -> i32>;
+
 /// A custom allocator.
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]

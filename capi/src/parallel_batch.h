@@ -1,0 +1,48 @@
+// The parallel forms of batch.h's two phases (mfp_step_many_parallel, mfp_step_begin_parallel,
+// mfp_step_end_parallel): the same per-character halves, begin_character and finish_character,
+// handed to the engine's parallel-for over the batch's characters, so the results are the serial
+// path's bit for bit however the work is split.
+//
+// A pass is one parallel-for call over count items. Item i touches only slot i, character i, its
+// output, its extras and its own slice of the batch's rays, hits and geometry; what else it reads
+// (the context, the inputs, the other characters' first rays) nothing writes during the pass. So
+// items may run on any threads at once, in any order. Each item is marked as it starts (an
+// atomic exchange), so an item handed out twice runs once; when the parallel-for returns, the
+// calling thread runs every item it left unmarked. A parallel-for that fails, skips or repeats
+// work costs time, never results, and a pass cannot fail.
+#pragma once
+
+#include "mfp.h"
+
+#include "handles.h"
+
+namespace mfp::core {
+
+// The engine's parallel-for and its user pointer.
+struct ParallelFor {
+  mfp_parallel_for_fn run;
+  void *user;
+};
+
+// Phase one's first pass: counts every character's rays (step_ray_count); then, serially, places
+// each character's in the batch (batch_extras' first_ray) and returns their total. Changes no
+// character. Arguments as begin_batch's.
+int32_t count_rays_parallel(mfp_context *ctx, mfp_character *const *chars, int32_t count, ParallelFor pf);
+
+// Where phase one's second pass puts the rays.
+enum class RayTarget {
+  kCallback,  // ctx->rays, for the context's callback; the batch's hits are cleared to misses
+  kOpenStep,  // the caller's rays (mfp_step_begin_parallel); the characters join the open step
+};
+
+// Phase one's second pass, after count_rays_parallel: builds every character's rays (total in
+// all) into rays, as begin_batch does.
+void build_rays_parallel(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs, int32_t count,
+                         int32_t total, mfp_ray *rays, RayTarget target, ParallelFor pf);
+
+// Phase two, as finish_batch; closing_step: the characters leave the open step as well
+// (mfp_step_end_parallel).
+void finish_batch_parallel(mfp_context *ctx, const mfp_hit *hits, mfp_frame_output *outputs, int32_t count,
+                           bool closing_step, ParallelFor pf);
+
+}  // namespace mfp::core
