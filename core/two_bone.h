@@ -1,6 +1,8 @@
 // docs/DESIGN.md, "Leg solve": closed-form two-bone IK (hip -> knee -> ankle) by the
 // law of cosines, with no trigonometry: a square root for the knee's offset
-// from the hip-target line and quaternions built from bone frames.
+// from the hip-target line, and each bone's delta as one base rotation (the old
+// thigh's frame onto the hip-target line's) followed by a half-angle turn about
+// the new bend normal.
 #pragma once
 
 #include "math/quat.h"

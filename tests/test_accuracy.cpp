@@ -354,7 +354,7 @@ void two_bone_solve_within_half_a_millimetre(void **state) {
   static const char *const kind_names[kKinds] = {"two-bone", "two-bone ill-conditioned", "two-bone softened"};
   Worst knee[kKinds], rotation[kKinds], ankle, excess_knee, excess_rotation;
   int counts[kKinds] = {}, flag_thresholds = 0, flag_disagreements = 0;
-  const int kChains = 20000;
+  const int kChains = 100000;
   for (int i = 0; i < kChains; ++i) {
     // One draw per statement: the order of function arguments is unspecified.
     glm::dvec3 hip;
@@ -426,8 +426,10 @@ void two_bone_solve_within_half_a_millimetre(void **state) {
   print_worst("two-bone", "rotation beyond its 2-ulp sensitivity", excess_rotation, 1, " degrees");
   print_message("two-bone: %d reached flags at the tolerance, %d disagreeing\n", flag_thresholds, flag_disagreements);
   assert_int_equal(flag_disagreements, 0);
-  assert_true(counts[kWell] > kChains / 2);
+  assert_true(counts[kWell] > kChains * 45 / 100);  // about half are well conditioned (49.7% of these)
   assert_true(knee[kWell].value <= 0.5e-3 && ankle.value <= 0.5e-3);
+  // The knee within 0.1 mm of the double oracle's wherever the input's own rounding allows it.
+  assert_true(knee[kWell].value <= 0.1e-3 && excess_knee.value <= 0.1e-3);
   assert_true(rotation[kWell].value <= 0.05);
   assert_true(excess_knee.value <= 0.5e-3 && excess_rotation.value <= 0.05);
 }

@@ -109,6 +109,12 @@ quat rotation_between(const Frame &from, const Frame &to) {
   return normalized(q[0], q[1], q[2], q[3]);
 }
 
+void rotation_between_raw(const Frame &from, const Frame &to, int64_t one, int64_t q[4]) {
+  int64_t m[3][3];
+  frame_matrix(from, to, m);
+  matrix_quaternion(m, one, q);
+}
+
 quat rotation_between(const Frame &from, const Frame &to, quat r) {
   int64_t m[3][3], q[4], p[4];
   frame_matrix(from, to, m);

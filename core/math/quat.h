@@ -48,6 +48,12 @@ struct Frame {
 // own rounding is absorbed by its one normalisation.
 quat rotation_between(const Frame &from, const Frame &to);
 
+// The same rotation unnormalised, for frames whose axes are not unit but equally long within each
+// frame (components below 2^29): q is Shepperd's candidate (x, y, z, w) for the matrix
+// to * from^T, `one` that matrix's scale (the product of the two frames' axis lengths, in its
+// units); q's components are within 8 * one.
+void rotation_between_raw(const Frame &from, const Frame &to, int64_t one, int64_t q[4]);
+
 // rotation_between(from, to) * r, rounded once.
 quat rotation_between(const Frame &from, const Frame &to, quat r);
 
