@@ -24,10 +24,17 @@ vec3 knee_side(const TwoBoneInput &in, vec3 u, fx thigh) {
 
 // The unit direction, normal to u, in which the knee bends.
 vec3 bend_direction(const TwoBoneInput &in, vec3 u, fx thigh) {
-  const vec3 toward_hint = reject(sub(in.hint, in.hip), u);
+  // The hint's offset from the hip-target line, unrounded (Q32.32: the hint within 2^23 raw of
+  // the hip keeps every term below 2^58), so its direction is normal to u to well within an ulp.
+  const vec3 to_hint = sub(in.hint, in.hip);
+  const int64_t hint_along = dot_raw(to_hint, u);
+  const wide3 off_line = {(int64_t)to_hint.x * kOne - round_q32_wide(hint_along * u.x),
+                          (int64_t)to_hint.y * kOne - round_q32_wide(hint_along * u.y),
+                          (int64_t)to_hint.z * kOne - round_q32_wide(hint_along * u.z)};
+  const vec3 toward_hint = {round_q32(off_line.x), round_q32(off_line.y), round_q32(off_line.z)};
   vec3 v = kZero3;  // always replaced (quiets -Wmaybe-uninitialized)
   if (!length_below(toward_hint, kHintBlendDistance)) {
-    normalize(toward_hint, &v);  // at least 1 cm: never zero
+    normalize(off_line, &v);  // at least 1 cm: never zero
   } else {
     // Continuous at kHintBlendDistance; the current knee's side on the line.
     const vec3 side = knee_side(in, u, thigh);
