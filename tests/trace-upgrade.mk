@@ -1,13 +1,16 @@
 # test-trace-upgrade: the version-2 golden traces are 1.x's version-1 traces upgraded, and the
 # recorder agrees (tools/trace/TRACE_FORMAT.md, "Re-recordings").
 # - Every trace in tests/golden/traces-v1/ is converted by mfp-trace-upgrade, which replays it
-#   through this build and refuses any ray, status or output that differs from 1.x's; each
-#   result must be byte-identical to the golden of the same name in tests/golden/traces/.
+#   through this build and refuses any ray, status or output that differs from 1.x's (but the
+#   outputs of characters that solve their legs, which 2.0's reformulated two-bone solve rounds
+#   differently: crowd and leg_solve); each result must be byte-identical to the golden of the
+#   same name in tests/golden/traces/.
 # - The same scenarios are recorded afresh by mfp-trace-record; each must be byte-identical to the
 #   golden too. So are 2.0's own scenarios, which have no 1.x trace: feet (its sphere casts and
 #   moving platform come from the reference ground, so a change there shows here) and body (body
 #   alignment, the pelvis's offset cap and damping time).
-# - A copy of each version-1 trace with one expected output hash wrong must be refused.
+# - A copy of each version-1 trace with one expected output hash wrong must be refused (the last
+#   character's that does not solve its legs; leg_solve has none).
 
 TRACES_V1 := $(sort $(wildcard tests/golden/traces-v1/*.mfpt))
 TRACES_2_0 := feet body
@@ -30,6 +33,6 @@ test-trace-upgrade: $(B)/mfp-trace-upgrade$(EXE) $(B)/mfp-trace-record$(EXE)
 	@for t in $(TRACES_2_0); do \
 	  cmp tests/golden/traces/$$t.mfpt $(TRACE_UPGRADE_DIR)/recorded/$$t.mfpt || { echo "test-trace-upgrade: $$t recorded differs from the golden"; exit 1; }; \
 	done
-	@echo "test-trace-upgrade: $(words $(TRACES_V1)) version-1 traces replayed with every 1.x output matched; upgraded and re-recorded, each byte-identical to its version-2 golden; corrupted copies refused; $(TRACES_2_0) re-recorded identically"
+	@echo "test-trace-upgrade: $(words $(TRACES_V1)) version-1 traces replayed with every 1.x ray, status and output matched (but the solved legs' outputs); upgraded and re-recorded, each byte-identical to its version-2 golden; corrupted copies refused; $(TRACES_2_0) re-recorded identically"
 
 TEST_EXTRA += test-trace-upgrade

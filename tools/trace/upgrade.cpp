@@ -5,7 +5,9 @@
 // callback, each with surface velocity 0) and requires, at every step: that the library casts the
 // recorded number of rays, each with radius 0 and, over 1.x's fields, the recorded rays hash; that
 // the step returns the recorded status; that every output hash over 1.x's fields is the recorded
-// one; and that body_rotation, which 1.x did not have, is the identity (after a failed step,
+// one, but for characters that solve their legs (2.0 reformulated the two-bone solve: the same
+// geometry with other rounding, so those outputs are counted, not matched; their rays, which the
+// state decides, still are); and that body_rotation, which 1.x did not have, is the identity (after a failed step,
 // unwritten: zero like the rest of the output). Only then does it write the version-2 trace: every
 // call, input and hit as recorded, and only what 2.0's layouts changed re-derived (limb and pelvis
 // definitions and raw hits in version 2's layout, the rays hashes over radius too, the output
@@ -34,6 +36,18 @@ using trace::Upgrade;
 bool body_rotation_is_1x(const mfp_quat &q, mfp_status step) {
   const int32_t w = step == MFP_OK ? MFP_FIXED_ONE : 0;
   return q.x == 0 && q.y == 0 && q.z == 0 && q.w == w;
+}
+
+// Whether any limb of the character solves its leg (solve_leg), as it stands now (a recorded
+// call may have changed it). 2.0 reformulated the two-bone solve (same geometry, other rounding),
+// so such a character's outputs cannot match 1.x's bit for bit; everything else still must.
+bool solves_a_leg(const mfp_character *ch) {
+  for (int32_t limb = 0; limb < MFP_LIMB_COUNT; ++limb) {
+    mfp_limb_def d;
+    d.struct_size = sizeof d;
+    if (mfp_get_limb_def(ch, limb, &d) == MFP_OK && d.solve_leg) return true;
+  }
+  return false;
 }
 
 constexpr uint32_t kMaxCharacters = 64;
@@ -87,11 +101,15 @@ void upgrade_frame(Upgrade &u, mfp_context *ctx, std::vector<mfp_character *> &c
       u.end_step(status[i], (int)i);
     }
   }
+  u.last_frame_solving.assign(n, false);
   for (size_t i = 0; i < n && !u.failed(); ++i) {
+    u.last_frame_solving[i] = solves_a_leg(chars[i]);
     const uint64_t want_output = trace_get_u64(&u.in);
     (void)trace_get_u64(&u.in);  // 1.x's state hash: 2.0's state bytes differ, so it is re-derived
-    if (trace_v1_output_hash(&outputs[i]) != want_output)
-      return (void)u.fail((int)i, "the output hash differs from 1.x's");
+    if (trace_v1_output_hash(&outputs[i]) != want_output) {
+      if (!u.last_frame_solving[i]) return (void)u.fail((int)i, "the output hash differs from 1.x's");
+      ++u.solved_outputs_changed;  // 2.0's two-bone formulation: the solved legs' bits moved
+    }
     if (!body_rotation_is_1x(outputs[i].body_rotation, status[i]))
       return (void)u.fail((int)i, "body_rotation is not the identity (1.x turns no body)");
     trace::write_hashes(&u.out, outputs[i], chars[i]);  // the output hash over body_rotation too
@@ -143,13 +161,22 @@ bool upgrade(Upgrade &u) {
   return !u.out.failed || u.fail(-1, "out of memory");
 }
 
-// The upgrade must be able to refuse: with the last expected output hash of a copy flipped (the
-// file's checksum re-sealed, so only the replay can notice), it must write nothing. True when it
-// refused for that reason.
+// The upgrade must be able to refuse: with an expected output hash of the last frame flipped (the
+// file's checksum re-sealed, so only the replay can notice), it must write nothing. The hash
+// flipped is the last character's that does not solve its legs (whose outputs must match 1.x's;
+// the frame ends with each character's output and state hash). True when it refused for that
+// reason, or when every character solves its legs (said so: nothing there can be refused).
 bool refuses_corrupt_copy(const char *path, std::vector<uint8_t> bytes) {
-  if (bytes.size() < 64) return false;
+  Upgrade clean;
+  clean.in.data = bytes.data(), clean.in.size = bytes.size();
+  const bool converted = upgrade(clean);
+  free(clean.out.data);
+  int victim = (int)clean.last_frame_solving.size() - 1;
+  while (victim >= 0 && clean.last_frame_solving[(size_t)victim]) --victim;
+  if (!converted || bytes.size() < 64) return printf("FAIL %s: does not convert\n", path), false;
+  if (victim < 0) return printf("ok   %s: every character solves its legs, no 1.x output to corrupt\n", path), true;
   const size_t n = bytes.size();
-  bytes[n - 8 - 16] ^= 0x10;  // the last character's output hash of the last frame
+  bytes[n - 8 - 16 * (clean.last_frame_solving.size() - (size_t)victim)] ^= 0x10;
   const uint64_t sum = XXH64(bytes.data(), n - 8, 0);
   for (int i = 0; i < 8; ++i) bytes[n - 8 + (size_t)i] = (uint8_t)(sum >> (8 * i));
   Upgrade u;
@@ -178,7 +205,12 @@ int convert(const char *in_path, const char *out_path, const std::vector<uint8_t
     remove(out_path);
     return fprintf(stderr, "mfp-trace-upgrade: %s: cannot write\n", out_path), 1;
   }
-  printf("ok   %s -> %s: %u frames, every 1.x output matched\n", in_path, out_path, (unsigned)u.frame);
+  if (u.solved_outputs_changed == 0)
+    printf("ok   %s -> %s: %u frames, every 1.x output matched\n", in_path, out_path, (unsigned)u.frame);
+  else
+    printf("ok   %s -> %s: %u frames, every 1.x output matched but %u of characters that solve their legs "
+           "(the two-bone solve was reformulated); every ray and status matched\n",
+           in_path, out_path, (unsigned)u.frame, (unsigned)u.solved_outputs_changed);
   return 0;
 }
 

@@ -19,6 +19,8 @@ struct Upgrade {
   trace_out out{nullptr, 0, 0, 0};
   int frame = 0;
   std::string why;  // the first mismatch, empty while there is none
+  uint32_t solved_outputs_changed = 0;  // outputs of leg-solving characters that differ from 1.x's
+  std::vector<bool> last_frame_solving;  // per character: solved a leg in the frame last replayed
 
   // The step record being replayed: the recorded head, and what the callback saw.
   int32_t result = 0;
