@@ -352,7 +352,7 @@ void two_bone_solve_within_half_a_millimetre(void **state) {
   };
   enum { kWell, kIllConditioned, kSoftened, kKinds };
   static const char *const kind_names[kKinds] = {"two-bone", "two-bone ill-conditioned", "two-bone softened"};
-  Worst knee[kKinds], rotation[kKinds], ankle, excess_knee, excess_rotation;
+  Worst knee[kKinds], rotation[kKinds], ankle, excess_knee, excess_rotation, formulation;
   int counts[kKinds] = {}, flag_thresholds = 0, flag_disagreements = 0;
   const int kChains = 100000;
   for (int i = 0; i < kChains; ++i) {
@@ -377,8 +377,14 @@ void two_bone_solve_within_half_a_millimetre(void **state) {
     const oracle::TwoBoneInput<double> oin = {oracle::to_vec<double>(in.hip),    oracle::to_vec<double>(in.knee),
                                               oracle::to_vec<double>(in.ankle),  oracle::to_vec<double>(in.target),
                                               oracle::to_vec<double>(in.hint),   oracle::to_scalar<double>(in.soften)};
-    oracle::TwoBoneOutput<double> want;
+    oracle::TwoBoneOutput<double> want, by_turns;
     assert_true(oracle::solve_two_bone(oin, &want));
+    // The library's formulation of the deltas (a base rotation and a turn about the bend normal)
+    // is the same rotation as frame to frame, in exact arithmetic.
+    assert_true((oracle::solve_two_bone<double, true>(oin, &by_turns)));
+    formulation.add(std::max(oracle::angle_degrees(by_turns.upper_rotation, want.upper_rotation),
+                             oracle::angle_degrees(by_turns.lower_rotation, want.lower_rotation)),
+                    "chain", i, -1);
 
     const double d = glm::distance(oin.hip, oin.target);
     const double t = glm::distance(oin.hip, oin.knee), c = glm::distance(oin.knee, oin.ankle);
@@ -425,6 +431,8 @@ void two_bone_solve_within_half_a_millimetre(void **state) {
   print_worst("two-bone", "knee beyond its 2-ulp sensitivity", excess_knee, 1e3, " mm");
   print_worst("two-bone", "rotation beyond its 2-ulp sensitivity", excess_rotation, 1, " degrees");
   print_message("two-bone: %d reached flags at the tolerance, %d disagreeing\n", flag_thresholds, flag_disagreements);
+  print_worst("two-bone", "double oracle, deltas by turns against frame to frame", formulation, 1, " degrees");
+  assert_true(formulation.value <= 1e-6);
   assert_int_equal(flag_disagreements, 0);
   assert_true(counts[kWell] > kChains * 45 / 100);  // about half are well conditioned (49.7% of these)
   assert_true(knee[kWell].value <= 0.5e-3 && ankle.value <= 0.5e-3);

@@ -81,8 +81,36 @@ Quat<T> bone_delta(const Vec3<T> &old_bone, const Vec3<T> &old_bend, const Vec3<
                           glm::cross(new_bone, new_bend));
 }
 
-/// False when a bone has zero length; else the solve (see mfp_solve_two_bone).
+/// The half-angle quaternion of a turn about the unit n by the angle whose cosine and sine are
+/// (c, s) / norm: (norm + c, s n), or for a negative cosine the same rotation as (s, (norm - c) n).
 template <class T>
+Quat<T> half_angle_turn(const Vec3<T> &n, T norm, T c, T s) {
+  const T w = c >= T(0) ? norm + c : s, t = c >= T(0) ? s : norm - c;
+  return Quat<T>(w, n.x * t, n.y * t, n.z * t);
+}
+
+/// The same deltas as solve_two_bone's, the way the library works them out (core/two_bone.cpp):
+/// one base rotation G, the old thigh frame (t, b) onto (u, n = v x u), then a turn about n for
+/// each bone, the thigh's (along, -h) / thigh and the calf's ((r - along), h) / calf less the old
+/// knee bend (T.C, |T x C|) / (thigh calf). In exact arithmetic both are the same rotations
+/// (test_accuracy checks it in double); the benchmarks time this one in float as well.
+template <class T>
+void deltas_by_turns(const Vec3<T> &thigh_old, const Vec3<T> &calf_old, const Vec3<T> &bend_old, const Vec3<T> &u,
+                     const Vec3<T> &v, T along, T off, T reach, Quat<T> *upper, Quat<T> *lower) {
+  const T t = glm::length(thigh_old), c = glm::length(calf_old);
+  const Vec3<T> n = glm::cross(v, u);
+  const Vec3<T> t_old = thigh_old / t;
+  const Quat<T> g = rotation_between(t_old, bend_old, glm::cross(t_old, bend_old), u, n, v);
+  *upper = glm::normalize(half_angle_turn(n, t, along, -off) * g);
+  const T bend_cos = glm::dot(thigh_old, calf_old), bend_sin = glm::dot(glm::cross(thigh_old, calf_old), bend_old);
+  const T rest = reach - along;
+  *lower = glm::normalize(
+      half_angle_turn(n, c * t * c, rest * bend_cos + off * bend_sin, off * bend_cos - rest * bend_sin) * g);
+}
+
+/// False when a bone has zero length; else the solve (see mfp_solve_two_bone). kByTurns: the
+/// deltas as the library works them out (deltas_by_turns), else frame to frame.
+template <class T, bool kByTurns = false>
 bool solve_two_bone(const TwoBoneInput<T> &in, TwoBoneOutput<T> *out) {
   const T thigh = glm::distance(in.hip, in.knee), calf = glm::distance(in.knee, in.ankle);
   if (thigh == T(0) || calf == T(0)) return false;
@@ -107,11 +135,16 @@ bool solve_two_bone(const TwoBoneInput<T> &in, TwoBoneOutput<T> *out) {
   // A straight leg has no old plane: the new one, made normal to the old bones.
   Vec3<T> bend_old = any_perpendicular(t_old);
   if (!normalize_to(glm::cross(thigh_old, calf_old), &bend_old)) normalize_to(reject(bend_new, t_old), &bend_old);
-  Vec3<T> t_new = u, c_new = u;
-  normalize_to(out->knee - in.hip, &t_new);
-  normalize_to(out->ankle - out->knee, &c_new);
-  out->upper_rotation = bone_delta(t_old, bend_old, t_new, bend_new);
-  out->lower_rotation = bone_delta(c_old, bend_old, c_new, bend_new);
+  if constexpr (kByTurns) {
+    deltas_by_turns(thigh_old, calf_old, bend_old, u, v, along, off, reach, &out->upper_rotation,
+                    &out->lower_rotation);
+  } else {
+    Vec3<T> t_new = u, c_new = u;
+    normalize_to(out->knee - in.hip, &t_new);
+    normalize_to(out->ankle - out->knee, &c_new);
+    out->upper_rotation = bone_delta(t_old, bend_old, t_new, bend_new);
+    out->lower_rotation = bone_delta(c_old, bend_old, c_new, bend_new);
+  }
   return true;
 }
 

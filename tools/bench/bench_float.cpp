@@ -73,7 +73,10 @@ BENCHMARK(BM_float_step_reference_ground);
 void BM_float_step_leg_solve(benchmark::State &state) { float_step_biped(state, true, FlatRaycast()); }
 BENCHMARK(BM_float_step_leg_solve);
 
-void BM_float_solve_two_bone(benchmark::State &state) {
+// The float twin frame to frame, as a float library would write it (the target's yardstick), or
+// (by_turns) with the library's own formulation of the deltas (core/two_bone.cpp).
+template <bool by_turns>
+void float_solve_two_bone(benchmark::State &state) {
     std::vector<oracle::TwoBoneInput<float>> inputs;
     for (int i = 0; i < 256; ++i) {
         const float a = i * 0.1f, reach = 0.5f + 0.4f * std::fabs(std::sin(a));
@@ -84,11 +87,16 @@ void BM_float_solve_two_bone(benchmark::State &state) {
     oracle::TwoBoneOutput<float> out;
     size_t i = 0;
     for (auto _ : state) {
-        oracle::solve_two_bone(inputs[i], &out);
+        oracle::solve_two_bone<float, by_turns>(inputs[i], &out);
         benchmark::DoNotOptimize(out);
         i = (i + 1) & 255;
     }
 }
+
+void BM_float_solve_two_bone(benchmark::State &state) { float_solve_two_bone<false>(state); }
 BENCHMARK(BM_float_solve_two_bone);
+
+void BM_float_solve_two_bone_by_turns(benchmark::State &state) { float_solve_two_bone<true>(state); }
+BENCHMARK(BM_float_solve_two_bone_by_turns);
 
 }  // namespace
