@@ -59,9 +59,6 @@ static_assert(sizeof(vec3) == sizeof(mfp_vec3) && sizeof(quat) == sizeof(mfp_qua
 
 inline void to_c(const Ray *rays, int32_t count, mfp_ray *out) { memcpy(out, rays, sizeof(mfp_ray) * (size_t)count); }
 inline void to_core(const mfp_hit *hits, int32_t count, Hit *out) { memcpy(out, hits, sizeof(Hit) * (size_t)count); }
-// The other way, for the reference ground's callback.
-inline void to_core(const mfp_ray *rays, int32_t count, Ray *out) { memcpy(out, rays, sizeof(Ray) * (size_t)count); }
-inline void to_c(const Hit *hits, int32_t count, mfp_hit *out) { memcpy(out, hits, sizeof(mfp_hit) * (size_t)count); }
 // Writes out's first struct_size bytes (a valid size) and leaves struct_size alone.
 void to_c(const FrameOutput &o, mfp_frame_output *out);
 

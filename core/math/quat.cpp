@@ -102,17 +102,17 @@ constexpr int64_t kOneQ32 = (int64_t)1 << 32;
 
 }  // namespace
 
-quat rotation_between(const Frame &from, const Frame &to) {
-  int64_t m[3][3], q[4];
-  frame_matrix(from, to, m);
-  matrix_quaternion(m, kOneQ32, q);
-  return normalized(q[0], q[1], q[2], q[3]);
-}
 
 void rotation_between_raw(const Frame &from, const Frame &to, int64_t one, int64_t q[4]) {
   int64_t m[3][3];
   frame_matrix(from, to, m);
   matrix_quaternion(m, one, q);
+}
+
+quat rotation_between(const Frame &from, const Frame &to) {
+  int64_t q[4];
+  rotation_between_raw(from, to, kOneQ32, q);
+  return normalized(q[0], q[1], q[2], q[3]);
 }
 
 quat rotation_between(const Frame &from, const Frame &to, quat r) {
