@@ -126,9 +126,8 @@ int32_t begin_character(mfp_context *ctx, int32_t i, mfp_character *ch, const mf
   return slot.scratch.ray_count;
 }
 
-void finish_character(mfp_context *ctx, int32_t i, const mfp_hit *hits, mfp_frame_output *output) {
+void finish_character(mfp_context *ctx, int32_t i, int32_t first, const mfp_hit *hits, mfp_frame_output *output) {
   mfp_batch_slot &slot = ctx->slots[i];
-  const int32_t first = batch_extras(ctx).first_ray[i];
   // Pointed again: the scratch may have moved since phase one (reserve_batch).
   slot.scratch.cast = ctx->cast + first;
   Hit checked[kMaxRaysPerCharacter];
@@ -150,7 +149,8 @@ int32_t begin_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_fra
 }
 
 void finish_batch(mfp_context *ctx, const mfp_hit *hits, mfp_frame_output *outputs, int32_t count) {
-  for (int32_t i = 0; i < count; ++i) finish_character(ctx, i, hits, element(outputs, i));
+  const int32_t *first_ray = batch_extras(ctx).first_ray;
+  for (int32_t i = 0; i < count; ++i) finish_character(ctx, i, first_ray[i], hits, element(outputs, i));
 }
 
 }  // namespace mfp::core

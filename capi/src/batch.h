@@ -53,7 +53,8 @@ void finish_batch(mfp_context *ctx, const mfp_hit *hits, mfp_frame_output *outpu
 // records first in batch_extras(ctx).first_ray[i].
 int32_t begin_character(mfp_context *ctx, int32_t i, mfp_character *ch, const mfp_frame_input *input, int32_t first,
                         mfp_ray *rays);
-// Phase two of character i alone, its hits from hits[first ray of i..], into *output.
-void finish_character(mfp_context *ctx, int32_t i, const mfp_hit *hits, mfp_frame_output *output);
+// Phase two of character i alone, its hits from hits[first..] (first its first ray, as phase
+// one recorded it), into *output.
+void finish_character(mfp_context *ctx, int32_t i, int32_t first, const mfp_hit *hits, mfp_frame_output *output);
 
 }  // namespace mfp::core

@@ -80,12 +80,13 @@ struct BuildPass {
 
 struct FinishPass {
   mfp_context *ctx;
+  const int32_t *first_ray;
   const mfp_hit *hits;
   mfp_frame_output *outputs;
   bool closing_step;
 
   void run(int32_t i) {
-    finish_character(ctx, i, hits, element(outputs, i));
+    finish_character(ctx, i, first_ray[i], hits, element(outputs, i));
     if (closing_step) ctx->slots[i].character->in_open_step = 0;
   }
 };
@@ -114,7 +115,7 @@ void build_rays_parallel(mfp_context *ctx, mfp_character *const *chars, const mf
 
 void finish_batch_parallel(mfp_context *ctx, const mfp_hit *hits, mfp_frame_output *outputs, int32_t count,
                            bool closing_step, ParallelFor pf) {
-  FinishPass pass = {ctx, hits, outputs, closing_step};
+  FinishPass pass = {ctx, batch_extras(ctx).first_ray, hits, outputs, closing_step};
   run_pass(ctx, count, pf, pass);
 }
 
