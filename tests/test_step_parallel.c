@@ -422,6 +422,72 @@ static void the_comparison_sees_a_different_pose_a_repeat_and_a_skip(void **stat
     }
 }
 
+/* ------------------------------------------------------------ hits arrive */
+
+/* The callback's promise (mfp.h, mfp_raycast_fn): every hit arrives cleared to a miss. This
+   callback counts the hits that do not, then answers as told. */
+enum answer { ANSWER_WELL, SCRIBBLE_AND_FAIL, SCRIBBLE_THEN_ANSWER, ANSWERS };
+typedef struct checking_world {
+    test_world world;
+    int answer;
+    int calls, uncleared;
+} checking_world;
+
+static int32_t checking_raycast(const mfp_ray *rays, mfp_hit *hits, int32_t count, void *user) {
+    checking_world *w = user;
+    static const mfp_hit miss;
+    ++w->calls;
+    for (int32_t i = 0; i < count; ++i) w->uncleared += memcmp(&hits[i], &miss, sizeof miss) != 0;
+    if (w->answer != ANSWER_WELL) memset(hits, 0xA5, sizeof *hits * (size_t)count);
+    if (w->answer == SCRIBBLE_AND_FAIL) return 1;
+    /* The world writes the hits it finds; scribbled ones it misses stay as they are. */
+    for (int32_t i = 0; i < count; ++i) {
+        mfp_hit h = miss;
+        test_world_raycast(&rays[i], &h, 1, &w->world);
+        if (h.hit || w->answer == ANSWER_WELL) hits[i] = h;
+    }
+    return 0;
+}
+
+/* Hits arrive as misses whatever the step before left in them (a callback that failed after
+   scribbling, one that left scribbles in the hits it answered), through mfp_step, mfp_step_many
+   and mfp_step_many_parallel in turn, and after the context's hits grow with new characters. */
+static void every_hit_arrives_cleared_to_a_miss(void **state) {
+    (void)state;
+    static checking_world w;
+    static crowd c;
+    static mfp_frame_output out[MAX_CROWD];
+    crowd_world(&w.world);
+    mfp_context_def def;
+    mfp_context_def_default(&def);
+    def.raycast = checking_raycast, def.raycast_user = &w;
+    assert_int_equal(mfp_context_create(&def, &c.ctx), MFP_OK);
+    crowd_populate(&c, 3);
+    splitter s = of_kind(SPLIT_THREADS, 0xA11CEu);
+    const int32_t all[4] = {0, 1, 2, 3};
+    int answered[ANSWERS] = {0}, failed = 0;
+    for (int frame = 0; frame < 120; ++frame) {
+        if (frame % 30 == 29) { /* more rays than the hits had room for */
+            c.chars[c.count] = test_character(c.ctx, all, 4, crowd_tuning);
+            assert_non_null(c.chars[c.count++]);
+        }
+        frame_inputs(c.count, frame);
+        blank_outputs(out, c.count);
+        w.answer = frame % 5 == 2 ? SCRIBBLE_AND_FAIL : frame % 7 == 3 ? SCRIBBLE_THEN_ANSWER : ANSWER_WELL;
+        const int form = frame % 3;
+        const mfp_status st = form == 0   ? mfp_step(c.chars[0], g_inputs, out)
+                              : form == 1 ? mfp_step_many(c.ctx, c.chars, g_inputs, out, c.count)
+                                          : mfp_step_many_parallel(c.ctx, c.chars, g_inputs, out, c.count, split, &s);
+        assert_int_equal(st, w.answer == SCRIBBLE_AND_FAIL ? MFP_ERR_CALLBACK : MFP_OK);
+        ++answered[w.answer], failed += st != MFP_OK;
+    }
+    assert_int_equal(w.calls, 120);
+    assert_int_equal(w.uncleared, 0);
+    for (int a = 0; a < ANSWERS; ++a) assert_true(answered[a] >= 10);
+    assert_true(c.count == 7 && failed >= 10);
+    mfp_context_destroy(c.ctx);
+}
+
 /* ---------------------------------------------------------------- statuses */
 
 /* A bad call, made on a crowd by the serial form (parallel 0) or the parallel one. */
@@ -493,19 +559,22 @@ static mfp_status many_while_open(crowd *c, int p, splitter *s) {
     return st;
 }
 
-/* Each bad call gives the serial form's status (itself checked), calls no parallel-for, and
-   leaves every character as it was. */
+/* Each bad call gives the serial form's status (itself checked), calls the parallel-for no more
+   than the checks need, and leaves every character as it was. */
 static void bad_arguments_get_the_serial_statuses(void **state) {
     (void)state;
     static const struct {
         bad_call call;
         mfp_status want;
-        int passes; /* the parallel-for's calls: none for bad arguments, phase one's two before a callback */
+        /* the parallel-for's calls: none for a bad context, count, array or open step or a bad
+           end, the first pass's (which checks each character, input and output) for the rest,
+           phase one's two before a callback */
+        int passes;
     } cases[] = {{many_null_chars, MFP_ERR_NULL, 0},         {many_negative, MFP_ERR_RANGE, 0},
-                 {many_listed_twice, MFP_ERR_INVALID_ARG, 0}, {many_bad_dt, MFP_ERR_RANGE, 0},
-                 {many_bad_output, MFP_ERR_STRUCT_SIZE, 0},  {many_failing_callback, MFP_ERR_CALLBACK, 2},
+                 {many_listed_twice, MFP_ERR_INVALID_ARG, 1}, {many_bad_dt, MFP_ERR_RANGE, 1},
+                 {many_bad_output, MFP_ERR_STRUCT_SIZE, 1},  {many_failing_callback, MFP_ERR_CALLBACK, 2},
                  {many_while_open, MFP_ERR_IN_STEP, 0},      {begin_no_count, MFP_ERR_NULL, 0},
-                 {begin_negative_capacity, MFP_ERR_RANGE, 0}, {begin_bad_rotation, MFP_ERR_INVALID_ARG, 0},
+                 {begin_negative_capacity, MFP_ERR_RANGE, 1}, {begin_bad_rotation, MFP_ERR_INVALID_ARG, 1},
                  {begin_while_open, MFP_ERR_IN_STEP, 0},     {end_wrong_count, MFP_ERR_INVALID_ARG, 0},
                  {end_null_outputs, MFP_ERR_NULL, 0},        {end_nothing_open, MFP_ERR_INVALID_ARG, 0}};
     static crowd c;
@@ -532,6 +601,115 @@ static void bad_arguments_get_the_serial_statuses(void **state) {
     mfp_context_destroy(c.ctx);
 }
 
+/* A bad batch as one of the test below makes it: up to three defects, each at a random place. */
+enum defect {
+    NULL_CHARACTER,    /* MFP_ERR_NULL */
+    LISTED_TWICE,      /* MFP_ERR_INVALID_ARG */
+    FOREIGN_CHARACTER, /* MFP_ERR_INVALID_ARG: another context's */
+    ZERO_DT,           /* MFP_ERR_RANGE */
+    ZERO_ROTATION,     /* MFP_ERR_INVALID_ARG */
+    FOOT_FAR_OFF,      /* MFP_ERR_RANGE */
+    INPUT_SIZE,        /* MFP_ERR_STRUCT_SIZE: not the first input's */
+    OUTPUT_SIZE,       /* MFP_ERR_STRUCT_SIZE */
+    NO_OUTPUTS,        /* MFP_ERR_NULL: the outputs array */
+    DEFECTS
+};
+
+typedef struct bad_batch {
+    mfp_character *chars[2][CROWD]; /* for the serial crowd and its parallel twin */
+    mfp_frame_input inputs[CROWD];
+    mfp_frame_output outputs[CROWD];
+    int no_outputs;
+} bad_batch;
+
+static void spoil(bad_batch *b, int defect, int at, int other, mfp_character *foreign) {
+    switch (defect) {
+        case NULL_CHARACTER: b->chars[0][at] = b->chars[1][at] = NULL; break;
+        case LISTED_TWICE: b->chars[0][at] = b->chars[0][other], b->chars[1][at] = b->chars[1][other]; break;
+        case FOREIGN_CHARACTER: b->chars[0][at] = b->chars[1][at] = foreign; break;
+        case ZERO_DT: b->inputs[at].dt = 0; break;
+        case ZERO_ROTATION: memset(&b->inputs[at].root_rotation, 0, sizeof b->inputs[at].root_rotation); break;
+        case FOOT_FAR_OFF: b->inputs[at].limbs[0].foot_position.x = fx(MFP_MAX_LIMB_REACH + 5); break;
+        /* The first's far past any array: the others are not where it says. */
+        case INPUT_SIZE: b->inputs[at].struct_size = at > 0 ? 4 : 0x40000000u; break;
+        case OUTPUT_SIZE: b->outputs[at].struct_size = at > 0 ? 2 : 0x40000000u; break;
+        default: b->no_outputs = 1; break;
+    }
+}
+
+/* Batches with up to three defects in any mix and order, stepped by mfp_step_many and by
+   mfp_step_many_parallel on threads in random order (whose first pass checks the items on
+   several threads at once): the same status every time, nothing changed, and no character left
+   held, so that the twins then step on alike. Likewise mfp_step_begin against its parallel form,
+   with a capacity that may be negative, too small or missing its buffer. */
+static void defects_in_any_mix_get_the_serial_status(void **state) {
+    (void)state;
+    static crowd serial, parallel, elsewhere;
+    static bad_batch b;
+    static mfp_frame_output out[2][MAX_CROWD];
+    open_twins(&serial, &parallel);
+    varied_crowd(&elsewhere, 1);
+    splitter s = of_kind(SPLIT_THREADS, 0x5EEDu);
+    uint32_t seed = 20261224u;
+    int seen[16] = {0}, defects_seen[DEFECTS] = {0};
+    for (int trial = 0; trial < 600; ++trial) {
+        const int frame = trial % 64;
+        frame_inputs(CROWD, frame);
+        memcpy(b.inputs, g_inputs, sizeof b.inputs);
+        blank_outputs(b.outputs, CROWD);
+        b.no_outputs = 0;
+        memcpy(b.chars[0], serial.chars, sizeof b.chars[0]);
+        memcpy(b.chars[1], parallel.chars, sizeof b.chars[1]);
+        const int defects = 1 + (int)(next_random(&seed) % 3);
+        for (int d = 0; d < defects; ++d) {
+            const int defect = (int)(next_random(&seed) % DEFECTS);
+            const int at = (int)(next_random(&seed) % CROWD), other = (int)(next_random(&seed) % CROWD);
+            spoil(&b, defect, at, other, elsewhere.chars[0]);
+            ++defects_seen[defect];
+        }
+        uint64_t before[CROWD];
+        for (int i = 0; i < CROWD; ++i) before[i] = hash_of(serial.chars[i]);
+        mfp_status got[2];
+        const int begin = trial % 4 == 3;
+        int32_t counted[2] = {-7, -7};
+        const int32_t capacities[4] = {-1, 0, 5, MAX_RAYS};
+        const int32_t capacity = capacities[next_random(&seed) % 4];
+        mfp_ray *rays = next_random(&seed) % 8 == 0 ? NULL : g_rays[0];
+        for (int p = 0; p < 2; ++p) {
+            crowd *c = p ? &parallel : &serial;
+            if (begin) {
+                got[p] = p ? mfp_step_begin_parallel(c->ctx, b.chars[p], b.inputs, CROWD, rays, capacity, &counted[p],
+                                                     split, &s)
+                           : mfp_step_begin(c->ctx, b.chars[p], b.inputs, CROWD, rays, capacity, &counted[p]);
+                if (got[p] == MFP_OK) mfp_step_cancel(c->ctx);
+            } else {
+                got[p] = many_with(c, p, &s, b.chars[p], b.inputs, b.no_outputs ? NULL : b.outputs, CROWD);
+            }
+        }
+        if (got[0] != got[1])
+            fail_msg("trial %d (%s): serial %s, parallel %s", trial, begin ? "begin" : "many",
+                     mfp_status_name(got[0]), mfp_status_name(got[1]));
+        assert_int_equal(counted[0], counted[1]);
+        ++seen[-got[0] & 15];
+        if (!begin) assert_int_not_equal(got[0], MFP_OK); /* every defect of a step is seen */
+        for (int i = 0; i < CROWD; ++i) {
+            assert_true(hash_of(serial.chars[i]) == before[i]);
+            assert_true(hash_of(parallel.chars[i]) == before[i]);
+        }
+        /* Nothing is left held: a sound step of every character goes through, alike. */
+        blank_outputs(out[0], CROWD), blank_outputs(out[1], CROWD);
+        assert_int_equal(mfp_step_many(serial.ctx, serial.chars, g_inputs, out[0], CROWD), MFP_OK);
+        assert_int_equal(mfp_step_many_parallel(parallel.ctx, parallel.chars, g_inputs, out[1], CROWD, split, &s), MFP_OK);
+        assert_same(&serial, out[0], &parallel, out[1], "after a bad batch", trial);
+    }
+    for (int d = 0; d < DEFECTS; ++d) assert_true(defects_seen[d] > 20);
+    const mfp_status statuses[5] = {MFP_ERR_NULL, MFP_ERR_STRUCT_SIZE, MFP_ERR_INVALID_ARG, MFP_ERR_RANGE,
+                                    MFP_ERR_BUFFER_TOO_SMALL};
+    for (int k = 0; k < 5; ++k) assert_true(seen[-statuses[k]] > 5);
+    close_twins(&serial, &parallel);
+    mfp_context_destroy(elsewhere.ctx);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(every_split_equals_the_serial_form),
@@ -541,6 +719,8 @@ int main(void) {
         cmocka_unit_test(a_parallel_begin_too_small_or_cancelled_changes_nothing),
         cmocka_unit_test(the_comparison_sees_a_different_pose_a_repeat_and_a_skip),
         cmocka_unit_test(bad_arguments_get_the_serial_statuses),
+        cmocka_unit_test(defects_in_any_mix_get_the_serial_status),
+        cmocka_unit_test(every_hit_arrives_cleared_to_a_miss),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -13,7 +13,7 @@ namespace {
 // Where the slots' allocation puts each array for `capacity` characters: the slots first (at
 // ctx->slots), then BatchExtras' arrays, each aligned for its type.
 struct SlotBlock {
-  size_t first_ray, marks, bytes;
+  size_t first_ray, verdicts, marks, bytes;
 };
 
 size_t aligned(size_t at, size_t align) { return (at + align - 1) / align * align; }
@@ -22,7 +22,8 @@ SlotBlock slot_block(int32_t capacity) {
   const size_t n = (size_t)capacity;
   SlotBlock b;
   b.first_ray = aligned(sizeof(mfp_batch_slot) * n, alignof(int32_t));
-  b.marks = aligned(b.first_ray + sizeof(int32_t) * n, alignof(std::atomic<int32_t>));
+  b.verdicts = b.first_ray + sizeof(int32_t) * n;
+  b.marks = aligned(b.verdicts + sizeof(int32_t) * n, alignof(std::atomic<int32_t>));
   b.bytes = b.marks + sizeof(std::atomic<int32_t>) * n;
   return b;
 }
@@ -63,6 +64,7 @@ bool allocate_ray_buffers(const Allocator &a, size_t count, RayBuffers *out) {
     free_ray_buffers(a, b, count);
     return false;
   }
+  for (size_t r = 0; r < count; ++r) b.hits[r] = mfp_hit{};  // misses between steps (clear_hits)
   *out = b;
   return true;
 }
@@ -72,7 +74,7 @@ bool allocate_ray_buffers(const Allocator &a, size_t count, RayBuffers *out) {
 BatchExtras batch_extras(const mfp_context *ctx) {
   auto *block = reinterpret_cast<unsigned char *>(ctx->slots);
   const SlotBlock b = slot_block(ctx->batch_capacity);
-  return BatchExtras{reinterpret_cast<int32_t *>(block + b.first_ray),
+  return BatchExtras{reinterpret_cast<int32_t *>(block + b.first_ray), reinterpret_cast<int32_t *>(block + b.verdicts),
                      reinterpret_cast<std::atomic<int32_t> *>(block + b.marks)};
 }
 
@@ -132,9 +134,14 @@ void finish_character(mfp_context *ctx, int32_t i, int32_t first, const mfp_hit 
   slot.scratch.cast = ctx->cast + first;
   Hit checked[kMaxRaysPerCharacter];
   to_core(hits + first, slot.scratch.ray_count, checked);
+  if (hits == ctx->hits) clear_hits(ctx, first, slot.scratch.ray_count);
   FrameOutput out;
   finish_step(&slot.character->core, slot.input, slot.scratch, checked, &out);
   to_c(out, output);
+}
+
+void clear_hits(mfp_context *ctx, int32_t first, int32_t count) {
+  for (int32_t r = first; r < first + count; ++r) ctx->hits[r] = mfp_hit{};
 }
 
 int32_t begin_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs, int32_t count) {

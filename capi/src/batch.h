@@ -26,7 +26,8 @@ namespace mfp::core {
 // the parallel step's serial parts read one cache line per sixteen characters.
 struct BatchExtras {
   int32_t *first_ray;           // the index in the batch's rays of character i's first
-  std::atomic<int32_t> *marks;  // 1: the parallel pass under way has run character i
+  int32_t *verdicts;            // the parallel step's checks of item i (batch_checks.h: check_item)
+  std::atomic<int32_t> *marks;  // the last parallel pass to run item i (its pass_mark), or 0
 };
 BatchExtras batch_extras(const mfp_context *ctx);
 
@@ -48,13 +49,19 @@ int32_t begin_batch(mfp_context *ctx, mfp_character *const *chars, const mfp_fra
 // their ray count as misses); outputs[i] are checked. Steps every character; cannot fail.
 void finish_batch(mfp_context *ctx, const mfp_hit *hits, mfp_frame_output *outputs, int32_t count);
 
+// The context's hits (those its callback fills) hold misses between steps, as mfp.h promises
+// the callback, so that no step need clear them on the calling thread before it: each character
+// puts its own back after reading them (finish_character given ctx->hits), a failed callback's
+// are put back here, and new ones start as misses.
+void clear_hits(mfp_context *ctx, int32_t first, int32_t count);
+
 // Phase one of character i alone: fills slot i for ch and input, writes its rays to rays[first..]
 // and their geometry to ctx->cast[first..], and returns how many (step_ray_count's). The caller
 // records first in batch_extras(ctx).first_ray[i].
 int32_t begin_character(mfp_context *ctx, int32_t i, mfp_character *ch, const mfp_frame_input *input, int32_t first,
                         mfp_ray *rays);
 // Phase two of character i alone, its hits from hits[first..] (first its first ray, as phase
-// one recorded it), into *output.
+// one recorded it), into *output; ctx->hits' are cleared after (clear_hits).
 void finish_character(mfp_context *ctx, int32_t i, int32_t first, const mfp_hit *hits, mfp_frame_output *output);
 
 }  // namespace mfp::core

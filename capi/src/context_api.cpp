@@ -35,7 +35,7 @@ MFP_EXPORT mfp_status mfp_context_create(const mfp_context_def *in, mfp_context 
   if (!to_core(def->allocator, &allocator)) return MFP_ERR_NULL;
   void *memory = allocator.alloc(sizeof(mfp_context), alignof(mfp_context), allocator.user);
   if (!memory) return MFP_ERR_NO_MEMORY;
-  *out = new (memory) mfp_context{allocator, def->raycast, def->raycast_user, nullptr, 0, 0, 0, 0, nullptr, nullptr, nullptr, nullptr, 0, 0, 0};
+  *out = new (memory) mfp_context{allocator, def->raycast, def->raycast_user, nullptr, 0, 0, 0, 0, nullptr, nullptr, nullptr, nullptr, 0, 0, 0, 0};
   return MFP_OK;
 }
 

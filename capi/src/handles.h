@@ -1,6 +1,8 @@
 // What the opaque handles of mfp.h are.
 #pragma once
 
+#include <atomic>
+
 #include "mfp.h"
 
 #include "allocator.h"
@@ -23,6 +25,7 @@ struct mfp_context {
   mfp_ray *rays;
   mfp_hit *hits;
   mfp::core::CastRay *cast;  // the rays' geometry, kept for the hit checks
+  int32_t pass_mark;  // the parallel step's last pass (parallel_batch.cpp: next_pass_mark)
   // A two-phase step (mfp_step_begin .. mfp_step_end): open, its characters in slots[0..count)
   // and their rays in cast[0..ray_count).
   int32_t step_open;
@@ -37,7 +40,9 @@ inline bool step_is_open(const mfp_context *ctx) { return ctx->step_open != 0; }
 struct mfp_character {
   mfp_context *context;
   mfp_character *prev, *next;
-  int32_t in_batch;  // set only while mfp_step_many checks for duplicates
+  // Held by one item of a batch being checked for duplicates (batch_checks.h: claim_member);
+  // atomic, as the parallel step checks its items on several threads.
+  std::atomic<int32_t> in_batch;
   int32_t in_open_step;  // one of the characters of its context's open two-phase step
   mfp::core::Character core;  // its limbs and debug rays in storage
   // The storage starts right after the handle, in the same allocation (block_size bytes in

@@ -24,25 +24,29 @@ struct ParallelFor {
   void *user;
 };
 
-// Phase one's first pass: counts every character's rays (step_ray_count); then, serially, places
-// each character's in the batch (batch_extras' first_ray) and returns their total. Changes no
-// character. Arguments as begin_batch's.
-int32_t count_rays_parallel(mfp_context *ctx, mfp_character *const *chars, int32_t count, ParallelFor pf);
+// Phase one's first pass: checks every item (batch_checks.h's checks 2-4, check 4 when
+// check_outputs) and counts its rays; then, serially, reduces the checks to the serial order's
+// status and places each character's rays in the batch (batch_extras' first_ray), their total in
+// *total_rays. On MFP_OK every character is held (claim_member) until build_rays_parallel; on
+// failure none is. Changes no character otherwise. ctx, chars and inputs have passed check 1.
+mfp_status check_and_count_parallel(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
+                                    const mfp_frame_output *outputs, bool check_outputs, int32_t count,
+                                    ParallelFor pf, int32_t *total_rays);
 
 // Where phase one's second pass puts the rays.
 enum class RayTarget {
-  kCallback,  // ctx->rays, for the context's callback; the batch's hits are cleared to misses
+  kCallback,  // ctx->rays, for the context's callback
   kOpenStep,  // the caller's rays (mfp_step_begin_parallel); the characters join the open step
 };
 
-// Phase one's second pass, after count_rays_parallel: builds every character's rays (total in
-// all) into rays, as begin_batch does.
+// Phase one's second pass, after check_and_count_parallel passed: releases every character and
+// builds its rays (total in all) into rays, as begin_batch does.
 void build_rays_parallel(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs, int32_t count,
                          int32_t total, mfp_ray *rays, RayTarget target, ParallelFor pf);
 
-// Phase two, as finish_batch; closing_step: the characters leave the open step as well
-// (mfp_step_end_parallel).
-void finish_batch_parallel(mfp_context *ctx, const mfp_hit *hits, mfp_frame_output *outputs, int32_t count,
-                           bool closing_step, ParallelFor pf);
+// Phase two, as finish_batch, the batch's rays total in all; closing_step: the characters leave
+// the open step as well (mfp_step_end_parallel).
+void finish_batch_parallel(mfp_context *ctx, const mfp_hit *hits, int32_t total, mfp_frame_output *outputs,
+                           int32_t count, bool closing_step, ParallelFor pf);
 
 }  // namespace mfp::core

@@ -2,6 +2,7 @@
 // mfp_step_cancel (the caller casts), all through batch.h's two phases, and their parallel forms
 // (parallel_batch.h); and the debug rays of the last step.
 #include "batch.h"
+#include "batch_checks.h"
 #include "boundary.h"
 #include "export.h"
 #include "frame_convert.h"
@@ -12,66 +13,21 @@ using namespace mfp::core;
 
 namespace {
 
-// MFP_ERR_INVALID_ARG when a character is not ctx's or appears twice.
-mfp_status check_membership(const mfp_context *ctx, mfp_character *const *chars, int32_t count) {
-  mfp_status s = MFP_OK;
-  int32_t marked = 0;
-  for (; marked < count; ++marked) {
-    mfp_character *ch = chars[marked];
-    if (ch->context != ctx || ch->in_batch) {
-      s = MFP_ERR_INVALID_ARG;
-      break;
-    }
-    ch->in_batch = 1;
-  }
-  for (int32_t i = 0; i < marked; ++i) chars[i]->in_batch = 0;
-  return s;
-}
-
-// What every step checks, in this order: ctx, the count, the arrays, no open step, each input.
-mfp_status check_inputs(const mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
-                        int32_t count) {
-  if (!ctx) return MFP_ERR_NULL;
-  if (count < 0) return MFP_ERR_RANGE;
-  if (count > 0 && (!chars || !inputs)) return MFP_ERR_NULL;
-  if (step_is_open(ctx)) return MFP_ERR_IN_STEP;
-  for (int32_t i = 0; i < count; ++i) {
-    if (!chars[i]) return MFP_ERR_NULL;
-    // Strided by the first input's struct_size, which every input repeats.
-    if (i > 0 && element(inputs, i)->struct_size != inputs->struct_size) return MFP_ERR_STRUCT_SIZE;
-    mfp_status s = check_frame_input(chars[i]->core, element(inputs, i));
-    if (s != MFP_OK) return s;
-  }
-  return MFP_OK;
-}
-
-// A batch's checks (mfp_step_many, mfp_step_begin): the inputs, then that the characters are
-// distinct characters of ctx (which mfp_step's one character is by construction).
-mfp_status check_batch(const mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
-                       int32_t count) {
-  mfp_status s = check_inputs(ctx, chars, inputs, count);
-  return s != MFP_OK ? s : check_membership(ctx, chars, count);
-}
-
-mfp_status check_outputs(const mfp_frame_output *outputs, int32_t count) {
-  if (count > 0 && !outputs) return MFP_ERR_NULL;
-  return check_struct_sizes(outputs, count);
-}
-
 // Both phases with the context's callback between them. Nothing changes when it fails.
 mfp_status step_with_callback(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                               mfp_frame_output *outputs, int32_t count) {
   const int32_t total = begin_batch(ctx, chars, inputs, count);
-  if (total > 0) {
-    // Misses by default, so a callback that leaves a hit unwritten cannot feed garbage in.
-    for (int32_t r = 0; r < total; ++r) ctx->hits[r] = mfp_hit{};
-    if (ctx->raycast(ctx->rays, ctx->hits, total, ctx->raycast_user) != 0) return MFP_ERR_CALLBACK;
+  // The hits are misses already (clear_hits), so a callback that leaves one unwritten cannot
+  // feed garbage in.
+  if (total > 0 && ctx->raycast(ctx->rays, ctx->hits, total, ctx->raycast_user) != 0) {
+    clear_hits(ctx, 0, total);
+    return MFP_ERR_CALLBACK;
   }
   finish_batch(ctx, ctx->hits, outputs, count);
   return MFP_OK;
 }
 
-// mfp_step_many's checks, in order (mfp_step_many_parallel's too).
+// mfp_step_many's checks, in order (mfp_step_many_parallel makes the same, item by item).
 mfp_status check_step_many(const mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                            const mfp_frame_output *outputs, int32_t count) {
   mfp_status s = check_batch(ctx, chars, inputs, count);
@@ -162,22 +118,32 @@ MFP_EXPORT mfp_status mfp_step_end(mfp_context *ctx, const mfp_hit *hits, int32_
   return MFP_OK;
 }
 
-// The parallel forms: the serial form's checks, then batch.h's phases as parallel_batch.h's
-// passes. An empty batch has nothing to split, so it takes the serial form, as NULL parallel_for
-// does.
+// The parallel forms: check 1 (batch_checks.h) and what needs no item here, checks 2-4 in
+// the first pass, on the threads that go on to step the characters (so that the calling thread
+// does not pull every character, input and output into its cache each step), then batch.h's
+// phases as parallel_batch.h's passes. An empty batch has nothing to split, so it takes the
+// serial form, as NULL parallel_for does; so does a call whose check 1 fails.
 
 MFP_EXPORT mfp_status mfp_step_many_parallel(mfp_context *ctx, mfp_character *const *chars,
                                              const mfp_frame_input *inputs, mfp_frame_output *outputs, int32_t count,
                                              mfp_parallel_for_fn parallel_for, void *parallel_user) {
-  if (!parallel_for) return mfp_step_many(ctx, chars, inputs, outputs, count);
-  const mfp_status s = check_step_many(ctx, chars, inputs, outputs, count);
-  if (s != MFP_OK || count == 0) return s;
+  if (!parallel_for || count == 0 || check_batch_head(ctx, chars, inputs, count) != MFP_OK)
+    return mfp_step_many(ctx, chars, inputs, outputs, count);
   const ParallelFor pf = {parallel_for, parallel_user};
-  const int32_t total = count_rays_parallel(ctx, chars, count, pf);
+  int32_t total = 0;
+  mfp_status s = check_and_count_parallel(ctx, chars, inputs, outputs, true, count, pf, &total);
+  if (s != MFP_OK) return s;
+  if (!ctx->raycast) {  // the last of mfp_step_many's checks
+    for (int32_t i = 0; i < count; ++i) release_member(chars[i]);
+    return MFP_ERR_NULL;
+  }
   build_rays_parallel(ctx, chars, inputs, count, total, ctx->rays, RayTarget::kCallback, pf);
   // Phase one changed no character: a failing callback leaves nothing to undo.
-  if (total > 0 && ctx->raycast(ctx->rays, ctx->hits, total, ctx->raycast_user) != 0) return MFP_ERR_CALLBACK;
-  finish_batch_parallel(ctx, ctx->hits, outputs, count, false, pf);
+  if (total > 0 && ctx->raycast(ctx->rays, ctx->hits, total, ctx->raycast_user) != 0) {
+    clear_hits(ctx, 0, total);
+    return MFP_ERR_CALLBACK;
+  }
+  finish_batch_parallel(ctx, ctx->hits, total, outputs, count, false, pf);
   return MFP_OK;
 }
 
@@ -185,14 +151,22 @@ MFP_EXPORT mfp_status mfp_step_begin_parallel(mfp_context *ctx, mfp_character *c
                                               const mfp_frame_input *inputs, int32_t count, mfp_ray *rays,
                                               int32_t capacity, int32_t *ray_count, mfp_parallel_for_fn parallel_for,
                                               void *parallel_user) {
-  if (!parallel_for || count == 0) return mfp_step_begin(ctx, chars, inputs, count, rays, capacity, ray_count);
-  const mfp_status s = check_step_begin(ctx, chars, inputs, count, rays, capacity, ray_count);
-  if (s != MFP_OK) return s;
+  if (!parallel_for || count == 0 || !ray_count || check_batch_head(ctx, chars, inputs, count) != MFP_OK)
+    return mfp_step_begin(ctx, chars, inputs, count, rays, capacity, ray_count);
   const ParallelFor pf = {parallel_for, parallel_user};
   // The count alone tells a buffer too small, before any ray is built.
-  const int32_t total = count_rays_parallel(ctx, chars, count, pf);
-  *ray_count = total;
-  if (capacity < total) return MFP_ERR_BUFFER_TOO_SMALL;
+  int32_t total = 0;
+  mfp_status s = check_and_count_parallel(ctx, chars, inputs, nullptr, false, count, pf, &total);
+  if (s != MFP_OK) return s;
+  // The rest of mfp_step_begin's checks, in order.
+  if (capacity < 0) s = MFP_ERR_RANGE;
+  else if (!rays && capacity > 0) s = MFP_ERR_NULL;
+  else if (capacity < total) s = MFP_ERR_BUFFER_TOO_SMALL;
+  if (s == MFP_OK || s == MFP_ERR_BUFFER_TOO_SMALL) *ray_count = total;
+  if (s != MFP_OK) {
+    for (int32_t i = 0; i < count; ++i) release_member(chars[i]);
+    return s;
+  }
   // Straight into the caller's buffer; the pass marks the characters in the step.
   build_rays_parallel(ctx, chars, inputs, count, total, rays, RayTarget::kOpenStep, pf);
   open_step(ctx, count, total);
@@ -207,7 +181,7 @@ MFP_EXPORT mfp_status mfp_step_end_parallel(mfp_context *ctx, const mfp_hit *hit
   if (!parallel_for || ctx->open_character_count == 0) return mfp_step_end(ctx, hits, hit_count, outputs);
   // The pass takes each character out of the step.
   const ParallelFor pf = {parallel_for, parallel_user};
-  finish_batch_parallel(ctx, hits, outputs, ctx->open_character_count, true, pf);
+  finish_batch_parallel(ctx, hits, hit_count, outputs, ctx->open_character_count, true, pf);
   close_open_step(ctx);
   return MFP_OK;
 }

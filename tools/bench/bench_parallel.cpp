@@ -118,13 +118,15 @@ struct Crowd {
     std::vector<mfp_frame_output> outputs;
     int frame = 0;
 
+    // The clips first, as an engine loads them before it spawns characters: made between the
+    // first hundred characters, they spread those over 1.6 MB, and the thread that steps them
+    // ran 5% slower.
     explicit Crowd(int count) : inputs(size_t(count)), outputs(size_t(count), mfp_frame_output{}) {
+        for (int i = 0; i < kWalkers; ++i) cycles.push_back(bench::gait_cycle(0.5 * i));
         ctx = bench::create_context(bench::flat_callback, &calls);
         mfp_context_reserve(ctx, count);
-        for (int i = 0; i < count; ++i) {
-            chars.push_back(bench::create_biped(ctx, false));
-            if (i < kWalkers) cycles.push_back(bench::gait_cycle(0.5 * i));
-        }
+        chars.reserve(size_t(count));
+        for (int i = 0; i < count; ++i) chars.push_back(bench::create_biped(ctx, false));
         for (mfp_frame_output &o : outputs) o.struct_size = sizeof o;
     }
     ~Crowd() { mfp_context_destroy(ctx); }
@@ -195,10 +197,9 @@ BENCHMARK(BM_step_many_apart)
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 
-// What stays on the calling thread of a step (and bounds the speed-up): the checks (timed as a
-// step refused by its last output's struct_size, which every check before it passes), the trivial
-// callback over a step's rays, and the pool's three hand-offs (of passes that do nothing, on the
-// threads given). Not included: the prefix sum and the marks, a few int32_t per character.
+// What stays on the calling thread of a step (and bounds the speed-up): the trivial callback over
+// a step's rays and the pool's three hand-offs (of passes that do nothing, on the threads given).
+// Not included: reading the first pass's verdicts and ray counts, two int32_t per character.
 void BM_step_parallel_serial_part(benchmark::State &state) {
     Crowd crowd(int(state.range(0)));
     Pool pool(int(state.range(1)));
@@ -212,13 +213,7 @@ void BM_step_parallel_serial_part(benchmark::State &state) {
     mfp_step_begin(crowd.ctx, crowd.chars.data(), crowd.inputs.data(), crowd.count(), rays.data(),
                    int32_t(rays.size()), &ray_count);
     mfp_step_cancel(crowd.ctx);
-    mfp_frame_output &last = crowd.outputs.back();
     for (auto _ : state) {
-        last.struct_size = 1;
-        const mfp_status s = mfp_step_many_parallel(crowd.ctx, crowd.chars.data(), crowd.inputs.data(),
-                                                    crowd.outputs.data(), crowd.count(), &Pool::parallel_for, &pool);
-        last.struct_size = sizeof last;
-        if (s != MFP_ERR_STRUCT_SIZE) state.SkipWithError("the checks passed a wrong struct_size");
         bench::flat_callback(rays.data(), hits.data(), ray_count, &crowd.calls);
         for (int pass = 0; pass < 3; ++pass) pool.run([](void *, int32_t, int32_t) {}, nullptr, crowd.count());
         benchmark::DoNotOptimize(hits.data());
