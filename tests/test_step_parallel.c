@@ -504,6 +504,16 @@ static mfp_status many_listed_twice(crowd *c, int p, splitter *s) {
     mfp_character *twice[3] = {c->chars[0], c->chars[1], c->chars[0]};
     return many_with(c, p, s, twice, g_inputs, g_out, 3);
 }
+/* More characters than the context has (every one listed twice and more), with a bad input among
+   them or not: the passes' arrays have room for no more than the context's characters. */
+static mfp_status longer_than_the_context(crowd *c, int p, splitter *s, int bad_input) {
+    static mfp_character *again[MAX_CROWD];
+    for (int i = 0; i < MAX_CROWD; ++i) again[i] = c->chars[i % 4], g_inputs[i] = walker(i % 4, 1);
+    if (bad_input) g_inputs[MAX_CROWD - 1].dt = -1;
+    return many_with(c, p, s, again, g_inputs, g_out, MAX_CROWD);
+}
+static mfp_status many_longer_than_the_context(crowd *c, int p, splitter *s) { return longer_than_the_context(c, p, s, 0); }
+static mfp_status many_longer_with_a_bad_input(crowd *c, int p, splitter *s) { return longer_than_the_context(c, p, s, 1); }
 static mfp_status many_bad_dt(crowd *c, int p, splitter *s) {
     g_inputs[2].dt = 0;
     return many_with(c, p, s, c->chars, g_inputs, g_out, 3);
@@ -576,7 +586,9 @@ static void bad_arguments_get_the_serial_statuses(void **state) {
                  {many_while_open, MFP_ERR_IN_STEP, 0},      {begin_no_count, MFP_ERR_NULL, 0},
                  {begin_negative_capacity, MFP_ERR_RANGE, 1}, {begin_bad_rotation, MFP_ERR_INVALID_ARG, 1},
                  {begin_while_open, MFP_ERR_IN_STEP, 0},     {end_wrong_count, MFP_ERR_INVALID_ARG, 0},
-                 {end_null_outputs, MFP_ERR_NULL, 0},        {end_nothing_open, MFP_ERR_INVALID_ARG, 0}};
+                 {end_null_outputs, MFP_ERR_NULL, 0},        {end_nothing_open, MFP_ERR_INVALID_ARG, 0},
+                 {many_longer_than_the_context, MFP_ERR_INVALID_ARG, 0},
+                 {many_longer_with_a_bad_input, MFP_ERR_RANGE, 0}};
     static crowd c;
     varied_crowd(&c, 4);
     frame_inputs(4, 0);

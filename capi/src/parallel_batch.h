@@ -28,7 +28,8 @@ struct ParallelFor {
 // check_outputs) and counts its rays; then, serially, reduces the checks to the serial order's
 // status and places each character's rays in the batch (batch_extras' first_ray), their total in
 // *total_rays. On MFP_OK every character is held (claim_member) until build_rays_parallel; on
-// failure none is. Changes no character otherwise. ctx, chars and inputs have passed check 1.
+// failure none is. Changes no character otherwise. ctx, chars and inputs have passed check 1,
+// and count is within ctx->batch_capacity (the passes' arrays have room for that many items).
 mfp_status check_and_count_parallel(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                                     const mfp_frame_output *outputs, bool check_outputs, int32_t count,
                                     ParallelFor pf, int32_t *total_rays);

@@ -122,12 +122,15 @@ MFP_EXPORT mfp_status mfp_step_end(mfp_context *ctx, const mfp_hit *hits, int32_
 // the first pass, on the threads that go on to step the characters (so that the calling thread
 // does not pull every character, input and output into its cache each step), then batch.h's
 // phases as parallel_batch.h's passes. An empty batch has nothing to split, so it takes the
-// serial form, as NULL parallel_for does; so does a call whose check 1 fails.
+// serial form, as NULL parallel_for does; so does a call whose check 1 fails, and one of more
+// characters than the context has room for in a step, which cannot all be distinct characters
+// of it (its passes' arrays have room for batch_capacity items).
 
 MFP_EXPORT mfp_status mfp_step_many_parallel(mfp_context *ctx, mfp_character *const *chars,
                                              const mfp_frame_input *inputs, mfp_frame_output *outputs, int32_t count,
                                              mfp_parallel_for_fn parallel_for, void *parallel_user) {
-  if (!parallel_for || count == 0 || check_batch_head(ctx, chars, inputs, count) != MFP_OK)
+  if (!parallel_for || count == 0 || check_batch_head(ctx, chars, inputs, count) != MFP_OK ||
+      count > ctx->batch_capacity)
     return mfp_step_many(ctx, chars, inputs, outputs, count);
   const ParallelFor pf = {parallel_for, parallel_user};
   int32_t total = 0;
@@ -151,7 +154,8 @@ MFP_EXPORT mfp_status mfp_step_begin_parallel(mfp_context *ctx, mfp_character *c
                                               const mfp_frame_input *inputs, int32_t count, mfp_ray *rays,
                                               int32_t capacity, int32_t *ray_count, mfp_parallel_for_fn parallel_for,
                                               void *parallel_user) {
-  if (!parallel_for || count == 0 || !ray_count || check_batch_head(ctx, chars, inputs, count) != MFP_OK)
+  if (!parallel_for || count == 0 || !ray_count || check_batch_head(ctx, chars, inputs, count) != MFP_OK ||
+      count > ctx->batch_capacity)
     return mfp_step_begin(ctx, chars, inputs, count, rays, capacity, ray_count);
   const ParallelFor pf = {parallel_for, parallel_user};
   // The count alone tells a buffer too small, before any ray is built.
