@@ -348,7 +348,7 @@ static void two_phases_in_parallel_equal_two_phases_serially(void **state) {
             assert_int_equal(two_phase_step(&serial, 0, 0, NULL, g_rays[0], &na, a), MFP_OK);
             const int calls = s.calls;
             assert_int_equal(two_phase_step(&parallel, pb, pe, &s, g_rays[1], &nb, b), MFP_OK);
-            assert_int_equal(s.calls, calls + 2 * pb + pe);
+            assert_int_equal(s.calls, calls + 2 * pb + 2 * pe);  /* two passes each */
             assert_int_equal(na, nb);
             assert_memory_equal(g_rays[0], g_rays[1], sizeof g_rays[0][0] * (size_t)na);
             assert_same(&serial, a, &parallel, b, "two phases", frame);
@@ -558,6 +558,10 @@ static mfp_status with_open_step(crowd *c, int p, splitter *s, int32_t hit_count
 static mfp_status begin_while_open(crowd *c, int p, splitter *s) { return with_open_step(c, p, s, -1, g_out); }
 static mfp_status end_wrong_count(crowd *c, int p, splitter *s) { return with_open_step(c, p, s, 1, g_out); }
 static mfp_status end_null_outputs(crowd *c, int p, splitter *s) { return with_open_step(c, p, s, 0, NULL); }
+static mfp_status end_bad_output(crowd *c, int p, splitter *s) {
+    g_out[2].struct_size = 2;
+    return with_open_step(c, p, s, 0, g_out);
+}
 static mfp_status end_nothing_open(crowd *c, int p, splitter *s) {
     return p ? mfp_step_end_parallel(c->ctx, g_hits, 0, g_out, split, s) : mfp_step_end(c->ctx, g_hits, 0, g_out);
 }
@@ -576,9 +580,10 @@ static void bad_arguments_get_the_serial_statuses(void **state) {
     static const struct {
         bad_call call;
         mfp_status want;
-        /* the parallel-for's calls: none for a bad context, count, array or open step or a bad
-           end, the first pass's (which checks each character, input and output) for the rest,
-           phase one's two before a callback */
+        /* the parallel-for's calls: none for a bad context, count, array or open step, or an
+           end with the wrong hits or no outputs; the first pass's (which checks each character,
+           input and output, or at the end each output) for the rest; phase one's two before a
+           callback */
         int passes;
     } cases[] = {{many_null_chars, MFP_ERR_NULL, 0},         {many_negative, MFP_ERR_RANGE, 0},
                  {many_listed_twice, MFP_ERR_INVALID_ARG, 1}, {many_bad_dt, MFP_ERR_RANGE, 1},
@@ -587,6 +592,7 @@ static void bad_arguments_get_the_serial_statuses(void **state) {
                  {begin_negative_capacity, MFP_ERR_RANGE, 1}, {begin_bad_rotation, MFP_ERR_INVALID_ARG, 1},
                  {begin_while_open, MFP_ERR_IN_STEP, 0},     {end_wrong_count, MFP_ERR_INVALID_ARG, 0},
                  {end_null_outputs, MFP_ERR_NULL, 0},        {end_nothing_open, MFP_ERR_INVALID_ARG, 0},
+                 {end_bad_output, MFP_ERR_STRUCT_SIZE, 1},
                  {many_longer_than_the_context, MFP_ERR_INVALID_ARG, 0},
                  {many_longer_with_a_bad_input, MFP_ERR_RANGE, 0}};
     static crowd c;

@@ -585,9 +585,9 @@ MFP_API void mfp_step_cancel(mfp_context *ctx);
    still go out in one batch: one raycast call per mfp_step_many_parallel, on the calling thread;
    all of a step's rays from one mfp_step_begin_parallel and its hits into one
    mfp_step_end_parallel. Everything is checked exactly as the serial form checks it: the same
-   statuses, in the same order, and on any error nothing changes. The context, the count and the
-   arrays are checked on the calling thread; each character, input and output in the first pass,
-   on the thread that goes on to step it, so that a step does not pull every character through
+   statuses, in the same order, and on any error nothing changes. The context, the count, the
+   arrays and the hits are checked on the calling thread; each character, input and output in the
+   first pass, on the thread that goes on to step it, so that a step does not pull every character through
    the calling thread's cache (a bad one then costs that pass).
 
    A piece of mfp's work: items [first, first + count) of a pass, an item being the character at
@@ -603,8 +603,9 @@ typedef void (*mfp_job_fn)(void *job, int32_t first, int32_t count);
 
    mfp calls it once per pass, never with count 0: mfp_step_many_parallel three times (checking
    each character and counting its rays, building them, and after the raycast finishing each
-   character), mfp_step_begin_parallel twice (the first two), mfp_step_end_parallel once (the
-   last); a batch found bad in the first pass stops there. Between the passes the calling thread
+   character), mfp_step_begin_parallel twice (the first two), mfp_step_end_parallel twice
+   (checking each output, then finishing each character); a batch found bad in the first pass
+   stops there. Between the passes the calling thread
    only reads two int32_t per character (the first pass's verdict and ray count) and makes the
    raycast call. A static partition (the same thread for the same items in every pass and frame)
    keeps each character's data in one core's cache.

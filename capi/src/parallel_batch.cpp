@@ -106,6 +106,12 @@ struct BuildPass {
   }
 };
 
+struct OutputCheckPass {
+  const mfp_frame_output *outputs;
+  int32_t *verdicts;  // each output's status
+  void run(int32_t i) { verdicts[i] = check_output_item(outputs, i); }
+};
+
 struct FinishPass {
   mfp_context *ctx;
   const int32_t *first_ray;
@@ -148,6 +154,15 @@ void build_rays_parallel(mfp_context *ctx, mfp_character *const *chars, const mf
                          int32_t total, mfp_ray *rays, RayTarget target, ParallelFor pf) {
   BuildPass pass = {ctx, chars, inputs, batch_extras(ctx).first_ray, count, total, rays, target};
   run_pass(ctx, count, pf, pass);
+}
+
+mfp_status check_outputs_parallel(mfp_context *ctx, const mfp_frame_output *outputs, int32_t count, ParallelFor pf) {
+  int32_t *verdicts = batch_extras(ctx).verdicts;
+  OutputCheckPass pass = {outputs, verdicts};
+  run_pass(ctx, count, pf, pass);
+  for (int32_t i = 0; i < count; ++i)
+    if (verdicts[i] != MFP_OK) return verdicts[i];
+  return MFP_OK;
 }
 
 void finish_batch_parallel(mfp_context *ctx, const mfp_hit *hits, int32_t total, mfp_frame_output *outputs,

@@ -45,6 +45,10 @@ enum class RayTarget {
 void build_rays_parallel(mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs, int32_t count,
                          int32_t total, mfp_ray *rays, RayTarget target, ParallelFor pf);
 
+// Check 4 of batch_checks.h (outputs not NULL) item by item: MFP_ERR_STRUCT_SIZE when an
+// output's struct_size is not valid or not the first's, as check_outputs gives it.
+mfp_status check_outputs_parallel(mfp_context *ctx, const mfp_frame_output *outputs, int32_t count, ParallelFor pf);
+
 // Phase two, as finish_batch, the batch's rays total in all; closing_step: the characters leave
 // the open step as well (mfp_step_end_parallel).
 void finish_batch_parallel(mfp_context *ctx, const mfp_hit *hits, int32_t total, mfp_frame_output *outputs,

@@ -47,14 +47,22 @@ mfp_status check_step_begin(const mfp_context *ctx, mfp_character *const *chars,
   return MFP_OK;
 }
 
-// mfp_step_end's checks, in order; the step stays open when they fail.
-mfp_status check_step_end(const mfp_context *ctx, const mfp_hit *hits, int32_t hit_count,
-                          const mfp_frame_output *outputs) {
+// mfp_step_end's checks, in order, but the outputs' struct_sizes; the step stays open when they
+// fail.
+mfp_status check_step_end_head(const mfp_context *ctx, const mfp_hit *hits, int32_t hit_count,
+                               const mfp_frame_output *outputs) {
   if (!ctx) return MFP_ERR_NULL;
   if (!step_is_open(ctx)) return MFP_ERR_INVALID_ARG;
   if (hit_count != ctx->open_ray_count) return MFP_ERR_INVALID_ARG;
   if (hit_count > 0 && !hits) return MFP_ERR_NULL;
-  return check_outputs(outputs, ctx->open_character_count);
+  return ctx->open_character_count > 0 && !outputs ? MFP_ERR_NULL : MFP_OK;
+}
+
+// All of mfp_step_end's checks.
+mfp_status check_step_end(const mfp_context *ctx, const mfp_hit *hits, int32_t hit_count,
+                          const mfp_frame_output *outputs) {
+  const mfp_status s = check_step_end_head(ctx, hits, hit_count, outputs);
+  return s != MFP_OK ? s : check_outputs(outputs, ctx->open_character_count);
 }
 
 // The open step's context side; its characters are marked apart (by the serial begin after
@@ -180,11 +188,14 @@ MFP_EXPORT mfp_status mfp_step_begin_parallel(mfp_context *ctx, mfp_character *c
 MFP_EXPORT mfp_status mfp_step_end_parallel(mfp_context *ctx, const mfp_hit *hits, int32_t hit_count,
                                             mfp_frame_output *outputs, mfp_parallel_for_fn parallel_for,
                                             void *parallel_user) {
-  const mfp_status s = check_step_end(ctx, hits, hit_count, outputs);
-  if (s != MFP_OK) return s;  // the step stays open
-  if (!parallel_for || ctx->open_character_count == 0) return mfp_step_end(ctx, hits, hit_count, outputs);
-  // The pass takes each character out of the step.
+  if (!parallel_for || check_step_end_head(ctx, hits, hit_count, outputs) != MFP_OK ||
+      ctx->open_character_count == 0)
+    return mfp_step_end(ctx, hits, hit_count, outputs);
+  // The outputs' struct_sizes in a pass of their own, on the threads that go on to write them;
+  // then the pass that takes each character out of the step.
   const ParallelFor pf = {parallel_for, parallel_user};
+  const mfp_status s = check_outputs_parallel(ctx, outputs, ctx->open_character_count, pf);
+  if (s != MFP_OK) return s;  // the step stays open
   finish_batch_parallel(ctx, hits, hit_count, outputs, ctx->open_character_count, true, pf);
   close_open_step(ctx);
   return MFP_OK;

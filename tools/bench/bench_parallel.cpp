@@ -1,5 +1,6 @@
 // mfp_step_many_parallel over the walking biped crowd of bench_many.cpp (trivial callback), on 1
-// and 2 threads of a small thread pool, against mfp_step_many (threads 0). Throughput is
+// and 2 threads of a small thread pool, against mfp_step_many (threads 0); the two-phase parallel
+// forms with the engine casting on the same threads. Throughput is
 // items_per_second (characters per second, wall-clock time: the work runs on several threads).
 // BM_step_many_apart is the yardstick (what the machine gives 2 threads that share nothing),
 // BM_step_parallel_serial_part what stays on the calling thread.
@@ -167,6 +168,70 @@ void BM_step_parallel(benchmark::State &state) {
     state.counters["callbacks_per_step"] = double(crowd.calls) / double(steps > 0 ? steps : 1);
 }
 BENCHMARK(BM_step_parallel)
+    ->ArgNames({"characters", "threads"})
+    ->ArgsProduct({{1, 100, 1000, 10000}, {0, 1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+
+// The two-phase forms with the engine casting the rays itself, on its job system: between
+// mfp_step_begin_parallel and mfp_step_end_parallel each thread casts the rays of the characters
+// it built (the pool gives a thread the same characters in every call, and a ray's `character`
+// says whose it is), so rays and hits stay in the cache of the core that uses them. threads 0:
+// mfp_step_begin and mfp_step_end, the cast between them on the calling thread.
+struct CastJob {
+    const mfp_ray *rays;
+    mfp_hit *hits;
+    int32_t ray_count;
+};
+
+// excerpt: cast_characters
+// The engine's ray-cast job over characters [first, first + n): the step's rays are in
+// character order.
+void cast_characters(void *job, int32_t first, int32_t n) {
+    const CastJob &j = *static_cast<const CastJob *>(job);
+    const auto before = [](const mfp_ray &r, int32_t character) { return r.character < character; };
+    const mfp_ray *begin = std::lower_bound(j.rays, j.rays + j.ray_count, first, before);
+    const mfp_ray *end = std::lower_bound(begin, j.rays + j.ray_count, first + n, before);
+    static thread_local long casts;
+    bench::flat_callback(begin, j.hits + (begin - j.rays), int32_t(end - begin), &casts);
+}
+// excerpt end
+
+void BM_step_two_phase_parallel(benchmark::State &state) {
+    const int threads = int(state.range(1));
+    Crowd crowd(int(state.range(0)));
+    Pool pool(std::max(threads, 1));
+    std::vector<mfp_ray> rays(size_t(crowd.count()) * MFP_LIMB_COUNT * 6);
+    std::vector<mfp_hit> hits(rays.size(), mfp_hit{});
+    const int32_t capacity = int32_t(rays.size());
+    for (auto _ : state) {
+        int32_t ray_count = 0;
+        mfp_status s;
+        if (threads == 0) {
+            Crowd::fill(&crowd, 0, crowd.count());
+            s = mfp_step_begin(crowd.ctx, crowd.chars.data(), crowd.inputs.data(), crowd.count(), rays.data(), capacity,
+                               &ray_count);
+            if (s == MFP_OK) bench::flat_callback(rays.data(), hits.data(), ray_count, &crowd.calls);
+            if (s == MFP_OK) s = mfp_step_end(crowd.ctx, hits.data(), ray_count, crowd.outputs.data());
+        } else {
+            pool.run(&Crowd::fill, &crowd, crowd.count());
+            // excerpt: two_phase
+            s = mfp_step_begin_parallel(crowd.ctx, crowd.chars.data(), crowd.inputs.data(), crowd.count(),
+                                        rays.data(), capacity, &ray_count, &Pool::parallel_for, &pool);
+            CastJob cast = {rays.data(), hits.data(), ray_count};
+            if (s == MFP_OK) pool.run(&cast_characters, &cast, crowd.count());
+            if (s == MFP_OK)
+                s = mfp_step_end_parallel(crowd.ctx, hits.data(), ray_count, crowd.outputs.data(), &Pool::parallel_for,
+                                          &pool);
+            // excerpt end
+        }
+        if (s != MFP_OK) state.SkipWithError("step failed");
+        benchmark::DoNotOptimize(crowd.outputs.data());
+        crowd.frame = (crowd.frame + 1) % bench::kCycle;
+    }
+    state.SetItemsProcessed(int64_t(state.iterations()) * crowd.count());
+}
+BENCHMARK(BM_step_two_phase_parallel)
     ->ArgNames({"characters", "threads"})
     ->ArgsProduct({{1, 100, 1000, 10000}, {0, 1, 2}})
     ->UseRealTime()
