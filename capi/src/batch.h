@@ -26,7 +26,7 @@ namespace mfp::core {
 // the parallel step's serial parts read one cache line per sixteen characters.
 struct BatchExtras {
   int32_t *first_ray;           // the index in the batch's rays of character i's first
-  int32_t *verdicts;            // the parallel step's checks of item i (batch_checks.h: check_item)
+  int32_t *verdicts;            // what a parallel pass's checks found of item i (batch_checks.h: pack_verdict)
   std::atomic<int32_t> *marks;  // the last parallel pass to run item i (its pass_mark), or 0
 };
 BatchExtras batch_extras(const mfp_context *ctx);

@@ -29,6 +29,10 @@ bool claim_member(const mfp_context *ctx, mfp_character *ch) {
   return ch->context == ctx && ch->in_batch.exchange(1, std::memory_order_relaxed) == 0;
 }
 
+void release_members(mfp_character *const *chars, int32_t count) {
+  for (int32_t i = 0; i < count; ++i) release_member(chars[i]);
+}
+
 mfp_status check_output_item(const mfp_frame_output *outputs, int32_t i) {
   if (!is_struct_size<mfp_frame_output>(outputs->struct_size)) return MFP_ERR_STRUCT_SIZE;
   return element(outputs, i)->struct_size == outputs->struct_size ? MFP_OK : MFP_ERR_STRUCT_SIZE;
@@ -48,7 +52,7 @@ namespace {
 mfp_status check_membership(const mfp_context *ctx, mfp_character *const *chars, int32_t count) {
   int32_t claimed = 0;
   while (claimed < count && claim_member(ctx, chars[claimed])) ++claimed;
-  for (int32_t i = 0; i < claimed; ++i) release_member(chars[i]);
+  release_members(chars, claimed);
   return claimed == count ? MFP_OK : MFP_ERR_INVALID_ARG;
 }
 

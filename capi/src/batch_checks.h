@@ -27,6 +27,8 @@ mfp_status check_input_item(mfp_character *const *chars, const mfp_frame_input *
 // one does (its in_batch mark) until release_member. Safe on several threads at once.
 bool claim_member(const mfp_context *ctx, mfp_character *ch);
 inline void release_member(mfp_character *ch) { ch->in_batch.store(0, std::memory_order_relaxed); }
+// Releases chars[0..count), every one held.
+void release_members(mfp_character *const *chars, int32_t count);
 
 // Check 4 for item i alone (outputs not NULL), reading element i once outputs[0]'s struct_size
 // is valid.

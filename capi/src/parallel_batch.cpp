@@ -108,8 +108,11 @@ struct BuildPass {
 
 struct OutputCheckPass {
   const mfp_frame_output *outputs;
-  int32_t *verdicts;  // each output's status
-  void run(int32_t i) { verdicts[i] = check_output_item(outputs, i); }
+  int32_t *verdicts;
+  void run(int32_t i) {
+    const mfp_status s = check_output_item(outputs, i);
+    verdicts[i] = pack_verdict(s == MFP_OK ? FailedCheck::kNone : FailedCheck::kOutput, s);
+  }
 };
 
 struct FinishPass {
@@ -161,7 +164,7 @@ mfp_status check_outputs_parallel(mfp_context *ctx, const mfp_frame_output *outp
   OutputCheckPass pass = {outputs, verdicts};
   run_pass(ctx, count, pf, pass);
   for (int32_t i = 0; i < count; ++i)
-    if (verdicts[i] != MFP_OK) return verdicts[i];
+    if (failed_check(verdicts[i]) != FailedCheck::kNone) return verdict_status(verdicts[i]);
   return MFP_OK;
 }
 

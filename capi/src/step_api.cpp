@@ -36,15 +36,18 @@ mfp_status check_step_many(const mfp_context *ctx, mfp_character *const *chars, 
   return s;
 }
 
+// mfp_step_begin's checks of the caller's ray buffer, after the batch's.
+mfp_status check_ray_buffer(const mfp_ray *rays, int32_t capacity) {
+  if (capacity < 0) return MFP_ERR_RANGE;
+  return !rays && capacity > 0 ? MFP_ERR_NULL : MFP_OK;
+}
+
 // mfp_step_begin's checks, in order, up to phase one.
 mfp_status check_step_begin(const mfp_context *ctx, mfp_character *const *chars, const mfp_frame_input *inputs,
                             int32_t count, const mfp_ray *rays, int32_t capacity, const int32_t *ray_count) {
   if (!ray_count) return MFP_ERR_NULL;
-  mfp_status s = check_batch(ctx, chars, inputs, count);
-  if (s != MFP_OK) return s;
-  if (capacity < 0) return MFP_ERR_RANGE;
-  if (!rays && capacity > 0) return MFP_ERR_NULL;
-  return MFP_OK;
+  const mfp_status s = check_batch(ctx, chars, inputs, count);
+  return s != MFP_OK ? s : check_ray_buffer(rays, capacity);
 }
 
 // mfp_step_end's checks, in order, but the outputs' struct_sizes; the step stays open when they
@@ -145,7 +148,7 @@ MFP_EXPORT mfp_status mfp_step_many_parallel(mfp_context *ctx, mfp_character *co
   mfp_status s = check_and_count_parallel(ctx, chars, inputs, outputs, true, count, pf, &total);
   if (s != MFP_OK) return s;
   if (!ctx->raycast) {  // the last of mfp_step_many's checks
-    for (int32_t i = 0; i < count; ++i) release_member(chars[i]);
+    release_members(chars, count);
     return MFP_ERR_NULL;
   }
   build_rays_parallel(ctx, chars, inputs, count, total, ctx->rays, RayTarget::kCallback, pf);
@@ -171,12 +174,13 @@ MFP_EXPORT mfp_status mfp_step_begin_parallel(mfp_context *ctx, mfp_character *c
   mfp_status s = check_and_count_parallel(ctx, chars, inputs, nullptr, false, count, pf, &total);
   if (s != MFP_OK) return s;
   // The rest of mfp_step_begin's checks, in order.
-  if (capacity < 0) s = MFP_ERR_RANGE;
-  else if (!rays && capacity > 0) s = MFP_ERR_NULL;
-  else if (capacity < total) s = MFP_ERR_BUFFER_TOO_SMALL;
-  if (s == MFP_OK || s == MFP_ERR_BUFFER_TOO_SMALL) *ray_count = total;
+  s = check_ray_buffer(rays, capacity);
+  if (s == MFP_OK) {
+    *ray_count = total;
+    if (capacity < total) s = MFP_ERR_BUFFER_TOO_SMALL;
+  }
   if (s != MFP_OK) {
-    for (int32_t i = 0; i < count; ++i) release_member(chars[i]);
+    release_members(chars, count);
     return s;
   }
   // Straight into the caller's buffer; the pass marks the characters in the step.
