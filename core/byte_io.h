@@ -1,8 +1,9 @@
 // Little-endian byte writing and reading, value by value: serialised state never depends on the
-// host's byte order or struct layout. Each value is stored and loaded byte by byte with shifts,
-// in forms gcc and clang merge into one plain store or load on little-endian hosts (and a byte
-// swap on big-endian ones): a store goes through a local array (the output may alias anything,
-// which keeps them from merging stores to it directly), a load into a value of its own width.
+// host's byte order or struct layout. A value is stored byte by byte with shifts through a local
+// array (the output may alias anything, which keeps compilers from merging stores to it
+// directly), which gcc and clang merge into one plain store on little-endian hosts (and a byte
+// swap on big-endian ones); it is loaded as the host's value of its width, swapped on a
+// big-endian host.
 // Neither class checks bounds: a state's size follows from its limb mask alone
 // (state_fields.h), so its writer and reader check it once, before the first byte.
 #pragma once
@@ -72,11 +73,19 @@ class ByteReader {
   const uint8_t *position() const { return data_; }
 
  private:
+  // The host's load of the bytes, swapped on a big-endian host. (Composed from bytes with shifts,
+  // as the writer stores them, gcc merged each value into one load only where nothing else was
+  // ORed nearby: comparing saved settings field by field, it built every value a byte at a time.)
   template <class U>
   U get() {
-    U v = 0;
-    for (int i = 0; i < (int)sizeof(U); ++i) v |= (U)((U)data_[i] << (8 * i));
+    U v;
+    memcpy(&v, data_, sizeof(U));
     data_ += sizeof(U);
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    U swapped = 0;
+    for (int i = 0; i < (int)sizeof(U); ++i) swapped |= (U)((U)((v >> (8 * i)) & 0xFF) << (8 * (sizeof(U) - 1 - i)));
+    v = swapped;
+#endif
     return v;
   }
   const uint8_t *data_;

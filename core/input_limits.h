@@ -20,11 +20,11 @@ inline bool is_position(vec3 p) {
 // Non-zero and within 10% of unit length: |q|^2 in [0.81, 1.21]. A float
 // quaternion from an engine is always well inside; garbage is not.
 inline bool is_rotation(quat q) {
-  // Any component beyond 1.1 fails anyway; rejecting it first keeps the sum
-  // of squares far from int64 overflow.
-  const fx limit = kOne + kOne / 10 + 1;
-  if (abs(q.x) > limit || abs(q.y) > limit || abs(q.z) > limit || abs(q.w) > limit) return false;
-  const int64_t n = dot_raw(q, q), one = (int64_t)1 << 32;  // Q32.32
+  // Q32.32, unsigned: each square is at most 2^62, so the sum wraps only when all four are
+  // INT32_MIN's (to 0, rejected); any other component beyond 1.1 alone passes the upper bound.
+  const uint64_t n = (uint64_t)((int64_t)q.x * q.x) + (uint64_t)((int64_t)q.y * q.y) +
+                     (uint64_t)((int64_t)q.z * q.z) + (uint64_t)((int64_t)q.w * q.w);
+  const uint64_t one = (uint64_t)1 << 32;
   return n >= one * 81 / 100 && n <= one * 121 / 100;
 }
 

@@ -67,6 +67,7 @@ static const mfp_quat kBadRotations[] = {
     {0, 0, 0, 0},         {0, 0, 0, 2 * ONE},       {0, 0, ONE / 2, 0},
     {ONE * 575 / 1000, ONE * 575 / 1000, ONE * 575 / 1000, ONE * 575 / 1000}, /* length 1.15 */
     {0, ONE * 85 / 100, 0, 0}, {0, 0, 0, 1},        {INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN},
+    {INT32_MIN, INT32_MIN, INT32_MIN, 0}, {0, INT32_MAX, 0, 0}, {0, 0, ONE * 111 / 100, 0}, /* squares near 2^64 */
 };
 
 static mfp_status step_with(fixture *f, mfp_frame_input in) { return mfp_step(f->ch, &in, &f->out); }
