@@ -17,7 +17,7 @@ struct Placement {
 
 // Needs a foot hit; toe and side may be misses (then the foot is taken flat along that axis).
 // Hits must have passed hit_is_valid (a failed one is kMiss), with each point where its ray came
-// to rest (resting_hit: a sphere's lowest point along -U); frame is the one the rays were
+// to rest (rest_hit: a sphere's lowest point along -U); frame is the one the rays were
 // cast under. The rotation is tilted from the heading frame `of` onto the ground's: the FK frame
 // for both placements, since a plant's yaw (the plant frame times the FK one's inverse) followed
 // by the tilt from the plant frame is the tilt from the FK frame.

@@ -25,14 +25,12 @@ inline bool hit_is_valid(const CastRay &cast, vec3 direction, fx radius, const H
   return reported.normal != kZero3 && dot_raw(reported.normal, direction) <= 0;
 }
 
-// A valid hit as the placement uses it: its point where the ray came to rest. For a ray that is
-// the reported point; for a sphere, its lowest point along the ray, origin + direction *
-// (distance + radius), which is where a ray would rest on a flat floor under it.
-inline Hit resting_hit(const CastRay &cast, vec3 direction, fx radius, const Hit &valid) {
-  if (radius == 0 || !valid.hit) return valid;
-  Hit h = valid;
-  h.point = add(cast.origin, scale(direction, add_sat(valid.distance, radius)));
-  return h;
+// Makes *hit (a valid hit or a miss) the hit the placement uses: its point where the ray came to
+// rest. For a ray that is the reported point; for a sphere, its lowest point along the ray,
+// origin + direction * (distance + radius), which is where a ray would rest on a flat floor under it.
+inline void rest_hit(const CastRay &cast, vec3 direction, fx radius, Hit *hit) {
+  if (radius == 0 || !hit->hit) return;
+  hit->point = add(cast.origin, scale(direction, add_sat(hit->distance, radius)));
 }
 
 }  // namespace mfp::core

@@ -11,7 +11,7 @@
 namespace mfp::core {
 namespace {
 
-// The limb's three checked hits, each the reported hit at rest (resting_hit) or kMiss, and the
+// The limb's three checked hits, each the reported hit at rest (rest_hit) or kMiss, and the
 // foot ray's contact on the surface as reported.
 struct LimbHits {
   Hit foot, toe, side;
@@ -28,29 +28,34 @@ void cast_rays(const Character &ch, int id, const HeadingFrame &frame, vec3 base
   s->ray_count += kRaysPerLimb;
 }
 
-// The three checked hits of the limb's rays from first (all misses for -1).
+// The three checked hits of the limb's rays from first (all misses for -1). Each is written once,
+// where the caller's LimbHits is (copied through a local array, they cost more than the checks).
 LimbHits checked_hits(const StepScratch &s, const Hit *hits, int32_t first, int32_t from_plant, Character *ch,
                       int id) {
-  Hit checked[kRaysPerLimb] = {kMiss, kMiss, kMiss};
-  vec3 foot_contact = kZero3;
-  if (first >= 0) {
-    const LimbConfig &c = ch->config(id);
-    const fx radius = c.settings.foot_radius;
-    const vec3 down = neg(c.up);  // as foot_rays casts them
-    MFP_UNROLL(4) for (int kind = 0; kind < kRaysPerLimb; ++kind) {
-      const CastRay &cast = s.cast[first + kind];
-      const Hit &reported = hits[first + kind];
-      const Hit &valid = hit_is_valid(cast, down, radius, reported) ? reported : kMiss;
-      checked[kind] = resting_hit(cast, down, radius, valid);
-      if (kind == kRayFoot) foot_contact = valid.point;
-      // A limb that draws them gave the character room for every limb's (place_character).
-      if (c.settings.debug_rays && ch->debug_ray_count < ch->debug_ray_capacity) {
-        const Ray ray = {cast.origin, down, cast.max_distance, radius, ch->layer_mask, 0, id, kind, from_plant};
-        ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, valid);
-      }
+  LimbHits out;
+  Hit *const slots[kRaysPerLimb] = {&out.foot, &out.toe, &out.side};
+  if (first < 0) {
+    out.foot = out.toe = out.side = kMiss;
+    out.foot_contact = kZero3;
+    return out;
+  }
+  const LimbConfig &c = ch->config(id);
+  const fx radius = c.settings.foot_radius;
+  const vec3 down = neg(c.up);  // as foot_rays casts them
+  MFP_UNROLL(4) for (int kind = 0; kind < kRaysPerLimb; ++kind) {
+    const CastRay &cast = s.cast[first + kind];
+    const Hit &reported = hits[first + kind];
+    const Hit &valid = hit_is_valid(cast, down, radius, reported) ? reported : kMiss;
+    *slots[kind] = valid;
+    rest_hit(cast, down, radius, slots[kind]);
+    if (kind == kRayFoot) out.foot_contact = valid.point;
+    // A limb that draws them gave the character room for every limb's (place_character).
+    if (c.settings.debug_rays && ch->debug_ray_count < ch->debug_ray_capacity) {
+      const Ray ray = {cast.origin, down, cast.max_distance, radius, ch->layer_mask, 0, id, kind, from_plant};
+      ch->debug_rays[ch->debug_ray_count++] = debug_ray(ray, valid);
     }
   }
-  return LimbHits{checked[0], checked[1], checked[2], foot_contact};
+  return out;
 }
 
 // Every field of *o but plant_weight and flags.
