@@ -83,7 +83,7 @@ class ByteReader {
     data_ += sizeof(U);
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
     U swapped = 0;
-    for (int i = 0; i < (int)sizeof(U); ++i) swapped |= (U)((U)((v >> (8 * i)) & 0xFF) << (8 * (sizeof(U) - 1 - i)));
+    for (int i = 0; i < (int)sizeof(U); ++i) swapped = (U)((swapped << 8) | ((v >> (8 * i)) & 0xFF));
     v = swapped;
 #endif
     return v;

@@ -21,7 +21,8 @@ inline bool is_position(vec3 p) {
 // quaternion from an engine is always well inside; garbage is not.
 inline bool is_rotation(quat q) {
   // Q32.32, unsigned: each square is at most 2^62, so the sum wraps only when all four are
-  // INT32_MIN's (to 0, rejected); any other component beyond 1.1 alone passes the upper bound.
+  // INT32_MIN's (to 0, rejected); any other component beyond 1.1 alone puts it past the upper
+  // bound, as the check of each component before the sum did.
   const uint64_t n = (uint64_t)((int64_t)q.x * q.x) + (uint64_t)((int64_t)q.y * q.y) +
                      (uint64_t)((int64_t)q.z * q.z) + (uint64_t)((int64_t)q.w * q.w);
   const uint64_t one = (uint64_t)1 << 32;
