@@ -1,9 +1,9 @@
 // Little-endian byte writing and reading, value by value: serialised state never depends on the
-// host's byte order or struct layout. A value is stored byte by byte with shifts through a local
-// array (the output may alias anything, which keeps compilers from merging stores to it
-// directly), which gcc and clang merge into one plain store on little-endian hosts (and a byte
-// swap on big-endian ones); it is loaded as the host's value of its width, swapped on a
-// big-endian host.
+// host's byte order or struct layout. The writer stores each value byte by byte with shifts,
+// which gcc and clang merge into plain stores; the reader loads the host's value of its width and
+// swaps it on a big-endian host (little_endian). (Composed from its bytes with shifts, a load
+// was left as four byte loads where a load compares saved settings field by field: the ORs
+// gathering the differences hid the pattern from gcc.)
 // Neither class checks bounds: a state's size follows from its limb mask alone
 // (state_fields.h), so its writer and reader check it once, before the first byte.
 #pragma once
@@ -15,6 +15,19 @@
 #include "math/quat.h"
 
 namespace mfp::core {
+
+// v with its bytes in little-endian order: itself on a little-endian host, reversed on a
+// big-endian one (MSVC's targets are all little-endian).
+template <class U>
+U little_endian(U v) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+  U swapped = 0;
+  for (int i = 0; i < (int)sizeof(U); ++i) swapped = (U)((swapped << 8) | ((v >> (8 * i)) & 0xFF));
+  return swapped;
+#else
+  return v;
+#endif
+}
 
 // Writes from out on.
 class ByteWriter {
@@ -32,6 +45,8 @@ class ByteWriter {
   uint8_t *position() const { return out_; }
 
  private:
+  // Byte by byte with shifts through a local array: gcc merges these into wider stores than the
+  // value's own (16 bytes at a time; a store of little_endian(v) took 3% longer to save a state).
   template <int kBytes>
   void put(uint64_t v) {
     uint8_t bytes[kBytes];
@@ -73,20 +88,12 @@ class ByteReader {
   const uint8_t *position() const { return data_; }
 
  private:
-  // The host's load of the bytes, swapped on a big-endian host. (Composed from bytes with shifts,
-  // as the writer stores them, gcc merged each value into one load only where nothing else was
-  // ORed nearby: comparing saved settings field by field, it built every value a byte at a time.)
   template <class U>
   U get() {
     U v;
     memcpy(&v, data_, sizeof(U));
     data_ += sizeof(U);
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-    U swapped = 0;
-    for (int i = 0; i < (int)sizeof(U); ++i) swapped = (U)((swapped << 8) | ((v >> (8 * i)) & 0xFF));
-    v = swapped;
-#endif
-    return v;
+    return little_endian(v);
   }
   const uint8_t *data_;
   bool ok_ = true;
