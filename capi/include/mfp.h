@@ -586,8 +586,9 @@ MFP_API void mfp_step_cancel(mfp_context *ctx);
    all of a step's rays from one mfp_step_begin_parallel and its hits into one
    mfp_step_end_parallel. Everything is checked exactly as the serial form checks it: the same
    statuses, in the same order, and on any error nothing changes. The context, the count, the
-   arrays and the hits are checked on the calling thread; each character, input and output in the
-   first pass, on the thread that goes on to step it, so that a step does not pull every character through
+   arrays and the hits are checked on the calling thread; each character, input and output in a
+   pass, on the thread that goes on to step it (the first pass; mfp_step_end_parallel's outputs in
+   a pass before the one that writes them), so that a step does not pull every character through
    the calling thread's cache (a bad one then costs that pass).
 
    A piece of mfp's work: items [first, first + count) of a pass, an item being the character at

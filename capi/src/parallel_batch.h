@@ -8,10 +8,10 @@
 // (the context, the inputs, the first input's and output's struct_size, the other characters'
 // first rays) nothing writes during the pass. The one exception is the first pass's claim on a
 // character listed twice, which two items may make at once: it is an atomic exchange
-// (batch_checks.h: claim_member). So items may run on any threads at once, in any order. Each item is marked as it starts (an
-// atomic exchange), so an item handed out twice runs once; when the parallel-for returns, the
-// calling thread runs every item it left unmarked. A parallel-for that fails, skips or repeats
-// work costs time, never results, and a pass cannot fail.
+// (batch_checks.h: claim_member). So items may run on any threads at once, in any order. Each
+// item is marked as it starts (an atomic exchange), so an item handed out twice runs once; when
+// the parallel-for returns, the calling thread runs every item it left unmarked. A parallel-for
+// that fails, skips or repeats work costs time, never results, and a pass cannot fail.
 #pragma once
 
 #include "mfp.h"
