@@ -134,8 +134,7 @@ int frame_bits(fx length) {
 // v * 2^extra, rounded half away from zero when extra < 0.
 int64_t shift_rounded(int64_t v, int extra) {
   if (extra >= 0) return v * ((int64_t)1 << extra);
-  const int64_t half = (int64_t)1 << (-extra - 1);
-  return (v + (v < 0 ? half - 1 : half)) >> -extra;
+  return shift_round_half_away(v, -extra);
 }
 
 // The shift that brings a value in [m, 8 m] (m > 0) to at most 2^30 and, for m's own top bit,

@@ -39,8 +39,7 @@ inline void write_miss(HitFields *out) {
 
 // v * t / 2^16 rounded half away from zero, without saturating.
 inline int64_t scaled(int64_t v, int64_t t) {
-  int64_t p = v * t;
-  return (p + (p < 0 ? 0x7FFF : 0x8000)) >> 16;
+  return shift_round_half_away(v * t, 16);
 }
 
 // The hit at parameter t (in units of the query's direction) of the ray q was made from: its

@@ -35,10 +35,16 @@ constexpr fx saturate(int64_t v) {
   return v < 0 ? kMin : kMax;
 }
 
+// v / 2^bits (bits >= 1) rounded half away from zero: a negative v's half is one less, and v >> 63
+// (-1 for it, else 0) takes that one off without a comparison. |v| below 2^63 - 2^(bits - 1).
+constexpr int64_t shift_round_half_away(int64_t v, int bits) {
+  return (v + ((int64_t)1 << (bits - 1)) + (v >> 63)) >> bits;
+}
+
 // Rounds a raw Q32.32 value to Q16.16 by the fix16_mul rule (halves away
 // from zero), without saturating. |v| must stay below 2^63 - 2^15, which any
 // sum of a few int32 products does.
-constexpr int64_t round_q32_wide(int64_t v) { return (v + (v < 0 ? kHalf - 1 : kHalf)) >> 16; }
+constexpr int64_t round_q32_wide(int64_t v) { return shift_round_half_away(v, 16); }
 
 // The same, saturated to the fix16 range instead of reporting overflow.
 constexpr fx round_q32(int64_t product) { return saturate(round_q32_wide(product)); }

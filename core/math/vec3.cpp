@@ -20,24 +20,6 @@ fx length_of(int64_t x, int64_t y, int64_t z) {
   return r > (uint64_t)kMax ? kMax : (fx)r;
 }
 
-// Components below 2^30: there length_of takes no shortcut and normalize_components no scaling,
-// so both start from the plain sum of squares and its rsqrt_estimate.
-bool shares_root(int64_t x, int64_t y, int64_t z) {
-  return ((magnitude(x) | magnitude(y) | magnitude(z)) >> 30) == 0;
-}
-
-// length_of(x, y, z) and normalize's unit vector for such components, not all zero, from one sum
-// of squares and one reciprocal root.
-void length_and_unit(int64_t x, int64_t y, int64_t z, fx *length, vec3 *unit) {
-  const uint64_t sum = (uint64_t)(x * x + y * y + z * z);  // in 1 .. 3 * 2^60
-  const RsqrtEstimate e = rsqrt_estimate(sum);
-  *length = sum < 2 ? (fx)sum : (fx)round_root(sum, isqrt_floor(sum, e));
-  const int64_t c[3] = {x, y, z};
-  int32_t r[3];
-  unit_components<3>(c, e, r);
-  *unit = {r[0], r[1], r[2]};
-}
-
 }  // namespace
 
 fx length(vec3 v) { return length_of(v.x, v.y, v.z); }
@@ -46,23 +28,9 @@ fx distance(vec3 a, vec3 b) {
   return length_of((int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z);
 }
 
-bool distance_and_direction(vec3 a, vec3 b, fx *distance_out, vec3 *unit) {
-  const int64_t x = (int64_t)b.x - a.x, y = (int64_t)b.y - a.y, z = (int64_t)b.z - a.z;
-  if (!shares_root(x, y, z)) {
-    *distance_out = distance(a, b);
-    return normalize(sub(b, a), unit);
-  }
-  if (a == b) {
-    *distance_out = 0;
-    return false;
-  }
-  length_and_unit(x, y, z, distance_out, unit);  // below 2^30 the difference is exact, as sub gives it
-  return true;
-}
-
-// The distance from the origin: distance(0, v) is length(v), and sub(v, 0) is v.
-bool length_and_direction(vec3 v, fx *length_out, vec3 *unit) {
-  return distance_and_direction(kZero3, v, length_out, unit);
+bool vec3_detail::distance_and_direction_apart(vec3 a, vec3 b, fx *distance_out, vec3 *unit) {
+  *distance_out = distance(a, b);
+  return normalize(sub(b, a), unit);
 }
 
 bool scale_to_30_bits(wide3 v, wide3 *out) {

@@ -52,11 +52,13 @@ inline vec3 cross(vec3 a, vec3 b) {
 fx length(vec3 v);
 // |a - b| without intermediate saturation.
 fx distance(vec3 a, vec3 b);
-// length(v) and normalize(v, unit), bit for bit, sharing their sum of squares and reciprocal root
-// (for components below 2^30; two separate calls otherwise). False, and *unit untouched, for zero.
-bool length_and_direction(vec3 v, fx *length, vec3 *unit);
-// distance(a, b) and normalize(sub(b, a), unit), likewise.
-bool distance_and_direction(vec3 a, vec3 b, fx *distance, vec3 *unit);
+// distance(a, b) and normalize(sub(b, a), unit), bit for bit, sharing their sum of squares and
+// reciprocal root (for components below 2^30; two separate calls otherwise). False, and *unit
+// untouched, for a == b. Inline: the leg solve takes one a solve, and out of line its call cost
+// more than its root did.
+inline bool distance_and_direction(vec3 a, vec3 b, fx *distance, vec3 *unit);
+// distance_and_direction(0, v): length(v) and normalize(v, unit).
+inline bool length_and_direction(vec3 v, fx *length, vec3 *unit) { return distance_and_direction(kZero3, v, length, unit); }
 // distance(a, b) > limit and length(v) > limit / < limit, exactly (the same answer for every
 // input), but by comparing squares: no square root in the usual case. Inline: the hit check
 // calls the first for every ray.
@@ -120,7 +122,39 @@ inline bool below(int64_t x, int64_t y, int64_t z, fx limit) {
   return mx * mx + my * my + mz * mz <= l * l - l;
 }
 
+// Components below 2^30: there length() takes no shortcut and normalize() no scaling, so both
+// start from the plain sum of squares and its rsqrt_estimate.
+inline bool shares_root(int64_t x, int64_t y, int64_t z) {
+  return ((magnitude(x) | magnitude(y) | magnitude(z)) >> 30) == 0;
+}
+
+// length() and normalize()'s unit vector for such components, not all zero, from one sum of
+// squares and one reciprocal root.
+inline void length_and_unit(int64_t x, int64_t y, int64_t z, fx *length, vec3 *unit) {
+  const uint64_t sum = (uint64_t)(x * x + y * y + z * z);  // in 1 .. 3 * 2^60
+  const RsqrtEstimate e = rsqrt_estimate(sum);
+  *length = sum < 2 ? (fx)sum : (fx)round_root(sum, isqrt_floor(sum, e));
+  const int64_t c[3] = {x, y, z};
+  int32_t r[3];
+  unit_components<3>(c, e, r);
+  *unit = {r[0], r[1], r[2]};
+}
+
+// distance_and_direction for components of 2^30 and past: the two calls.
+bool distance_and_direction_apart(vec3 a, vec3 b, fx *distance, vec3 *unit);
+
 }  // namespace vec3_detail
+
+inline bool distance_and_direction(vec3 a, vec3 b, fx *distance, vec3 *unit) {
+  const int64_t x = (int64_t)b.x - a.x, y = (int64_t)b.y - a.y, z = (int64_t)b.z - a.z;
+  if (!vec3_detail::shares_root(x, y, z)) return vec3_detail::distance_and_direction_apart(a, b, distance, unit);
+  if (x == 0 && y == 0 && z == 0) {
+    *distance = 0;
+    return false;
+  }
+  vec3_detail::length_and_unit(x, y, z, distance, unit);  // below 2^30 the difference is exact, as sub gives it
+  return true;
+}
 
 inline bool distance_exceeds(vec3 a, vec3 b, fx limit) {
   return vec3_detail::exceeds((int64_t)a.x - b.x, (int64_t)a.y - b.y, (int64_t)a.z - b.z, limit);
