@@ -417,6 +417,15 @@ void test_isqrt(void **) {
       ++n;
     }
   }
+  // Below 2^56 isqrt_round rounds from the estimate and corrects by one: the boundaries densely.
+  for (uint64_t k = 1; k < ((uint64_t)1 << 28); k += 997) {
+    const uint64_t s = k * k;
+    const uint64_t vs[] = {s - 1, s, s + 1, s + k - 1, s + k, s + k + 1, s - k, s - k + 1};
+    for (uint64_t v : vs) {
+      check_isqrt(v);
+      ++n;
+    }
+  }
   for (int i = 0; i < 600000; ++i, ++n) {
     int b = (int)rng.below(64);
     uint64_t v = rng.next() >> b;

@@ -104,6 +104,25 @@ inline uint64_t round_root(uint64_t v, uint64_t r) {
 }
 
 // sqrt(v) rounded to the nearest integer. Returns a 33-bit value for v near 2^64, hence uint64_t.
-inline uint64_t isqrt_round(uint64_t v) { return round_root(v, isqrt_floor(v)); }
+inline uint64_t isqrt_round(uint64_t v) {
+  if (v < 2) return v;
+  const RsqrtEstimate e = rsqrt_estimate(v);
+  const int down = e.shift >> 1;
+  if (down < 4) return round_root(v, isqrt_floor(v, e));
+  // Below 2^56 (lengths of positions and the like) the root is rounded straight from the
+  // estimate, and one test of integer squares settles it: s is within 13 units of sqrt(v << shift)
+  // (the estimate's 2^-29 and x's truncation, times s < 2^32), less than the 2^down that one unit
+  // of the root is there, so r is at most one off. r rounds sqrt(v) exactly when
+  // (r - 1/2)^2 < v < (r + 1/2)^2, i.e. -r < v - r^2 <= r in integers. This leaves isqrt_floor's
+  // correction and round_root's square off the chain of the two-bone solve's bone lengths (8% of
+  // the solve). The one shared root of distance_and_direction keeps round_root(isqrt_floor): with
+  // this there, the leg-solve step ran 6% slower.
+  const uint64_t m = v << e.shift;
+  uint64_t r = ((((m >> 32) * e.y) >> 30) + ((uint64_t)1 << (down - 1))) >> down;
+  const int64_t off = (int64_t)(v - r * r);  // |off| < 2^57: r below 2^28 + 1
+  if (off <= -(int64_t)r) --r;
+  else if (off > (int64_t)r) ++r;
+  return r;
+}
 
 }  // namespace mfp::core
