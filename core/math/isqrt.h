@@ -36,15 +36,22 @@ constexpr uint64_t digit_sqrt(uint64_t v) {
 }
 
 // 1 / sqrt((i + 1/2) / 256) in Q30 for the top byte i (64..255) of a normalised argument, the
-// middle of its interval (so within 2^-8 over it): sqrt(2^69 / (2i + 1)).
-constexpr std::array<uint32_t, 256> make_rsqrt_table() {
-  std::array<uint32_t, 256> t{};
-  for (int i = 64; i < 256; ++i)
-    t[(std::size_t)i] = (uint32_t)digit_sqrt(((uint64_t)1 << 62) / (uint64_t)(2 * i + 1) * 128);
+// middle of its interval (so within 2^-8 over it): sqrt(2^69 / (2i + 1)); and its square over
+// 2^30, the first Newton step's first product, which so leaves the chain of every root (each
+// y below 2^31, so the square below 2^62 and the quotient below 2^32).
+struct RsqrtSeed {
+  uint32_t y, y_squared;
+};
+constexpr std::array<RsqrtSeed, 256> make_rsqrt_table() {
+  std::array<RsqrtSeed, 256> t{};
+  for (int i = 64; i < 256; ++i) {
+    const uint64_t y = digit_sqrt(((uint64_t)1 << 62) / (uint64_t)(2 * i + 1) * 128);
+    t[(std::size_t)i] = RsqrtSeed{(uint32_t)y, (uint32_t)((y * y) >> 30)};
+  }
   return t;
 }
 // Built at compile time: read-only data, no state, one copy for the program (C++17 inline).
-inline constexpr std::array<uint32_t, 256> kRsqrtQ30 = make_rsqrt_table();
+inline constexpr std::array<RsqrtSeed, 256> kRsqrtQ30 = make_rsqrt_table();
 
 }  // namespace isqrt_detail
 
@@ -52,11 +59,12 @@ inline constexpr std::array<uint32_t, 256> kRsqrtQ30 = make_rsqrt_table();
 // the table's 8 bits and two Newton steps y (3 - x y^2) / 2, each doubling them, multiplications
 // only. (Measured: within 2^-29.6 of the truth at every table interval's ends and 10^8 random x.)
 inline uint64_t rsqrt_q30(uint64_t x) {
-  uint64_t y = isqrt_detail::kRsqrtQ30[x >> 24];
-  MFP_UNROLL(2) for (int i = 0; i < 2; ++i) {
-    const uint64_t t = (x * ((y * y) >> 30)) >> 32;
-    y = (y * (((uint64_t)3 << 30) - t)) >> 31;
-  }
+  const isqrt_detail::RsqrtSeed &seed = isqrt_detail::kRsqrtQ30[x >> 24];
+  uint64_t y = seed.y;
+  uint64_t t = (x * seed.y_squared) >> 32;  // the first step's x (y^2 >> 30) >> 32
+  y = (y * (((uint64_t)3 << 30) - t)) >> 31;
+  t = (x * ((y * y) >> 30)) >> 32;
+  y = (y * (((uint64_t)3 << 30) - t)) >> 31;
   return y;
 }
 
