@@ -195,7 +195,7 @@ Base base_rotation(vec3 thigh_old, vec3 bend_old, fx thigh, vec3 u, vec3 n, vec3
 // G's below 2^29 and (0, n) G's below 2^30), and its largest at least 2^51 (half its length, the
 // product of the two lengths, each at least 2^26): shifted down by 30, every component is within
 // what normalisation takes unscaled, the largest with at least 21 bits. Inline (both calls): 4%
-// of a solve, its Base read from registers rather than through memory.
+// of a solve.
 MFP_ALWAYS_INLINE quat turned(const Base &base, Turn turn) {
   int64_t q[4];
   MFP_UNROLL(4) for (int i = 0; i < 4; ++i) q[i] = shift_rounded(turn.w * base.g[i] + turn.s * base.ng[i], -30);
