@@ -25,6 +25,13 @@ static_assert(kMaxLength == from_int(MFP_MAX_LENGTH), "mfp.h and core/input_limi
 
 inline bool is_flag(int32_t v) { return v == 0 || v == 1; }
 inline bool is_zero(vec3 v) { return v.x == 0 && v.y == 0 && v.z == 0; }
+// v outside [-limit, limit], as one unsigned comparison of 32 bits, for range tests made side by
+// side and combined with | rather than a branch each (mfp_solve_two_bone's). For v a coordinate
+// less another, with both within kMaxCoordinate (2^30 raw), the difference lies within 2^31,
+// where none of its wrapped values lands in [0, 2 limit] for a limit below 2^30: so the test is
+// exact wherever the coordinates' own tests pass, and those decide where they fail.
+inline uint32_t outside(uint32_t v, uint32_t limit) { return v + limit > 2 * limit; }
+
 // Each component within +-limit of the same component of center.
 inline bool is_within(vec3 p, vec3 center, fx limit) {
   int64_t dx = (int64_t)p.x - center.x, dy = (int64_t)p.y - center.y, dz = (int64_t)p.z - center.z;

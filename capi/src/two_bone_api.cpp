@@ -15,21 +15,15 @@ static_assert(offsetof(mfp_two_bone_input, hint) == offsetof(mfp_two_bone_input,
               "the five points of mfp_two_bone_input lie one after another");
 
 // Every joint a position, each of its components within kMaxLimbReach of the hip's. The fifteen
-// coordinates are tested side by side, in 32-bit unsigned range tests that the compiler
-// vectorises, with no early exit: 5% of a solve, against 10% for the branch after each test. A
-// coordinate less the hip's wraps in 32 bits only when one of them is out of range already (both
-// within 2^30, the difference is within 2^31, and none of its wrapped values lands in the
-// reach's range).
+// coordinates are tested side by side (boundary.h's outside), which the compiler vectorises,
+// with no early exit: 5% of a solve, against 10% for a branch after each test.
 bool chain_in_range(const mfp_two_bone_input &in) {
   uint32_t c[16], hip[16];
   memcpy(c, &in.hip, 15 * sizeof(uint32_t));
   c[15] = c[0];  // a sixteenth lane, the hip's x again
-  for (int i = 0; i < 16; ++i) hip[i] = c[i % 3 == 0 ? 0 : i % 3];
+  for (int i = 0; i < 16; ++i) hip[i] = c[i % 3];
   uint32_t bad = 0;
-  for (int i = 0; i < 16; ++i) {
-    bad |= c[i] + (uint32_t)kMaxCoordinate > 2u * kMaxCoordinate;
-    bad |= c[i] - hip[i] + (uint32_t)kMaxLimbReach > 2u * kMaxLimbReach;
-  }
+  for (int i = 0; i < 16; ++i) bad |= outside(c[i], kMaxCoordinate) | outside(c[i] - hip[i], kMaxLimbReach);
   return bad == 0;
 }
 
