@@ -543,7 +543,9 @@ static mfp_status begin_bad_rotation(crowd *c, int p, splitter *s) {
     g_inputs[1].root_rotation.w = 0;
     return begin_with(c, p, s, g_inputs, 3, MAX_RAYS, &n);
 }
-/* The step left open by a sound begin of three, then ended (or begun again) wrongly. */
+/* The step left open by a sound begin of three, then ended (or begun again) wrongly: the step is
+   still open afterwards (mfp.h: a wrong hit count, NULL outputs or a wrong struct_size among them
+   leave it so), as a further begin, which changes nothing, tells. */
 static mfp_status with_open_step(crowd *c, int p, splitter *s, int32_t hit_count, mfp_frame_output *out) {
     int32_t n = 0;
     assert_int_equal(mfp_step_begin(c->ctx, c->chars, g_inputs, 3, g_rays[0], MAX_RAYS, &n), MFP_OK);
@@ -552,6 +554,8 @@ static mfp_status with_open_step(crowd *c, int p, splitter *s, int32_t hit_count
     if (hit_count < 0) st = begin_with(c, p, s, g_inputs, 3, MAX_RAYS, &n);  /* a second begin */
     else st = p ? mfp_step_end_parallel(c->ctx, g_hits, n + hit_count, out, split, s)
                 : mfp_step_end(c->ctx, g_hits, n + hit_count, out);
+    int32_t again = 0;
+    assert_int_equal(mfp_step_begin(c->ctx, c->chars, g_inputs, 3, g_rays[1], MAX_RAYS, &again), MFP_ERR_IN_STEP);
     mfp_step_cancel(c->ctx);
     return st;
 }
