@@ -61,11 +61,12 @@ mfp_status check_step_end_head(const mfp_context *ctx, const mfp_hit *hits, int3
   return ctx->open_character_count > 0 && !outputs ? MFP_ERR_NULL : MFP_OK;
 }
 
-// All of mfp_step_end's checks.
+// All of mfp_step_end's checks: the head's, then the outputs' struct_sizes (the head has tested
+// them for NULL).
 mfp_status check_step_end(const mfp_context *ctx, const mfp_hit *hits, int32_t hit_count,
                           const mfp_frame_output *outputs) {
   const mfp_status s = check_step_end_head(ctx, hits, hit_count, outputs);
-  return s != MFP_OK ? s : check_outputs(outputs, ctx->open_character_count);
+  return s != MFP_OK ? s : check_struct_sizes(outputs, ctx->open_character_count);
 }
 
 // The open step's context side; its characters are marked apart (by the serial begin after
