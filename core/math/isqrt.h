@@ -126,7 +126,8 @@ inline uint64_t isqrt_round(uint64_t v) {
   // the solve). The one shared root of distance_and_direction keeps round_root(isqrt_floor): with
   // this there, the leg-solve step ran 6% slower.
   const uint64_t m = v << e.shift;
-  uint64_t r = ((((m >> 32) * e.y) >> 30) + ((uint64_t)1 << (down - 1))) >> down;
+  const uint64_t s = ((m >> 32) * e.y) >> 30;  // sqrt(m), within 13
+  uint64_t r = (s + ((uint64_t)1 << (down - 1))) >> down;
   const int64_t off = (int64_t)(v - r * r);  // |off| < 2^57: r below 2^28 + 1
   if (off <= -(int64_t)r) --r;
   else if (off > (int64_t)r) ++r;

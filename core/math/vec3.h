@@ -58,7 +58,9 @@ fx distance(vec3 a, vec3 b);
 // more than its root did.
 inline bool distance_and_direction(vec3 a, vec3 b, fx *distance, vec3 *unit);
 // distance_and_direction(0, v): length(v) and normalize(v, unit).
-inline bool length_and_direction(vec3 v, fx *length, vec3 *unit) { return distance_and_direction(kZero3, v, length, unit); }
+inline bool length_and_direction(vec3 v, fx *length, vec3 *unit) {
+  return distance_and_direction(kZero3, v, length, unit);
+}
 // distance(a, b) > limit and length(v) > limit / < limit, exactly (the same answer for every
 // input), but by comparing squares: no square root in the usual case. Inline: the hit check
 // calls the first for every ray.
