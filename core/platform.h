@@ -20,18 +20,22 @@
 
 #if MFP_GNU_COMPILER
 #define MFP_PRAGMA(text) _Pragma(#text)
-// Fully unrolls the short loop that follows (the 3 or 4 components of a vector, a Newton
-// iteration's 2 steps): -O2 does not, and their loop overhead was a third of a normalisation.
+// Fully unrolls the short loop that follows (the 3 or 4 components of a vector): -O2 does not,
+// and its loop overhead was a third of a normalisation.
 #define MFP_UNROLL(count) MFP_PRAGMA(GCC unroll count)
 // Inlines a helper the compiler would keep out of line at -O2, where the call's cost is on the
 // critical path: an argument passed through the stack, or a chain of calls handing arrays on.
 #define MFP_ALWAYS_INLINE __attribute__((always_inline)) inline
 // The condition is expected to hold: the branch that follows is the hot path.
 #define MFP_LIKELY(condition) __builtin_expect(!!(condition), 1)
+// A function for a rare case (a degenerate input's fallback), kept out of line and apart from
+// the hot code it would otherwise be inlined into.
+#define MFP_COLD __attribute__((noinline, cold))
 #else
 #define MFP_UNROLL(count)
 #define MFP_ALWAYS_INLINE __forceinline
 #define MFP_LIKELY(condition) (condition)
+#define MFP_COLD __declspec(noinline)
 #endif
 
 // Always inline under clang only: clang kept normalize_components out of line, its components

@@ -11,7 +11,7 @@ namespace {
 constexpr fx kHintBlendDistance = kOne / 100;  // 1 cm
 
 // The side of the hip-target line (unit direction u) the current knee is on.
-vec3 knee_side(const TwoBoneInput &in, vec3 u, fx thigh) {
+MFP_COLD vec3 knee_side(const TwoBoneInput &in, vec3 u, fx thigh) {
   // A knee on the hip-target line leaves only rounding in its rejection, which may point along u
   // itself (a straight leg along a diagonal): below this it has no side. u's half-ulp error times
   // the thigh, plus the products' own rounding.
@@ -20,6 +20,17 @@ vec3 knee_side(const TwoBoneInput &in, vec3 u, fx thigh) {
   vec3 side;
   if (!length_exceeds(knee_off_line, no_side) || !normalize(knee_off_line, &side)) side = any_perpendicular(u);
   return side;
+}
+
+// v, which rounding left more than 4 ulps along u, made normal to u (see bend_direction). Out
+// of line, as knee_side and straight_bend are: with the rare cases apart, a solve is 2% faster.
+MFP_COLD vec3 settled_normal(vec3 v, vec3 u) {
+  for (int pass = 0; pass < 2 && abs(dot(v, u)) > 4; ++pass) {
+    const vec3 off_line = reject(v, u);
+    vec3 w;
+    v = length_exceeds(off_line, 4) && normalize(off_line, &w) ? w : any_perpendicular(u);
+  }
+  return v;
 }
 
 // The unit direction, normal to u, in which the knee bends.
@@ -49,11 +60,7 @@ vec3 bend_direction(const TwoBoneInput &in, vec3 u, fx thigh) {
   // within rounding of u itself (the blend above cancelling: a hint half a centimetre from the
   // line on the side away from the knee) leaves a rejection of an ulp or two along u again, which
   // no number of passes turns aside, so that has no direction: any normal to u will do.
-  for (int pass = 0; pass < 2 && abs(dot(v, u)) > 4; ++pass) {
-    const vec3 off_line = reject(v, u);
-    vec3 w;
-    v = length_exceeds(off_line, 4) && normalize(off_line, &w) ? w : any_perpendicular(u);
-  }
+  if (abs(dot(v, u)) > 4) v = settled_normal(v, u);
   return v;
 }
 
@@ -117,7 +124,7 @@ fx knee_offset(fx thigh, fx calf, const Reach &reach) {
 }
 
 // A straight leg has no old bend plane: the new one, made normal to the old thigh.
-vec3 straight_bend(vec3 thigh_old, vec3 bend_new) {
+MFP_COLD vec3 straight_bend(vec3 thigh_old, vec3 bend_new) {
   vec3 t_old = {0, kOne, 0}, bend = kZero3;
   normalize(thigh_old, &t_old);  // a thigh of non-zero length
   if (!normalize(reject(bend_new, t_old), &bend)) bend = any_perpendicular(t_old);
