@@ -22,9 +22,10 @@ mfp_status check_frame_input(const Character &ch, const mfp_frame_input *in);
 void to_core(const Character &ch, const mfp_frame_input &in, FrameInput *out);
 
 // Rays, hits and limb outputs have the same 32-bit fields in the same order in
-// the core and in mfp.h, so a batch's cross the boundary as one copy each. Checked
-// here at compile time: the same size, and each field at the same offset, make a
-// copy of the bytes the field-by-field conversion.
+// the core and in mfp.h, so a batch's rays and a character's limb outputs cross the
+// boundary as one copy each (its hits field by field, below). Checked here at compile
+// time: the same size, and each field at the same offset, make a copy of the bytes the
+// field-by-field conversion.
 #define MFP_SAME_FIELD(core_type, c_type, field) (offsetof(core_type, field) == offsetof(c_type, field))
 
 static_assert(sizeof(Ray) == sizeof(mfp_ray) && MFP_SAME_FIELD(Ray, mfp_ray, origin) &&
@@ -58,7 +59,22 @@ static_assert(sizeof(vec3) == sizeof(mfp_vec3) && sizeof(quat) == sizeof(mfp_qua
 #undef MFP_SAME_FIELD
 
 inline void to_c(const Ray *rays, int32_t count, mfp_ray *out) { memcpy(out, rays, sizeof(mfp_ray) * (size_t)count); }
-inline void to_core(const mfp_hit *hits, int32_t count, Hit *out) { memcpy(out, hits, sizeof(Hit) * (size_t)count); }
+
+// Field by field, which the compiler makes an inline copy of 16-byte moves, rather than a call of
+// memcpy: the callback has just written these hits, and the steps with the trivial callback and
+// the reference ground ran 2-4% faster so (alternating builds in one run; rays copied so too
+// gained nothing).
+inline void to_core(const mfp_hit *hits, int32_t count, Hit *out) {
+  for (int32_t i = 0; i < count; ++i) {
+    const mfp_hit &h = hits[i];
+    Hit &o = out[i];
+    o.hit = h.hit;
+    o.distance = h.distance;
+    o.point = {h.point.x, h.point.y, h.point.z};
+    o.normal = {h.normal.x, h.normal.y, h.normal.z};
+    o.surface_velocity = {h.surface_velocity.x, h.surface_velocity.y, h.surface_velocity.z};
+  }
+}
 // Writes out's first struct_size bytes (a valid size) and leaves struct_size alone.
 void to_c(const FrameOutput &o, mfp_frame_output *out);
 
