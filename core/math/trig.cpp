@@ -10,10 +10,7 @@ constexpr int64_t kQOne = (int64_t)1 << kFrac;
 // round(pi / 180 * 2^44)
 constexpr int64_t kRadPerDegQ44 = 307041569098LL;
 
-int64_t mulq(int64_t a, int64_t b) {
-  int64_t p = a * b;
-  return (p + (p < 0 ? ((int64_t)1 << (kFrac - 1)) - 1 : ((int64_t)1 << (kFrac - 1)))) >> kFrac;
-}
+int64_t mulq(int64_t a, int64_t b) { return shift_round_half_away(a * b, kFrac); }
 
 // Radians (Q30) of a Q16.16 angle in [0, 45] degrees: Q16 * Q44 = Q60.
 int64_t to_radians(int64_t degrees_q16) {
@@ -67,9 +64,7 @@ SinCos sincos(fx degrees) {
 }
 
 fx q30_to_fx(int64_t v) {
-  const int shift = kFrac - 16;
-  const int64_t half = (int64_t)1 << (shift - 1);
-  return saturate((v + (v < 0 ? half - 1 : half)) >> shift);
+  return saturate(shift_round_half_away(v, kFrac - 16));
 }
 
 }  // namespace
