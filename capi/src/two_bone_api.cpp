@@ -32,12 +32,10 @@ bool chain_in_range(const mfp_two_bone_input &in) {
 MFP_EXPORT mfp_status mfp_solve_two_bone(const mfp_two_bone_input *in, mfp_two_bone_output *out) {
   if (!in || !out) return MFP_ERR_NULL;
   if (!chain_in_range(*in) || !in_range(in->soften, 0, kOne)) return MFP_ERR_RANGE;
-  const vec3 points[5] = {to_core(in->hip), to_core(in->knee), to_core(in->ankle), to_core(in->target),
-                          to_core(in->hint)};
-
+  const TwoBoneInput chain = {to_core(in->hip),    to_core(in->knee), to_core(in->ankle),
+                              to_core(in->target), to_core(in->hint), in->soften};
   TwoBoneOutput solved;
-  if (!solve_two_bone(TwoBoneInput{points[0], points[1], points[2], points[3], points[4], in->soften}, &solved))
-    return MFP_ERR_INVALID_ARG;
+  if (!solve_two_bone(chain, &solved)) return MFP_ERR_INVALID_ARG;
   out->upper_rotation = to_c(solved.upper_rotation);
   out->lower_rotation = to_c(solved.lower_rotation);
   out->knee = to_c(solved.knee);
