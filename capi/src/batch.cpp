@@ -11,24 +11,34 @@ namespace mfp::core {
 namespace {
 
 // Where the slots' allocation puts each array for `capacity` characters: the slots first (at
-// ctx->slots), then BatchExtras' arrays, each aligned for its type.
+// ctx->slots), then BatchExtras' arrays, each starting a page's size after the array before it
+// (or, for a small batch, the size of an extra array). A parallel step's threads write the
+// arrays' items in ranges, the last range of one array lying just before the first range of the
+// next; a core's prefetcher runs ahead of what it reads, but not across a page, so the gap keeps
+// one thread's prefetches from taking the next array's first cache lines from another thread.
 struct SlotBlock {
   size_t first_ray, verdicts, marks, bytes;
 };
+
+constexpr size_t kPage = 4096;
 
 size_t aligned(size_t at, size_t align) { return (at + align - 1) / align * align; }
 
 SlotBlock slot_block(int32_t capacity) {
   const size_t n = (size_t)capacity;
+  const size_t extra_bytes = sizeof(int32_t) * n, gap = extra_bytes < kPage ? extra_bytes : kPage;
+  const auto apart = [gap](size_t end) { return aligned(end + gap, alignof(std::atomic<int32_t>)); };
   SlotBlock b;
-  b.first_ray = aligned(sizeof(mfp_batch_slot) * n, alignof(int32_t));
-  b.verdicts = b.first_ray + sizeof(int32_t) * n;
-  b.marks = aligned(b.verdicts + sizeof(int32_t) * n, alignof(std::atomic<int32_t>));
+  b.first_ray = apart(sizeof(mfp_batch_slot) * n);
+  b.verdicts = apart(b.first_ray + extra_bytes);
+  b.marks = apart(b.verdicts + extra_bytes);
   b.bytes = b.marks + sizeof(std::atomic<int32_t>) * n;
   return b;
 }
 
 static_assert(alignof(mfp_batch_slot) >= alignof(std::atomic<int32_t>), "the block is aligned for its slots");
+static_assert(sizeof(std::atomic<int32_t>) == sizeof(int32_t) && alignof(std::atomic<int32_t>) >= alignof(int32_t),
+              "the extra arrays share one size and alignment");
 
 mfp_batch_slot *allocate_slots(const Allocator &a, int32_t capacity) {
   const SlotBlock b = slot_block(capacity);

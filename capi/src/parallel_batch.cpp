@@ -79,10 +79,18 @@ struct CheckAndCountPass {
   const mfp_frame_input *inputs;
   const mfp_frame_output *outputs;
   bool check_outputs;
+  int32_t count;
   int32_t *verdicts;
   int32_t *first_ray;  // each character's count, until the prefix sum makes it its first ray
 
   void run(int32_t i) {
+    // The next cache line of verdicts and counts, which the calling thread read (and wrote) last
+    // step: without the hint the item that writes it waits a round trip between the cores, and
+    // the checks' atomic exchanges keep the next item from starting meanwhile.
+    if (i % 16 == 0 && i + 16 < count) {
+      prefetch_line_for_write(verdicts + i + 16);
+      prefetch_line_for_write(first_ray + i + 16);
+    }
     verdicts[i] = check_item(ctx, chars, inputs, outputs, check_outputs, i);
     first_ray[i] = failed_check(verdicts[i]) == FailedCheck::kNone ? step_ray_count(chars[i]->core) : 0;
   }
@@ -138,7 +146,7 @@ mfp_status check_and_count_parallel(mfp_context *ctx, mfp_character *const *char
                                     ParallelFor pf, int32_t *total_rays) {
   const BatchExtras extras = batch_extras(ctx);
   int32_t *first_ray = extras.first_ray;
-  CheckAndCountPass pass = {ctx, chars, inputs, outputs, check_outputs, extras.verdicts, first_ray};
+  CheckAndCountPass pass = {ctx, chars, inputs, outputs, check_outputs, count, extras.verdicts, first_ray};
   run_pass(ctx, count, pf, pass);
   // The serial part of phase one: two scans of compact arrays.
   const mfp_status s = reduce_verdicts(chars, extras.verdicts, count, outputs, check_outputs);
