@@ -299,7 +299,7 @@ void release(PlaneGround *pg) {
 void test_planes_fast_path_is_the_general_query(void **) {
   Random r = {3};
   g_failures = 0;
-  long rays = 0, hits = 0, one_plane_hits = 0, ties = 0, past_limit = 0;
+  long rays = 0, hits = 0, one_plane_hits = 0, ties = 0, past_limit = 0, level_floor_hits = 0;
   for (int scene = 0; scene < 20000; ++scene) {
     PlaneGround pg;
     build(&r, &pg);
@@ -339,6 +339,9 @@ void test_planes_fast_path_is_the_general_query(void **) {
       ++rays;
       hits += general.hit;
       if (pg.planes == 1) one_plane_hits += general.hit;
+      // The level-floor shortcut (cast_at_level_plane) took this one.
+      if (pg.planes == 1 && pg.core.planes.data[0].level && mfp::core::is_vertical_unit(ray))
+        level_floor_hits += general.hit;
       if (!same(fast, general) || !same(c_hits[i], general)) {
         failf("scene %d ray %d: origin (%d %d %d) direction (%d %d %d) max %d mask %x", scene, i, ray.origin.x,
               ray.origin.y, ray.origin.z, ray.direction.x, ray.direction.y, ray.direction.z, ray.max_distance,
@@ -369,10 +372,97 @@ void test_planes_fast_path_is_the_general_query(void **) {
     }
     release(&pg);
   }
-  printf("  %ld rays on plane grounds, %ld hits (%ld on one plane), %ld ties, %ld misses past max_distance: "
-         "fast path = general query\n",
-         rays, hits, one_plane_hits, ties, past_limit);
-  assert_true(hits > rays / 5 && one_plane_hits > 1000 && ties > 1000 && past_limit > 1000);
+  printf("  %ld rays on plane grounds, %ld hits (%ld on one plane, %ld of them straight down or up onto a level "
+         "one), %ld ties, %ld misses past max_distance: fast path = general query\n",
+         rays, hits, one_plane_hits, level_floor_hits, ties, past_limit);
+  assert_true(hits > rays / 5 && one_plane_hits > 1000 && level_floor_hits > 1000 && ties > 1000 &&
+              past_limit > 1000);
+  assert_int_equal(g_failures, 0);
+}
+
+// A ground of one level plane and rays straight up or down (cast_at_level_plane's shortcut):
+// the general query's hit, every field, through the core and the C API. Floors and ceilings,
+// normals up or down of any length, rays from above, below and on the plane, max_distance at the
+// hit's distance, a unit short, negative; layers and velocities.
+void test_level_floor_shortcut_is_the_general_query(void **) {
+  Random r = {4};
+  g_failures = 0;
+  long rays = 0, hits = 0, upward_hits = 0, on_plane_hits = 0, short_misses = 0, away_misses = 0;
+  for (int scene = 0; scene < 4000; ++scene) {
+    mfp::core::Ground g;
+    mfp::core::ground_init(&g, mfp::core::default_allocator());
+    mfp_ground *c = nullptr;
+    assert_int_equal(mfp_ground_create(NULL, &c), MFP_OK);
+    const vec3 point = {coordinate(&r), coordinate(&r), coordinate(&r)};
+    const fx length = r.percent(50) ? kOne : r.percent(50) ? (fx)1 << r.in(0, 30) : (fx)r.in(1, 1000);
+    const vec3 up = {0, r.percent(50) ? length : -length, 0};
+    const int32_t layer = r.percent(70) ? 0 : (int32_t)r.in(0, 31);
+    mfp::core::Plane plane;
+    assert_true(mfp::core::make_plane(point, up, &plane) && plane.level);
+    assert_true(mfp::core::ground_add(&g, plane, layer));
+    assert_int_equal(mfp_ground_add_plane(c, to_c(point), to_c(up), layer), MFP_OK);
+    if (r.percent(50)) {
+      const vec3 v = {(fx)r.in(-kOne, kOne), (fx)r.in(-kOne, kOne), (fx)r.in(-kOne, kOne)};
+      mfp::core::ground_set_velocity(&g, 0, v);
+      assert_int_equal(mfp_ground_set_velocity(c, 0, to_c(v)), MFP_OK);
+    }
+    for (int i = 0; i < 64; ++i) {
+      Ray ray;
+      memset(&ray, 0, sizeof ray);
+      const int64_t offset = r.percent(10) ? 0 : r.percent(50) ? r.in(-3 * kOne, 3 * kOne) : r.in(-kWorld, kWorld);
+      const int64_t y = point.y + offset;
+      ray.origin = {coordinate(&r), (fx)(y < INT32_MIN ? INT32_MIN : y > INT32_MAX ? INT32_MAX : y), coordinate(&r)};
+      ray.direction = {0, r.percent(50) ? -kOne : kOne, 0};
+      const int64_t height = (int64_t)ray.origin.y - point.y;
+      const int64_t reach = ray.direction.y < 0 ? height : -height;  // t, if the ray faces the plane
+      switch (r.bits() % 4) {
+        case 0: ray.max_distance = reach >= 0 && reach <= INT32_MAX ? (fx)reach : 2 * kOne; break;
+        case 1: ray.max_distance = reach > 0 && reach <= INT32_MAX ? (fx)(reach - 1) : kOne; break;
+        case 2: ray.max_distance = -(fx)r.in(1, kOne); break;
+        default: ray.max_distance = r.percent(50) ? INT32_MAX : (fx)r.in(0, 8 * kOne);
+      }
+      ray.layer_mask = r.percent(80) ? 0xFFFFFFFFu : (uint32_t)r.bits();
+      if (!mfp::core::is_vertical_unit(ray) || !mfp::core::casts_at_planes(g, ray)) {
+        failf("a vertical unit ray did not take the level-floor shortcut");
+        continue;
+      }
+      Hit fast;
+      memset(&fast, 0xA5, sizeof fast);
+      mfp::core::ground_raycast(g, ray, &fast);
+      mfp_ray c_ray;
+      memset(&c_ray, 0, sizeof c_ray);
+      c_ray.origin = to_c(ray.origin);
+      c_ray.direction = to_c(ray.direction);
+      c_ray.max_distance = ray.max_distance;
+      c_ray.layer_mask = ray.layer_mask;
+      mfp_hit c_hit;
+      memset(&c_hit, 0xA5, sizeof c_hit);
+      assert_int_equal(mfp_ground_raycast(&c_ray, &c_hit, 1, c), 0);
+      const Hit general = mfp::core::ground_raycast_general(g, ray);
+      ++rays;
+      if (!same(fast, general) || !same(c_hit, general)) {
+        failf("level plane y %d normal y %d: origin (%d %d %d) direction y %d max %d mask %x", point.y, up.y,
+              ray.origin.x, ray.origin.y, ray.origin.z, ray.direction.y, ray.max_distance, ray.layer_mask);
+        print_hit("fast", fast.hit, fast.distance, fast.point.x, fast.point.y, fast.point.z, fast.normal.x,
+                  fast.normal.y, fast.normal.z);
+        print_hit("general", general.hit, general.distance, general.point.x, general.point.y, general.point.z,
+                  general.normal.x, general.normal.y, general.normal.z);
+      }
+      const bool seen = (ray.layer_mask >> layer) & 1u;
+      hits += general.hit;
+      upward_hits += general.hit && ray.direction.y > 0;
+      on_plane_hits += general.hit && height == 0;
+      short_misses += seen && !general.hit && reach > ray.max_distance && ray.max_distance >= 0;
+      away_misses += seen && !general.hit && reach < 0;
+    }
+    mfp::core::ground_release(&g);
+    mfp_ground_destroy(c);
+  }
+  printf("  %ld vertical rays on a level plane, %ld hits (%ld upward, %ld from on the plane), %ld misses a unit "
+         "short or more, %ld facing away: the general query's\n",
+         rays, hits, upward_hits, on_plane_hits, short_misses, away_misses);
+  assert_true(hits > rays / 5 && upward_hits > 1000 && on_plane_hits > 1000 && short_misses > 1000 &&
+              away_misses > 1000);
   assert_int_equal(g_failures, 0);
 }
 
@@ -417,6 +507,7 @@ int main(void) {
       cmocka_unit_test(test_unit_ray_setup_is_the_general_one),
       cmocka_unit_test(test_power_of_two_division),
       cmocka_unit_test(test_planes_fast_path_is_the_general_query),
+      cmocka_unit_test(test_level_floor_shortcut_is_the_general_query),
       cmocka_unit_test(test_fast_path_only_where_it_applies),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -12,6 +12,7 @@ struct Plane {
   vec3 point;    // within +-2^30 raw
   wide3 normal;  // the normal as given, scaled down to 28 bits if larger
   vec3 unit;     // normal normalised once (normalize(-n) is exactly -normalize(n))
+  bool level;    // normal along y (x and z 0): a floor, or a ceiling (level_plane_hit)
 };
 
 // False for a zero normal. point within +-2^30 raw.
@@ -39,6 +40,20 @@ inline bool plane_hit(const Plane &p, const RayQuery &q, int64_t limit, int64_t 
   const int64_t along = dot_raw(p.unit, q.direction);
   *unit_faces = den < 0;
   return den < 0 ? along < 0 : along > 0;
+}
+
+// plane_hit for a level plane and a ray straight along y a unit long either way (direction
+// (0, dy, 0), dy = +-2^16): the same answer without a product or a division. The parameter t =
+// n.(p - o) / n.d is then the height from the origin to the plane, signed along dy, exactly;
+// the normal n = (0, ny, 0) faces the ray when ny and dy differ in sign, and its unit one, (0,
+// +-2^16, 0), agrees in sign with ny, so the facing test after rounding always passes.
+inline bool level_plane_hit(const Plane &p, int64_t origin_y, fx dy, int64_t limit, int64_t *t, bool *unit_faces) {
+  const int64_t rise = (int64_t)p.point.y - origin_y;
+  const int64_t at = dy > 0 ? rise : -rise;
+  if (at < 0 || at > limit) return false;
+  *t = at;
+  *unit_faces = (p.normal.y < 0) != (dy < 0);
+  return true;
 }
 
 // The plane's unit normal, or its negation: the one plane_hit found facing the ray.
