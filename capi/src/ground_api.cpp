@@ -151,6 +151,6 @@ MFP_EXPORT int32_t mfp_ground_raycast(const mfp_ray *rays, mfp_hit *hits, int32_
   const mfp::core::Ground &g = static_cast<const mfp_ground *>(ground)->core;
   // Each ray read where it lies and its hit written where it goes, field by field (a copy of
   // either, written whole and read back in other widths, stalls: it cost more than the cast).
-  for (int32_t k = 0; k < count; ++k) mfp::core::ground_raycast(g, rays[k], &hits[k]);
+  mfp::core::ground_raycast_all(g, rays, hits, count);
   return 0;
 }

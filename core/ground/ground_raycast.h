@@ -32,4 +32,22 @@ inline void ground_raycast(const Ground &g, const RayFields &ray, HitFields *out
   cast_general(g, ray, out);
 }
 
+// ground_raycast of rays[0..count) into hits[0..count), with a level floor's values read once
+// for all of them (they would be read again after each hit's stores, which may alias them).
+template <typename RayFields, typename HitFields>
+inline void ground_raycast_all(const Ground &g, const RayFields *rays, HitFields *hits, int32_t count) {
+  if (is_level_floor(g)) {
+    const LevelFloor floor = level_floor(g);
+    for (int32_t k = 0; k < count; ++k) {
+      if (rays[k].radius == 0 && is_vertical_unit(rays[k])) {
+        cast_at_level_floor(floor, rays[k], &hits[k]);
+      } else {
+        ground_raycast(g, rays[k], &hits[k]);
+      }
+    }
+    return;
+  }
+  for (int32_t k = 0; k < count; ++k) ground_raycast(g, rays[k], &hits[k]);
+}
+
 }  // namespace mfp::core

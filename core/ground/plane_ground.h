@@ -4,7 +4,8 @@
 // replaces the nearest hit only when strictly nearer. Kept in registers, it takes half the
 // general loop's time (7.4 against 16 ns a ray on one plane; tests/test_ground_fast_path.cpp
 // holds the two equal). A ray straight down (or up) onto a ground of one level plane takes a
-// shortcut with no product or division, the same answer again: 3.0 ns a ray.
+// shortcut with no product or division, the same answer again: 2.1 ns a ray, the floor read once
+// for a batch (ground_raycast.h: ground_raycast_all).
 #pragma once
 
 #include "ground.h"
@@ -48,27 +49,44 @@ inline bool is_vertical_unit(const RayFields &ray) {
   return ray.direction.x == 0 && ray.direction.z == 0 && (ray.direction.y == kOne || ray.direction.y == -kOne);
 }
 
-// The answer on a ground of one level plane for a ray is_vertical_unit: plane_hit's, by
-// level_plane_hit, and its point (o.x, the plane's height, o.z), which is o + d t exactly.
+// A ground of one level plane, as the rays straight along y need it, read from the ground once
+// for a batch of rays: level_plane_hit's plane, and the normal plane_hit reports to a ray going
+// down (or up): the unit one when the plane's own normal points up (down), else its negation.
+struct LevelFloor {
+  Plane plane;
+  vec3 normal_for_down, normal_for_up;
+  vec3 velocity;
+  uint32_t layer;
+};
+
+inline bool is_level_floor(const Ground &g) {
+  return g.shapes.size == 1 && g.planes.size == 1 && g.planes.data[0].level;
+}
+
+// For a ground is_level_floor.
+inline LevelFloor level_floor(const Ground &g) {
+  const Plane &p = g.planes.data[0];
+  return LevelFloor{p, facing_normal(p, p.normal.y > 0), facing_normal(p, p.normal.y < 0), g.shapes.data[0].velocity,
+                    g.shapes.data[0].layer};
+}
+
+// The answer on a level floor for a ray is_vertical_unit: plane_hit's, by level_plane_hit, and
+// its point (o.x, the plane's height, o.z), which is o + d t exactly.
 template <typename RayFields, typename HitFields>
-inline void cast_at_level_plane(const Ground &g, const RayFields &ray, HitFields *out) {
-  const Plane &plane = g.planes.data[0];
-  const ShapeRef &shape = g.shapes.data[0];
+inline void cast_at_level_floor(const LevelFloor &f, const RayFields &ray, HitFields *out) {
   int64_t t;
-  bool unit_faces;
   // A negative max_distance, which the ray set-up refuses, is below every t.
-  if (!((ray.layer_mask >> shape.layer) & 1u) ||
-      !level_plane_hit(plane, ray.origin.y, ray.direction.y, ray.max_distance, &t, &unit_faces))
-    return write_miss(out);
-  const int64_t point[3] = {ray.origin.x, plane.point.y, ray.origin.z};
-  write_hit(1, t, point, facing_normal(plane, unit_faces), shape.velocity, out);
+  const bool seen = (ray.layer_mask >> f.layer) & 1u;
+  if (!seen || !level_plane_hit(f.plane, ray.origin.y, ray.direction.y, ray.max_distance, &t)) return write_miss(out);
+  const int64_t point[3] = {ray.origin.x, f.plane.point.y, ray.origin.z};
+  write_hit(1, t, point, ray.direction.y < 0 ? f.normal_for_down : f.normal_for_up, f.velocity, out);
 }
 
 // The answer, into *out (hit_fields.h).
 template <typename RayFields, typename HitFields>
 inline void cast_at_planes(const Ground &g, const RayFields &ray, HitFields *out) {
   // A level floor under a character standing up: the commonest ground and ray there are.
-  if (g.shapes.size == 1 && g.planes.data[0].level && is_vertical_unit(ray)) return cast_at_level_plane(g, ray, out);
+  if (is_level_floor(g) && is_vertical_unit(ray)) return cast_at_level_floor(level_floor(g), ray, out);
   RayQuery q;
   if (!prepare_unit_ray(ray, &q)) return write_miss(out);
   // On a ground of planes only, shape k is plane k (shapes are numbered in the order added).
