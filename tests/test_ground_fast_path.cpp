@@ -380,7 +380,7 @@ void test_planes_fast_path_is_the_general_query(void **) {
   assert_int_equal(g_failures, 0);
 }
 
-// A ground of one level plane and rays straight up or down (cast_at_level_plane's shortcut):
+// A ground of one level plane and rays straight up or down (cast_at_level_floor's shortcut):
 // the general query's hit, every field, through the core and the C API. Floors and ceilings,
 // normals up or down of any length, rays from above, below and on the plane, max_distance at the
 // hit's distance, a unit short, negative; layers and velocities.
