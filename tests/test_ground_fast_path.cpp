@@ -339,7 +339,7 @@ void test_planes_fast_path_is_the_general_query(void **) {
       ++rays;
       hits += general.hit;
       if (pg.planes == 1) one_plane_hits += general.hit;
-      // The level-floor shortcut (cast_at_level_plane) took this one.
+      // The level-floor shortcut (cast_at_level_floor) took this one.
       if (pg.planes == 1 && pg.core.planes.data[0].level && mfp::core::is_vertical_unit(ray))
         level_floor_hits += general.hit;
       if (!same(fast, general) || !same(c_hits[i], general)) {
