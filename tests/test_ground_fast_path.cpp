@@ -339,8 +339,8 @@ void test_planes_fast_path_is_the_general_query(void **) {
       ++rays;
       hits += general.hit;
       if (pg.planes == 1) one_plane_hits += general.hit;
-      // The level-floor shortcut (cast_at_level_floor) took this one.
-      if (pg.planes == 1 && pg.core.planes.data[0].level && mfp::core::is_vertical_unit(ray))
+      // mfp_ground_raycast's level-floor shortcut (cast_at_level_floor) took this one.
+      if (mfp::core::is_level_floor(pg.core) && mfp::core::is_vertical_unit(ray))
         level_floor_hits += general.hit;
       if (!same(fast, general) || !same(c_hits[i], general)) {
         failf("scene %d ray %d: origin (%d %d %d) direction (%d %d %d) max %d mask %x", scene, i, ray.origin.x,
@@ -398,7 +398,7 @@ void test_level_floor_shortcut_is_the_general_query(void **) {
     const vec3 up = {0, r.percent(50) ? length : -length, 0};
     const int32_t layer = r.percent(70) ? 0 : (int32_t)r.in(0, 31);
     mfp::core::Plane plane;
-    assert_true(mfp::core::make_plane(point, up, &plane) && plane.level);
+    assert_true(mfp::core::make_plane(point, up, &plane) && mfp::core::is_level(plane));
     assert_true(mfp::core::ground_add(&g, plane, layer));
     assert_int_equal(mfp_ground_add_plane(c, to_c(point), to_c(up), layer), MFP_OK);
     if (r.percent(50)) {
@@ -422,13 +422,14 @@ void test_level_floor_shortcut_is_the_general_query(void **) {
         default: ray.max_distance = r.percent(50) ? INT32_MAX : (fx)r.in(0, 8 * kOne);
       }
       ray.layer_mask = r.percent(80) ? 0xFFFFFFFFu : (uint32_t)r.bits();
-      if (!mfp::core::is_vertical_unit(ray) || !mfp::core::casts_at_planes(g, ray)) {
+      if (!mfp::core::is_level_floor(g) || !mfp::core::is_vertical_unit(ray)) {
         failf("a vertical unit ray did not take the level-floor shortcut");
         continue;
       }
+      // The shortcut through the core's batch on core types, and through the C API on its own.
       Hit fast;
       memset(&fast, 0xA5, sizeof fast);
-      mfp::core::ground_raycast(g, ray, &fast);
+      mfp::core::ground_raycast_all(g, &ray, &fast, 1);
       mfp_ray c_ray;
       memset(&c_ray, 0, sizeof c_ray);
       c_ray.origin = to_c(ray.origin);

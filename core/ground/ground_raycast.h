@@ -32,18 +32,17 @@ inline void ground_raycast(const Ground &g, const RayFields &ray, HitFields *out
   cast_general(g, ray, out);
 }
 
-// ground_raycast of rays[0..count) into hits[0..count), with a level floor's values read once
-// for all of them (they would be read again after each hit's stores, which may alias them).
+// ground_raycast of rays[0..count) into hits[0..count). On a level floor (plane_ground.h), a ray
+// straight along y takes cast_at_level_floor's shortcut, the same answer, with the floor's
+// values read once for all the rays (they would be read again after each hit's stores, which
+// may alias them): a standing character's rays on a flat floor, the commonest there are.
 template <typename RayFields, typename HitFields>
 inline void ground_raycast_all(const Ground &g, const RayFields *rays, HitFields *hits, int32_t count) {
   if (is_level_floor(g)) {
     const LevelFloor floor = level_floor(g);
     for (int32_t k = 0; k < count; ++k) {
-      if (rays[k].radius == 0 && is_vertical_unit(rays[k])) {
-        cast_at_level_floor(floor, rays[k], &hits[k]);
-      } else {
-        ground_raycast(g, rays[k], &hits[k]);
-      }
+      if (rays[k].radius == 0 && is_vertical_unit(rays[k])) cast_at_level_floor(floor, rays[k], &hits[k]);
+      else ground_raycast(g, rays[k], &hits[k]);
     }
     return;
   }

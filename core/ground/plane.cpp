@@ -9,7 +9,6 @@ bool make_plane(vec3 point, vec3 normal, Plane *out) {
   out->point = point;
   // Scaling does not move the plane: t = n.(p - o) / n.d is scale-free.
   out->normal = reduce_normal(make_i128(normal.x), make_i128(normal.y), make_i128(normal.z));
-  out->level = normal.x == 0 && normal.z == 0;
   return normalize(out->normal, &out->unit);
 }
 

@@ -12,7 +12,6 @@ struct Plane {
   vec3 point;    // within +-2^30 raw
   wide3 normal;  // the normal as given, scaled down to 28 bits if larger
   vec3 unit;     // normal normalised once (normalize(-n) is exactly -normalize(n))
-  bool level;    // normal along y (x and z 0): a floor, or a ceiling (level_plane_hit)
 };
 
 // False for a zero normal. point within +-2^30 raw.
@@ -41,6 +40,10 @@ inline bool plane_hit(const Plane &p, const RayQuery &q, int64_t limit, int64_t 
   *unit_faces = den < 0;
   return den < 0 ? along < 0 : along > 0;
 }
+
+// Whether the plane is level, its normal along y (a floor, or a ceiling): scaling the normal
+// down keeps a zero component zero.
+inline bool is_level(const Plane &p) { return p.normal.x == 0 && p.normal.z == 0; }
 
 // plane_hit for a level plane and a ray straight along y a unit long either way (direction
 // (0, dy, 0), dy = +-2^16): the same t without a product or a division. t = n.(p - o) / n.d is

@@ -4,8 +4,8 @@
 // replaces the nearest hit only when strictly nearer. Kept in registers, it takes half the
 // general loop's time (7.4 against 16 ns a ray on one plane; tests/test_ground_fast_path.cpp
 // holds the two equal). A ray straight down (or up) onto a ground of one level plane takes a
-// shortcut with no product or division, the same answer again: 2.1 ns a ray, the floor read once
-// for a batch (ground_raycast.h: ground_raycast_all).
+// shortcut with no product or division, the same answer again, in mfp_ground_raycast's loop
+// (ground_raycast.h: ground_raycast_all, which reads the floor once for a batch): 2.1 ns a ray.
 #pragma once
 
 #include "ground.h"
@@ -60,7 +60,7 @@ struct LevelFloor {
 };
 
 inline bool is_level_floor(const Ground &g) {
-  return g.shapes.size == 1 && g.planes.size == 1 && g.planes.data[0].level;
+  return g.shapes.size == 1 && g.planes.size == 1 && is_level(g.planes.data[0]);
 }
 
 // For a ground is_level_floor.
@@ -85,8 +85,6 @@ inline void cast_at_level_floor(const LevelFloor &f, const RayFields &ray, HitFi
 // The answer, into *out (hit_fields.h).
 template <typename RayFields, typename HitFields>
 inline void cast_at_planes(const Ground &g, const RayFields &ray, HitFields *out) {
-  // A level floor under a character standing up: the commonest ground and ray there are.
-  if (is_level_floor(g) && is_vertical_unit(ray)) return cast_at_level_floor(level_floor(g), ray, out);
   RayQuery q;
   if (!prepare_unit_ray(ray, &q)) return write_miss(out);
   // On a ground of planes only, shape k is plane k (shapes are numbered in the order added).
