@@ -45,14 +45,14 @@ inline bool plane_hit(const Plane &p, const RayQuery &q, int64_t limit, int64_t 
 // down keeps a zero component zero.
 inline bool is_level(const Plane &p) { return p.normal.x == 0 && p.normal.z == 0; }
 
-// plane_hit for a level plane and a ray straight along y a unit long either way (direction
-// (0, dy, 0), dy = +-2^16): the same t without a product or a division. t = n.(p - o) / n.d is
-// then the height from the origin to the plane, signed along dy, exactly. The normal plane_hit
+// plane_hit for a level plane at height plane_y and a ray straight along y a unit long either way
+// (direction (0, dy, 0), dy = +-2^16): the same t without a product or a division. t =
+// n.(p - o) / n.d is then the height from the origin to the plane, signed along dy, exactly. The normal plane_hit
 // reports faces the ray: n = (0, ny, 0) faces it when ny and dy differ in sign, and the unit
 // normal, (0, +-2^16, 0), agrees in sign with ny, so its facing test after rounding always
 // passes (plane_ground.h: level_floor).
-inline bool level_plane_hit(const Plane &p, int64_t origin_y, fx dy, int64_t limit, int64_t *t) {
-  const int64_t rise = (int64_t)p.point.y - origin_y;
+inline bool level_plane_hit(fx plane_y, int64_t origin_y, fx dy, int64_t limit, int64_t *t) {
+  const int64_t rise = (int64_t)plane_y - origin_y;
   const int64_t at = dy > 0 ? rise : -rise;
   if (at < 0 || at > limit) return false;
   *t = at;

@@ -50,10 +50,10 @@ inline bool is_vertical_unit(const RayFields &ray) {
 }
 
 // A ground of one level plane, as the rays straight along y need it, read from the ground once
-// for a batch of rays: level_plane_hit's plane, and the normal plane_hit reports to a ray going
-// down (or up): the unit one when the plane's own normal points up (down), else its negation.
+// for a batch of rays: the plane's height, and the normal plane_hit reports to a ray going down
+// (or up): the unit one when the plane's own normal points up (down), else its negation.
 struct LevelFloor {
-  Plane plane;
+  fx height;  // every point of a level plane has its point's y
   vec3 normal_for_down, normal_for_up;
   vec3 velocity;
   uint32_t layer;
@@ -66,8 +66,8 @@ inline bool is_level_floor(const Ground &g) {
 // For a ground is_level_floor.
 inline LevelFloor level_floor(const Ground &g) {
   const Plane &p = g.planes.data[0];
-  return LevelFloor{p, facing_normal(p, p.normal.y > 0), facing_normal(p, p.normal.y < 0), g.shapes.data[0].velocity,
-                    g.shapes.data[0].layer};
+  return LevelFloor{p.point.y, facing_normal(p, p.normal.y > 0), facing_normal(p, p.normal.y < 0),
+                    g.shapes.data[0].velocity, g.shapes.data[0].layer};
 }
 
 // The answer on a level floor for a ray is_vertical_unit: plane_hit's, by level_plane_hit, and
@@ -77,8 +77,8 @@ inline void cast_at_level_floor(const LevelFloor &f, const RayFields &ray, HitFi
   int64_t t;
   // A negative max_distance, which the ray set-up refuses, is below every t.
   const bool seen = (ray.layer_mask >> f.layer) & 1u;
-  if (!seen || !level_plane_hit(f.plane, ray.origin.y, ray.direction.y, ray.max_distance, &t)) return write_miss(out);
-  const int64_t point[3] = {ray.origin.x, f.plane.point.y, ray.origin.z};
+  if (!seen || !level_plane_hit(f.height, ray.origin.y, ray.direction.y, ray.max_distance, &t)) return write_miss(out);
+  const int64_t point[3] = {ray.origin.x, f.height, ray.origin.z};
   write_hit(1, t, point, ray.direction.y < 0 ? f.normal_for_down : f.normal_for_up, f.velocity, out);
 }
 
